@@ -1,0 +1,8 @@
+# Benchmarks: Google Benchmark binaries (not tests; run them by hand or by the scripts here).
+find_package(benchmark REQUIRED)
+
+function(kcvt_add_benchmark name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE KappaCVT::Core benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE KCVT_SHARED_MESHES="${KAPPACVT_SHARED_MESHES}")
+endfunction()

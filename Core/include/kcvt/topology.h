@@ -1,0 +1,61 @@
+#ifndef KCVT_TOPOLOGY_H
+#define KCVT_TOPOLOGY_H
+//! \file topology.h
+//! \brief Validation and topological invariants of a triangle mesh (DESIGN §7, §9.1).
+
+#include "kcvt/mesh.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace kcvt {
+
+//! What analyse_topology() finds. Counts refer to the vertices referenced by faces unless
+//! the name says otherwise.
+struct TopologyReport
+{
+  std::size_t n_vertices = 0;          //!< referenced vertices
+  std::size_t n_unreferenced_vertices = 0;
+  std::size_t n_faces = 0;
+  std::size_t n_edges = 0;             //!< distinct undirected edges
+  std::size_t n_boundary_edges = 0;    //!< edges with exactly one face
+  std::size_t n_boundary_loops = 0;    //!< connected components of the boundary-edge graph
+  std::size_t n_nonmanifold_edges = 0; //!< edges with more than two faces
+  std::size_t n_nonmanifold_vertices = 0; //!< vertices whose faces form more than one fan
+  std::size_t n_error_faces = 0; //!< faces touching a non-manifold edge or vertex ("errors")
+  std::size_t n_components = 0;  //!< vertex-connected components of the faces
+  long long euler_characteristic = 0; //!< V - E + F
+  bool consistently_oriented = true;  //!< every two-face edge is traversed both ways
+  bool orientable = true;             //!< some flip of faces makes it consistently oriented
+  std::size_t n_degenerate_faces = 0; //!< repeated corner index or zero area
+  std::size_t n_duplicate_faces = 0;  //!< faces with the same vertex set as an earlier face
+  std::size_t n_nonfinite_points = 0; //!< NaN or Inf coordinates (all points counted)
+  //! 1 for each face touching a non-manifold edge or vertex, else 0 (size n_faces).
+  std::vector<std::uint8_t> error_face;
+
+  //! No non-manifold edge or vertex.
+  bool is_manifold() const { return n_nonmanifold_edges == 0 && n_nonmanifold_vertices == 0; }
+  //! Manifold, no boundary.
+  bool is_closed_manifold() const { return is_manifold() && n_boundary_edges == 0; }
+  //! Genus of an orientable manifold: (2*components - boundary loops - chi) / 2.
+  double genus() const;
+};
+
+//! Computes every count of TopologyReport. Works on any soup (never throws on bad topology).
+TopologyReport analyse_topology(const TriangleMesh& mesh);
+
+//! The paper's "homeomorphic": W manifold and orientable, and its components, boundary
+//! loops and Euler characteristic equal to S's.
+bool homeomorphic(const TopologyReport& w, const TopologyReport& s);
+
+//! One line per problem that makes the mesh unusable as input (no faces, NaN/Inf points,
+//! indices out of range); empty when usable. Topological defects are not listed here.
+std::vector<std::string> input_problems(const TriangleMesh& mesh);
+
+//! Throws InvalidInput with the first input problem, prefixed with \p what.
+void require_valid_input(const TriangleMesh& mesh, const std::string& what);
+
+} // namespace kcvt
+
+#endif

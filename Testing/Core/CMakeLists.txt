@@ -1,0 +1,18 @@
+# Core tests: GoogleTest, generated shapes, no VTK.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real data shipped by Debian's libcgal-demo (extracted at build time) for tests that
+# want a real mesh; tests skip when it is absent.
+set(KAPPACVT_CGAL_DATA "/usr/share/doc/libcgal-dev/data.tar.gz")
+
+function(kcvt_add_core_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE KappaCVT::Core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    KCVT_SHARED_MESHES="${KAPPACVT_SHARED_MESHES}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+endfunction()
+
+kcvt_add_core_test(test_mesh)
+kcvt_add_core_test(test_topology)
