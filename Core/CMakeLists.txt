@@ -32,10 +32,19 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(KappaCVTCore PRIVATE -Wall -Wextra)
 endif()
 
-install(TARGETS KappaCVTCore EXPORT KappaCVTCoreTargets
+# With the VTK module, Core joins the module's export set (the module links it); alone it
+# has its own.
+if(KAPPACVT_BUILD_VTK)
+  set(kcvt_core_export KappaCVTFilters)
+else()
+  set(kcvt_core_export KappaCVTCoreTargets)
+endif()
+install(TARGETS KappaCVTCore EXPORT ${kcvt_core_export}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/kcvt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kappacvt)
-install(EXPORT KappaCVTCoreTargets NAMESPACE KappaCVT::
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/KappaCVT)
+if(NOT KAPPACVT_BUILD_VTK)
+  install(EXPORT KappaCVTCoreTargets NAMESPACE KappaCVT::
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/KappaCVT)
+endif()

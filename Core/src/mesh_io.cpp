@@ -3,6 +3,7 @@
 #include "kcvt/errors.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -24,6 +25,28 @@ bool next_token(std::istream& in, std::string& tok)
     in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
   }
   return false;
+}
+
+template <typename T>
+T parse(std::istream& in, const std::string& path, const char* what);
+
+// Coordinates go through strtod, which accepts "nan" and "inf": the caller decides what a
+// non-finite coordinate means (require_valid_input rejects it with a clear message).
+template <>
+double parse<double>(std::istream& in, const std::string& path, const char* what)
+{
+  std::string tok;
+  if (!next_token(in, tok))
+  {
+    throw IOError(path + ": truncated OFF file (expected " + what + ")");
+  }
+  char* end = nullptr;
+  const double value = std::strtod(tok.c_str(), &end);
+  if (end == tok.c_str() || *end != '\0')
+  {
+    throw IOError(path + ": bad OFF file ('" + tok + "' is not a valid " + what + ")");
+  }
+  return value;
 }
 
 template <typename T>

@@ -1,0 +1,118 @@
+// kcvt eval REFERENCE RESULT: the paper's Table 1 metrics of a remesh.
+#include "kcvt_cli.h"
+
+#include "vtkRemeshQuality.h"
+
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+
+#include <iostream>
+
+namespace kcvtcli
+{
+namespace
+{
+const char* const kEvalHelp = R"(usage: kcvt eval REFERENCE RESULT [options]
+
+Measures RESULT (a remesh) against REFERENCE (the surface it approximates), as the
+paper's Table 1 does, and prints one metric per line (or one JSON object).
+
+  errors               faces of RESULT touching a non-manifold edge or vertex
+  Homeomorphic         1 if RESULT is manifold, orientable, and has the components,
+                       boundary loops and Euler characteristic of REFERENCE
+  H_mean H_RMS H_max   distance REFERENCE -> RESULT / diagonal of REFERENCE's bbox
+  H_*_WS               the same, RESULT -> REFERENCE
+  Q_min Q_ave          triangle quality 6/sqrt(3) * inradius / longest edge
+  theta_min(_ave)      smallest angle (degrees), overall and averaged over triangles
+  Vertices Faces Components BoundaryEdges BoundaryLoops EulerCharacteristic ...
+                       topology of RESULT, and with the prefix Reference of REFERENCE
+
+options:
+  --json               print one JSON object instead of a table
+  --samples-per-face X distance samples per face of the larger mesh (default 10)
+  --threads N          threads (default 0 = all cores); results do not depend on it
+  -h, --help           this help
+
+Files: )";
+}
+
+int RunEval(const std::vector<std::string>& args)
+{
+  std::vector<std::string> files;
+  bool json = false;
+  double samples = 10;
+  int threads = 0;
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size())
+      {
+        throw UsageError("option " + a + " needs a value");
+      }
+      return args[++i];
+    };
+    if (a == "-h" || a == "--help")
+    {
+      std::cout << kEvalHelp << kReadExtensions << "\n";
+      return 0;
+    }
+    else if (a == "--json")
+    {
+      json = true;
+    }
+    else if (a == "--samples-per-face")
+    {
+      samples = std::stod(value());
+      if (!(samples >= 1 && samples <= 1000))
+      {
+        throw UsageError("--samples-per-face must be in [1, 1000]");
+      }
+    }
+    else if (a == "--threads")
+    {
+      threads = std::stoi(value());
+      if (threads < 0)
+      {
+        throw UsageError("--threads must be >= 0");
+      }
+    }
+    else if (!a.empty() && a[0] == '-')
+    {
+      throw UsageError("unknown option " + a + " for eval");
+    }
+    else
+    {
+      files.push_back(a);
+    }
+  }
+  if (files.size() != 2)
+  {
+    throw UsageError("eval takes two files: REFERENCE RESULT");
+  }
+  vtkSmartPointer<vtkPolyData> reference = ReadSurface(files[0]);
+  vtkSmartPointer<vtkPolyData> result = ReadSurface(files[1]);
+
+  vtkNew<vtkRemeshQuality> quality;
+  quality->SetInputData(0, result);
+  quality->SetInputData(1, reference);
+  quality->SetSamplesPerFace(samples);
+  quality->SetNumberOfThreads(threads);
+  quality->Update();
+  const std::string err = TakeVTKError();
+  if (!err.empty())
+  {
+    throw CliError(err);
+  }
+  const auto rows = FieldValues(quality->GetOutput()->GetFieldData());
+  if (json)
+  {
+    PrintJson(rows);
+  }
+  else
+  {
+    PrintTable(rows);
+  }
+  return 0;
+}
+}

@@ -1,0 +1,75 @@
+// kcvt: the KappaCVT command line.
+#include "kcvt_cli.h"
+
+#include <iostream>
+#include <stdexcept>
+
+namespace
+{
+const char* const kHelp = R"(usage: kcvt COMMAND [ARGS] [options]
+
+KappaCVT: isotropic remeshing by restricted CVT on curvature-dominant segments.
+
+commands:
+  eval REFERENCE RESULT   the paper's Table 1 metrics of RESULT against REFERENCE
+  convert IN OUT          read, triangulate and write a surface (format by extension)
+
+Run `kcvt COMMAND --help` for the options of a command.
+
+  -h, --help      this help
+  --version       the version
+
+Exit status: 0 on success, 1 when an input or output file is unusable (the message
+names the file and the problem), 2 for a wrong command line.
+)";
+}
+
+int main(int argc, char* argv[])
+{
+  kcvtcli::InstallOutputWindow();
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "-h" || args[0] == "--help")
+  {
+    std::cout << kHelp;
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version")
+  {
+    std::cout << "kcvt " KAPPACVT_VERSION "\n";
+    return 0;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try
+  {
+    if (command == "eval")
+    {
+      return kcvtcli::RunEval(args);
+    }
+    if (command == "convert")
+    {
+      return kcvtcli::RunConvert(args);
+    }
+    throw kcvtcli::UsageError("unknown command '" + command + "'");
+  }
+  catch (const kcvtcli::UsageError& e)
+  {
+    std::cerr << "kcvt: " << e.what() << " (see kcvt --help)\n";
+    return 2;
+  }
+  catch (const kcvtcli::CliError& e)
+  {
+    std::cerr << "kcvt: error: " << e.what() << "\n";
+    return 1;
+  }
+  catch (const std::invalid_argument&)
+  {
+    std::cerr << "kcvt: a numeric option has a value that is not a number (see kcvt --help)\n";
+    return 2;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "kcvt: error: " << e.what() << "\n";
+    return 1;
+  }
+}

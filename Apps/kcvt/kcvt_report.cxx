@@ -1,0 +1,77 @@
+// Printing field-data metrics as a table or as JSON.
+#include "kcvt_cli.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace kcvtcli
+{
+std::vector<std::pair<std::string, double>> FieldValues(vtkFieldData* fd)
+{
+  std::vector<std::pair<std::string, double>> rows;
+  for (int i = 0; fd && i < fd->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* a = fd->GetArray(i);
+    if (a && a->GetName() && a->GetNumberOfTuples() == 1 && a->GetNumberOfComponents() == 1)
+    {
+      rows.emplace_back(a->GetName(), a->GetTuple1(0));
+    }
+  }
+  return rows;
+}
+
+namespace
+{
+std::string Format(double v)
+{
+  char buf[64];
+  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e15)
+  {
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+  }
+  else
+  {
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+  }
+  return buf;
+}
+}
+
+void PrintTable(const std::vector<std::pair<std::string, double>>& rows)
+{
+  std::size_t width = 0;
+  for (const auto& r : rows)
+  {
+    width = std::max(width, r.first.size());
+  }
+  for (const auto& r : rows)
+  {
+    std::cout << r.first << std::string(width + 2 - r.first.size(), ' ') << Format(r.second) << "\n";
+  }
+}
+
+void PrintJson(const std::vector<std::pair<std::string, double>>& rows)
+{
+  std::cout << "{";
+  for (std::size_t i = 0; i < rows.size(); ++i)
+  {
+    const double v = rows[i].second;
+    std::cout << (i ? ", " : "") << "\"" << rows[i].first << "\": ";
+    if (std::isfinite(v))
+    {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.17g", v);
+      std::cout << buf;
+    }
+    else
+    {
+      std::cout << "null";
+    }
+  }
+  std::cout << "}\n";
+}
+}

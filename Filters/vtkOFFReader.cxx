@@ -1,0 +1,64 @@
+#include "vtkOFFReader.h"
+
+#include "vtkKappaCVTMeshAdapter.h"
+
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+
+#include "kcvt/errors.h"
+#include "kcvt/mesh_io.h"
+
+#include <fstream>
+
+vtkStandardNewMacro(vtkOFFReader);
+
+//------------------------------------------------------------------------------
+vtkOFFReader::vtkOFFReader()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+//------------------------------------------------------------------------------
+int vtkOFFReader::CanReadFile(const char* filename)
+{
+  std::ifstream in(filename ? filename : "");
+  std::string header;
+  return (in >> header) && header.compare(0, 3, "OFF") == 0 ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (this->FileName.empty())
+  {
+    vtkErrorMacro("No FileName set.");
+    return 0;
+  }
+  try
+  {
+    std::size_t split = 0;
+    const kcvt::TriangleMesh mesh = kcvt::read_off(this->FileName, &split);
+    if (split > 0)
+    {
+      vtkWarningMacro(<< this->FileName << ": " << split
+                      << " polygons with more than three corners were triangulated.");
+    }
+    vtkKappaCVTMeshAdapter::ToPolyData(mesh, output);
+  }
+  catch (const kcvt::Error& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkOFFReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+}

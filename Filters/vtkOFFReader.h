@@ -1,0 +1,46 @@
+/**
+ * @class   vtkOFFReader
+ * @brief   Reads Object File Format (.off) surfaces, the format of the CGAL test meshes.
+ *
+ * VTK and ParaView 5.11 have no OFF reader. This one reads ASCII OFF (comments allowed);
+ * polygons with more than three corners are fan-triangulated with a warning. COFF/NOFF and
+ * binary OFF are reported as errors.
+ */
+#ifndef vtkOFFReader_h
+#define vtkOFFReader_h
+
+#include "KappaCVTFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string>
+
+class KAPPACVTFILTERS_EXPORT vtkOFFReader : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkOFFReader* New();
+  vtkTypeMacro(vtkOFFReader, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The file to read. Default none.
+  vtkSetStdStringFromCharMacro(FileName);
+  vtkGetCharFromStdStringMacro(FileName);
+  ///@}
+
+  /// 1 when the file starts with an OFF header (ParaView's reader factory uses this).
+  int CanReadFile(const char* filename);
+
+protected:
+  vtkOFFReader();
+  ~vtkOFFReader() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::string FileName;
+
+private:
+  vtkOFFReader(const vtkOFFReader&) = delete;
+  void operator=(const vtkOFFReader&) = delete;
+};
+
+#endif

@@ -1,0 +1,169 @@
+#include "vtkRemeshQuality.h"
+
+#include "vtkKappaCVTArrayNames.h"
+#include "vtkKappaCVTMeshAdapter.h"
+
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "kcvt/errors.h"
+#include "kcvt/metrics.h"
+
+vtkStandardNewMacro(vtkRemeshQuality);
+
+namespace
+{
+void AddValue(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(1);
+  a->SetValue(0, value);
+  fd->AddArray(a);
+}
+
+void AddTopology(vtkFieldData* fd, const kcvt::TopologyReport& t, const std::string& prefix)
+{
+  AddValue(fd, (prefix + "Vertices").c_str(), static_cast<double>(t.n_vertices));
+  AddValue(fd, (prefix + "Faces").c_str(), static_cast<double>(t.n_faces));
+  AddValue(fd, (prefix + "Components").c_str(), static_cast<double>(t.n_components));
+  AddValue(fd, (prefix + "BoundaryEdges").c_str(), static_cast<double>(t.n_boundary_edges));
+  AddValue(fd, (prefix + "BoundaryLoops").c_str(), static_cast<double>(t.n_boundary_loops));
+  AddValue(fd, (prefix + "EulerCharacteristic").c_str(), static_cast<double>(t.euler_characteristic));
+  AddValue(fd, (prefix + "Orientable").c_str(), t.orientable ? 1.0 : 0.0);
+  AddValue(fd, (prefix + "NonManifoldEdges").c_str(), static_cast<double>(t.n_nonmanifold_edges));
+  AddValue(fd, (prefix + "NonManifoldVertices").c_str(), static_cast<double>(t.n_nonmanifold_vertices));
+}
+}
+
+//------------------------------------------------------------------------------
+vtkRemeshQuality::vtkRemeshQuality()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+int vtkRemeshQuality::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  (void)port;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkRemeshQuality::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* result = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* reference = vtkPolyData::GetData(inputVector[1], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!result || !reference)
+  {
+    vtkErrorMacro("Both inputs are required: port 0 the remeshed surface, port 1 the reference.");
+    return 0;
+  }
+
+  kcvt::TriangleMesh w, s;
+  const auto cw = vtkKappaCVTMeshAdapter::ToTriangleMesh(result, w);
+  if (!cw.Error.empty())
+  {
+    vtkErrorMacro("Remeshed surface (port 0): " << cw.Error);
+    return 0;
+  }
+  const auto cs = vtkKappaCVTMeshAdapter::ToTriangleMesh(reference, s);
+  if (!cs.Error.empty())
+  {
+    vtkErrorMacro("Reference surface (port 1): " << cs.Error);
+    return 0;
+  }
+
+  kcvt::MetricsParams params;
+  params.samples_per_face = this->SamplesPerFace;
+  params.threads = this->NumberOfThreads;
+  params.both_directions = this->ComputeReverseDistance;
+  params.progress = [this](double f, const std::string&) {
+    this->UpdateProgress(f);
+    return !this->CheckAbort();
+  };
+
+  kcvt::RemeshMetrics m;
+  try
+  {
+    m = kcvt::evaluate_remesh(w, s, params);
+  }
+  catch (const kcvt::Aborted&)
+  {
+    return 1; // VTK convention: an aborted filter produces an empty output, not an error
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Cannot measure the remesh: " << e.what());
+    return 0;
+  }
+
+  output->ShallowCopy(result);
+  const vtkIdType nPolys = result->GetNumberOfPolys();
+  // Cell data is indexed over all cells; verts and lines (ignored) come before polys.
+  const vtkIdType offset = result->GetNumberOfVerts() + result->GetNumberOfLines();
+  const vtkIdType nCells = result->GetNumberOfCells();
+  vtkNew<vtkDoubleArray> q, angle;
+  vtkNew<vtkUnsignedCharArray> bad;
+  q->SetName(kappacvt::arrays::Quality);
+  angle->SetName(kappacvt::arrays::MinAngle);
+  bad->SetName(kappacvt::arrays::NonManifold);
+  q->SetNumberOfTuples(nCells);
+  angle->SetNumberOfTuples(nCells);
+  bad->SetNumberOfTuples(nCells);
+  q->Fill(0);
+  angle->Fill(0);
+  bad->Fill(0);
+  for (vtkIdType i = 0; i < nPolys; ++i)
+  {
+    q->SetValue(offset + i, m.face_quality[i]);
+    angle->SetValue(offset + i, m.face_min_angle_deg[i]);
+    bad->SetValue(offset + i, m.result_topology.error_face[i]);
+  }
+  output->GetCellData()->AddArray(q);
+  output->GetCellData()->AddArray(angle);
+  output->GetCellData()->AddArray(bad);
+
+  vtkNew<vtkFieldData> fd;
+  fd->ShallowCopy(result->GetFieldData());
+  AddValue(fd, "errors", static_cast<double>(m.result_topology.n_error_faces));
+  AddTopology(fd, m.result_topology, "");
+  AddTopology(fd, m.reference_topology, "Reference");
+  AddValue(fd, "Homeomorphic", m.homeomorphic ? 1.0 : 0.0);
+  AddValue(fd, "H_mean", m.reference_to_result.mean);
+  AddValue(fd, "H_RMS", m.reference_to_result.rms);
+  AddValue(fd, "H_max", m.reference_to_result.max);
+  if (this->ComputeReverseDistance)
+  {
+    AddValue(fd, "H_mean_WS", m.result_to_reference.mean);
+    AddValue(fd, "H_RMS_WS", m.result_to_reference.rms);
+    AddValue(fd, "H_max_WS", m.result_to_reference.max);
+  }
+  AddValue(fd, "Q_min", m.q_min);
+  AddValue(fd, "Q_ave", m.q_ave);
+  AddValue(fd, "theta_min", m.theta_min_deg);
+  AddValue(fd, "theta_min_ave", m.theta_min_ave_deg);
+  AddValue(fd, "ReferenceDiagonal", m.reference_diagonal);
+  AddValue(fd, "Seconds", m.seconds);
+  output->SetFieldData(fd);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkRemeshQuality::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SamplesPerFace: " << this->SamplesPerFace << "\n";
+  os << indent << "ComputeReverseDistance: " << this->ComputeReverseDistance << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+}

@@ -1,0 +1,117 @@
+#!/usr/bin/env bash
+# Tests of the kcvt command line: help, every reader and writer, every bad-input message.
+# usage: test_kcvt_cli.sh KCVT WORKDIR
+set -u
+KCVT=$1
+WORK=$2
+rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
+failures=0
+passed=0
+check() { # check NAME CONDITION...
+  local name=$1; shift
+  if "$@"; then passed=$((passed + 1)); else echo "FAILED: $name"; failures=$((failures + 1)); fi
+}
+# run EXPECTED_STATUS CMD... : runs, keeps stdout/stderr in out.txt/err.txt
+run() {
+  local want=$1; shift
+  "$@" >out.txt 2>err.txt
+  local got=$?
+  if [ "$got" != "$want" ]; then
+    echo "status $got instead of $want for: $*"; cat err.txt; return 1
+  fi
+}
+has() { grep -q -- "$1" "$2" || { echo "missing '$1' in $2:"; cat "$2"; return 1; }; }
+
+# An octahedron (closed, genus 0), and a finer octahedron-like sphere made by the tool itself.
+cat > octa.off <<'END_OF_OFF'
+OFF
+6 8 0
+1 0 0
+-1 0 0
+0 1 0
+0 -1 0
+0 0 1
+0 0 -1
+3 0 2 4
+3 2 1 4
+3 1 3 4
+3 3 0 4
+3 2 0 5
+3 1 2 5
+3 3 1 5
+3 0 3 5
+END_OF_OFF
+
+check "help" run 0 "$KCVT" --help
+check "help lists eval" has "eval REFERENCE RESULT" out.txt
+check "no arguments is a usage error" run 2 "$KCVT"
+check "eval help" run 0 "$KCVT" eval --help
+check "eval help documents --json" has "--json" out.txt
+check "version" run 0 "$KCVT" --version
+
+# Against itself: no error, homeomorphic, zero distance.
+check "eval self" run 0 "$KCVT" eval octa.off octa.off
+check "eval self errors=0" grep -Eq "^errors +0$" out.txt
+check "eval self homeomorphic" grep -Eq "^Homeomorphic +1$" out.txt
+check "eval self H_max=0" awk '$1=="H_max" && $2 < 1e-12 {ok=1} END {exit !ok}' out.txt
+check "eval self chi=2" grep -Eq "^EulerCharacteristic +2$" out.txt
+check "eval json" run 0 "$KCVT" eval octa.off octa.off --json
+check "eval json is one object" python3 -c 'import json; d = json.load(open("out.txt")); assert d["H_max"] < 1e-12 and d["errors"] == 0 and d["Homeomorphic"] == 1'
+
+# Every writer, read back: same surface (distance 0, same counts).
+for ext in vtp ply obj off stl; do
+  check "convert to .$ext" run 0 "$KCVT" convert octa.off "octa_out.$ext"
+  check "no partial file left for .$ext" bash -c "! ls -a | grep -q kcvt-partial"
+  check "read back .$ext" run 0 "$KCVT" eval octa.off "octa_out.$ext"
+  check ".$ext round trip H_max=0" awk '$1=="H_max" && $2 < 1e-12 {ok=1} END {exit !ok}' out.txt
+  check ".$ext round trip faces" grep -Eq "^Faces +8$" out.txt
+  check ".$ext round trip vertices" grep -Eq "^Vertices +6$" out.txt
+done
+check "vtp is written inline (not appended)" bash -c '! grep -q "format=\"appended\"" octa_out.vtp'
+{
+  printf '# vtk DataFile Version 3.0\noctahedron\nASCII\nDATASET POLYDATA\nPOINTS 6 float\n'
+  sed -n '3,8p' octa.off
+  printf 'POLYGONS 8 32\n'
+  sed -n '9,16p' octa.off
+} > octa_legacy.vtk
+check "legacy .vtk is read" run 0 "$KCVT" eval octa.off octa_legacy.vtk
+check "legacy .vtk same surface" awk '$1=="H_max" && $2 < 1e-12 {ok=1} END {exit !ok}' out.txt
+check "extension must match exactly" run 1 "$KCVT" eval octa.off octa.vt
+
+# Polygons are triangulated with a warning.
+printf 'OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n' > quad.off
+check "quad input" run 0 "$KCVT" convert quad.off quad_out.off
+check "quad warning" has "triangulated" err.txt
+check "quad became 2 triangles" grep -q "2 triangles" out.txt
+
+# Bad input: one line naming the file and the problem, status 1, no output file.
+check "missing file" run 1 "$KCVT" eval octa.off nothere.off
+check "missing file message" has "nothere.off: no such file" err.txt
+check "one line" bash -c '[ "$(wc -l < err.txt)" = 1 ]'
+check "unknown extension" run 1 "$KCVT" eval octa.off mesh.xyz
+check "unknown extension message" has "unknown extension '.xyz'" err.txt
+: > empty.off
+check "empty file" run 1 "$KCVT" eval octa.off empty.off
+check "empty file message" has "empty.off: empty file" err.txt
+printf 'OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n' > nofaces.off
+check "no triangles" run 1 "$KCVT" eval octa.off nofaces.off
+check "no triangles message" has "nofaces.off: the mesh has no triangles" err.txt
+printf 'OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n' > nan.off
+check "NaN coordinates" run 1 "$KCVT" eval octa.off nan.off
+check "NaN message" has "nan.off: point 1 has a NaN" err.txt
+printf 'garbage\n' > garbage.vtp
+check "unreadable vtp" run 1 "$KCVT" eval octa.off garbage.vtp
+check "unreadable vtp message" has "garbage.vtp: cannot read the file" err.txt
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n' > truncated.off
+check "truncated off" run 1 "$KCVT" convert truncated.off t.vtp
+check "truncated message" has "truncated" err.txt
+check "no output on failure" bash -c '[ ! -e t.vtp ]'
+check "unwritable output" run 1 "$KCVT" convert octa.off /nonexistent-dir/o.vtp
+check "unwritable output message" has "cannot write" err.txt
+check "bad output extension" run 1 "$KCVT" convert octa.off o.xyz
+check "unknown command" run 2 "$KCVT" frobnicate
+check "unknown option" run 2 "$KCVT" eval --bogus octa.off octa.off
+check "bad number" run 2 "$KCVT" eval octa.off octa.off --threads many
+
+echo "$passed passed, $failures failed"
+[ "$failures" = 0 ]

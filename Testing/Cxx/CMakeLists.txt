@@ -1,0 +1,14 @@
+# VTK C++ tests: one TestClassName.cxx per filter, numeric checks.
+set(kcvt_cxx_tests
+  TestOFFReaderWriter
+  TestRemeshQuality)
+
+foreach(t IN LISTS kcvt_cxx_tests)
+  add_executable(${t} ${t}.cxx)
+  target_link_libraries(${t} PRIVATE KappaCVT::Filters
+    VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::FiltersCore)
+  target_include_directories(${t} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  vtk_module_autoinit(TARGETS ${t} MODULES KappaCVT::Filters)
+  add_test(NAME Cxx.${t} COMMAND ${t} "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(Cxx.${t} PROPERTIES LABELS vtk TIMEOUT 300)
+endforeach()
