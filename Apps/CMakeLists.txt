@@ -1,6 +1,10 @@
 # The `kcvt` command-line tool.
 add_executable(kcvt
   kcvt/kcvt_main.cxx
+  kcvt/kcvt_options.cxx
+  kcvt/kcvt_progress.cxx
+  kcvt/kcvt_remesh.cxx
+  kcvt/kcvt_fields.cxx
   kcvt/kcvt_io.cxx
   kcvt/kcvt_convert.cxx
   kcvt/kcvt_eval.cxx

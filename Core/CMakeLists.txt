@@ -5,10 +5,26 @@ find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
 
 set(kcvt_core_sources
+  src/compatibility.cpp
+  src/curvature.cpp
+  src/cvt.cpp
+  src/density.cpp
+  src/lfs.cpp
+  src/junctions.cpp
   src/mesh.cpp
   src/mesh_io.cpp
+  src/metrics.cpp
   src/parallel.cpp
+  src/piecewise_cvt.cpp
   src/primitives.cpp
+  src/region_merging.cpp
+  src/rdt.cpp
+  src/rvd.cpp
+  src/rvd_setup.cpp
+  src/sampling.cpp
+  src/segmentation.cpp
+  src/submesh.cpp
+  src/surface_distance.cpp
   src/topology.cpp
 )
 # Stages: one algorithm per .h/.cpp pair, listed here.

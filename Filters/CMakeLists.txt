@@ -1,7 +1,11 @@
 set(classes
+  vtkCurvatureDominantSegmentation
+  vtkJetFittingCurvature
+  vtkLFSEstimate
   vtkOFFReader
   vtkOFFWriter
-  vtkRemeshQuality)
+  vtkRemeshQuality
+  vtkRestrictedCVT)
 
 set(private_classes
   vtkKappaCVTMeshAdapter)
@@ -9,6 +13,7 @@ set(private_classes
 vtk_module_add_module(KappaCVT::Filters
   CLASSES ${classes}
   NOWRAP_HEADERS vtkKappaCVTArrayNames.h
+  PRIVATE_HEADERS vtkKappaCVTFilterHelpers.h
   PRIVATE_CLASSES ${private_classes})
 # Core stays a private dependency: no installed header of this module includes kcvt/.
 vtk_module_link(KappaCVT::Filters PRIVATE KappaCVT::Core)

@@ -1,7 +1,7 @@
 #include "vtkRemeshQuality.h"
 
 #include "vtkKappaCVTArrayNames.h"
-#include "vtkKappaCVTMeshAdapter.h"
+#include "vtkKappaCVTFilterHelpers.h"
 
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -20,26 +20,19 @@ vtkStandardNewMacro(vtkRemeshQuality);
 
 namespace
 {
-void AddValue(vtkFieldData* fd, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(1);
-  a->SetValue(0, value);
-  fd->AddArray(a);
-}
+using kappacvt::SetFieldValue;
 
 void AddTopology(vtkFieldData* fd, const kcvt::TopologyReport& t, const std::string& prefix)
 {
-  AddValue(fd, (prefix + "Vertices").c_str(), static_cast<double>(t.n_vertices));
-  AddValue(fd, (prefix + "Faces").c_str(), static_cast<double>(t.n_faces));
-  AddValue(fd, (prefix + "Components").c_str(), static_cast<double>(t.n_components));
-  AddValue(fd, (prefix + "BoundaryEdges").c_str(), static_cast<double>(t.n_boundary_edges));
-  AddValue(fd, (prefix + "BoundaryLoops").c_str(), static_cast<double>(t.n_boundary_loops));
-  AddValue(fd, (prefix + "EulerCharacteristic").c_str(), static_cast<double>(t.euler_characteristic));
-  AddValue(fd, (prefix + "Orientable").c_str(), t.orientable ? 1.0 : 0.0);
-  AddValue(fd, (prefix + "NonManifoldEdges").c_str(), static_cast<double>(t.n_nonmanifold_edges));
-  AddValue(fd, (prefix + "NonManifoldVertices").c_str(), static_cast<double>(t.n_nonmanifold_vertices));
+  SetFieldValue(fd, prefix + "Vertices", static_cast<double>(t.n_vertices));
+  SetFieldValue(fd, prefix + "Faces", static_cast<double>(t.n_faces));
+  SetFieldValue(fd, prefix + "Components", static_cast<double>(t.n_components));
+  SetFieldValue(fd, prefix + "BoundaryEdges", static_cast<double>(t.n_boundary_edges));
+  SetFieldValue(fd, prefix + "BoundaryLoops", static_cast<double>(t.n_boundary_loops));
+  SetFieldValue(fd, prefix + "EulerCharacteristic", static_cast<double>(t.euler_characteristic));
+  SetFieldValue(fd, prefix + "Orientable", t.orientable ? 1.0 : 0.0);
+  SetFieldValue(fd, prefix + "NonManifoldEdges", static_cast<double>(t.n_nonmanifold_edges));
+  SetFieldValue(fd, prefix + "NonManifoldVertices", static_cast<double>(t.n_nonmanifold_vertices));
 }
 }
 
@@ -88,10 +81,7 @@ int vtkRemeshQuality::RequestData(
   params.samples_per_face = this->SamplesPerFace;
   params.threads = this->NumberOfThreads;
   params.both_directions = this->ComputeReverseDistance;
-  params.progress = [this](double f, const std::string&) {
-    this->UpdateProgress(f);
-    return !this->CheckAbort();
-  };
+  params.progress = kappacvt::ForwardProgress(this);
 
   kcvt::RemeshMetrics m;
   try
@@ -136,25 +126,25 @@ int vtkRemeshQuality::RequestData(
 
   vtkNew<vtkFieldData> fd;
   fd->ShallowCopy(result->GetFieldData());
-  AddValue(fd, "errors", static_cast<double>(m.result_topology.n_error_faces));
+  SetFieldValue(fd, "errors", static_cast<double>(m.result_topology.n_error_faces));
   AddTopology(fd, m.result_topology, "");
   AddTopology(fd, m.reference_topology, "Reference");
-  AddValue(fd, "Homeomorphic", m.homeomorphic ? 1.0 : 0.0);
-  AddValue(fd, "H_mean", m.reference_to_result.mean);
-  AddValue(fd, "H_RMS", m.reference_to_result.rms);
-  AddValue(fd, "H_max", m.reference_to_result.max);
+  SetFieldValue(fd, "Homeomorphic", m.homeomorphic ? 1.0 : 0.0);
+  SetFieldValue(fd, "H_mean", m.reference_to_result.mean);
+  SetFieldValue(fd, "H_RMS", m.reference_to_result.rms);
+  SetFieldValue(fd, "H_max", m.reference_to_result.max);
   if (this->ComputeReverseDistance)
   {
-    AddValue(fd, "H_mean_WS", m.result_to_reference.mean);
-    AddValue(fd, "H_RMS_WS", m.result_to_reference.rms);
-    AddValue(fd, "H_max_WS", m.result_to_reference.max);
+    SetFieldValue(fd, "H_mean_WS", m.result_to_reference.mean);
+    SetFieldValue(fd, "H_RMS_WS", m.result_to_reference.rms);
+    SetFieldValue(fd, "H_max_WS", m.result_to_reference.max);
   }
-  AddValue(fd, "Q_min", m.q_min);
-  AddValue(fd, "Q_ave", m.q_ave);
-  AddValue(fd, "theta_min", m.theta_min_deg);
-  AddValue(fd, "theta_min_ave", m.theta_min_ave_deg);
-  AddValue(fd, "ReferenceDiagonal", m.reference_diagonal);
-  AddValue(fd, "Seconds", m.seconds);
+  SetFieldValue(fd, "Q_min", m.q_min);
+  SetFieldValue(fd, "Q_ave", m.q_ave);
+  SetFieldValue(fd, "theta_min", m.theta_min_deg);
+  SetFieldValue(fd, "theta_min_ave", m.theta_min_ave_deg);
+  SetFieldValue(fd, "ReferenceDiagonal", m.reference_diagonal);
+  SetFieldValue(fd, "Seconds", m.seconds);
   output->SetFieldData(fd);
   return 1;
 }

@@ -2,5 +2,9 @@ paraview_add_plugin(KappaCVT
   VERSION "${PROJECT_VERSION}"
   MODULES KappaCVT::Filters
   SERVER_MANAGER_XML
+    CurvatureDominantSegmentation.xml
+    JetFittingCurvature.xml
+    LFSEstimate.xml
     OFFReader.xml
-    RemeshQuality.xml)
+    RemeshQuality.xml
+    RestrictedCVT.xml)

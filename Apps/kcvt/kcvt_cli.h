@@ -11,6 +11,7 @@
 
 class vtkPolyData;
 class vtkFieldData;
+class vtkAlgorithm;
 
 namespace kcvtcli
 {
@@ -24,6 +25,36 @@ struct CliError : std::runtime_error
 struct UsageError : std::runtime_error
 {
   using std::runtime_error::runtime_error;
+};
+
+/// Walks a subcommand's arguments: options with values, flags, positional files.
+class Options
+{
+public:
+  Options(std::vector<std::string> args, std::string command)
+    : Args(std::move(args))
+    , Command(std::move(command))
+  {
+  }
+  /// Advances to the next argument; false at the end.
+  bool Next() { return ++this->Index < this->Args.size(); }
+  const std::string& Arg() const { return this->Args[this->Index]; }
+  bool Is(const char* name, const char* alias = nullptr) const
+  {
+    return this->Arg() == name || (alias && this->Arg() == alias);
+  }
+  bool IsPositional() const { return this->Arg().empty() || this->Arg()[0] != '-'; }
+  /// The value after the current option (consumed).
+  const std::string& Value();
+  /// The value as a number in [lo, hi]; UsageError otherwise.
+  double Number(double lo, double hi);
+  int Integer(int lo, int hi);
+  [[noreturn]] void Unknown() const;
+
+private:
+  std::vector<std::string> Args;
+  std::string Command;
+  std::size_t Index = static_cast<std::size_t>(-1);
 };
 
 /// Extensions kcvt reads and writes.
@@ -56,9 +87,19 @@ void PrintTable(const std::vector<std::pair<std::string, double>>& rows);
 /// Prints one JSON object {"name": value, ...}.
 void PrintJson(const std::vector<std::pair<std::string, double>>& rows);
 
+/// Runs vtkRemeshQuality of \p result against \p reference and prints every metric.
+void PrintMetrics(vtkPolyData* reference, vtkPolyData* result, bool json, double samplesPerFace = 10,
+  int threads = 0);
+
+/// Shows a progress bar on stderr (only when stderr is a terminal) for an algorithm's
+/// ProgressEvent, with its progress text as the stage name.
+void ShowProgress(vtkAlgorithm* algorithm, const std::string& label);
+
 /// Subcommands: each returns the exit status.
 int RunEval(const std::vector<std::string>& args);
 int RunConvert(const std::vector<std::string>& args);
+int RunRemesh(const std::vector<std::string>& args);
+int RunFieldCommand(const std::vector<std::string>& args, const std::string& which);
 }
 
 #endif

@@ -36,67 +36,12 @@ options:
 Files: )";
 }
 
-int RunEval(const std::vector<std::string>& args)
+void PrintMetrics(vtkPolyData* reference, vtkPolyData* result, bool json, double samplesPerFace, int threads)
 {
-  std::vector<std::string> files;
-  bool json = false;
-  double samples = 10;
-  int threads = 0;
-  for (std::size_t i = 0; i < args.size(); ++i)
-  {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size())
-      {
-        throw UsageError("option " + a + " needs a value");
-      }
-      return args[++i];
-    };
-    if (a == "-h" || a == "--help")
-    {
-      std::cout << kEvalHelp << kReadExtensions << "\n";
-      return 0;
-    }
-    else if (a == "--json")
-    {
-      json = true;
-    }
-    else if (a == "--samples-per-face")
-    {
-      samples = std::stod(value());
-      if (!(samples >= 1 && samples <= 1000))
-      {
-        throw UsageError("--samples-per-face must be in [1, 1000]");
-      }
-    }
-    else if (a == "--threads")
-    {
-      threads = std::stoi(value());
-      if (threads < 0)
-      {
-        throw UsageError("--threads must be >= 0");
-      }
-    }
-    else if (!a.empty() && a[0] == '-')
-    {
-      throw UsageError("unknown option " + a + " for eval");
-    }
-    else
-    {
-      files.push_back(a);
-    }
-  }
-  if (files.size() != 2)
-  {
-    throw UsageError("eval takes two files: REFERENCE RESULT");
-  }
-  vtkSmartPointer<vtkPolyData> reference = ReadSurface(files[0]);
-  vtkSmartPointer<vtkPolyData> result = ReadSurface(files[1]);
-
   vtkNew<vtkRemeshQuality> quality;
   quality->SetInputData(0, result);
   quality->SetInputData(1, reference);
-  quality->SetSamplesPerFace(samples);
+  quality->SetSamplesPerFace(samplesPerFace);
   quality->SetNumberOfThreads(threads);
   quality->Update();
   const std::string err = TakeVTKError();
@@ -113,6 +58,51 @@ int RunEval(const std::vector<std::string>& args)
   {
     PrintTable(rows);
   }
+}
+
+int RunEval(const std::vector<std::string>& args)
+{
+  std::vector<std::string> files;
+  bool json = false;
+  double samples = 10;
+  int threads = 0;
+  Options o(args, "eval");
+  while (o.Next())
+  {
+    if (o.Is("-h", "--help"))
+    {
+      std::cout << kEvalHelp << kReadExtensions << "\n";
+      return 0;
+    }
+    else if (o.Is("--json"))
+    {
+      json = true;
+    }
+    else if (o.Is("--samples-per-face"))
+    {
+      samples = o.Number(1, 1000);
+    }
+    else if (o.Is("--threads"))
+    {
+      threads = o.Integer(0, 1024);
+    }
+    else if (o.IsPositional())
+    {
+      files.push_back(o.Arg());
+    }
+    else
+    {
+      o.Unknown();
+    }
+  }
+  if (files.size() != 2)
+  {
+    throw UsageError("eval takes two files: REFERENCE RESULT");
+  }
+  vtkSmartPointer<vtkPolyData> reference = ReadSurface(files[0]);
+  vtkSmartPointer<vtkPolyData> result = ReadSurface(files[1]);
+
+  PrintMetrics(reference, result, json, samples, threads);
   return 0;
 }
 }

@@ -12,6 +12,10 @@ KappaCVT: isotropic remeshing by restricted CVT on curvature-dominant segments.
 
 commands:
   eval REFERENCE RESULT   the paper's Table 1 metrics of RESULT against REFERENCE
+  remesh IN -n N -o OUT   restricted-CVT remesh into N vertices (--method uniform|lfs)
+  lfs IN -o OUT.vtp       local feature size per point (point array LFS)
+  curvature IN -o OUT.vtp principal curvatures per point (Kappa1, Kappa2, KappaMax, ...)
+  segment IN -o OUT.vtp   curvature-dominant segments (cell array SegmentId)
   convert IN OUT          read, triangulate and write a surface (format by extension)
 
 Run `kcvt COMMAND --help` for the options of a command.
@@ -45,6 +49,14 @@ int main(int argc, char* argv[])
     if (command == "eval")
     {
       return kcvtcli::RunEval(args);
+    }
+    if (command == "remesh")
+    {
+      return kcvtcli::RunRemesh(args);
+    }
+    if (command == "lfs" || command == "curvature" || command == "segment")
+    {
+      return kcvtcli::RunFieldCommand(args, command);
     }
     if (command == "convert")
     {

@@ -113,5 +113,39 @@ check "unknown command" run 2 "$KCVT" frobnicate
 check "unknown option" run 2 "$KCVT" eval --bogus octa.off octa.off
 check "bad number" run 2 "$KCVT" eval octa.off octa.off --threads many
 
+# Remeshing and the size fields, on Debian's libcgal-demo elk (3290 triangles, genus 1).
+if tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz data/meshes/elk.off 2>/dev/null; then
+  ELK=data/meshes/elk.off
+  check "remesh help" run 0 "$KCVT" remesh --help
+  check "remesh uniform" run 0 "$KCVT" remesh "$ELK" -n 300 -o elk300.off --threads 2 --json
+  check "remesh wrote the file" test -s elk300.off
+  check "remesh metrics are JSON with 300 vertices" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Vertices"] == 300 and d["NumberOfSeeds"] == 300 and d["H_mean"] > 0'
+  check "remesh output reads back" run 0 "$KCVT" eval "$ELK" elk300.off
+  check "remesh output has 300 vertices" grep -Eq "^Vertices +300$" out.txt
+  check "remesh is deterministic" bash -c "\"$KCVT\" remesh $ELK -n 300 -o again.off --threads 1 --quiet && cmp -s elk300.off again.off"
+  check "remesh lfs" run 0 "$KCVT" remesh "$ELK" -n 300 -o elk_lfs.vtp --method lfs --quiet
+  check "remesh lfs wrote the file" test -s elk_lfs.vtp
+  check "remesh needs -n" run 2 "$KCVT" remesh "$ELK" -o x.off
+  check "remesh -n too small" run 2 "$KCVT" remesh "$ELK" -n 2 -o x.off
+  check "remesh needs -o" run 2 "$KCVT" remesh "$ELK" -n 100
+  check "remesh bad method" run 2 "$KCVT" remesh "$ELK" -n 100 -o x.off --method magic
+  check "remesh missing input" run 1 "$KCVT" remesh nothere.off -n 100 -o x.off
+  check "remesh too many samples" run 1 "$KCVT" remesh octa.off -n 1000 -o x.off --quiet
+  check "remesh too many samples message" has "at most 128" err.txt
+  check "no output on remesh failure" bash -c '[ ! -e x.off ]'
+  check "lfs" run 0 "$KCVT" lfs "$ELK" -o elk_lfs_field.vtp
+  check "lfs output has the LFS array" grep -q 'Name="LFS"' elk_lfs_field.vtp
+  check "lfs wants .vtp" run 2 "$KCVT" lfs "$ELK" -o elk.off
+  check "curvature" run 0 "$KCVT" curvature "$ELK" -o elk_curv.vtp
+  check "curvature output has KappaMax" grep -q 'Name="KappaMax"' elk_curv.vtp
+  check "segment" run 0 "$KCVT" segment "$ELK" -n 1000 -o elk_seg.vtp --threads 2
+  check "segment output has SegmentId" grep -q 'Name="SegmentId"' elk_seg.vtp
+  check "segment says how many segments" has " segments (SegmentId)" out.txt
+  check "segment bad -n" run 2 "$KCVT" segment "$ELK" -n 1 -o elk_seg.vtp
+else
+  echo "libcgal-demo data missing: remesh tests not run"
+  failures=$((failures + 1))
+fi
+
 echo "$passed passed, $failures failed"
 [ "$failures" = 0 ]

@@ -1,11 +1,14 @@
 # VTK C++ tests: one TestClassName.cxx per filter, numeric checks.
 set(kcvt_cxx_tests
+  TestCurvatureDominantSegmentation
   TestOFFReaderWriter
-  TestRemeshQuality)
+  TestRemeshQuality
+  TestRestrictedCVT
+  TestSizeFields)
 
 foreach(t IN LISTS kcvt_cxx_tests)
   add_executable(${t} ${t}.cxx)
-  target_link_libraries(${t} PRIVATE KappaCVT::Filters
+  target_link_libraries(${t} PRIVATE KappaCVT::Filters KappaCVT::Core
     VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::FiltersCore)
   target_include_directories(${t} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   vtk_module_autoinit(TARGETS ${t} MODULES KappaCVT::Filters)

@@ -6,7 +6,14 @@
 #include "vtkExecutive.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkCellArray.h"
+#include "vtkNew.h"
 #include "vtkObject.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include "kcvt/mesh.h"
 
 #include <cmath>
 #include <iostream>
@@ -46,6 +53,26 @@ public:
   }
   std::string Errors, Warnings;
 };
+
+/// A Core mesh (e.g. a generated shape) as vtkPolyData.
+inline vtkSmartPointer<vtkPolyData> ToPolyData(const kcvt::TriangleMesh& m)
+{
+  vtkNew<vtkPoints> points;
+  for (const kcvt::Vec3& p : m.points)
+  {
+    points->InsertNextPoint(p.x, p.y, p.z);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const kcvt::Triangle& t : m.triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  return pd;
+}
 
 /// The single value of a field-data array (NaN when absent).
 inline double Value(vtkFieldData* fd, const char* name)

@@ -1,0 +1,98 @@
+#ifndef KCVT_CVT_H
+#define KCVT_CVT_H
+//! \file cvt.h
+//! \brief Restricted centroidal Voronoi tessellation with a density: Lloyd then L-BFGS,
+//! followed by the restricted Delaunay triangulation (DESIGN §5, §6, §7).
+
+#include "kcvt/mesh.h"
+#include "kcvt/progress.h"
+#include "kcvt/rdt.h"
+#include "kcvt/rvd.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace kcvt {
+
+//! Parameters of run_cvt(). Defaults are geogram's vorpalite schedule.
+struct CVTParams
+{
+  //! Number of seeds sampled when initial_seeds is empty. Default 1000. \pre >= 4.
+  std::size_t n_samples = 1000;
+  //! Per-vertex density rho of this mesh (empty = uniform). Any exponent (rho = sqrt(kappa),
+  //! 1/lfs^2, ...) is applied by the caller. \pre finite and > 0.
+  std::vector<double> density;
+  //! Start from these seeds instead of sampling (then n_samples is ignored). \pre >= 4 seeds.
+  std::vector<Vec3> initial_seeds;
+  int lloyd_iterations = 5;  //!< Lloyd iterations x_i <- M_i / m_i. Default 5.
+  int lbfgs_iterations = 30; //!< L-BFGS iterations after Lloyd. Default 30.
+  int lbfgs_memory = 7;      //!< L-BFGS history size m. Default 7.
+  //! Output vertices projected to the closest surface point (CCVT). Default false.
+  bool project_to_surface = false;
+  //! Insert a seed at the centroid of each extra component of a multi-component cell (and
+  //! one into each connected non-disk cell, RDTResult::non_disk_split_points) and
+  //! re-optimize (Yan et al. 2009), up to max_repair_rounds rounds; in a round where every
+  //! cell is a disk but triples are duplicated or RDT edges carry more than two triangles,
+  //! insert seeds at those extra Voronoi vertices instead. Default false.
+  bool repair_topology = false;
+  int max_repair_rounds = 3; //!< Default 3. \pre >= 0.
+  //! k of the cached nearest-neighbour lists (geogram's 20). L-BFGS and the RDT use exact
+  //! cells for any k; Lloyd clips with the cached k only, so its steps can differ slightly.
+  //! 12 measured 10-13% faster on the elk with the same quality. \pre >= 1.
+  int n_neighbors = 20;
+  std::uint64_t random_seed = 1; //!< Seed of the initial sampling. Default 1.
+  int threads = 0;               //!< Worker threads (0 = all); results do not depend on it.
+  ProgressCallback progress;     //!< Progress/abort callback (stage names "cvt: ...").
+};
+
+//! Energy and gradient norm, one entry per Lloyd iteration (before its update) and per
+//! L-BFGS iteration (at its accepted point, which is the final point after the last one);
+//! without L-BFGS a last entry (stage 2) gives the final point.
+struct CVTHistory
+{
+  std::vector<double> energy;
+  std::vector<double> gradient_norm;
+  std::vector<int> stage; //!< 0 = Lloyd, 1 = L-BFGS, 2 = final evaluation
+  std::size_t n_evaluations = 0; //!< RVD energy evaluations (line-search trials included)
+};
+
+//! Result of run_cvt().
+struct CVTResult
+{
+  std::vector<Vec3> seeds;        //!< optimized seeds (not projected)
+  TriangleMesh mesh;              //!< raw RDT (vertices = seeds, or their projections)
+  CVTHistory history;             //!< of the last optimization round
+  std::size_t n_tbp_violations = 0;      //!< non-disk restricted cells of the final seeds
+  std::size_t n_multi_component_cells = 0;
+  std::size_t n_empty_cells = 0;
+  std::size_t n_duplicate_triangles = 0; //!< triples seen at more than one Voronoi vertex
+  std::size_t n_nonmanifold_edges = 0;   //!< RDT edges with more than two triangles
+  std::size_t n_seeds_added = 0;         //!< by repair_topology
+  int n_repair_rounds = 0;               //!< rounds that added seeds
+  std::size_t n_lbfgs_line_search_failures = 0; //!< line searches that stopped early (best x kept)
+  std::vector<CellTopology> cells;       //!< per final seed
+  // Wall-clock seconds per stage.
+  double time_sampling = 0, time_lloyd = 0, time_lbfgs = 0, time_rdt = 0, time_total = 0;
+};
+
+//! Restricted CVT of \p surface followed by its restricted Delaunay triangulation.
+//! \pre surface valid (require_valid_input), n_samples >= 4 (or >= 4 initial seeds, all
+//! finite), density empty or of size n_vertices with finite values > 0, iteration counts
+//! and max_repair_rounds >= 0, lbfgs_memory >= 1. Throws InvalidInput otherwise.
+CVTResult run_cvt(const TriangleMesh& surface, const CVTParams& params);
+
+//! \p iterations Lloyd steps on \p seeds (cells clipped with the cached neighbours only, as
+//! geogram does); appends to \p history when given.
+void lloyd_iterations(RestrictedVoronoiDiagram& rvd, std::vector<Vec3>& seeds, int iterations,
+  int threads = 0, CVTHistory* history = nullptr, const ProgressCallback& progress = {});
+
+//! \p iterations L-BFGS iterations (LBFGS++ backtracking line search with the Wolfe
+//! condition, memory \p memory) on the exact energy. The best point seen is kept when a line
+//! search fails. Returns the number of failed line searches.
+std::size_t lbfgs_iterations(RestrictedVoronoiDiagram& rvd, std::vector<Vec3>& seeds,
+  int iterations, int memory = 7, int threads = 0, CVTHistory* history = nullptr,
+  const ProgressCallback& progress = {});
+
+} // namespace kcvt
+
+#endif

@@ -1,0 +1,133 @@
+#include "kcvt/piecewise_cvt.h"
+
+#include "kcvt/density.h"
+#include "kcvt/errors.h"
+#include "kcvt/topology.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+namespace kcvt {
+
+std::vector<std::size_t> allocate_seeds(
+  const std::vector<double>& weights, std::size_t n_total, std::size_t min_per_piece)
+{
+  const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
+  std::vector<std::size_t> n(weights.size(), 0);
+  if (!(total > 0))
+  {
+    return n;
+  }
+  std::vector<std::pair<double, std::size_t>> remainder;
+  std::size_t given = 0;
+  for (std::size_t i = 0; i < weights.size(); ++i)
+  {
+    const double share = static_cast<double>(n_total) * weights[i] / total;
+    n[i] = static_cast<std::size_t>(std::floor(share));
+    given += n[i];
+    remainder.push_back({ share - std::floor(share), i });
+  }
+  // Largest remainders first, lower index on ties: deterministic and sums to n_total.
+  std::stable_sort(remainder.begin(), remainder.end(),
+    [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (std::size_t k = 0; given < n_total && k < remainder.size(); ++k, ++given)
+  {
+    ++n[remainder[k].second];
+  }
+  for (std::size_t i = 0; i < weights.size(); ++i)
+  {
+    if (weights[i] > 0)
+    {
+      n[i] = std::max(n[i], min_per_piece);
+    }
+  }
+  return n;
+}
+
+PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface, const std::vector<int>& face_label,
+  const std::vector<double>& density, const PiecewiseCVTParams& params)
+{
+  const auto start = std::chrono::steady_clock::now();
+  require_valid_input(surface, "piecewise CVT");
+  if (face_label.size() != surface.n_faces())
+  {
+    throw InvalidInput("piecewise CVT: " + std::to_string(face_label.size()) +
+      " segment labels for " + std::to_string(surface.n_faces()) + " faces");
+  }
+  std::vector<double> rho = density.empty() ? std::vector<double>(surface.n_vertices(), 1.0) : density;
+  require_valid_density(surface, rho);
+  const int n_labels = face_label.empty() ? 0 : *std::max_element(face_label.begin(), face_label.end()) + 1;
+
+  // Density is sampled on S; each piece integrates its own share (paper §3).
+  std::vector<double> allocation_field = rho;
+  if (params.allocation == SeedAllocation::SqrtDensity)
+  {
+    for (double& r : allocation_field)
+    {
+      r = std::sqrt(r);
+    }
+  }
+  const std::vector<double> face_weight = face_integrals(surface, allocation_field);
+  std::vector<double> weights(static_cast<std::size_t>(std::max(n_labels, 0)), 0.0);
+  for (std::size_t f = 0; f < surface.n_faces(); ++f)
+  {
+    if (face_label[f] >= 0)
+    {
+      weights[static_cast<std::size_t>(face_label[f])] += face_weight[f];
+    }
+  }
+  const std::vector<std::size_t> seeds =
+    allocate_seeds(weights, params.cvt.n_samples, params.min_seeds_per_piece);
+  std::vector<SubMesh> pieces = split_by_label(surface, face_label, n_labels);
+
+  PiecewiseCVTResult result;
+  for (int l = 0; l < n_labels; ++l)
+  {
+    const auto li = static_cast<std::size_t>(l);
+    if (pieces[li].mesh.triangles.empty())
+    {
+      continue;
+    }
+    PieceResult piece;
+    piece.label = l;
+    piece.n_seeds = seeds[li];
+    piece.weight = weights[li];
+    CVTParams cvt = params.cvt;
+    cvt.n_samples = seeds[li];
+    cvt.density = restrict_to(pieces[li], rho);
+    cvt.initial_seeds.clear();
+    cvt.random_seed = params.cvt.random_seed + static_cast<std::uint64_t>(l);
+    if (params.cvt.progress)
+    {
+      const double begin = static_cast<double>(l) / n_labels, span = 1.0 / n_labels;
+      cvt.progress = [&, begin, span](double f, const std::string& stage) {
+        return params.cvt.progress(begin + span * f, stage);
+      };
+    }
+    piece.cvt = run_cvt(pieces[li].mesh, cvt);
+    piece.piece = std::move(pieces[li]);
+    result.n_seeds += piece.cvt.seeds.size();
+    result.n_tbp_violations += piece.cvt.n_tbp_violations;
+    result.n_duplicate_triangles += piece.cvt.n_duplicate_triangles;
+    result.n_seeds_added += piece.cvt.n_seeds_added;
+    result.pieces.push_back(std::move(piece));
+  }
+
+  for (const PieceResult& p : result.pieces)
+  {
+    const auto offset = static_cast<std::uint32_t>(result.mesh.points.size());
+    const TriangleMesh& m = p.cvt.mesh;
+    result.mesh.points.insert(result.mesh.points.end(), m.points.begin(), m.points.end());
+    for (const Triangle& t : m.triangles)
+    {
+      result.mesh.triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+      result.face_label.push_back(p.label);
+    }
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+} // namespace kcvt

@@ -1,0 +1,79 @@
+// Private structures shared by the stitcher's translation units (stitch_*.cpp).
+#ifndef KCVT_STITCH_DETAIL_H
+#define KCVT_STITCH_DETAIL_H
+
+#include "kcvt/junctions.h"
+#include "kcvt/stitching.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace kcvt::stitch_detail {
+
+//! The soup being assembled, with global vertex ids.
+struct Assembly
+{
+  std::vector<Vec3> points;
+  std::vector<Triangle> triangles;
+  std::vector<int> face_label;
+  std::vector<StitchFaceKind> face_kind;
+  std::vector<int> vertex_piece;
+};
+
+//! Boundary loops of all pieces, global vertex ids in loop order (piece on the left).
+struct Boundaries
+{
+  std::vector<std::vector<std::uint32_t>> loops;
+  std::vector<int> loop_piece;
+  // Per global vertex (kNone when not on a loop).
+  std::vector<std::uint32_t> loop_of, pos_in_loop, arc_of;
+  std::vector<double> arc_distance;
+  //! arc_vertices[2*arc + side]: boundary vertices labelled with that arc, side 0 from
+  //! region_a's piece, side 1 from region_b's piece.
+  std::vector<std::vector<std::uint32_t>> arc_vertices;
+  std::size_t n_broken_walks = 0;
+};
+
+//! One wedge of a junction, counter-clockwise order: region `label` between arc_cw and
+//! arc_ccw. Its piece's boundary comes into the connector vertex along arc_ccw and leaves
+//! along arc_cw.
+struct Wedge
+{
+  int label = -1; // kOutside for the outside of a border vertex (not stored)
+  std::uint32_t arc_cw = kNone, arc_ccw = kNone;
+};
+
+struct JunctionWedges
+{
+  std::vector<Wedge> wedges; // real regions only, ccw, starting after the border if any
+  bool on_border = false;
+};
+
+// stitch_boundary.cpp
+//! Appends piece meshes (bow-ties split) to the assembly; returns the number of split vertices.
+std::size_t append_piece(Assembly& out, const TriangleMesh& w, int label, bool split_bowties,
+  std::size_t& n_nonmanifold_edges);
+//! Boundary loops of the faces [0, n_faces) of the assembly.
+Boundaries boundary_loops(const Assembly& out);
+//! Labels every loop vertex by the nearest arc of its piece (CGAL AABB tree of segments),
+//! then a 3-vertex majority filter; fills arc_vertices.
+void label_boundary(Boundaries& b, const Assembly& out, const TriangleMesh& surface,
+  const SegmentBoundaries& sb);
+//! Wedges of every junction from the fan of its vertex in S.
+std::vector<JunctionWedges> junction_wedges(const TriangleMesh& surface,
+  const FaceAdjacency& adjacency, const std::vector<std::uint32_t>& labels,
+  const SegmentBoundaries& sb);
+
+// stitch_zipper.cpp
+double tri_cost(const Vec3& a, const Vec3& b, const Vec3& c, double gamma);
+//! Strip between chain a (forward in its loop) and chain b (already reversed, same
+//! direction): triangles appended to \p tris; returns the total cost.
+double zip_strip(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& a,
+  const std::vector<std::uint32_t>& b, double gamma, ZipMethod method, std::vector<Triangle>* tris);
+//! Cost of n_beta greedy steps from rung (x[0], y[0]) along chains x, y.
+double greedy_lookahead(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& x,
+  const std::vector<std::uint32_t>& y, int n_beta, double gamma);
+
+} // namespace kcvt::stitch_detail
+
+#endif

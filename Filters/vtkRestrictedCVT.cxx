@@ -1,0 +1,242 @@
+#include "vtkRestrictedCVT.h"
+
+#include "vtkKappaCVTArrayNames.h"
+#include "vtkKappaCVTFilterHelpers.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include "kcvt/cvt.h"
+#include "kcvt/density.h"
+#include "kcvt/errors.h"
+#include "kcvt/piecewise_cvt.h"
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkRestrictedCVT);
+
+namespace
+{
+std::vector<double> ToVector(vtkDataArray* a)
+{
+  std::vector<double> v(static_cast<std::size_t>(a->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    v[static_cast<std::size_t>(i)] = a->GetComponent(i, 0);
+  }
+  return v;
+}
+
+vtkSmartPointer<vtkDoubleArray> Series(const char* name, const std::vector<double>& v)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
+  for (std::size_t i = 0; i < v.size(); ++i)
+  {
+    a->SetValue(static_cast<vtkIdType>(i), v[i]);
+  }
+  return a;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkRestrictedCVT::vtkRestrictedCVT()
+{
+  // PointArray mode reads this array; the default names the lfs array.
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, kappacvt::arrays::LFS);
+}
+
+//------------------------------------------------------------------------------
+int vtkRestrictedCVT::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  kcvt::TriangleMesh mesh;
+  const auto conversion = vtkKappaCVTMeshAdapter::ToTriangleMesh(input, mesh);
+  if (!conversion.Error.empty())
+  {
+    vtkErrorMacro(<< conversion.Error);
+    return 0;
+  }
+  const vtkIdType maxSamples = 16 * static_cast<vtkIdType>(mesh.n_faces());
+  if (this->NumberOfSamples < 4 || this->NumberOfSamples > maxSamples)
+  {
+    vtkErrorMacro("NumberOfSamples is " << this->NumberOfSamples << "; it must be at least 4 and at most "
+                                        << maxSamples << " (16 per input triangle)");
+    return 0;
+  }
+
+  // The density, sampled on the whole surface.
+  vtkPointData* pd = input->GetPointData();
+  vtkDataArray* source = nullptr;
+  const char* expected = nullptr;
+  switch (this->DensityMode)
+  {
+    case InverseLFSSquared:
+      expected = kappacvt::arrays::LFS;
+      source = pd->GetArray(expected);
+      break;
+    case SqrtCurvature:
+      expected = kappacvt::arrays::KappaMax;
+      source = pd->GetArray(expected);
+      break;
+    case PointArray:
+      source = this->GetInputArrayToProcess(0, input);
+      expected = "selected with SetInputArrayToProcess";
+      break;
+    default:
+      break;
+  }
+  if (this->DensityMode != Uniform && (!source || source->GetNumberOfTuples() != input->GetNumberOfPoints()))
+  {
+    vtkErrorMacro("DensityMode needs the point array " << expected << ", which the input does not have"
+                  << (this->DensityMode == InverseLFSSquared ? " (run vtkLFSEstimate first)" : "")
+                  << (this->DensityMode == SqrtCurvature ? " (run vtkJetFittingCurvature first)" : ""));
+    return 0;
+  }
+
+  kcvt::PiecewiseCVTParams params;
+  kcvt::CVTParams& cvt = params.cvt;
+  cvt.n_samples = static_cast<std::size_t>(this->NumberOfSamples);
+  cvt.lloyd_iterations = this->LloydIterations;
+  cvt.lbfgs_iterations = this->LBFGSIterations;
+  cvt.project_to_surface = this->ProjectToSurface;
+  cvt.repair_topology = this->RepairTopology;
+  cvt.max_repair_rounds = this->MaximumRepairRounds;
+  cvt.random_seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
+  cvt.threads = this->NumberOfThreads;
+  cvt.progress = kappacvt::ForwardProgress(this);
+  params.allocation = this->SeedAllocation == AllocateBySqrtDensity ? kcvt::SeedAllocation::SqrtDensity
+                                                                    : kcvt::SeedAllocation::Density;
+
+  vtkDataArray* segments = input->GetCellData()->GetArray(kappacvt::arrays::SegmentId);
+  const bool perSegment = this->PerSegment && segments && segments->GetNumberOfTuples() == input->GetNumberOfCells();
+  try
+  {
+    std::vector<double> rho;
+    if (this->DensityMode == InverseLFSSquared)
+    {
+      rho = kcvt::inverse_lfs_squared_density(mesh, ToVector(source));
+    }
+    else if (this->DensityMode == SqrtCurvature)
+    {
+      rho = kcvt::sqrt_curvature_density(mesh, ToVector(source));
+    }
+    else if (this->DensityMode == PointArray)
+    {
+      rho = ToVector(source);
+      kcvt::require_valid_density(mesh, rho);
+    }
+    if (!rho.empty())
+    {
+      kcvt::apply_density_exponent(rho, this->DensityExponent);
+    }
+
+    vtkNew<vtkFieldData> fd;
+    kcvt::TriangleMesh result;
+    std::vector<int> labels;
+    if (perSegment)
+    {
+      // Cell data runs over verts and lines first; the triangles are the polys.
+      const vtkIdType offset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+      labels.resize(mesh.n_faces());
+      for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+      {
+        labels[f] = static_cast<int>(segments->GetComponent(offset + static_cast<vtkIdType>(f), 0));
+      }
+      kcvt::PiecewiseCVTResult r = kcvt::run_piecewise_cvt(mesh, labels, rho, params);
+      result = std::move(r.mesh);
+      labels = std::move(r.face_label);
+      std::vector<double> perPiece(r.pieces.empty() ? 0 : r.pieces.back().label + 1, 0.0);
+      double tSampling = 0, tLloyd = 0, tLBFGS = 0, tRDT = 0;
+      for (const kcvt::PieceResult& p : r.pieces)
+      {
+        perPiece[static_cast<std::size_t>(p.label)] = static_cast<double>(p.cvt.seeds.size());
+        tSampling += p.cvt.time_sampling;
+        tLloyd += p.cvt.time_lloyd;
+        tLBFGS += p.cvt.time_lbfgs;
+        tRDT += p.cvt.time_rdt;
+      }
+      fd->AddArray(Series("SegmentSeeds", perPiece));
+      kappacvt::SetFieldValue(fd, "NumberOfSeeds", static_cast<double>(r.n_seeds));
+      kappacvt::SetFieldValue(fd, "TBPViolations", static_cast<double>(r.n_tbp_violations));
+      kappacvt::SetFieldValue(fd, "DuplicateTriangles", static_cast<double>(r.n_duplicate_triangles));
+      kappacvt::SetFieldValue(fd, "SeedsAdded", static_cast<double>(r.n_seeds_added));
+      kappacvt::SetFieldValue(fd, "SamplingSeconds", tSampling);
+      kappacvt::SetFieldValue(fd, "LloydSeconds", tLloyd);
+      kappacvt::SetFieldValue(fd, "LBFGSSeconds", tLBFGS);
+      kappacvt::SetFieldValue(fd, "RDTSeconds", tRDT);
+      kappacvt::SetFieldValue(fd, "TotalSeconds", r.seconds);
+    }
+    else
+    {
+      cvt.density = rho;
+      kcvt::CVTResult r = kcvt::run_cvt(mesh, cvt);
+      result = std::move(r.mesh);
+      fd->AddArray(Series("CVTEnergy", r.history.energy));
+      fd->AddArray(Series("CVTGradientNorm", r.history.gradient_norm));
+      kappacvt::SetFieldValue(fd, "NumberOfSeeds", static_cast<double>(r.seeds.size()));
+      kappacvt::SetFieldValue(fd, "TBPViolations", static_cast<double>(r.n_tbp_violations));
+      kappacvt::SetFieldValue(fd, "DuplicateTriangles", static_cast<double>(r.n_duplicate_triangles));
+      kappacvt::SetFieldValue(fd, "SeedsAdded", static_cast<double>(r.n_seeds_added));
+      kappacvt::SetFieldValue(fd, "SamplingSeconds", r.time_sampling);
+      kappacvt::SetFieldValue(fd, "LloydSeconds", r.time_lloyd);
+      kappacvt::SetFieldValue(fd, "LBFGSSeconds", r.time_lbfgs);
+      kappacvt::SetFieldValue(fd, "RDTSeconds", r.time_rdt);
+      kappacvt::SetFieldValue(fd, "TotalSeconds", r.time_total);
+    }
+    vtkKappaCVTMeshAdapter::ToPolyData(result, output);
+    if (perSegment)
+    {
+      vtkNew<vtkIntArray> ids;
+      ids->SetName(kappacvt::arrays::SegmentId);
+      ids->SetNumberOfTuples(static_cast<vtkIdType>(labels.size()));
+      for (std::size_t f = 0; f < labels.size(); ++f)
+      {
+        ids->SetValue(static_cast<vtkIdType>(f), labels[f]);
+      }
+      output->GetCellData()->AddArray(ids);
+    }
+    output->SetFieldData(fd);
+  }
+  catch (const kcvt::Aborted&)
+  {
+    output->Initialize();
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    output->Initialize();
+    vtkErrorMacro("Cannot remesh: " << e.what());
+    return 0;
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkRestrictedCVT::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
+  os << indent << "DensityMode: " << this->DensityMode << "\n";
+  os << indent << "DensityExponent: " << this->DensityExponent << "\n";
+  os << indent << "LloydIterations: " << this->LloydIterations << "\n";
+  os << indent << "LBFGSIterations: " << this->LBFGSIterations << "\n";
+  os << indent << "ProjectToSurface: " << this->ProjectToSurface << "\n";
+  os << indent << "RepairTopology: " << this->RepairTopology << "\n";
+  os << indent << "MaximumRepairRounds: " << this->MaximumRepairRounds << "\n";
+  os << indent << "PerSegment: " << this->PerSegment << "\n";
+  os << indent << "SeedAllocation: " << this->SeedAllocation << "\n";
+  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+}

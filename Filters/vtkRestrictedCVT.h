@@ -1,0 +1,156 @@
+/**
+ * @class   vtkRestrictedCVT
+ * @brief   Remeshes a triangle surface by a centroidal Voronoi tessellation restricted to it.
+ *
+ * NumberOfSamples seeds are sampled on the surface (probability ∝ area · √ρ), optimised by
+ * LloydIterations Lloyd steps then LBFGSIterations L-BFGS steps on the exact restricted
+ * Voronoi diagram's CVT energy with density ρ, and the output is their restricted Delaunay
+ * triangulation (one vertex per seed, one triangle per Voronoi vertex on the surface,
+ * oriented like the input), with no repair: its non-manifold faces are the RDT's own.
+ *
+ * The density ρ (DensityMode, then raised to DensityExponent):
+ * - Uniform: ρ = 1;
+ * - InverseLFSSquared: ρ = 1 / LFS², from the point array `LFS` (vtkLFSEstimate);
+ * - SqrtCurvature: ρ = √clamp(KappaMax, 2/diagonal, 2/mean edge), from the point array
+ *   `KappaMax` (vtkJetFittingCurvature) — the κCVT density;
+ * - PointArray: the point array selected with SetInputArrayToProcess(0, ...), values > 0.
+ *
+ * With PerSegment on and a cell array `SegmentId` present (vtkCurvatureDominantSegmentation),
+ * each segment is remeshed on its own, with N_i seeds ∝ ∫_{M_i} ρ (or ∫ √ρ, SeedAllocation),
+ * the density always taken from the whole surface. The pieces stay separate (for
+ * vtkSegmentStitcher) and the output cells carry `SegmentId`.
+ *
+ * Field data: `CVTEnergy` and `CVTGradientNorm` (one value per iteration, whole-surface runs),
+ * `NumberOfSeeds`, `TBPViolations` (restricted cells that are not disks), `DuplicateTriangles`,
+ * `SeedsAdded` (RepairTopology), `SamplingSeconds`, `LloydSeconds`, `LBFGSSeconds`,
+ * `RDTSeconds`, `TotalSeconds`; with PerSegment, `SegmentSeeds` (seeds per segment).
+ */
+#ifndef vtkRestrictedCVT_h
+#define vtkRestrictedCVT_h
+
+#include "KappaCVTFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class KAPPACVTFILTERS_EXPORT vtkRestrictedCVT : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkRestrictedCVT* New();
+  vtkTypeMacro(vtkRestrictedCVT, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum DensityModes
+  {
+    Uniform = 0,
+    InverseLFSSquared = 1,
+    SqrtCurvature = 2,
+    PointArray = 3
+  };
+  enum SeedAllocations
+  {
+    AllocateByDensity = 0,    ///< N_i ∝ ∫ρ (the paper)
+    AllocateBySqrtDensity = 1 ///< N_i ∝ ∫√ρ (what an unsegmented CVT does)
+  };
+
+  ///@{
+  /// Number of seeds, i.e. output vertices (before RepairTopology). At least 4 and at most
+  /// 16 per input triangle; else an error. Default 1000.
+  vtkSetMacro(NumberOfSamples, int);
+  vtkGetMacro(NumberOfSamples, int);
+  ///@}
+
+  ///@{
+  /// Where the density comes from (see the class description). Default Uniform.
+  vtkSetClampMacro(DensityMode, int, Uniform, PointArray);
+  vtkGetMacro(DensityMode, int);
+  void SetDensityModeToUniform() { this->SetDensityMode(Uniform); }
+  void SetDensityModeToInverseLFSSquared() { this->SetDensityMode(InverseLFSSquared); }
+  void SetDensityModeToSqrtCurvature() { this->SetDensityMode(SqrtCurvature); }
+  void SetDensityModeToPointArray() { this->SetDensityMode(PointArray); }
+  ///@}
+
+  ///@{
+  /// ρ is raised to this power. Default 1.
+  vtkSetClampMacro(DensityExponent, double, 0.0, 10.0);
+  vtkGetMacro(DensityExponent, double);
+  ///@}
+
+  ///@{
+  /// Lloyd iterations before L-BFGS. Default 5.
+  vtkSetClampMacro(LloydIterations, int, 0, 10000);
+  vtkGetMacro(LloydIterations, int);
+  ///@}
+
+  ///@{
+  /// L-BFGS iterations. Default 30.
+  vtkSetClampMacro(LBFGSIterations, int, 0, 10000);
+  vtkGetMacro(LBFGSIterations, int);
+  ///@}
+
+  ///@{
+  /// Move the output vertices to the closest point of the input surface (constrained CVT,
+  /// eq. 5) instead of keeping the seeds. Default on.
+  vtkSetMacro(ProjectToSurface, bool);
+  vtkGetMacro(ProjectToSurface, bool);
+  vtkBooleanMacro(ProjectToSurface, bool);
+  ///@}
+
+  ///@{
+  /// Insert a seed in each extra component of a restricted cell and re-optimise (Yan et al.
+  /// 2009), up to MaximumRepairRounds rounds. Default off.
+  vtkSetMacro(RepairTopology, bool);
+  vtkGetMacro(RepairTopology, bool);
+  vtkBooleanMacro(RepairTopology, bool);
+  vtkSetClampMacro(MaximumRepairRounds, int, 0, 100);
+  vtkGetMacro(MaximumRepairRounds, int);
+  ///@}
+
+  ///@{
+  /// Remesh each `SegmentId` segment on its own (ignored without that cell array). Default on.
+  vtkSetMacro(PerSegment, bool);
+  vtkGetMacro(PerSegment, bool);
+  vtkBooleanMacro(PerSegment, bool);
+  ///@}
+
+  ///@{
+  /// How seeds are shared among segments. Default AllocateByDensity.
+  vtkSetClampMacro(SeedAllocation, int, AllocateByDensity, AllocateBySqrtDensity);
+  vtkGetMacro(SeedAllocation, int);
+  ///@}
+
+  ///@{
+  /// Seed of the initial sampling: the same value gives the same output. Default 1.
+  vtkSetMacro(RandomSeed, int);
+  vtkGetMacro(RandomSeed, int);
+  ///@}
+
+  ///@{
+  /// Threads (0 = all cores). The output does not depend on it. Default 0.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+protected:
+  vtkRestrictedCVT();
+  ~vtkRestrictedCVT() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NumberOfSamples = 1000;
+  int DensityMode = Uniform;
+  double DensityExponent = 1.0;
+  int LloydIterations = 5;
+  int LBFGSIterations = 30;
+  bool ProjectToSurface = true;
+  bool RepairTopology = false;
+  int MaximumRepairRounds = 3;
+  bool PerSegment = true;
+  int SeedAllocation = AllocateByDensity;
+  int RandomSeed = 1;
+  int NumberOfThreads = 0;
+
+private:
+  vtkRestrictedCVT(const vtkRestrictedCVT&) = delete;
+  void operator=(const vtkRestrictedCVT&) = delete;
+};
+
+#endif

@@ -1,0 +1,118 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="RestrictedCVT" class="vtkRestrictedCVT" label="Restricted CVT">
+      <Documentation short_help="Isotropic remesh by a CVT restricted to the surface."
+                     long_help="Samples seeds on the surface, optimises their centroidal Voronoi tessellation restricted to it (Lloyd then L-BFGS on the exact restricted Voronoi diagram) and outputs their restricted Delaunay triangulation.">
+        The output has one vertex per seed and one triangle per Voronoi vertex on the
+        surface, with no repair: its non-manifold faces (see Remesh Quality) are the
+        triangulation's own. The density decides where seeds go: Uniform; 1/LFS^2 (needs
+        the LFS array of LFS Estimate); sqrt(KappaMax) clamped (needs Jet Fitting
+        Curvature: the kappa-CVT density); or any point array. With Per Segment and a
+        SegmentId cell array (Curvature Dominant Segmentation), each segment is remeshed
+        on its own with its share of the seeds, and the pieces are left for the stitcher.
+        Field data: CVTEnergy and CVTGradientNorm per iteration, NumberOfSeeds,
+        TBPViolations, DuplicateTriangles, SeedsAdded and the time of each stage.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1"/>
+        <Documentation>A triangle surface.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NumberOfSamples" command="SetNumberOfSamples" number_of_elements="1"
+                         default_values="1000">
+        <IntRangeDomain name="range" min="4" max="1000000"/>
+        <Documentation>Number of seeds, i.e. of output vertices (before topology repair). At most 16 per input triangle.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="DensityMode" command="SetDensityMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Uniform"/>
+          <Entry value="1" text="Inverse LFS Squared"/>
+          <Entry value="2" text="Sqrt Curvature"/>
+          <Entry value="3" text="Point Array"/>
+        </EnumerationDomain>
+        <Documentation>
+          Where the density comes from: 1, 1/LFS^2 (point array LFS), sqrt of the clamped
+          KappaMax (point array KappaMax), or the point array chosen below.
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="DensityArray" label="Density Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point array used as density in Point Array mode (values must be &gt; 0).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DensityMode" value="3"/>
+        </Hints>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="DensityExponent" command="SetDensityExponent" number_of_elements="1"
+                            default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>The density is raised to this power.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="LloydIterations" command="SetLloydIterations" number_of_elements="1"
+                         default_values="5" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>Lloyd iterations before L-BFGS.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LBFGSIterations" command="SetLBFGSIterations" number_of_elements="1"
+                         default_values="30" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>L-BFGS iterations on the CVT energy.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ProjectToSurface" command="SetProjectToSurface" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Move the output vertices onto the input surface (closest point) instead of keeping the seeds.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RepairTopology" command="SetRepairTopology" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Insert a seed in each extra component of a restricted Voronoi cell and re-optimise (adds vertices).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumRepairRounds" command="SetMaximumRepairRounds" number_of_elements="1"
+                         default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>At most this many repair rounds.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RepairTopology" value="1"/>
+        </Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="PerSegment" command="SetPerSegment" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>With a SegmentId cell array, remesh each segment on its own (the pieces are not stitched).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SeedAllocation" command="SetSeedAllocation" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="By Density"/>
+          <Entry value="1" text="By Sqrt Density"/>
+        </EnumerationDomain>
+        <Documentation>Seeds per segment proportional to the integral of the density (the paper) or of its square root.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="PerSegment" value="1"/>
+        </Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="RandomSeed" command="SetRandomSeed" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <Documentation>Seed of the initial sampling: the same value gives the same output.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>Threads (0: all cores). The output does not depend on it.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Remeshing"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,143 @@
+// Densities, pieces and the per-piece CVT.
+#include "kcvt/density.h"
+#include "kcvt/errors.h"
+#include "kcvt/piecewise_cvt.h"
+#include "kcvt/primitives.h"
+#include "kcvt/submesh.h"
+#include "kcvt/topology.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+using namespace kcvt;
+
+namespace {
+//! Labels a box's faces by the axis of their normal and its sign: 0..5.
+std::vector<int> label_by_normal(const TriangleMesh& m)
+{
+  std::vector<int> label(m.n_faces());
+  for (std::size_t f = 0; f < m.n_faces(); ++f)
+  {
+    const Vec3 n = face_normal(m, f);
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+    {
+      if (std::fabs(n[a]) > std::fabs(n[axis]))
+      {
+        axis = a;
+      }
+    }
+    label[f] = 2 * axis + (n[axis] > 0 ? 1 : 0);
+  }
+  return label;
+}
+} // namespace
+
+TEST(SeedAllocation, SumsExactlyAndFollowsWeights)
+{
+  const auto n = allocate_seeds({ 1.0, 2.0, 3.0, 4.0 }, 1000, 4);
+  EXPECT_EQ(std::accumulate(n.begin(), n.end(), std::size_t{ 0 }), 1000u);
+  EXPECT_EQ(n[0], 100u);
+  EXPECT_EQ(n[3], 400u);
+  // Remainders: 3 x 1/3 of 10 -> 3.33 each, the extra seed goes to the lowest index.
+  const auto t = allocate_seeds({ 1.0, 1.0, 1.0 }, 10, 0);
+  EXPECT_EQ(t, (std::vector<std::size_t>{ 4, 3, 3 }));
+  // A tiny piece still gets its minimum; an empty one gets none.
+  const auto m = allocate_seeds({ 1e-9, 1.0, 0.0 }, 100, 4);
+  EXPECT_EQ(m[0], 4u);
+  EXPECT_EQ(m[2], 0u);
+}
+
+TEST(Density, SqrtCurvatureIsClampedAndSqrt)
+{
+  const TriangleMesh m = make_icosphere(3, 2.0);
+  std::vector<double> kappa(m.n_vertices(), 0.5); // 1/R
+  const auto rho = sqrt_curvature_density(m, kappa);
+  for (double r : rho)
+  {
+    EXPECT_DOUBLE_EQ(r, std::sqrt(0.5));
+  }
+  std::fill(kappa.begin(), kappa.end(), 0.0); // flat: the floor 2/diag
+  const double floor = std::sqrt(2.0 / bounding_box(m).diagonal());
+  for (double r : sqrt_curvature_density(m, kappa))
+  {
+    EXPECT_DOUBLE_EQ(r, floor);
+  }
+  std::fill(kappa.begin(), kappa.end(), 1e9); // a crease: the ceiling 1/(0.5 mean edge)
+  const double ceil = std::sqrt(1.0 / (0.5 * mean_edge_length(m)));
+  EXPECT_DOUBLE_EQ(sqrt_curvature_density(m, kappa)[0], ceil);
+  kappa[3] = std::nan("");
+  EXPECT_THROW(sqrt_curvature_density(m, kappa), InvalidInput);
+  EXPECT_THROW(sqrt_curvature_density(m, std::vector<double>(3, 1.0)), InvalidInput);
+}
+
+TEST(Density, InverseLFSSquaredAndIntegrals)
+{
+  const TriangleMesh m = make_grid(4, 2.0);
+  const auto rho = inverse_lfs_squared_density(m, std::vector<double>(m.n_vertices(), 0.5));
+  EXPECT_DOUBLE_EQ(rho[0], 4.0);
+  const auto fi = face_integrals(m, rho);
+  EXPECT_NEAR(std::accumulate(fi.begin(), fi.end(), 0.0), 4.0 * 4.0, 1e-12); // area 4, rho 4
+  EXPECT_THROW(inverse_lfs_squared_density(m, std::vector<double>(m.n_vertices(), 0.0)), InvalidInput);
+  std::vector<double> r(m.n_vertices(), 9.0);
+  apply_density_exponent(r, 0.5);
+  EXPECT_DOUBLE_EQ(r[5], 3.0);
+}
+
+TEST(SubMesh, SplitBoxIntoSidesKeepsLinksAndOpensBorders)
+{
+  const TriangleMesh box = make_box(1, 1, 1, 0.25);
+  const auto pieces = split_by_label(box, label_by_normal(box), 6);
+  ASSERT_EQ(pieces.size(), 6u);
+  std::size_t faces = 0;
+  for (const SubMesh& p : pieces)
+  {
+    faces += p.mesh.n_faces();
+    const TopologyReport t = analyse_topology(p.mesh);
+    EXPECT_EQ(t.n_boundary_loops, 1u); // a square side is a disk
+    EXPECT_EQ(t.euler_characteristic, 1);
+    EXPECT_EQ(p.mesh.n_vertices(), 25u);
+    for (std::size_t f = 0; f < p.mesh.n_faces(); ++f)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        EXPECT_EQ(p.mesh.corner(f, k), box.corner(p.face_to_parent[f], k));
+      }
+    }
+  }
+  EXPECT_EQ(faces, box.n_faces());
+  EXPECT_THROW(split_by_label(box, { 0, 1 }, 2), InvalidInput);
+}
+
+TEST(PiecewiseCVT, ThinSlabPiecesAreDisksWithTheirShareOfSeeds)
+{
+  // Top, bottom and the four rim sides of a thin slab, each remeshed alone.
+  const TriangleMesh slab = make_box(1, 1, 0.05, 0.025);
+  const std::vector<int> label = label_by_normal(slab);
+  PiecewiseCVTParams params;
+  params.cvt.n_samples = 400;
+  params.cvt.threads = 2;
+  const PiecewiseCVTResult r = run_piecewise_cvt(slab, label, {}, params);
+  ASSERT_EQ(r.pieces.size(), 6u);
+  EXPECT_EQ(r.n_seeds, 400u);
+  // Uniform density: seeds follow area (top and bottom hold 1/1.2 of it).
+  const PieceResult& top = r.pieces[5];
+  EXPECT_EQ(top.label, 5);
+  EXPECT_NEAR(static_cast<double>(top.n_seeds), 400.0 / 2.2, 1.0);
+  for (const PieceResult& p : r.pieces)
+  {
+    EXPECT_EQ(p.cvt.seeds.size(), p.n_seeds);
+  }
+  // The big flat pieces are remeshed into disks (one boundary loop, chi = 1).
+  for (int side : { 4, 5 })
+  {
+    const TopologyReport t = analyse_topology(r.pieces[side].cvt.mesh);
+    EXPECT_TRUE(t.is_manifold());
+    EXPECT_EQ(t.n_boundary_loops, 1u);
+    EXPECT_EQ(t.euler_characteristic, 1);
+  }
+  EXPECT_EQ(r.face_label.size(), r.mesh.n_faces());
+  EXPECT_THROW(run_piecewise_cvt(slab, { 0, 1 }, {}, params), InvalidInput);
+}
