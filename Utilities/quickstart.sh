@@ -76,10 +76,9 @@ demo() {
   default_meshes
   local out="$BUILD/demo"
   mkdir -p "$out"
-  say "demo: measuring the input mesh against a copy converted through .vtp"
-  "$BUILD/bin/kcvt" convert "$REF" "$out/input.vtp"
-  "$BUILD/bin/kcvt" eval "$REF" "$out/input.vtp" | tee "$out/metrics.txt"
-  say "result: $out/input.vtp, metrics in $out/metrics.txt"
+  say "demo: uniform restricted-CVT remesh of $(basename "$REF") into 2000 vertices"
+  "$BUILD/bin/kcvt" remesh "$REF" -n 2000 -o "$out/remesh.vtp" | tee "$out/metrics.txt"
+  say "result: $out/remesh.vtp (open it in ParaView), metrics in $out/metrics.txt"
 }
 
 run_tests() {
