@@ -40,144 +40,133 @@ vtkCurvatureDominantSegmentation::vtkCurvatureDominantSegmentation()
 }
 
 //------------------------------------------------------------------------------
-int vtkCurvatureDominantSegmentation::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkCurvatureDominantSegmentation::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* arcsOut = vtkPolyData::GetData(outputVector, 1);
   kcvt::TriangleMesh mesh;
-  const auto conversion = vtkKappaCVTMeshAdapter::ToTriangleMesh(input, mesh);
-  if (!conversion.Error.empty())
+  if (!kappacvt::ConvertInput(this, input, mesh))
   {
-    vtkErrorMacro(<< conversion.Error);
     return 0;
   }
-  if (conversion.IgnoredVerts + conversion.IgnoredLines > 0)
+  if (input->GetNumberOfVerts() + input->GetNumberOfLines() > 0)
   {
     vtkErrorMacro("The input has vertex or line cells; SegmentId is a per-triangle array, so "
                   "remove them first (e.g. with Extract Surface and Triangulate)");
     return 0;
   }
 
-  try
-  {
-    // lfs from the input array when there is one, else computed here.
-    std::vector<double> lfs;
-    vtkDataArray* lfsArray = this->GetInputArrayToProcess(0, input);
-    double lfsSeconds = 0;
-    if (lfsArray && lfsArray->GetNumberOfTuples() == input->GetNumberOfPoints())
+  return kappacvt::RunCore(this,
+    { output, arcsOut },
+    "Cannot segment",
+    [&]
     {
-      lfs.resize(mesh.n_vertices());
-      for (vtkIdType i = 0; i < lfsArray->GetNumberOfTuples(); ++i)
+      // lfs from the input array when there is one, else computed here.
+      std::vector<double> lfs;
+      vtkDataArray* lfsArray = this->GetInputArrayToProcess(0, input);
+      double lfsSeconds = 0;
+      if (lfsArray && lfsArray->GetNumberOfTuples() == input->GetNumberOfPoints())
       {
-        lfs[static_cast<std::size_t>(i)] = lfsArray->GetComponent(i, 0);
+        lfs = kappacvt::ToVector(lfsArray);
       }
-    }
-    else
-    {
-      kcvt::LFSParams lp;
-      lp.threads = this->NumberOfThreads;
-      lp.progress = kappacvt::ForwardProgress(this, 0.0, 0.3);
-      kcvt::LFSResult l = kcvt::estimate_lfs(mesh, lp);
-      lfs = std::move(l.lfs);
-      lfsSeconds = l.seconds;
-    }
-
-    kcvt::SegmentationParams params;
-    params.compatibility.radius_factor = this->RadiusFactor;
-    params.compatibility.cap_radius = this->CapRadius;
-    params.compatibility.cap_factor = this->CapFactor;
-    params.compatibility.n_samples = static_cast<std::size_t>(this->NumberOfSamples);
-    params.compatibility.compat_mode =
-      this->CompatibilityMode == Flags ? kcvt::CompatibilityMode::Flags : kcvt::CompatibilityMode::PerSample;
-    params.merging.order = this->MergeOrder == Sweep ? kcvt::MergeOrder::Sweep : kcvt::MergeOrder::BoundaryLength;
-    params.merging.min_region_area = this->MinimumRegionArea;
-    params.merging.n_samples = static_cast<std::size_t>(this->NumberOfSamples);
-    params.merging.min_region_seeds = this->MinimumRegionSeeds;
-    params.merging.smooth_passes = this->SmoothingPasses;
-    params.threads = this->NumberOfThreads;
-    params.progress = kappacvt::ForwardProgress(this, lfsSeconds > 0 ? 0.3 : 0.0, 1.0);
-    const kcvt::SegmentationResult s = kcvt::segment_curvature_dominant(mesh, lfs, params);
-
-    output->ShallowCopy(input);
-    auto segment = IntArray(kappacvt::arrays::SegmentId, input->GetNumberOfPolys());
-    for (std::size_t f = 0; f < s.segment.size(); ++f)
-    {
-      segment->SetValue(static_cast<vtkIdType>(f), static_cast<int>(s.segment[f]));
-    }
-    output->GetCellData()->AddArray(segment);
-
-    // Distinct segments around each point.
-    std::vector<std::vector<int>> around(mesh.n_vertices());
-    for (std::size_t f = 0; f < mesh.n_faces(); ++f)
-    {
-      for (std::uint32_t v : mesh.triangles[f])
+      else
       {
-        around[v].push_back(static_cast<int>(s.segment[f]));
+        kcvt::LFSParams lp;
+        lp.threads = this->NumberOfThreads;
+        lp.progress = kappacvt::ForwardProgress(this, 0.0, 0.3);
+        kcvt::LFSResult l = kcvt::estimate_lfs(mesh, lp);
+        lfs = std::move(l.lfs);
+        lfsSeconds = l.seconds;
       }
-    }
-    auto valence = IntArray(kappacvt::arrays::JunctionValence, input->GetNumberOfPoints());
-    for (std::size_t v = 0; v < around.size(); ++v)
-    {
-      auto& l = around[v];
-      std::sort(l.begin(), l.end());
-      valence->SetValue(static_cast<vtkIdType>(v), static_cast<int>(std::unique(l.begin(), l.end()) - l.begin()));
-    }
-    output->GetPointData()->AddArray(valence);
 
-    vtkNew<vtkFieldData> fd;
-    fd->ShallowCopy(input->GetFieldData());
-    kappacvt::SetFieldValue(fd, "NumberOfSegments", static_cast<double>(s.n_segments));
-    kappacvt::SetFieldValue(fd, "IncompatiblePairs", static_cast<double>(s.n_incompatible_pairs));
-    kappacvt::SetFieldValue(fd, "FlaggedSegments", static_cast<double>(s.flagged.size()));
-    kappacvt::SetFieldValue(fd, "NumberOfJunctions", static_cast<double>(s.boundaries.junctions.size()));
-    kappacvt::SetFieldValue(fd, "NumberOfArcs", static_cast<double>(s.boundaries.arcs.size()));
-    kappacvt::SetFieldValue(fd, "LFSSeconds", lfsSeconds);
-    kappacvt::SetFieldValue(fd, "CandidatesSeconds", s.timings.candidates);
-    kappacvt::SetFieldValue(fd, "IncompatibilitySeconds", s.timings.raster_bfs);
-    kappacvt::SetFieldValue(fd, "MergingSeconds", s.timings.merging);
-    kappacvt::SetFieldValue(fd, "JunctionsSeconds", s.timings.junctions);
-    kappacvt::SetFieldValue(fd, "SegmentationSeconds", s.timings.total + lfsSeconds);
-    output->SetFieldData(fd);
+      kcvt::SegmentationParams params;
+      params.compatibility.radius_factor = this->RadiusFactor;
+      params.compatibility.cap_radius = this->CapRadius;
+      params.compatibility.cap_factor = this->CapFactor;
+      params.compatibility.n_samples = static_cast<std::size_t>(this->NumberOfSamples);
+      params.compatibility.compat_mode = this->CompatibilityMode == Flags
+        ? kcvt::CompatibilityMode::Flags
+        : kcvt::CompatibilityMode::PerSample;
+      params.merging.order =
+        this->MergeOrder == Sweep ? kcvt::MergeOrder::Sweep : kcvt::MergeOrder::BoundaryLength;
+      params.merging.min_region_area = this->MinimumRegionArea;
+      params.merging.n_samples = static_cast<std::size_t>(this->NumberOfSamples);
+      params.merging.min_region_seeds = this->MinimumRegionSeeds;
+      params.merging.smooth_passes = this->SmoothingPasses;
+      params.threads = this->NumberOfThreads;
+      params.progress = kappacvt::ForwardProgress(this, lfsSeconds > 0 ? 0.3 : 0.0, 1.0);
+      const kcvt::SegmentationResult s = kcvt::segment_curvature_dominant(mesh, lfs, params);
 
-    // The arcs, as polylines over the input's points.
-    const auto& arcs = s.boundaries.arcs;
-    vtkNew<vtkCellArray> lines;
-    auto regionA = IntArray("RegionA", static_cast<vtkIdType>(arcs.size()));
-    auto regionB = IntArray("RegionB", static_cast<vtkIdType>(arcs.size()));
-    auto closed = IntArray("Closed", static_cast<vtkIdType>(arcs.size()));
-    for (std::size_t a = 0; a < arcs.size(); ++a)
-    {
-      std::vector<vtkIdType> ids(arcs[a].polyline.begin(), arcs[a].polyline.end());
-      if (arcs[a].closed && !ids.empty())
+      output->ShallowCopy(input);
+      auto segment = IntArray(kappacvt::arrays::SegmentId, input->GetNumberOfPolys());
+      for (std::size_t f = 0; f < s.segment.size(); ++f)
       {
-        ids.push_back(ids.front());
+        segment->SetValue(static_cast<vtkIdType>(f), static_cast<int>(s.segment[f]));
       }
-      lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-      regionA->SetValue(static_cast<vtkIdType>(a), arcs[a].region_a);
-      regionB->SetValue(static_cast<vtkIdType>(a), arcs[a].region_b);
-      closed->SetValue(static_cast<vtkIdType>(a), arcs[a].closed ? 1 : 0);
-    }
-    arcsOut->SetPoints(input->GetPoints());
-    arcsOut->SetLines(lines);
-    arcsOut->GetCellData()->AddArray(regionA);
-    arcsOut->GetCellData()->AddArray(regionB);
-    arcsOut->GetCellData()->AddArray(closed);
-  }
-  catch (const kcvt::Aborted&)
-  {
-    output->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    output->Initialize();
-    arcsOut->Initialize();
-    vtkErrorMacro("Cannot segment: " << e.what());
-    return 0;
-  }
-  return 1;
+      output->GetCellData()->AddArray(segment);
+
+      // Distinct segments around each point.
+      std::vector<std::vector<int>> around(mesh.n_vertices());
+      for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+      {
+        for (std::uint32_t v : mesh.triangles[f])
+        {
+          around[v].push_back(static_cast<int>(s.segment[f]));
+        }
+      }
+      auto valence = IntArray(kappacvt::arrays::JunctionValence, input->GetNumberOfPoints());
+      for (std::size_t v = 0; v < around.size(); ++v)
+      {
+        auto& l = around[v];
+        std::sort(l.begin(), l.end());
+        valence->SetValue(
+          static_cast<vtkIdType>(v), static_cast<int>(std::unique(l.begin(), l.end()) - l.begin()));
+      }
+      output->GetPointData()->AddArray(valence);
+
+      vtkNew<vtkFieldData> fd;
+      fd->ShallowCopy(input->GetFieldData());
+      kappacvt::SetFieldValue(fd, "NumberOfSegments", static_cast<double>(s.n_segments));
+      kappacvt::SetFieldValue(fd, "IncompatiblePairs", static_cast<double>(s.n_incompatible_pairs));
+      kappacvt::SetFieldValue(fd, "FlaggedSegments", static_cast<double>(s.flagged.size()));
+      kappacvt::SetFieldValue(
+        fd, "NumberOfJunctions", static_cast<double>(s.boundaries.junctions.size()));
+      kappacvt::SetFieldValue(fd, "NumberOfArcs", static_cast<double>(s.boundaries.arcs.size()));
+      kappacvt::SetFieldValue(fd, "LFSSeconds", lfsSeconds);
+      kappacvt::SetFieldValue(fd, "CandidatesSeconds", s.timings.candidates);
+      kappacvt::SetFieldValue(fd, "IncompatibilitySeconds", s.timings.raster_bfs);
+      kappacvt::SetFieldValue(fd, "MergingSeconds", s.timings.merging);
+      kappacvt::SetFieldValue(fd, "JunctionsSeconds", s.timings.junctions);
+      kappacvt::SetFieldValue(fd, "SegmentationSeconds", s.timings.total + lfsSeconds);
+      output->SetFieldData(fd);
+
+      // The arcs, as polylines over the input's points.
+      const auto& arcs = s.boundaries.arcs;
+      vtkNew<vtkCellArray> lines;
+      auto regionA = IntArray("RegionA", static_cast<vtkIdType>(arcs.size()));
+      auto regionB = IntArray("RegionB", static_cast<vtkIdType>(arcs.size()));
+      auto closed = IntArray("Closed", static_cast<vtkIdType>(arcs.size()));
+      for (std::size_t a = 0; a < arcs.size(); ++a)
+      {
+        std::vector<vtkIdType> ids(arcs[a].polyline.begin(), arcs[a].polyline.end());
+        if (arcs[a].closed && !ids.empty())
+        {
+          ids.push_back(ids.front());
+        }
+        lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+        regionA->SetValue(static_cast<vtkIdType>(a), arcs[a].region_a);
+        regionB->SetValue(static_cast<vtkIdType>(a), arcs[a].region_b);
+        closed->SetValue(static_cast<vtkIdType>(a), arcs[a].closed ? 1 : 0);
+      }
+      arcsOut->SetPoints(input->GetPoints());
+      arcsOut->SetLines(lines);
+      arcsOut->GetCellData()->AddArray(regionA);
+      arcsOut->GetCellData()->AddArray(regionB);
+      arcsOut->GetCellData()->AddArray(closed);
+    });
 }
 
 //------------------------------------------------------------------------------

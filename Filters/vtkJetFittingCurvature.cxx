@@ -18,15 +18,6 @@ vtkStandardNewMacro(vtkJetFittingCurvature);
 
 namespace
 {
-vtkSmartPointer<vtkDoubleArray> ScalarArray(const char* name, const std::vector<double>& v)
-{
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
-  a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
-  std::copy(v.begin(), v.end(), a->GetPointer(0));
-  return a;
-}
-
 vtkSmartPointer<vtkDoubleArray> VectorArray(const char* name, const std::vector<kcvt::Vec3>& v)
 {
   auto a = vtkSmartPointer<vtkDoubleArray>::New();
@@ -43,16 +34,15 @@ vtkSmartPointer<vtkDoubleArray> VectorArray(const char* name, const std::vector<
 }
 
 //------------------------------------------------------------------------------
-int vtkJetFittingCurvature::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkJetFittingCurvature::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   kcvt::TriangleMesh mesh;
-  const auto conversion = vtkKappaCVTMeshAdapter::ToTriangleMesh(input, mesh);
-  if (!conversion.Error.empty())
+  if (!kappacvt::ConvertInput(this, input, mesh))
   {
-    vtkErrorMacro(<< conversion.Error);
     return 0;
   }
   kcvt::CurvatureParams params;
@@ -63,34 +53,27 @@ int vtkJetFittingCurvature::RequestData(
   params.max_rings_fallback = std::max(params.max_rings_fallback, this->MaximumRings);
   params.threads = this->NumberOfThreads;
   params.progress = kappacvt::ForwardProgress(this);
-  kcvt::CurvatureResult c;
-  try
-  {
-    c = kcvt::estimate_curvature(mesh, params);
-  }
-  catch (const kcvt::Aborted&)
-  {
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("Cannot estimate curvatures: " << e.what());
-    return 0;
-  }
-  output->ShallowCopy(input);
-  vtkPointData* pd = output->GetPointData();
-  pd->AddArray(ScalarArray(kappacvt::arrays::Kappa1, c.kappa1));
-  pd->AddArray(ScalarArray(kappacvt::arrays::Kappa2, c.kappa2));
-  pd->AddArray(ScalarArray(kappacvt::arrays::KappaMax, c.kappa_max));
-  pd->AddArray(VectorArray(kappacvt::arrays::PrincipalDirection1, c.d1));
-  pd->AddArray(VectorArray(kappacvt::arrays::PrincipalDirection2, c.d2));
-  vtkNew<vtkFieldData> fd;
-  fd->ShallowCopy(input->GetFieldData());
-  kappacvt::SetFieldValue(fd, "CurvatureFailedFits", static_cast<double>(c.n_failed));
-  kappacvt::SetFieldValue(fd, "CurvatureLowerDegreeFits", static_cast<double>(c.n_lower_degree));
-  kappacvt::SetFieldValue(fd, "CurvatureSeconds", c.seconds);
-  output->SetFieldData(fd);
-  return 1;
+  return kappacvt::RunCore(this,
+    { output },
+    "Cannot estimate curvatures",
+    [&]
+    {
+      const kcvt::CurvatureResult c = kcvt::estimate_curvature(mesh, params);
+      output->ShallowCopy(input);
+      vtkPointData* pd = output->GetPointData();
+      pd->AddArray(kappacvt::MakeDoubleArray(kappacvt::arrays::Kappa1, c.kappa1));
+      pd->AddArray(kappacvt::MakeDoubleArray(kappacvt::arrays::Kappa2, c.kappa2));
+      pd->AddArray(kappacvt::MakeDoubleArray(kappacvt::arrays::KappaMax, c.kappa_max));
+      pd->AddArray(VectorArray(kappacvt::arrays::PrincipalDirection1, c.d1));
+      pd->AddArray(VectorArray(kappacvt::arrays::PrincipalDirection2, c.d2));
+      vtkNew<vtkFieldData> fd;
+      fd->ShallowCopy(input->GetFieldData());
+      kappacvt::SetFieldValue(fd, "CurvatureFailedFits", static_cast<double>(c.n_failed));
+      kappacvt::SetFieldValue(
+        fd, "CurvatureLowerDegreeFits", static_cast<double>(c.n_lower_degree));
+      kappacvt::SetFieldValue(fd, "CurvatureSeconds", c.seconds);
+      output->SetFieldData(fd);
+    });
 }
 
 //------------------------------------------------------------------------------

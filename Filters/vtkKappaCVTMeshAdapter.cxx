@@ -3,15 +3,15 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDoubleArray.h"
+#include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
 #include <sstream>
 
-vtkKappaCVTMeshAdapter::Conversion vtkKappaCVTMeshAdapter::ToTriangleMesh(
-  vtkPolyData* input, kcvt::TriangleMesh& mesh)
+vtkKappaCVTMeshAdapter::Conversion vtkKappaCVTMeshAdapter::ToTriangleMesh(vtkPolyData* input,
+  kcvt::TriangleMesh& mesh)
 {
   Conversion result;
   mesh = kcvt::TriangleMesh{};
@@ -53,7 +53,8 @@ vtkKappaCVTMeshAdapter::Conversion vtkKappaCVTMeshAdapter::ToTriangleMesh(
       continue;
     }
     mesh.triangles.push_back({ static_cast<std::uint32_t>(ids[0]),
-      static_cast<std::uint32_t>(ids[1]), static_cast<std::uint32_t>(ids[2]) });
+      static_cast<std::uint32_t>(ids[1]),
+      static_cast<std::uint32_t>(ids[2]) });
   }
   if (nonTriangles > 0)
   {
@@ -76,7 +77,8 @@ void vtkKappaCVTMeshAdapter::ToPolyData(const kcvt::TriangleMesh& mesh, vtkPolyD
     points->SetPoint(static_cast<vtkIdType>(i), q.x, q.y, q.z);
   }
   vtkNew<vtkCellArray> polys;
-  polys->AllocateExact(static_cast<vtkIdType>(mesh.n_faces()), 3 * static_cast<vtkIdType>(mesh.n_faces()));
+  polys->AllocateExact(
+    static_cast<vtkIdType>(mesh.n_faces()), 3 * static_cast<vtkIdType>(mesh.n_faces()));
   for (const kcvt::Triangle& t : mesh.triangles)
   {
     const vtkIdType ids[3] = { t[0], t[1], t[2] };

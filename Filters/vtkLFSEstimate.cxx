@@ -15,16 +15,15 @@
 vtkStandardNewMacro(vtkLFSEstimate);
 
 //------------------------------------------------------------------------------
-int vtkLFSEstimate::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkLFSEstimate::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   kcvt::TriangleMesh mesh;
-  const auto conversion = vtkKappaCVTMeshAdapter::ToTriangleMesh(input, mesh);
-  if (!conversion.Error.empty())
+  if (!kappacvt::ConvertInput(this, input, mesh))
   {
-    vtkErrorMacro(<< conversion.Error);
     return 0;
   }
   kcvt::LFSParams params;
@@ -34,40 +33,24 @@ int vtkLFSEstimate::RequestData(
   params.noise_filter_factor = this->NoiseFilterFactor;
   params.threads = this->NumberOfThreads;
   params.progress = kappacvt::ForwardProgress(this);
-  kcvt::LFSResult lfs;
-  try
-  {
-    lfs = kcvt::estimate_lfs(mesh, params);
-  }
-  catch (const kcvt::Aborted&)
-  {
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("Cannot estimate the local feature size: " << e.what());
-    return 0;
-  }
-
-  output->ShallowCopy(input);
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(kappacvt::arrays::LFS);
-  array->SetNumberOfTuples(input->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-  {
-    array->SetValue(i, lfs.lfs[static_cast<std::size_t>(i)]);
-  }
-  output->GetPointData()->AddArray(array);
-  vtkNew<vtkFieldData> fd;
-  fd->ShallowCopy(input->GetFieldData());
-  kappacvt::SetFieldValue(fd, "LFSMin", lfs.min);
-  kappacvt::SetFieldValue(fd, "LFSMedian", lfs.median);
-  kappacvt::SetFieldValue(fd, "LFSMax", lfs.max);
-  kappacvt::SetFieldValue(fd, "LFSPoles", static_cast<double>(lfs.poles.size()));
-  kappacvt::SetFieldValue(fd, "LFSSurfaceSamples", static_cast<double>(lfs.n_surface_samples));
-  kappacvt::SetFieldValue(fd, "LFSSeconds", lfs.seconds);
-  output->SetFieldData(fd);
-  return 1;
+  return kappacvt::RunCore(this,
+    { output },
+    "Cannot estimate the local feature size",
+    [&]
+    {
+      const kcvt::LFSResult lfs = kcvt::estimate_lfs(mesh, params);
+      output->ShallowCopy(input);
+      output->GetPointData()->AddArray(kappacvt::MakeDoubleArray(kappacvt::arrays::LFS, lfs.lfs));
+      vtkNew<vtkFieldData> fd;
+      fd->ShallowCopy(input->GetFieldData());
+      kappacvt::SetFieldValue(fd, "LFSMin", lfs.min);
+      kappacvt::SetFieldValue(fd, "LFSMedian", lfs.median);
+      kappacvt::SetFieldValue(fd, "LFSMax", lfs.max);
+      kappacvt::SetFieldValue(fd, "LFSPoles", static_cast<double>(lfs.poles.size()));
+      kappacvt::SetFieldValue(fd, "LFSSurfaceSamples", static_cast<double>(lfs.n_surface_samples));
+      kappacvt::SetFieldValue(fd, "LFSSeconds", lfs.seconds);
+      output->SetFieldData(fd);
+    });
 }
 
 //------------------------------------------------------------------------------

@@ -29,7 +29,9 @@ int vtkOFFReader::CanReadFile(const char* filename)
 }
 
 //------------------------------------------------------------------------------
-int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkOFFReader::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   if (this->FileName.empty())

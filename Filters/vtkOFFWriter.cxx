@@ -36,7 +36,8 @@ void vtkOFFWriter::WriteData()
   if (!conversion.Error.empty() || conversion.IgnoredLines > 0 || conversion.IgnoredVerts > 0)
   {
     vtkErrorMacro(<< this->FileName << ": OFF holds triangles only; "
-                  << (conversion.Error.empty() ? "the input has line or vertex cells" : conversion.Error));
+                  << (conversion.Error.empty() ? "the input has line or vertex cells"
+                                               : conversion.Error));
     this->SetErrorCode(vtkErrorCode::UnknownError);
     return;
   }

@@ -16,6 +16,8 @@
 #include "kcvt/errors.h"
 #include "kcvt/metrics.h"
 
+#include <tuple>
+
 vtkStandardNewMacro(vtkRemeshQuality);
 
 namespace
@@ -51,8 +53,9 @@ int vtkRemeshQuality::FillInputPortInformation(int port, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
-int vtkRemeshQuality::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkRemeshQuality::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* result = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* reference = vtkPolyData::GetData(inputVector[1], 0);
@@ -64,17 +67,15 @@ int vtkRemeshQuality::RequestData(
   }
 
   kcvt::TriangleMesh w, s;
-  const auto cw = vtkKappaCVTMeshAdapter::ToTriangleMesh(result, w);
-  if (!cw.Error.empty())
+  for (auto [pd, mesh, port] : { std::make_tuple(result, &w, "Remeshed surface (port 0): "),
+         std::make_tuple(reference, &s, "Reference surface (port 1): ") })
   {
-    vtkErrorMacro("Remeshed surface (port 0): " << cw.Error);
-    return 0;
-  }
-  const auto cs = vtkKappaCVTMeshAdapter::ToTriangleMesh(reference, s);
-  if (!cs.Error.empty())
-  {
-    vtkErrorMacro("Reference surface (port 1): " << cs.Error);
-    return 0;
+    const auto conversion = vtkKappaCVTMeshAdapter::ToTriangleMesh(pd, *mesh);
+    if (!conversion.Error.empty())
+    {
+      vtkErrorMacro(<< port << conversion.Error);
+      return 0;
+    }
   }
 
   kcvt::MetricsParams params;
@@ -83,70 +84,61 @@ int vtkRemeshQuality::RequestData(
   params.both_directions = this->ComputeReverseDistance;
   params.progress = kappacvt::ForwardProgress(this);
 
-  kcvt::RemeshMetrics m;
-  try
-  {
-    m = kcvt::evaluate_remesh(w, s, params);
-  }
-  catch (const kcvt::Aborted&)
-  {
-    return 1; // VTK convention: an aborted filter produces an empty output, not an error
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("Cannot measure the remesh: " << e.what());
-    return 0;
-  }
+  return kappacvt::RunCore(this,
+    { output },
+    "Cannot measure the remesh",
+    [&]
+    {
+      const kcvt::RemeshMetrics m = kcvt::evaluate_remesh(w, s, params);
+      output->ShallowCopy(result);
+      const vtkIdType nPolys = result->GetNumberOfPolys();
+      // Cell data is indexed over all cells; verts and lines (ignored) come before polys.
+      const vtkIdType offset = result->GetNumberOfVerts() + result->GetNumberOfLines();
+      const vtkIdType nCells = result->GetNumberOfCells();
+      vtkNew<vtkDoubleArray> q, angle;
+      vtkNew<vtkUnsignedCharArray> bad;
+      q->SetName(kappacvt::arrays::Quality);
+      angle->SetName(kappacvt::arrays::MinAngle);
+      bad->SetName(kappacvt::arrays::NonManifold);
+      q->SetNumberOfTuples(nCells);
+      angle->SetNumberOfTuples(nCells);
+      bad->SetNumberOfTuples(nCells);
+      q->Fill(0);
+      angle->Fill(0);
+      bad->Fill(0);
+      for (vtkIdType i = 0; i < nPolys; ++i)
+      {
+        q->SetValue(offset + i, m.face_quality[i]);
+        angle->SetValue(offset + i, m.face_min_angle_deg[i]);
+        bad->SetValue(offset + i, m.result_topology.error_face[i]);
+      }
+      output->GetCellData()->AddArray(q);
+      output->GetCellData()->AddArray(angle);
+      output->GetCellData()->AddArray(bad);
 
-  output->ShallowCopy(result);
-  const vtkIdType nPolys = result->GetNumberOfPolys();
-  // Cell data is indexed over all cells; verts and lines (ignored) come before polys.
-  const vtkIdType offset = result->GetNumberOfVerts() + result->GetNumberOfLines();
-  const vtkIdType nCells = result->GetNumberOfCells();
-  vtkNew<vtkDoubleArray> q, angle;
-  vtkNew<vtkUnsignedCharArray> bad;
-  q->SetName(kappacvt::arrays::Quality);
-  angle->SetName(kappacvt::arrays::MinAngle);
-  bad->SetName(kappacvt::arrays::NonManifold);
-  q->SetNumberOfTuples(nCells);
-  angle->SetNumberOfTuples(nCells);
-  bad->SetNumberOfTuples(nCells);
-  q->Fill(0);
-  angle->Fill(0);
-  bad->Fill(0);
-  for (vtkIdType i = 0; i < nPolys; ++i)
-  {
-    q->SetValue(offset + i, m.face_quality[i]);
-    angle->SetValue(offset + i, m.face_min_angle_deg[i]);
-    bad->SetValue(offset + i, m.result_topology.error_face[i]);
-  }
-  output->GetCellData()->AddArray(q);
-  output->GetCellData()->AddArray(angle);
-  output->GetCellData()->AddArray(bad);
-
-  vtkNew<vtkFieldData> fd;
-  fd->ShallowCopy(result->GetFieldData());
-  SetFieldValue(fd, "errors", static_cast<double>(m.result_topology.n_error_faces));
-  AddTopology(fd, m.result_topology, "");
-  AddTopology(fd, m.reference_topology, "Reference");
-  SetFieldValue(fd, "Homeomorphic", m.homeomorphic ? 1.0 : 0.0);
-  SetFieldValue(fd, "H_mean", m.reference_to_result.mean);
-  SetFieldValue(fd, "H_RMS", m.reference_to_result.rms);
-  SetFieldValue(fd, "H_max", m.reference_to_result.max);
-  if (this->ComputeReverseDistance)
-  {
-    SetFieldValue(fd, "H_mean_WS", m.result_to_reference.mean);
-    SetFieldValue(fd, "H_RMS_WS", m.result_to_reference.rms);
-    SetFieldValue(fd, "H_max_WS", m.result_to_reference.max);
-  }
-  SetFieldValue(fd, "Q_min", m.q_min);
-  SetFieldValue(fd, "Q_ave", m.q_ave);
-  SetFieldValue(fd, "theta_min", m.theta_min_deg);
-  SetFieldValue(fd, "theta_min_ave", m.theta_min_ave_deg);
-  SetFieldValue(fd, "ReferenceDiagonal", m.reference_diagonal);
-  SetFieldValue(fd, "Seconds", m.seconds);
-  output->SetFieldData(fd);
-  return 1;
+      vtkNew<vtkFieldData> fd;
+      fd->ShallowCopy(result->GetFieldData());
+      SetFieldValue(fd, "errors", static_cast<double>(m.result_topology.n_error_faces));
+      AddTopology(fd, m.result_topology, "");
+      AddTopology(fd, m.reference_topology, "Reference");
+      SetFieldValue(fd, "Homeomorphic", m.homeomorphic ? 1.0 : 0.0);
+      SetFieldValue(fd, "H_mean", m.reference_to_result.mean);
+      SetFieldValue(fd, "H_RMS", m.reference_to_result.rms);
+      SetFieldValue(fd, "H_max", m.reference_to_result.max);
+      if (this->ComputeReverseDistance)
+      {
+        SetFieldValue(fd, "H_mean_WS", m.result_to_reference.mean);
+        SetFieldValue(fd, "H_RMS_WS", m.result_to_reference.rms);
+        SetFieldValue(fd, "H_max_WS", m.result_to_reference.max);
+      }
+      SetFieldValue(fd, "Q_min", m.q_min);
+      SetFieldValue(fd, "Q_ave", m.q_ave);
+      SetFieldValue(fd, "theta_min", m.theta_min_deg);
+      SetFieldValue(fd, "theta_min_ave", m.theta_min_ave_deg);
+      SetFieldValue(fd, "ReferenceDiagonal", m.reference_diagonal);
+      SetFieldValue(fd, "Seconds", m.seconds);
+      output->SetFieldData(fd);
+    });
 }
 
 //------------------------------------------------------------------------------

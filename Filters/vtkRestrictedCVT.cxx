@@ -24,27 +24,8 @@ vtkStandardNewMacro(vtkRestrictedCVT);
 
 namespace
 {
-std::vector<double> ToVector(vtkDataArray* a)
-{
-  std::vector<double> v(static_cast<std::size_t>(a->GetNumberOfTuples()));
-  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
-  {
-    v[static_cast<std::size_t>(i)] = a->GetComponent(i, 0);
-  }
-  return v;
-}
-
-vtkSmartPointer<vtkDoubleArray> Series(const char* name, const std::vector<double>& v)
-{
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
-  a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
-  for (std::size_t i = 0; i < v.size(); ++i)
-  {
-    a->SetValue(static_cast<vtkIdType>(i), v[i]);
-  }
-  return a;
-}
+using kappacvt::MakeDoubleArray;
+using kappacvt::ToVector;
 }
 
 //------------------------------------------------------------------------------
@@ -56,23 +37,23 @@ vtkRestrictedCVT::vtkRestrictedCVT()
 }
 
 //------------------------------------------------------------------------------
-int vtkRestrictedCVT::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkRestrictedCVT::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   kcvt::TriangleMesh mesh;
-  const auto conversion = vtkKappaCVTMeshAdapter::ToTriangleMesh(input, mesh);
-  if (!conversion.Error.empty())
+  if (!kappacvt::ConvertInput(this, input, mesh))
   {
-    vtkErrorMacro(<< conversion.Error);
     return 0;
   }
   const vtkIdType maxSamples = 16 * static_cast<vtkIdType>(mesh.n_faces());
   if (this->NumberOfSamples < 4 || this->NumberOfSamples > maxSamples)
   {
-    vtkErrorMacro("NumberOfSamples is " << this->NumberOfSamples << "; it must be at least 4 and at most "
-                                        << maxSamples << " (16 per input triangle)");
+    vtkErrorMacro("NumberOfSamples is " << this->NumberOfSamples
+                                        << "; it must be at least 4 and at most " << maxSamples
+                                        << " (16 per input triangle)");
     return 0;
   }
 
@@ -97,11 +78,13 @@ int vtkRestrictedCVT::RequestData(
     default:
       break;
   }
-  if (this->DensityMode != Uniform && (!source || source->GetNumberOfTuples() != input->GetNumberOfPoints()))
+  if (this->DensityMode != Uniform &&
+    (!source || source->GetNumberOfTuples() != input->GetNumberOfPoints()))
   {
-    vtkErrorMacro("DensityMode needs the point array " << expected << ", which the input does not have"
-                  << (this->DensityMode == InverseLFSSquared ? " (run vtkLFSEstimate first)" : "")
-                  << (this->DensityMode == SqrtCurvature ? " (run vtkJetFittingCurvature first)" : ""));
+    vtkErrorMacro("DensityMode needs the point array "
+      << expected << ", which the input does not have"
+      << (this->DensityMode == InverseLFSSquared ? " (run vtkLFSEstimate first)" : "")
+      << (this->DensityMode == SqrtCurvature ? " (run vtkJetFittingCurvature first)" : ""));
     return 0;
   }
 
@@ -116,111 +99,107 @@ int vtkRestrictedCVT::RequestData(
   cvt.random_seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
   cvt.threads = this->NumberOfThreads;
   cvt.progress = kappacvt::ForwardProgress(this);
-  params.allocation = this->SeedAllocation == AllocateBySqrtDensity ? kcvt::SeedAllocation::SqrtDensity
-                                                                    : kcvt::SeedAllocation::Density;
+  params.allocation = this->SeedAllocation == AllocateBySqrtDensity
+    ? kcvt::SeedAllocation::SqrtDensity
+    : kcvt::SeedAllocation::Density;
 
   vtkDataArray* segments = input->GetCellData()->GetArray(kappacvt::arrays::SegmentId);
-  const bool perSegment = this->PerSegment && segments && segments->GetNumberOfTuples() == input->GetNumberOfCells();
-  try
-  {
-    std::vector<double> rho;
-    if (this->DensityMode == InverseLFSSquared)
+  const bool perSegment =
+    this->PerSegment && segments && segments->GetNumberOfTuples() == input->GetNumberOfCells();
+  return kappacvt::RunCore(this,
+    { output },
+    "Cannot remesh",
+    [&]
     {
-      rho = kcvt::inverse_lfs_squared_density(mesh, ToVector(source));
-    }
-    else if (this->DensityMode == SqrtCurvature)
-    {
-      rho = kcvt::sqrt_curvature_density(mesh, ToVector(source));
-    }
-    else if (this->DensityMode == PointArray)
-    {
-      rho = ToVector(source);
-      kcvt::require_valid_density(mesh, rho);
-    }
-    if (!rho.empty())
-    {
-      kcvt::apply_density_exponent(rho, this->DensityExponent);
-    }
+      std::vector<double> rho;
+      if (this->DensityMode == InverseLFSSquared)
+      {
+        rho = kcvt::inverse_lfs_squared_density(mesh, ToVector(source));
+      }
+      else if (this->DensityMode == SqrtCurvature)
+      {
+        rho = kcvt::sqrt_curvature_density(mesh, ToVector(source));
+      }
+      else if (this->DensityMode == PointArray)
+      {
+        rho = ToVector(source);
+        kcvt::require_valid_density(mesh, rho);
+      }
+      if (!rho.empty())
+      {
+        kcvt::apply_density_exponent(rho, this->DensityExponent);
+      }
 
-    vtkNew<vtkFieldData> fd;
-    kcvt::TriangleMesh result;
-    std::vector<int> labels;
-    if (perSegment)
-    {
-      // Cell data runs over verts and lines first; the triangles are the polys.
-      const vtkIdType offset = input->GetNumberOfVerts() + input->GetNumberOfLines();
-      labels.resize(mesh.n_faces());
-      for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+      vtkNew<vtkFieldData> fd;
+      kcvt::TriangleMesh result;
+      std::vector<int> labels;
+      if (perSegment)
       {
-        labels[f] = static_cast<int>(segments->GetComponent(offset + static_cast<vtkIdType>(f), 0));
+        // Cell data runs over verts and lines first; the triangles are the polys.
+        const vtkIdType offset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+        labels.resize(mesh.n_faces());
+        for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+        {
+          labels[f] =
+            static_cast<int>(segments->GetComponent(offset + static_cast<vtkIdType>(f), 0));
+        }
+        kcvt::PiecewiseCVTResult r = kcvt::run_piecewise_cvt(mesh, labels, rho, params);
+        result = std::move(r.mesh);
+        labels = std::move(r.face_label);
+        std::vector<double> perPiece(r.pieces.empty() ? 0 : r.pieces.back().label + 1, 0.0);
+        double tSampling = 0, tLloyd = 0, tLBFGS = 0, tRDT = 0;
+        for (const kcvt::PieceResult& p : r.pieces)
+        {
+          perPiece[static_cast<std::size_t>(p.label)] = static_cast<double>(p.cvt.seeds.size());
+          tSampling += p.cvt.time_sampling;
+          tLloyd += p.cvt.time_lloyd;
+          tLBFGS += p.cvt.time_lbfgs;
+          tRDT += p.cvt.time_rdt;
+        }
+        fd->AddArray(MakeDoubleArray("SegmentSeeds", perPiece));
+        kappacvt::SetFieldValue(fd, "NumberOfSeeds", static_cast<double>(r.n_seeds));
+        kappacvt::SetFieldValue(fd, "TBPViolations", static_cast<double>(r.n_tbp_violations));
+        kappacvt::SetFieldValue(
+          fd, "DuplicateTriangles", static_cast<double>(r.n_duplicate_triangles));
+        kappacvt::SetFieldValue(fd, "SeedsAdded", static_cast<double>(r.n_seeds_added));
+        kappacvt::SetFieldValue(fd, "SamplingSeconds", tSampling);
+        kappacvt::SetFieldValue(fd, "LloydSeconds", tLloyd);
+        kappacvt::SetFieldValue(fd, "LBFGSSeconds", tLBFGS);
+        kappacvt::SetFieldValue(fd, "RDTSeconds", tRDT);
+        kappacvt::SetFieldValue(fd, "TotalSeconds", r.seconds);
       }
-      kcvt::PiecewiseCVTResult r = kcvt::run_piecewise_cvt(mesh, labels, rho, params);
-      result = std::move(r.mesh);
-      labels = std::move(r.face_label);
-      std::vector<double> perPiece(r.pieces.empty() ? 0 : r.pieces.back().label + 1, 0.0);
-      double tSampling = 0, tLloyd = 0, tLBFGS = 0, tRDT = 0;
-      for (const kcvt::PieceResult& p : r.pieces)
+      else
       {
-        perPiece[static_cast<std::size_t>(p.label)] = static_cast<double>(p.cvt.seeds.size());
-        tSampling += p.cvt.time_sampling;
-        tLloyd += p.cvt.time_lloyd;
-        tLBFGS += p.cvt.time_lbfgs;
-        tRDT += p.cvt.time_rdt;
+        cvt.density = rho;
+        kcvt::CVTResult r = kcvt::run_cvt(mesh, cvt);
+        result = std::move(r.mesh);
+        fd->AddArray(MakeDoubleArray("CVTEnergy", r.history.energy));
+        fd->AddArray(MakeDoubleArray("CVTGradientNorm", r.history.gradient_norm));
+        kappacvt::SetFieldValue(fd, "NumberOfSeeds", static_cast<double>(r.seeds.size()));
+        kappacvt::SetFieldValue(fd, "TBPViolations", static_cast<double>(r.n_tbp_violations));
+        kappacvt::SetFieldValue(
+          fd, "DuplicateTriangles", static_cast<double>(r.n_duplicate_triangles));
+        kappacvt::SetFieldValue(fd, "SeedsAdded", static_cast<double>(r.n_seeds_added));
+        kappacvt::SetFieldValue(fd, "SamplingSeconds", r.time_sampling);
+        kappacvt::SetFieldValue(fd, "LloydSeconds", r.time_lloyd);
+        kappacvt::SetFieldValue(fd, "LBFGSSeconds", r.time_lbfgs);
+        kappacvt::SetFieldValue(fd, "RDTSeconds", r.time_rdt);
+        kappacvt::SetFieldValue(fd, "TotalSeconds", r.time_total);
       }
-      fd->AddArray(Series("SegmentSeeds", perPiece));
-      kappacvt::SetFieldValue(fd, "NumberOfSeeds", static_cast<double>(r.n_seeds));
-      kappacvt::SetFieldValue(fd, "TBPViolations", static_cast<double>(r.n_tbp_violations));
-      kappacvt::SetFieldValue(fd, "DuplicateTriangles", static_cast<double>(r.n_duplicate_triangles));
-      kappacvt::SetFieldValue(fd, "SeedsAdded", static_cast<double>(r.n_seeds_added));
-      kappacvt::SetFieldValue(fd, "SamplingSeconds", tSampling);
-      kappacvt::SetFieldValue(fd, "LloydSeconds", tLloyd);
-      kappacvt::SetFieldValue(fd, "LBFGSSeconds", tLBFGS);
-      kappacvt::SetFieldValue(fd, "RDTSeconds", tRDT);
-      kappacvt::SetFieldValue(fd, "TotalSeconds", r.seconds);
-    }
-    else
-    {
-      cvt.density = rho;
-      kcvt::CVTResult r = kcvt::run_cvt(mesh, cvt);
-      result = std::move(r.mesh);
-      fd->AddArray(Series("CVTEnergy", r.history.energy));
-      fd->AddArray(Series("CVTGradientNorm", r.history.gradient_norm));
-      kappacvt::SetFieldValue(fd, "NumberOfSeeds", static_cast<double>(r.seeds.size()));
-      kappacvt::SetFieldValue(fd, "TBPViolations", static_cast<double>(r.n_tbp_violations));
-      kappacvt::SetFieldValue(fd, "DuplicateTriangles", static_cast<double>(r.n_duplicate_triangles));
-      kappacvt::SetFieldValue(fd, "SeedsAdded", static_cast<double>(r.n_seeds_added));
-      kappacvt::SetFieldValue(fd, "SamplingSeconds", r.time_sampling);
-      kappacvt::SetFieldValue(fd, "LloydSeconds", r.time_lloyd);
-      kappacvt::SetFieldValue(fd, "LBFGSSeconds", r.time_lbfgs);
-      kappacvt::SetFieldValue(fd, "RDTSeconds", r.time_rdt);
-      kappacvt::SetFieldValue(fd, "TotalSeconds", r.time_total);
-    }
-    vtkKappaCVTMeshAdapter::ToPolyData(result, output);
-    if (perSegment)
-    {
-      vtkNew<vtkIntArray> ids;
-      ids->SetName(kappacvt::arrays::SegmentId);
-      ids->SetNumberOfTuples(static_cast<vtkIdType>(labels.size()));
-      for (std::size_t f = 0; f < labels.size(); ++f)
+      vtkKappaCVTMeshAdapter::ToPolyData(result, output);
+      if (perSegment)
       {
-        ids->SetValue(static_cast<vtkIdType>(f), labels[f]);
+        vtkNew<vtkIntArray> ids;
+        ids->SetName(kappacvt::arrays::SegmentId);
+        ids->SetNumberOfTuples(static_cast<vtkIdType>(labels.size()));
+        for (std::size_t f = 0; f < labels.size(); ++f)
+        {
+          ids->SetValue(static_cast<vtkIdType>(f), labels[f]);
+        }
+        output->GetCellData()->AddArray(ids);
       }
-      output->GetCellData()->AddArray(ids);
-    }
-    output->SetFieldData(fd);
-  }
-  catch (const kcvt::Aborted&)
-  {
-    output->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    output->Initialize();
-    vtkErrorMacro("Cannot remesh: " << e.what());
-    return 0;
-  }
-  return 1;
+      output->SetFieldData(fd);
+    });
 }
 
 //------------------------------------------------------------------------------

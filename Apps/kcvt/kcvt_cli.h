@@ -88,7 +88,10 @@ void PrintTable(const std::vector<std::pair<std::string, double>>& rows);
 void PrintJson(const std::vector<std::pair<std::string, double>>& rows);
 
 /// Runs vtkRemeshQuality of \p result against \p reference and prints every metric.
-void PrintMetrics(vtkPolyData* reference, vtkPolyData* result, bool json, double samplesPerFace = 10,
+void PrintMetrics(vtkPolyData* reference,
+  vtkPolyData* result,
+  bool json,
+  double samplesPerFace = 10,
   int threads = 0);
 
 /// Shows a progress bar on stderr (only when stderr is a terminal) for an algorithm's

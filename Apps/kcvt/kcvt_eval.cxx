@@ -36,7 +36,11 @@ options:
 Files: )";
 }
 
-void PrintMetrics(vtkPolyData* reference, vtkPolyData* result, bool json, double samplesPerFace, int threads)
+void PrintMetrics(vtkPolyData* reference,
+  vtkPolyData* result,
+  bool json,
+  double samplesPerFace,
+  int threads)
 {
   vtkNew<vtkRemeshQuality> quality;
   quality->SetInputData(0, result);

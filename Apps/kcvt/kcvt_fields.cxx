@@ -84,7 +84,8 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
   }
   if (Extension(output) != ".vtp")
   {
-    throw UsageError(which + " writes .vtp (the format that keeps point arrays), not '" + output + "'");
+    throw UsageError(
+      which + " writes .vtp (the format that keeps point arrays), not '" + output + "'");
   }
   vtkSmartPointer<vtkPolyData> input = ReadSurface(files[0]);
   vtkSmartPointer<vtkPolyDataAlgorithm> filter;
@@ -124,13 +125,15 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
     std::cout << "wrote " << output << " with " << fd->GetArray("NumberOfSegments")->GetTuple1(0)
               << " segments (SegmentId), " << fd->GetArray("NumberOfJunctions")->GetTuple1(0)
               << " junction points, " << fd->GetArray("IncompatiblePairs")->GetTuple1(0)
-              << " incompatible face pairs, in " << fd->GetArray("SegmentationSeconds")->GetTuple1(0) << " s\n";
+              << " incompatible face pairs, in "
+              << fd->GetArray("SegmentationSeconds")->GetTuple1(0) << " s\n";
     return 0;
   }
   const char* array = which == "lfs" ? "LFS" : "KappaMax";
   double range[2];
   filter->GetOutput()->GetPointData()->GetArray(array)->GetRange(range);
-  std::cout << "wrote " << output << " with " << array << " in [" << range[0] << ", " << range[1] << "]\n";
+  std::cout << "wrote " << output << " with " << array << " in [" << range[0] << ", " << range[1]
+            << "]\n";
   return 0;
 }
 }

@@ -240,7 +240,8 @@ void WriteSurface(vtkPolyData* surface, const std::string& path)
   const std::string ext = Extension(path);
   if (!Listed(kWriteExtensions, ext))
   {
-    throw CliError(path + ": unknown output extension '" + ext + "' (kcvt writes " + kWriteExtensions + ")");
+    throw CliError(
+      path + ": unknown output extension '" + ext + "' (kcvt writes " + kWriteExtensions + ")");
   }
   // Write next to the target and rename: no half-written file on failure. The temporary
   // keeps the extension, since some writers (OBJ) derive companion names from it.

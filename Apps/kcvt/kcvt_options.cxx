@@ -27,7 +27,8 @@ double Options::Number(double lo, double hi)
   }
   if (x < lo || x > hi)
   {
-    throw UsageError("option " + option + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    throw UsageError(
+      "option " + option + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
   return x;
 }

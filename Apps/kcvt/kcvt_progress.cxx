@@ -33,8 +33,15 @@ void OnProgress(vtkObject* caller, unsigned long, void* clientData, void* callDa
   state->LastPercent = percent;
   const int width = 30, filled = percent * width / 100;
   const char* stage = algorithm->GetProgressText() ? algorithm->GetProgressText() : "";
-  std::fprintf(stderr, "\r%-10s [%.*s%*s] %3d%% %-28.28s", state->Label.c_str(), filled,
-    "##############################", width - filled, "", percent, stage);
+  std::fprintf(stderr,
+    "\r%-10s [%.*s%*s] %3d%% %-28.28s",
+    state->Label.c_str(),
+    filled,
+    "##############################",
+    width - filled,
+    "",
+    percent,
+    stage);
   if (percent >= 100)
   {
     std::fputc('\n', stderr);

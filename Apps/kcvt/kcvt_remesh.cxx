@@ -168,7 +168,8 @@ int RunRemesh(const std::vector<std::string>& args)
     std::cerr << "wrote " << output << ": " << result->GetNumberOfPoints() << " vertices, "
               << result->GetNumberOfPolys() << " triangles in "
               << fd->GetArray("TotalSeconds")->GetTuple1(0) << " s ("
-              << fd->GetArray("TBPViolations")->GetTuple1(0) << " restricted cells are not disks)\n";
+              << fd->GetArray("TBPViolations")->GetTuple1(0)
+              << " restricted cells are not disks)\n";
     PrintMetrics(input, result, json, 10, threads);
   }
   return 0;

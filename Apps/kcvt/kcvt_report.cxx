@@ -50,7 +50,8 @@ void PrintTable(const std::vector<std::pair<std::string, double>>& rows)
   }
   for (const auto& r : rows)
   {
-    std::cout << r.first << std::string(width + 2 - r.first.size(), ' ') << Format(r.second) << "\n";
+    std::cout << r.first << std::string(width + 2 - r.first.size(), ' ') << Format(r.second)
+              << "\n";
   }
 }
 

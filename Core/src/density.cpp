@@ -6,9 +6,11 @@
 #include <cmath>
 #include <string>
 
-namespace kcvt {
+namespace kcvt
+{
 
-namespace {
+namespace
+{
 std::vector<std::uint8_t> referenced(const TriangleMesh& mesh)
 {
   std::vector<std::uint8_t> used(mesh.n_vertices(), 0);
@@ -23,14 +25,15 @@ void require_size(const TriangleMesh& mesh, const std::vector<double>& v, const 
 {
   if (v.size() != mesh.n_vertices())
   {
-    throw InvalidInput(std::string(what) + " has " + std::to_string(v.size()) +
-      " values for " + std::to_string(mesh.n_vertices()) + " points");
+    throw InvalidInput(std::string(what) + " has " + std::to_string(v.size()) + " values for " +
+      std::to_string(mesh.n_vertices()) + " points");
   }
 }
 } // namespace
 
-std::vector<double> sqrt_curvature_density(
-  const TriangleMesh& mesh, const std::vector<double>& kappa_max, const CurvatureClamp& clamp)
+std::vector<double> sqrt_curvature_density(const TriangleMesh& mesh,
+  const std::vector<double>& kappa_max,
+  const CurvatureClamp& clamp)
 {
   require_size(mesh, kappa_max, "the curvature array");
   const double lo = clamp.kappa_lo > 0 ? clamp.kappa_lo : 2.0 / bounding_box(mesh).diagonal();
@@ -60,8 +63,8 @@ std::vector<double> sqrt_curvature_density(
   return rho;
 }
 
-std::vector<double> inverse_lfs_squared_density(
-  const TriangleMesh& mesh, const std::vector<double>& lfs)
+std::vector<double> inverse_lfs_squared_density(const TriangleMesh& mesh,
+  const std::vector<double>& lfs)
 {
   require_size(mesh, lfs, "the lfs array");
   const auto used = referenced(mesh);
@@ -74,8 +77,8 @@ std::vector<double> inverse_lfs_squared_density(
     }
     if (!std::isfinite(lfs[v]) || !(lfs[v] > 0))
     {
-      throw InvalidInput("the lfs of point " + std::to_string(v) +
-        " is not a finite value > 0 (" + std::to_string(lfs[v]) + ")");
+      throw InvalidInput("the lfs of point " + std::to_string(v) + " is not a finite value > 0 (" +
+        std::to_string(lfs[v]) + ")");
     }
     rho[v] = 1.0 / (lfs[v] * lfs[v]);
   }

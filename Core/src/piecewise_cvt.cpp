@@ -9,10 +9,12 @@
 #include <cmath>
 #include <numeric>
 
-namespace kcvt {
+namespace kcvt
+{
 
-std::vector<std::size_t> allocate_seeds(
-  const std::vector<double>& weights, std::size_t n_total, std::size_t min_per_piece)
+std::vector<std::size_t> allocate_seeds(const std::vector<double>& weights,
+  std::size_t n_total,
+  std::size_t min_per_piece)
 {
   const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
   std::vector<std::size_t> n(weights.size(), 0);
@@ -30,7 +32,8 @@ std::vector<std::size_t> allocate_seeds(
     remainder.push_back({ share - std::floor(share), i });
   }
   // Largest remainders first, lower index on ties: deterministic and sums to n_total.
-  std::stable_sort(remainder.begin(), remainder.end(),
+  std::stable_sort(remainder.begin(),
+    remainder.end(),
     [](const auto& a, const auto& b) { return a.first > b.first; });
   for (std::size_t k = 0; given < n_total && k < remainder.size(); ++k, ++given)
   {
@@ -46,8 +49,10 @@ std::vector<std::size_t> allocate_seeds(
   return n;
 }
 
-PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface, const std::vector<int>& face_label,
-  const std::vector<double>& density, const PiecewiseCVTParams& params)
+PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
+  const std::vector<int>& face_label,
+  const std::vector<double>& density,
+  const PiecewiseCVTParams& params)
 {
   const auto start = std::chrono::steady_clock::now();
   require_valid_input(surface, "piecewise CVT");
@@ -56,9 +61,11 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface, const std::vec
     throw InvalidInput("piecewise CVT: " + std::to_string(face_label.size()) +
       " segment labels for " + std::to_string(surface.n_faces()) + " faces");
   }
-  std::vector<double> rho = density.empty() ? std::vector<double>(surface.n_vertices(), 1.0) : density;
+  std::vector<double> rho =
+    density.empty() ? std::vector<double>(surface.n_vertices(), 1.0) : density;
   require_valid_density(surface, rho);
-  const int n_labels = face_label.empty() ? 0 : *std::max_element(face_label.begin(), face_label.end()) + 1;
+  const int n_labels =
+    face_label.empty() ? 0 : *std::max_element(face_label.begin(), face_label.end()) + 1;
 
   // Density is sampled on S; each piece integrates its own share (paper §3).
   std::vector<double> allocation_field = rho;
@@ -102,9 +109,8 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface, const std::vec
     if (params.cvt.progress)
     {
       const double begin = static_cast<double>(l) / n_labels, span = 1.0 / n_labels;
-      cvt.progress = [&, begin, span](double f, const std::string& stage) {
-        return params.cvt.progress(begin + span * f, stage);
-      };
+      cvt.progress = [&, begin, span](double f, const std::string& stage)
+      { return params.cvt.progress(begin + span * f, stage); };
     }
     piece.cvt = run_cvt(pieces[li].mesh, cvt);
     piece.piece = std::move(pieces[li]);

@@ -4,7 +4,8 @@
 
 #include <string>
 
-namespace kcvt {
+namespace kcvt
+{
 
 SubMesh extract_faces(const TriangleMesh& parent, const std::vector<std::uint32_t>& faces)
 {
@@ -41,8 +42,9 @@ SubMesh extract_faces(const TriangleMesh& parent, const std::vector<std::uint32_
   return piece;
 }
 
-std::vector<SubMesh> split_by_label(
-  const TriangleMesh& parent, const std::vector<int>& face_label, int n_labels)
+std::vector<SubMesh> split_by_label(const TriangleMesh& parent,
+  const std::vector<int>& face_label,
+  int n_labels)
 {
   if (face_label.size() != parent.n_faces())
   {

@@ -43,7 +43,8 @@ double InscribedDistanceBound(vtkPolyData* pd)
     {
       const double* a = p[k];
       const double* b = p[(k + 1) % 3];
-      e[k] = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      e[k] = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+        (a[2] - b[2]) * (a[2] - b[2]));
       u[k] = p[1][k] - p[0][k];
       v[k] = p[2][k] - p[0][k];
     }

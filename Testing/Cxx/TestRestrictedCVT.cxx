@@ -16,7 +16,10 @@
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> Remesh(vtkPolyData* in, int n, int threads, int mode = vtkRestrictedCVT::Uniform)
+vtkSmartPointer<vtkPolyData> Remesh(vtkPolyData* in,
+  int n,
+  int threads,
+  int mode = vtkRestrictedCVT::Uniform)
 {
   vtkNew<vtkRestrictedCVT> cvt;
   cvt->SetInputData(in);
@@ -31,7 +34,8 @@ vtkSmartPointer<vtkPolyData> Remesh(vtkPolyData* in, int n, int threads, int mod
 
 bool SamePoints(vtkPolyData* a, vtkPolyData* b)
 {
-  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() || a->GetNumberOfPolys() != b->GetNumberOfPolys())
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
+    a->GetNumberOfPolys() != b->GetNumberOfPolys())
   {
     return false;
   }
@@ -128,7 +132,8 @@ int main(int, char*[])
   vtkDataArray* outSeg = pieces->GetCellData()->GetArray("SegmentId");
   vtkDataArray* perSeg = pieces->GetFieldData()->GetArray("SegmentSeeds");
   KCVT_CHECK(outSeg && outSeg->GetNumberOfTuples() == pieces->GetNumberOfPolys());
-  KCVT_CHECK(perSeg && perSeg->GetNumberOfTuples() == 2 && perSeg->GetTuple1(0) + perSeg->GetTuple1(1) == 400);
+  KCVT_CHECK(perSeg && perSeg->GetNumberOfTuples() == 2 &&
+    perSeg->GetTuple1(0) + perSeg->GetTuple1(1) == 400);
   KCVT_CHECK(perSeg && perSeg->GetTuple1(0) == 200);
   vtkNew<vtkRemeshQuality> pq;
   pq->SetInputData(0, pieces);
@@ -139,7 +144,8 @@ int main(int, char*[])
   KCVT_CHECK(Value(pq->GetOutput()->GetFieldData(), "BoundaryLoops") == 2);
 
   // Errors: too few samples, a missing density array, quads.
-  auto expectError = [](vtkRestrictedCVT* f, const char* text) {
+  auto expectError = [](vtkRestrictedCVT* f, const char* text)
+  {
     vtkNew<kcvttest::ErrorObserver> obs;
     obs->Observe(f);
     obs->Observe(f->GetExecutive());

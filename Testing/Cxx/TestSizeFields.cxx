@@ -62,7 +62,8 @@ int main(int, char*[])
     worstK = std::max(worstK, std::fabs(k1->GetTuple1(i) * R - 1));
     worstK = std::max(worstK, std::fabs(k2->GetTuple1(i) * R - 1));
     KCVT_CHECK(k1->GetTuple1(i) >= k2->GetTuple1(i));
-    KCVT_CHECK(km->GetTuple1(i) == std::max(std::fabs(k1->GetTuple1(i)), std::fabs(k2->GetTuple1(i))));
+    KCVT_CHECK(
+      km->GetTuple1(i) == std::max(std::fabs(k1->GetTuple1(i)), std::fabs(k2->GetTuple1(i))));
   }
   KCVT_CHECK(worstK < 0.03);
   KCVT_CHECK(Value(out->GetFieldData(), "CurvatureFailedFits") == 0);

@@ -2,11 +2,11 @@
 #ifndef kcvtTestUtilities_h
 #define kcvtTestUtilities_h
 
-#include "vtkCommand.h"
-#include "vtkExecutive.h"
-#include "vtkDataArray.h"
-#include "vtkFieldData.h"
 #include "vtkCellArray.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
 #include "vtkPoints.h"
@@ -83,8 +83,9 @@ inline double Value(vtkFieldData* fd, const char* name)
 }
 
 #define KCVT_CHECK(cond) kcvttest::Check((cond), #cond, __LINE__)
-#define KCVT_CHECK_NEAR(a, b, tol)                                                              \
-  kcvttest::Check(std::fabs((a) - (b)) <= (tol),                                                \
-    std::string(#a " = ") + std::to_string(a) + " vs " #b " = " + std::to_string(b), __LINE__)
+#define KCVT_CHECK_NEAR(a, b, tol)                                                                 \
+  kcvttest::Check(std::fabs((a) - (b)) <= (tol),                                                   \
+    std::string(#a " = ") + std::to_string(a) + " vs " #b " = " + std::to_string(b),               \
+    __LINE__)
 
 #endif

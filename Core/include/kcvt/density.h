@@ -8,7 +8,8 @@
 
 #include <vector>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! Clamp bounds of kappa for rho = sqrt(kappa) (DESIGN §0.3). Zero means "automatic":
 //! kappa_lo = 2 / diag(S) (a sphere whose diameter is the diagonal) and
@@ -23,13 +24,14 @@ struct CurvatureClamp
 //! Without the floor, flat parts would get no seeds. Unreferenced vertices get 1.
 //! \pre kappa_max.size() == mesh.n_vertices(), values finite and >= 0.
 std::vector<double> sqrt_curvature_density(const TriangleMesh& mesh,
-  const std::vector<double>& kappa_max, const CurvatureClamp& clamp = {});
+  const std::vector<double>& kappa_max,
+  const CurvatureClamp& clamp = {});
 
 //! rho = 1 / lfs^2 per vertex: the lfs-CVT density (geogram's gradation 0.5).
 //! Unreferenced vertices get 1. \pre lfs.size() == mesh.n_vertices(), referenced values
 //! finite and > 0.
-std::vector<double> inverse_lfs_squared_density(
-  const TriangleMesh& mesh, const std::vector<double>& lfs);
+std::vector<double> inverse_lfs_squared_density(const TriangleMesh& mesh,
+  const std::vector<double>& lfs);
 
 //! rho <- rho^exponent in place. \pre values > 0.
 void apply_density_exponent(std::vector<double>& rho, double exponent);

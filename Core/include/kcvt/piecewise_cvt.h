@@ -10,20 +10,23 @@
 #include <cstdint>
 #include <vector>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! How the N seeds are shared among the pieces.
 enum class SeedAllocation
 {
   Density,    //!< N_i proportional to the integral of rho over M_i (the paper's rule)
-  SqrtDensity //!< N_i proportional to the integral of sqrt(rho) (what an unsegmented CVT does, DESIGN §0.4)
+  SqrtDensity //!< N_i proportional to the integral of sqrt(rho) (what an unsegmented CVT does,
+              //!< DESIGN §0.4)
 };
 
 //! Shares \p n_total among pieces with the given weights by largest remainders: the counts
 //! add up to n_total exactly, ties go to the lower index, and every piece with a positive
 //! weight gets at least \p min_per_piece (then the total may exceed n_total).
-std::vector<std::size_t> allocate_seeds(
-  const std::vector<double>& weights, std::size_t n_total, std::size_t min_per_piece);
+std::vector<std::size_t> allocate_seeds(const std::vector<double>& weights,
+  std::size_t n_total,
+  std::size_t min_per_piece);
 
 //! Parameters of run_piecewise_cvt().
 struct PiecewiseCVTParams
@@ -39,11 +42,11 @@ struct PiecewiseCVTParams
 //! One remeshed piece.
 struct PieceResult
 {
-  int label = 0;            //!< the piece's label in the segmentation
-  SubMesh piece;            //!< M_i with its links to S
-  CVTResult cvt;            //!< its CVT and raw RDT
-  std::size_t n_seeds = 0;  //!< seeds allocated
-  double weight = 0;        //!< the allocation integral over M_i
+  int label = 0;           //!< the piece's label in the segmentation
+  SubMesh piece;           //!< M_i with its links to S
+  CVTResult cvt;           //!< its CVT and raw RDT
+  std::size_t n_seeds = 0; //!< seeds allocated
+  double weight = 0;       //!< the allocation integral over M_i
 };
 
 //! Result of run_piecewise_cvt().
@@ -61,8 +64,10 @@ struct PiecewiseCVTResult
 //! n_labels = max label + 1; faces labelled < 0 are left out. Each piece gets its share of
 //! params.cvt.n_samples and the random seed params.cvt.random_seed + label.
 //! \pre surface valid; face_label.size() == n_faces; density valid on S (finite, > 0).
-PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface, const std::vector<int>& face_label,
-  const std::vector<double>& density, const PiecewiseCVTParams& params);
+PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
+  const std::vector<int>& face_label,
+  const std::vector<double>& density,
+  const PiecewiseCVTParams& params);
 
 } // namespace kcvt
 

@@ -8,7 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! A piece of a parent mesh: its own compact vertex and face numbering, and the parent's
 //! index of each. Edges the piece shares with the rest of the parent are border edges of
@@ -26,8 +27,9 @@ SubMesh extract_faces(const TriangleMesh& parent, const std::vector<std::uint32_
 
 //! One SubMesh per label 0..n_labels-1 (faces in increasing order); labels outside that
 //! range are skipped. \pre face_label.size() == parent.n_faces().
-std::vector<SubMesh> split_by_label(
-  const TriangleMesh& parent, const std::vector<int>& face_label, int n_labels);
+std::vector<SubMesh> split_by_label(const TriangleMesh& parent,
+  const std::vector<int>& face_label,
+  int n_labels);
 
 //! Values of a per-parent-vertex field on the piece's vertices.
 std::vector<double> restrict_to(const SubMesh& piece, const std::vector<double>& parent_field);
