@@ -23,6 +23,10 @@ set(kcvt_core_sources
   src/rvd_setup.cpp
   src/sampling.cpp
   src/segmentation.cpp
+  src/stitch_boundary.cpp
+  src/stitch_relax.cpp
+  src/stitch_zipper.cpp
+  src/stitching.cpp
   src/submesh.cpp
   src/surface_distance.cpp
   src/topology.cpp

@@ -1,11 +1,13 @@
 set(classes
   vtkCurvatureDominantSegmentation
   vtkJetFittingCurvature
+  vtkKappaCVTRemesher
   vtkLFSEstimate
   vtkOFFReader
   vtkOFFWriter
   vtkRemeshQuality
-  vtkRestrictedCVT)
+  vtkRestrictedCVT
+  vtkSegmentStitcher)
 
 set(private_classes
   vtkKappaCVTMeshAdapter)

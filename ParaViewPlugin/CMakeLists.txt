@@ -4,7 +4,9 @@ paraview_add_plugin(KappaCVT
   SERVER_MANAGER_XML
     CurvatureDominantSegmentation.xml
     JetFittingCurvature.xml
+    KappaCVTRemesher.xml
     LFSEstimate.xml
     OFFReader.xml
     RemeshQuality.xml
-    RestrictedCVT.xml)
+    RestrictedCVT.xml
+    SegmentStitcher.xml)

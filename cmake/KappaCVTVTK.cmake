@@ -4,7 +4,8 @@
 set(kcvt_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonSystem
   FiltersCore FiltersGeneral FiltersSources
-  IOCore IOGeometry IOLegacy IOPLY IOXML)
+  IOCore IOGeometry IOImage IOLegacy IOPLY IOXML
+  RenderingCore RenderingOpenGL2 RenderingFreeType)
 
 if(KAPPACVT_BUILD_PARAVIEW_PLUGIN)
   # PLATFORM.md: MPI before ParaView, and only the components we use.

@@ -98,6 +98,12 @@ void PrintMetrics(vtkPolyData* reference,
 /// ProgressEvent, with its progress text as the stage name.
 void ShowProgress(vtkAlgorithm* algorithm, const std::string& label);
 
+/// Throws CliError when a picture cannot be rendered here (no X display: VTK would abort).
+void CheckCanRender(const std::string& png);
+/// Renders the surface offscreen to a PNG: faces with NonManifold = 1 in red, others by
+/// SegmentId (pastel colours) or grey, edges drawn; \p title in a corner.
+void RenderToPNG(vtkPolyData* surface, const std::string& png, const std::string& title);
+
 /// Subcommands: each returns the exit status.
 int RunEval(const std::vector<std::string>& args);
 int RunConvert(const std::vector<std::string>& args);

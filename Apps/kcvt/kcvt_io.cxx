@@ -42,14 +42,22 @@ public:
   static CliOutputWindow* New();
   vtkTypeMacro(CliOutputWindow, vtkOutputWindow);
   void DisplayText(const char* text) override { std::cerr << text; }
-  // The first error is the cause; later ones ("returned failure for request") only echo it.
+  // The first error is the cause; the executive's "returned failure for request" only
+  // echoes a failure that its algorithm has already explained.
   void DisplayErrorText(const char* text) override
   {
+    const std::string message = Clean(text);
+    if (message.find("returned failure for request") != std::string::npos)
+    {
+      this->EchoedFailure = message;
+      return;
+    }
     if (this->LastError.empty())
     {
-      this->LastError = Clean(text);
+      this->LastError = message;
     }
   }
+  std::string EchoedFailure;
   void DisplayWarningText(const char* text) override
   {
     std::cerr << "kcvt: warning: " << Clean(text) << "\n";
@@ -124,6 +132,12 @@ std::string TakeVTKError()
 {
   std::string e;
   std::swap(e, Window()->LastError);
+  if (e.empty())
+  {
+    // A failure nobody explained: better the echo than nothing.
+    std::swap(e, Window()->EchoedFailure);
+  }
+  Window()->EchoedFailure.clear();
   return e;
 }
 

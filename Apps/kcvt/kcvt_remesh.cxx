@@ -1,8 +1,7 @@
 // kcvt remesh IN -n N -o OUT: restricted-CVT remeshing, then the Table 1 metrics.
 #include "kcvt_cli.h"
 
-#include "vtkLFSEstimate.h"
-#include "vtkRestrictedCVT.h"
+#include "vtkKappaCVTRemesher.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -20,31 +19,39 @@ const char* const kRemeshHelp = R"(usage: kcvt remesh IN -n N -o OUT [options]
 Remeshes the surface IN into about N vertices by a centroidal Voronoi tessellation
 restricted to it, writes OUT and prints the Table 1 metrics of OUT against IN.
 
+The default method, kcvt, first cuts IN into curvature-dominant segments (where flat
+sheets pass close to each other), remeshes each segment with its share of the seeds
+(density sqrt(kappa) measured on the whole surface) and stitches them back into one
+manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
+
   -n, --samples N     number of seeds = output vertices (required, >= 4)
   -o, --output OUT    output file, format by extension (.vtp .ply .obj .off .stl)
-  --method M          uniform (density 1, the default) or lfs (density 1/lfs^2 from the
-                      poles of IN)
+  --method M          kcvt (the default), uniform (one CVT, density 1) or lfs (one CVT,
+                      density 1/lfs^2 from the poles of IN): the paper's baselines
   --lloyd K           Lloyd iterations (default 5)
   --lbfgs K           L-BFGS iterations (default 30)
   --no-project        keep the seeds as vertices instead of projecting them onto IN
-  --repair            add seeds where a restricted Voronoi cell is not a disk
+  --no-relax          kcvt: keep the paper's stitches (no relaxation of the stitch vertices)
+  --png FILE          render the result to FILE (faces touching a non-manifold edge or
+                      vertex in red, kcvt segments in colours); needs an X display (e.g.
+                      run under xvfb-run)
   --seed S            random seed of the initial sampling (default 1)
   --threads T         threads (default 0 = all cores); the result does not depend on it
   --json              print the metrics as one JSON object
   --quiet             no progress bar and no metrics
   -h, --help          this help
 
-The result is the raw restricted Delaunay triangulation: where the seeds are too sparse
-for the surface's thin parts it has non-manifold faces (the metric `errors`).
+uniform and lfs give the raw restricted Delaunay triangulation: where the seeds are too
+sparse for the surface's thin parts it has non-manifold faces (the metric `errors`).
 )";
 }
 
 int RunRemesh(const std::vector<std::string>& args)
 {
   std::vector<std::string> files;
-  std::string output, method = "uniform";
+  std::string output, method = "kcvt", png;
   int samples = 0, lloyd = 5, lbfgs = 30, seed = 1, threads = 0;
-  bool project = true, repair = false, json = false, quiet = false;
+  bool project = true, relax = true, json = false, quiet = false;
   Options o(args, "remesh");
   while (o.Next())
   {
@@ -64,9 +71,9 @@ int RunRemesh(const std::vector<std::string>& args)
     else if (o.Is("--method"))
     {
       method = o.Value();
-      if (method != "uniform" && method != "lfs")
+      if (method != "kcvt" && method != "uniform" && method != "lfs")
       {
-        throw UsageError("--method must be uniform or lfs, not '" + method + "'");
+        throw UsageError("--method must be kcvt, uniform or lfs, not '" + method + "'");
       }
     }
     else if (o.Is("--lloyd"))
@@ -89,9 +96,13 @@ int RunRemesh(const std::vector<std::string>& args)
     {
       project = false;
     }
-    else if (o.Is("--repair"))
+    else if (o.Is("--no-relax"))
     {
-      repair = true;
+      relax = false;
+    }
+    else if (o.Is("--png"))
+    {
+      png = o.Value();
     }
     else if (o.Is("--json"))
     {
@@ -122,55 +133,57 @@ int RunRemesh(const std::vector<std::string>& args)
   {
     throw UsageError("remesh needs -o OUT, the output file");
   }
+  if (!png.empty())
+  {
+    CheckCanRender(png);
+  }
   vtkSmartPointer<vtkPolyData> input = ReadSurface(files[0]);
 
-  vtkNew<vtkLFSEstimate> lfs;
-  vtkNew<vtkRestrictedCVT> cvt;
-  if (method == "lfs")
-  {
-    lfs->SetInputData(input);
-    lfs->SetNumberOfThreads(threads);
-    cvt->SetInputConnection(lfs->GetOutputPort());
-    cvt->SetDensityModeToInverseLFSSquared();
-    if (!quiet)
-    {
-      ShowProgress(lfs, "lfs");
-    }
-  }
-  else
-  {
-    cvt->SetInputData(input);
-    cvt->SetDensityModeToUniform();
-  }
-  cvt->SetNumberOfSamples(samples);
-  cvt->SetLloydIterations(lloyd);
-  cvt->SetLBFGSIterations(lbfgs);
-  cvt->SetProjectToSurface(project);
-  cvt->SetRepairTopology(repair);
-  cvt->SetRandomSeed(seed);
-  cvt->SetNumberOfThreads(threads);
-  cvt->SetPerSegment(false);
+  vtkNew<vtkKappaCVTRemesher> remesher;
+  remesher->SetInputData(input);
+  remesher->SetMethod(method == "kcvt" ? vtkKappaCVTRemesher::KappaCVT
+      : method == "lfs"               ? vtkKappaCVTRemesher::LFSCVT
+                                      : vtkKappaCVTRemesher::UniformCVT);
+  remesher->SetNumberOfSamples(samples);
+  remesher->SetLloydIterations(lloyd);
+  remesher->SetLBFGSIterations(lbfgs);
+  remesher->SetProjectToSurface(project);
+  remesher->SetStitchRelaxIterations(relax ? 3 : 0);
+  remesher->SetRandomSeed(seed);
+  remesher->SetNumberOfThreads(threads);
+  remesher->SetComputeQuality(!quiet || !png.empty());
   if (!quiet)
   {
-    ShowProgress(cvt, "cvt");
+    ShowProgress(remesher, method);
   }
-  cvt->Update();
+  remesher->Update();
   const std::string err = TakeVTKError();
   if (!err.empty())
   {
     throw CliError(files[0] + ": " + err);
   }
-  vtkPolyData* result = cvt->GetOutput();
+  vtkPolyData* result = remesher->GetOutput();
   WriteSurface(result, output);
+  if (!png.empty())
+  {
+    RenderToPNG(result, png, method + ", " + std::to_string(result->GetNumberOfPoints()) + " vertices");
+  }
   if (!quiet)
   {
     vtkFieldData* fd = result->GetFieldData();
     std::cerr << "wrote " << output << ": " << result->GetNumberOfPoints() << " vertices, "
               << result->GetNumberOfPolys() << " triangles in "
-              << fd->GetArray("TotalSeconds")->GetTuple1(0) << " s ("
-              << fd->GetArray("TBPViolations")->GetTuple1(0)
-              << " restricted cells are not disks)\n";
-    PrintMetrics(input, result, json, 10, threads);
+              << fd->GetArray("PipelineSeconds")->GetTuple1(0) << " s"
+              << (png.empty() ? "" : ", picture " + png) << "\n";
+    const auto rows = FieldValues(fd);
+    if (json)
+    {
+      PrintJson(rows);
+    }
+    else
+    {
+      PrintTable(rows);
+    }
   }
   return 0;
 }

@@ -18,10 +18,89 @@ std::uint64_t key(std::uint32_t u, std::uint32_t v)
 {
   return (static_cast<std::uint64_t>(u) << 32) | v;
 }
+
+//! Makes every edge-connected component consistently oriented (BFS over two-face edges),
+//! keeping the orientation of the majority of its faces; returns the faces flipped.
+std::size_t reorient(std::vector<Triangle>& tris)
+{
+  struct E
+  {
+    std::uint64_t k;
+    std::uint32_t f;
+    bool forward;
+    bool operator<(const E& o) const { return k < o.k || (k == o.k && f < o.f); }
+  };
+  std::vector<E> e;
+  for (std::uint32_t f = 0; f < tris.size(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t a = tris[f][k], b = tris[f][(k + 1) % 3];
+      e.push_back({ key(std::min(a, b), std::max(a, b)), f, a < b });
+    }
+  }
+  std::sort(e.begin(), e.end());
+  // Neighbours through manifold edges: (g, same direction?).
+  std::vector<std::vector<std::pair<std::uint32_t, bool>>> nb(tris.size());
+  for (std::size_t i = 0; i < e.size();)
+  {
+    std::size_t j = i;
+    while (j < e.size() && e[j].k == e[i].k)
+    {
+      ++j;
+    }
+    if (j - i == 2)
+    {
+      const bool same = e[i].forward == e[i + 1].forward;
+      nb[e[i].f].emplace_back(e[i + 1].f, same);
+      nb[e[i + 1].f].emplace_back(e[i].f, same);
+    }
+    i = j;
+  }
+  std::vector<std::int8_t> flip(tris.size(), -1);
+  std::size_t n_flipped = 0;
+  for (std::uint32_t f0 = 0; f0 < tris.size(); ++f0)
+  {
+    if (flip[f0] >= 0)
+    {
+      continue;
+    }
+    std::vector<std::uint32_t> comp{ f0 };
+    flip[f0] = 0;
+    for (std::size_t q = 0; q < comp.size(); ++q)
+    {
+      const std::uint32_t f = comp[q];
+      for (const auto& [g, same] : nb[f])
+      {
+        if (flip[g] < 0)
+        {
+          flip[g] = static_cast<std::int8_t>(flip[f] ^ (same ? 1 : 0));
+          comp.push_back(g);
+        }
+      }
+    }
+    std::size_t n1 = 0;
+    for (std::uint32_t f : comp)
+    {
+      n1 += flip[f] ? 1 : 0;
+    }
+    const bool invert = 2 * n1 > comp.size();
+    for (std::uint32_t f : comp)
+    {
+      if ((flip[f] != 0) != invert)
+      {
+        std::swap(tris[f][1], tris[f][2]);
+        ++n_flipped;
+      }
+    }
+  }
+  return n_flipped;
+}
+
 } // namespace
 
 std::size_t append_piece(Assembly& out, const TriangleMesh& w, int label, bool split_bowties,
-  std::size_t& n_nonmanifold_edges)
+  std::size_t& n_nonmanifold_edges, std::size_t& n_reoriented)
 {
   const std::uint32_t base = static_cast<std::uint32_t>(out.points.size());
   // Only vertices used by faces are kept.
@@ -89,7 +168,7 @@ std::size_t append_piece(Assembly& out, const TriangleMesh& w, int label, bool s
       {
         continue;
       }
-      UnionFind uf(d);
+      detail::UnionFind uf(d);
       for (std::uint32_t i = 0; i < d; ++i)
       {
         for (std::uint32_t j = i + 1; j < d; ++j)
@@ -139,6 +218,7 @@ std::size_t append_piece(Assembly& out, const TriangleMesh& w, int label, bool s
       }
     }
   }
+  n_reoriented += reorient(tris);
   for (const Vec3& p : pts)
   {
     out.points.push_back(p);
@@ -240,16 +320,9 @@ Boundaries boundary_loops(const Assembly& out)
     {
       if (b.loop_of[loop[i]] != kNone)
       {
-        ok = false; // vertex on two loops (non-manifold): not usable
+        ++b.n_shared_vertices; // on two loops (pinched): the first loop keeps it
+        continue;
       }
-    }
-    if (!ok)
-    {
-      ++b.n_broken_walks;
-      continue;
-    }
-    for (std::size_t i = 0; i < loop.size(); ++i)
-    {
       b.loop_of[loop[i]] = id;
       b.pos_in_loop[loop[i]] = static_cast<std::uint32_t>(i);
     }

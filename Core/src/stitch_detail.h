@@ -6,6 +6,7 @@
 #include "kcvt/stitching.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace kcvt::stitch_detail {
@@ -32,6 +33,7 @@ struct Boundaries
   //! region_a's piece, side 1 from region_b's piece.
   std::vector<std::vector<std::uint32_t>> arc_vertices;
   std::size_t n_broken_walks = 0;
+  std::size_t n_shared_vertices = 0;
 };
 
 //! One wedge of a junction, counter-clockwise order: region `label` between arc_cw and
@@ -50,9 +52,10 @@ struct JunctionWedges
 };
 
 // stitch_boundary.cpp
-//! Appends piece meshes (bow-ties split) to the assembly; returns the number of split vertices.
+//! Appends piece meshes (bow-ties split, each component consistently oriented like the
+//! majority of its faces) to the assembly; returns the number of split vertices.
 std::size_t append_piece(Assembly& out, const TriangleMesh& w, int label, bool split_bowties,
-  std::size_t& n_nonmanifold_edges);
+  std::size_t& n_nonmanifold_edges, std::size_t& n_reoriented);
 //! Boundary loops of the faces [0, n_faces) of the assembly.
 Boundaries boundary_loops(const Assembly& out);
 //! Labels every loop vertex by the nearest arc of its piece (CGAL AABB tree of segments),
@@ -64,12 +67,27 @@ std::vector<JunctionWedges> junction_wedges(const TriangleMesh& surface,
   const FaceAdjacency& adjacency, const std::vector<std::uint32_t>& labels,
   const SegmentBoundaries& sb);
 
+// stitch_relax.cpp
+//! Tangential Laplacian sweeps of the stitch faces' vertices, projected onto \p surface;
+//! a move is kept only if it raises the smallest angle of the vertex's fan.
+void relax_stitch_vertices(Assembly& out, const TriangleMesh& surface, int iterations);
+
 // stitch_zipper.cpp
+//! Min-cost polygon triangulation; with \p edge_exists, chords that already are edges (and
+//! triangles on repeated vertices) are forbidden; empty when nothing admissible remains.
+std::vector<Triangle> triangulate_polygon(const std::vector<Vec3>& points,
+  const std::vector<std::uint32_t>& polygon, double gamma,
+  const std::function<bool(std::uint32_t, std::uint32_t)>& edge_exists);
 double tri_cost(const Vec3& a, const Vec3& b, const Vec3& c, double gamma);
 //! Strip between chain a (forward in its loop) and chain b (already reversed, same
 //! direction): triangles appended to \p tris; returns the total cost.
 double zip_strip(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& a,
   const std::vector<std::uint32_t>& b, double gamma, ZipMethod method, std::vector<Triangle>* tris);
+//! Cyclic zipper between two boundary loops facing each other (both in their own loop
+//! order): start rungs near the point of minimal gap, each scored by its whole strip; the
+//! best strip's triangles are appended. Returns its cost.
+double cyclic_zip(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& loop_a,
+  const std::vector<std::uint32_t>& loop_b, const StitchParams& params, std::vector<Triangle>* tris);
 //! Cost of n_beta greedy steps from rung (x[0], y[0]) along chains x, y.
 double greedy_lookahead(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& x,
   const std::vector<std::uint32_t>& y, int n_beta, double gamma);

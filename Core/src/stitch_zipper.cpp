@@ -5,6 +5,7 @@
 #include "kcvt/metrics.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 
@@ -19,6 +20,15 @@ double stitch_triangle_cost(const Vec3& a, const Vec3& b, const Vec3& c, double 
 
 std::vector<Triangle> triangulate_polygon_min_cost(
   const std::vector<Vec3>& points, const std::vector<std::uint32_t>& polygon, double gamma)
+{
+  return stitch_detail::triangulate_polygon(points, polygon, gamma, {});
+}
+
+namespace stitch_detail {
+
+std::vector<Triangle> triangulate_polygon(const std::vector<Vec3>& points,
+  const std::vector<std::uint32_t>& polygon, double gamma,
+  const std::function<bool(std::uint32_t, std::uint32_t)>& edge_exists)
 {
   const std::size_t n = polygon.size();
   std::vector<Triangle> out;
@@ -42,10 +52,19 @@ std::vector<Triangle> triangulate_polygon_min_cost(
       const std::size_t j = i + len;
       double best = inf;
       std::uint32_t arg = static_cast<std::uint32_t>(i + 1);
-      for (std::size_t k = i + 1; k < j; ++k)
+      // A chord that already is an edge elsewhere (or joins two copies of one vertex)
+      // would make a non-manifold edge: forbidden when edge_exists is given.
+      const bool bad_ij = edge_exists && len + 1 < n
+        && (polygon[i] == polygon[j] || edge_exists(polygon[i], polygon[j]));
+      for (std::size_t k = i + 1; k < j && !bad_ij; ++k)
       {
+        const std::uint32_t pi = polygon[i], pk = polygon[k], pj = polygon[j];
+        if (edge_exists && (pi == pk || pk == pj))
+        {
+          continue;
+        }
         const double c = cost[i * n + k] + cost[k * n + j]
-          + stitch_triangle_cost(points[polygon[i]], points[polygon[k]], points[polygon[j]], gamma);
+          + stitch_triangle_cost(points[pi], points[pk], points[pj], gamma);
         if (c < best)
         {
           best = c;
@@ -55,6 +74,10 @@ std::vector<Triangle> triangulate_polygon_min_cost(
       cost[i * n + j] = best;
       split[i * n + j] = arg;
     }
+  }
+  if (!(cost[n - 1] < inf))
+  {
+    return out; // no admissible triangulation
   }
   std::vector<std::pair<std::size_t, std::size_t>> stack{ { 0, n - 1 } };
   while (!stack.empty())
@@ -72,8 +95,6 @@ std::vector<Triangle> triangulate_polygon_min_cost(
   }
   return out;
 }
-
-namespace stitch_detail {
 
 double tri_cost(const Vec3& a, const Vec3& b, const Vec3& c, double gamma)
 {
@@ -215,6 +236,73 @@ double greedy_lookahead(const std::vector<Vec3>& p, const std::vector<std::uint3
     }
   }
   return total;
+}
+
+double cyclic_zip(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& loop_a,
+  const std::vector<std::uint32_t>& loop_b, const StitchParams& params, std::vector<Triangle>* tris)
+{
+  if (loop_a.empty() || loop_b.empty())
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  const std::vector<std::uint32_t> rb(loop_b.rbegin(), loop_b.rend());
+  // Point of minimal gap, then start rungs near it, each scored by its whole zipper.
+  double dmin = std::numeric_limits<double>::infinity();
+  std::uint32_t astar = loop_a[0];
+  for (std::uint32_t a : loop_a)
+  {
+    for (std::uint32_t b : rb)
+    {
+      const double d = distance(p[a], p[b]);
+      if (d < dmin)
+      {
+        dmin = d;
+        astar = a;
+      }
+    }
+  }
+  auto nearest = [&](const std::vector<std::uint32_t>& c, const Vec3& x, int k) {
+    std::vector<std::pair<double, std::uint32_t>> d;
+    for (std::uint32_t v : c)
+    {
+      d.emplace_back(distance(p[v], x), v);
+    }
+    const std::size_t kk = std::min(d.size(), static_cast<std::size_t>(std::max(1, k)));
+    std::partial_sort(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(kk), d.end());
+    std::vector<std::uint32_t> r;
+    for (std::size_t i = 0; i < kk; ++i)
+    {
+      r.push_back(d[i].second);
+    }
+    return r;
+  };
+  auto rot = [](const std::vector<std::uint32_t>& l, std::uint32_t v0) {
+    const std::size_t i0 = static_cast<std::size_t>(std::find(l.begin(), l.end(), v0) - l.begin());
+    std::vector<std::uint32_t> r;
+    for (std::size_t k = 0; k <= l.size(); ++k)
+    {
+      r.push_back(l[(i0 + k) % l.size()]);
+    }
+    return r;
+  };
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<std::uint32_t> besta, bestb;
+  for (std::uint32_t a0 : nearest(loop_a, p[astar], params.n_first))
+  {
+    for (std::uint32_t b0 : nearest(rb, p[a0], params.n_alpha))
+    {
+      auto ra = rot(loop_a, a0), rbb = rot(rb, b0);
+      const double c = zip_strip(p, ra, rbb, params.gamma, params.zip, nullptr);
+      if (c < best)
+      {
+        best = c;
+        besta = std::move(ra);
+        bestb = std::move(rbb);
+      }
+    }
+  }
+  zip_strip(p, besta, bestb, params.gamma, params.zip, tris);
+  return best;
 }
 
 } // namespace stitch_detail

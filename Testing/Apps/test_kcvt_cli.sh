@@ -4,6 +4,7 @@
 set -u
 KCVT=$1
 WORK=$2
+DATA=$(cd "$(dirname "$0")/../Data" && pwd)
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
 failures=0
 passed=0
@@ -113,16 +114,36 @@ check "unknown command" run 2 "$KCVT" frobnicate
 check "unknown option" run 2 "$KCVT" eval --bogus octa.off octa.off
 check "bad number" run 2 "$KCVT" eval octa.off octa.off --threads many
 
+# The paper's case: a thin slab (1 x 1 x 0.05) with 300 samples. Uniform CVT breaks the
+# topology (cells straddle the two sheets); kappa-CVT separates the sheets and stays
+# homeomorphic.
+python3 "$DATA/make_slab.py" slab.off 0.05 0.025
+check "uniform CVT on the slab" run 0 "$KCVT" remesh slab.off -n 300 -o slab_uniform.off --method uniform --json
+check "uniform CVT breaks the slab's topology" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Homeomorphic"] == 0, d'
+check "kcvt on the slab" run 0 "$KCVT" remesh slab.off -n 300 -o slab_kcvt.off --json
+check "kcvt keeps the slab's topology" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Homeomorphic"] == 1 and d["errors"] == 0 and d["EulerCharacteristic"] == 2, d'
+
 # Remeshing and the size fields, on Debian's libcgal-demo elk (3290 triangles, genus 1).
 if tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz data/meshes/elk.off 2>/dev/null; then
   ELK=data/meshes/elk.off
   check "remesh help" run 0 "$KCVT" remesh --help
-  check "remesh uniform" run 0 "$KCVT" remesh "$ELK" -n 300 -o elk300.off --threads 2 --json
+  check "remesh uniform" run 0 "$KCVT" remesh "$ELK" -n 300 -o elk300.off --threads 2 --json --method uniform
   check "remesh wrote the file" test -s elk300.off
   check "remesh metrics are JSON with 300 vertices" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Vertices"] == 300 and d["NumberOfSeeds"] == 300 and d["H_mean"] > 0'
   check "remesh output reads back" run 0 "$KCVT" eval "$ELK" elk300.off
   check "remesh output has 300 vertices" grep -Eq "^Vertices +300$" out.txt
-  check "remesh is deterministic" bash -c "\"$KCVT\" remesh $ELK -n 300 -o again.off --threads 1 --quiet && cmp -s elk300.off again.off"
+  check "remesh is deterministic" bash -c "\"$KCVT\" remesh $ELK -n 300 -o again.off --threads 1 --quiet --method uniform && cmp -s elk300.off again.off"
+  check "remesh kcvt (the default)" run 0 "$KCVT" remesh "$ELK" -n 1000 -o elk_kcvt.vtp --json
+  check "kcvt reports its segments" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Method"] == 0 and d["NumberOfSegments"] >= 2, d'
+  check "kcvt output keeps SegmentId" grep -q 'Name="SegmentId"' elk_kcvt.vtp
+  check "kcvt is deterministic across threads" bash -c "\"$KCVT\" remesh $ELK -n 500 -o k1.off --threads 1 --quiet && \"$KCVT\" remesh $ELK -n 500 -o k2.off --threads 2 --quiet && cmp -s k1.off k2.off"
+  if [ -n "${DISPLAY:-}" ]; then
+    check "remesh --png" run 0 "$KCVT" remesh "$ELK" -n 500 -o k.off --png k.png --quiet
+    check "png written" bash -c 'head -c 8 k.png | od -c | grep -q "P   N   G"'
+  else
+    check "remesh --png without a display is a clear error" run 1 "$KCVT" remesh "$ELK" -n 500 -o k.off --png k.png
+    check "png error names xvfb-run" has "xvfb-run" err.txt
+  fi
   check "remesh lfs" run 0 "$KCVT" remesh "$ELK" -n 300 -o elk_lfs.vtp --method lfs --quiet
   check "remesh lfs wrote the file" test -s elk_lfs.vtp
   check "remesh needs -n" run 2 "$KCVT" remesh "$ELK" -o x.off

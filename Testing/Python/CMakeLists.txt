@@ -10,4 +10,5 @@ endfunction()
 
 kcvt_add_pvpython_test(PluginRemeshQuality test_plugin_remesh_quality.py "${KAPPACVT_PLUGIN_FILE}")
 kcvt_add_pvpython_test(ImportKappaCVT test_import_kappacvt.py)
-kcvt_add_pvpython_test(PluginPipeline test_plugin_pipeline.py "${KAPPACVT_PLUGIN_FILE}")
+kcvt_add_pvpython_test(PluginPipeline test_plugin_pipeline.py "${KAPPACVT_PLUGIN_FILE}"
+  "${CMAKE_SOURCE_DIR}/Testing/Data")

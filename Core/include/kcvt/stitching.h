@@ -88,9 +88,11 @@ struct StitchResult
   std::size_t n_connectors = 0;          //!< connector polygons built at junctions
   std::size_t n_strips = 0;              //!< open zippers along arcs
   std::size_t n_cyclic_strips = 0;       //!< zippers along closed arcs
-  std::size_t n_fallback_holes = 0;      //!< gaps filled by the fallback
+  std::size_t n_fallback_holes = 0;      //!< gaps filled by the fallback polygon fill
+  std::size_t n_fallback_zips = 0;       //!< pairs of leftover loops zipped cyclically by the fallback
   std::size_t n_bowties_split = 0;       //!< W vertices duplicated
   std::size_t n_nonmanifold_piece_edges = 0; //!< W edges with > 2 faces (left as they are)
+  std::size_t n_reoriented_piece_faces = 0;  //!< W faces flipped to orient their component consistently
   std::size_t n_empty_pieces = 0;        //!< labels of S with no remeshed triangle
   std::size_t n_unmatched_chains = 0;    //!< boundary chains with no partner (left to the fallback)
   std::size_t n_inconsistent_loops = 0;  //!< W loops whose connector order contradicts the arcs

@@ -1,0 +1,785 @@
+// Stitcher, part 3: the driver. Degenerate pieces, connectors at junctions, chains along
+// arcs, strips and cyclic zippers, fallback fill, relaxation and validation (DESIGN §8).
+#include "stitch_detail.h"
+
+#include "kcvt/errors.h"
+#include "kcvt/metrics.h"
+#include "kcvt/piecewise_cvt.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <string>
+#include <unordered_set>
+
+namespace kcvt {
+
+namespace {
+
+using namespace stitch_detail;
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::uint64_t ukey(std::uint32_t u, std::uint32_t v)
+{
+  return (static_cast<std::uint64_t>(std::min(u, v)) << 32) | std::max(u, v);
+}
+
+//! The k entries of \p cands nearest to \p x (stable by distance, then id).
+std::vector<std::uint32_t> nearest(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& cands,
+  const Vec3& x, std::size_t k)
+{
+  std::vector<std::pair<double, std::uint32_t>> d;
+  d.reserve(cands.size());
+  for (std::uint32_t v : cands)
+  {
+    d.emplace_back(distance(p[v], x), v);
+  }
+  k = std::min(k, d.size());
+  std::partial_sort(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(k), d.end());
+  std::vector<std::uint32_t> r;
+  for (std::size_t i = 0; i < k; ++i)
+  {
+    r.push_back(d[i].second);
+  }
+  return r;
+}
+
+//! Up to \p len vertices of v's loop starting at v, forward or backward.
+std::vector<std::uint32_t> walk(const Boundaries& b, std::uint32_t v, std::size_t len, bool forward)
+{
+  const auto& loop = b.loops[b.loop_of[v]];
+  const std::size_t n = loop.size();
+  std::size_t i = b.pos_in_loop[v];
+  std::vector<std::uint32_t> r;
+  for (std::size_t k = 0; k < std::min(len, n); ++k)
+  {
+    r.push_back(loop[i]);
+    i = forward ? (i + 1) % n : (i + n - 1) % n;
+  }
+  return r;
+}
+
+struct Mark
+{
+  std::uint32_t pos = 0, arc_in = kNone, arc_out = kNone;
+};
+
+//! Merges labels of empty/degenerate pieces into the neighbour with the longest shared
+//! boundary; returns the new per-face labels.
+std::vector<std::uint32_t> merge_degenerate(const TriangleMesh& s, const FaceAdjacency& adj,
+  std::vector<std::uint32_t> labels, std::vector<std::uint8_t> degenerate)
+{
+  for (int round = 0; round < 64; ++round)
+  {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, double> shared;
+    for (std::size_t f = 0; f < s.n_faces(); ++f)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::uint32_t g = adj.adjacent[3 * f + k];
+        if (g != kNone && labels[g] != labels[f])
+        {
+          shared[{ labels[f], labels[g] }] += distance(s.corner(f, k), s.corner(f, (k + 1) % 3));
+        }
+      }
+    }
+    std::vector<std::uint32_t> target(degenerate.size(), kNone);
+    std::vector<double> best(degenerate.size(), -1);
+    for (const auto& [pr, len] : shared)
+    {
+      if (degenerate[pr.first] && !degenerate[pr.second] && len > best[pr.first])
+      {
+        best[pr.first] = len;
+        target[pr.first] = pr.second;
+      }
+    }
+    bool changed = false, left = false;
+    for (auto& l : labels)
+    {
+      if (degenerate[l])
+      {
+        if (target[l] != kNone)
+        {
+          l = target[l];
+          changed = true;
+        }
+        else
+        {
+          left = true;
+        }
+      }
+    }
+    if (!left || !changed)
+    {
+      break;
+    }
+  }
+  return labels;
+}
+
+} // namespace
+
+StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& face_label,
+  const std::vector<PieceInput>& pieces, const StitchParams& params)
+{
+  const auto t_start = Clock::now();
+  require_valid_input(surface, "stitch_pieces: surface");
+  if (face_label.size() != surface.n_faces())
+  {
+    throw InvalidInput("stitch_pieces: face_label.size() != number of faces of the surface");
+  }
+  int n_labels = 0;
+  for (int l : face_label)
+  {
+    if (l < 0)
+    {
+      throw InvalidInput("stitch_pieces: negative face label");
+    }
+    n_labels = std::max(n_labels, l + 1);
+  }
+  std::vector<int> piece_of_label(n_labels, -1);
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+  {
+    const int l = pieces[i].label;
+    if (l < 0 || l >= n_labels || piece_of_label[l] >= 0)
+    {
+      throw InvalidInput("stitch_pieces: piece label out of range or repeated: " + std::to_string(l));
+    }
+    piece_of_label[l] = static_cast<int>(i);
+    for (const Vec3& p : pieces[i].mesh.points)
+    {
+      if (!is_finite(p))
+      {
+        throw InvalidInput("stitch_pieces: non-finite point in piece " + std::to_string(l));
+      }
+    }
+    for (const Triangle& t : pieces[i].mesh.triangles)
+    {
+      for (auto c : t)
+      {
+        if (c >= pieces[i].mesh.n_vertices())
+        {
+          throw InvalidInput("stitch_pieces: index out of range in piece " + std::to_string(l));
+        }
+      }
+    }
+  }
+  const StitchParams& P = params;
+  StitchResult R;
+  report_progress(P.progress, 0.0, "stitch: boundaries");
+
+  // Degenerate pieces (no piece, or a remesh covering < 25% of M_i's area) are dropped and
+  // their region merged into a neighbour: the neighbours' strips then bridge the gap.
+  const FaceAdjacency adj = compute_face_adjacency(surface);
+  std::vector<double> area_m(n_labels, 0), area_w(n_labels, 0);
+  for (std::size_t f = 0; f < surface.n_faces(); ++f)
+  {
+    area_m[face_label[f]] += face_area(surface, f);
+  }
+  std::vector<std::uint8_t> degenerate(n_labels, 0);
+  for (int l = 0; l < n_labels; ++l)
+  {
+    if (area_m[l] <= 0)
+    {
+      continue;
+    }
+    if (piece_of_label[l] >= 0)
+    {
+      area_w[l] = surface_area(pieces[piece_of_label[l]].mesh);
+    }
+    if (area_w[l] < 0.25 * area_m[l])
+    {
+      degenerate[l] = 1;
+      ++R.n_empty_pieces;
+      R.validation.messages.push_back("piece " + std::to_string(l) + " degenerate (remesh area "
+        + std::to_string(area_w[l]) + " of " + std::to_string(area_m[l]) + "), merged into a neighbour");
+    }
+  }
+  std::vector<std::uint32_t> labels(face_label.begin(), face_label.end());
+  if (R.n_empty_pieces > 0)
+  {
+    labels = merge_degenerate(surface, adj, labels, degenerate);
+  }
+  const SegmentBoundaries sb = compute_segment_boundaries(surface, adj, labels);
+
+  Assembly A;
+  for (int l = 0; l < n_labels; ++l)
+  {
+    if (piece_of_label[l] >= 0 && !degenerate[l])
+    {
+      R.n_bowties_split += append_piece(A, pieces[piece_of_label[l]].mesh, l, P.split_bowties,
+        R.n_nonmanifold_piece_edges, R.n_reoriented_piece_faces);
+    }
+  }
+  Boundaries B = boundary_loops(A);
+  label_boundary(B, A, surface, sb);
+  const std::vector<JunctionWedges> jws = junction_wedges(surface, adj, labels, sb);
+  R.seconds_boundary = since(t_start);
+
+  // Connectors.
+  const auto t_conn = Clock::now();
+  report_progress(P.progress, 0.2, "stitch: connectors");
+  std::set<std::uint64_t> border_edges;
+  std::vector<std::vector<Mark>> marks(B.loops.size());
+  auto side_of = [&](std::uint32_t arc, int label) { return sb.arcs[arc].region_a == label ? 0 : 1; };
+  auto is_real = [&](std::uint32_t arc) { return arc != kNone && sb.arcs[arc].region_b != kOutside; };
+  std::vector<std::vector<std::uint32_t>> loop_arcs(B.loops.size());
+  for (std::size_t li = 0; li < B.loops.size(); ++li)
+  {
+    for (std::uint32_t v : B.loops[li])
+    {
+      loop_arcs[li].push_back(B.arc_of[v]);
+    }
+    std::sort(loop_arcs[li].begin(), loop_arcs[li].end());
+    loop_arcs[li].erase(std::unique(loop_arcs[li].begin(), loop_arcs[li].end()), loop_arcs[li].end());
+  }
+  auto loop_has_arc = [&](std::uint32_t li, std::uint32_t arc) {
+    return std::binary_search(loop_arcs[li].begin(), loop_arcs[li].end(), arc);
+  };
+  for (std::size_t ji = 0; ji < jws.size(); ++ji)
+  {
+    std::vector<Wedge> ws;
+    std::vector<std::vector<std::uint32_t>> cands;
+    for (const Wedge& w : jws[ji].wedges)
+    {
+      std::vector<std::uint32_t> c;
+      for (std::uint32_t arc : { w.arc_cw, w.arc_ccw })
+      {
+        if (arc == kNone)
+        {
+          continue;
+        }
+        const auto& av = B.arc_vertices[2 * arc + side_of(arc, w.label)];
+        for (std::uint32_t v : av)
+        {
+          if (A.vertex_piece[v] == w.label)
+          {
+            c.push_back(v);
+          }
+        }
+      }
+      std::sort(c.begin(), c.end());
+      c.erase(std::unique(c.begin(), c.end()), c.end());
+      // Prefer loops that run along both arcs of the wedge (the loop turning around J):
+      // a tiny spurious loop near J would cut the main loop inconsistently.
+      if (w.arc_cw != kNone && w.arc_ccw != kNone && w.arc_cw != w.arc_ccw)
+      {
+        std::vector<std::uint32_t> both;
+        for (std::uint32_t v : c)
+        {
+          if (loop_has_arc(B.loop_of[v], w.arc_cw) && loop_has_arc(B.loop_of[v], w.arc_ccw))
+          {
+            both.push_back(v);
+          }
+        }
+        if (!both.empty())
+        {
+          c = std::move(both);
+        }
+      }
+      if (!c.empty())
+      {
+        ws.push_back(w);
+        cands.push_back(std::move(c));
+      }
+    }
+    const std::size_t n = ws.size();
+    if (n < 2 || (n == 2 && !jws[ji].on_border))
+    {
+      continue;
+    }
+    const bool border = jws[ji].on_border;
+    const Vec3 J = sb.junctions[ji].position;
+    std::size_t n_alpha = static_cast<std::size_t>(std::max(1, P.n_alpha));
+    while (n > 2 && std::pow(static_cast<double>(n_alpha), static_cast<double>(n - 1)) * P.n_first > 4096 && n_alpha > 1)
+    {
+      --n_alpha;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    std::vector<std::uint32_t> best_poly;
+    for (std::uint32_t p0 : nearest(A.points, cands[0], J, static_cast<std::size_t>(std::max(1, P.n_first))))
+    {
+      std::vector<std::vector<std::uint32_t>> near(n);
+      near[0] = { p0 };
+      for (std::size_t k = 1; k < n; ++k)
+      {
+        near[k] = nearest(A.points, cands[k], A.points[p0], n_alpha);
+      }
+      std::vector<std::size_t> idx(n, 0);
+      while (true)
+      {
+        std::vector<std::uint32_t> poly(n);
+        for (std::size_t k = 0; k < n; ++k)
+        {
+          poly[k] = near[k][idx[k]];
+        }
+        std::vector<std::uint32_t> sorted = poly;
+        std::sort(sorted.begin(), sorted.end());
+        if (std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end())
+        {
+          double c = 0;
+          for (const Triangle& t : triangulate_polygon_min_cost(A.points, poly, P.gamma))
+          {
+            c += tri_cost(A.points[t[0]], A.points[t[1]], A.points[t[2]], P.gamma);
+          }
+          const std::size_t n_pairs = border ? n - 1 : n;
+          for (std::size_t k = 0; k < n_pairs && c < best; ++k)
+          {
+            const std::size_t k1 = (k + 1) % n;
+            if (ws[k].arc_ccw != ws[k1].arc_cw || !is_real(ws[k].arc_ccw))
+            {
+              continue;
+            }
+            const std::size_t len = static_cast<std::size_t>(P.n_beta) + 1;
+            c += greedy_lookahead(A.points, walk(B, poly[k], len, false), walk(B, poly[k1], len, true),
+              P.n_beta, P.gamma);
+          }
+          if (c < best)
+          {
+            best = c;
+            best_poly = poly;
+          }
+        }
+        std::size_t k = 1;
+        while (k < n && ++idx[k] == near[k].size())
+        {
+          idx[k] = 0;
+          ++k;
+        }
+        if (k >= n)
+        {
+          break;
+        }
+      }
+    }
+    if (best_poly.empty())
+    {
+      continue;
+    }
+    ++R.n_connectors;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const std::uint32_t v = best_poly[k];
+      marks[B.loop_of[v]].push_back({ B.pos_in_loop[v], ws[k].arc_ccw, ws[k].arc_cw });
+    }
+    for (const Triangle& t : triangulate_polygon_min_cost(A.points, best_poly, P.gamma))
+    {
+      A.triangles.push_back(t);
+      A.face_label.push_back(ws[0].label);
+      A.face_kind.push_back(StitchFaceKind::Connector);
+    }
+    if (border)
+    {
+      border_edges.insert(ukey(best_poly[n - 1], best_poly[0]));
+    }
+  }
+  R.seconds_connectors = since(t_conn);
+
+  // Chains: each loop cut at its connector vertices.
+  const auto t_zip = Clock::now();
+  report_progress(P.progress, 0.4, "stitch: zippers");
+  std::vector<std::string>& V0 = R.validation.messages;
+  std::vector<std::vector<std::vector<std::uint32_t>>> chains(2 * sb.arcs.size()), cyclic(2 * sb.arcs.size());
+  auto mark_border = [&](const std::vector<std::uint32_t>& ch, bool closed) {
+    for (std::size_t i = 0; i + 1 < ch.size(); ++i)
+    {
+      border_edges.insert(ukey(ch[i], ch[i + 1]));
+    }
+    if (closed && ch.size() > 1)
+    {
+      border_edges.insert(ukey(ch.back(), ch.front()));
+    }
+  };
+  for (std::size_t li = 0; li < B.loops.size(); ++li)
+  {
+    const auto& loop = B.loops[li];
+    const int label = B.loop_piece[li];
+    const std::size_t n = loop.size();
+    auto& mk = marks[li];
+    if (mk.empty())
+    {
+      std::map<std::uint32_t, std::size_t> votes;
+      for (std::uint32_t v : loop)
+      {
+        ++votes[B.arc_of[v]];
+      }
+      std::uint32_t arc = kNone;
+      std::size_t most = 0;
+      for (const auto& [a, c] : votes)
+      {
+        if (c > most)
+        {
+          most = c;
+          arc = a;
+        }
+      }
+      if (arc == kNone)
+      {
+        ++R.n_unmatched_chains;
+      }
+      else if (!is_real(arc))
+      {
+        mark_border(loop, true);
+      }
+      else if (sb.arcs[arc].closed)
+      {
+        cyclic[2 * arc + side_of(arc, label)].push_back(loop);
+      }
+      else
+      {
+        ++R.n_unmatched_chains;
+        V0.push_back("piece " + std::to_string(label) + ": loop of " + std::to_string(n)
+          + " vertices along arc " + std::to_string(arc) + " (" + std::to_string(sb.arcs[arc].region_a) + "|"
+          + std::to_string(sb.arcs[arc].region_b) + ") has no connector");
+      }
+      continue;
+    }
+    std::sort(mk.begin(), mk.end(), [](const Mark& a, const Mark& b) { return a.pos < b.pos; });
+    for (std::size_t i = 0; i + 1 < mk.size(); ++i)
+    {
+      // Same vertex at two junctions: order them so that the empty chain between them is
+      // consistent.
+      if (mk[i].pos == mk[i + 1].pos && mk[i].arc_out != mk[i + 1].arc_in && mk[i + 1].arc_out == mk[i].arc_in)
+      {
+        std::swap(mk[i], mk[i + 1]);
+      }
+    }
+    bool consistent = true;
+    for (std::size_t i = 0; i < mk.size(); ++i)
+    {
+      const Mark& a = mk[i];
+      const Mark& b = mk[(i + 1) % mk.size()];
+      std::vector<std::uint32_t> ch;
+      std::size_t len = (b.pos + n - a.pos) % n;
+      if (mk.size() == 1)
+      {
+        len = n;
+      }
+      for (std::size_t k = 0; k <= len; ++k)
+      {
+        ch.push_back(loop[(a.pos + k) % n]);
+      }
+      if (a.arc_out != b.arc_in || a.arc_out == kNone)
+      {
+        if (consistent)
+        {
+          V0.push_back("piece " + std::to_string(label) + ": loop of " + std::to_string(n)
+            + " vertices, connector order contradicts the arcs (" + std::to_string(a.arc_out) + " then "
+            + std::to_string(b.arc_in) + ")");
+        }
+        consistent = false;
+        continue;
+      }
+      if (!is_real(a.arc_out))
+      {
+        mark_border(ch, false);
+      }
+      else
+      {
+        chains[2 * a.arc_out + side_of(a.arc_out, label)].push_back(std::move(ch));
+      }
+    }
+    if (!consistent)
+    {
+      ++R.n_inconsistent_loops;
+    }
+  }
+  for (std::size_t ai = 0; ai < sb.arcs.size(); ++ai)
+  {
+    if (!is_real(static_cast<std::uint32_t>(ai)))
+    {
+      continue;
+    }
+    const int la = sb.arcs[ai].region_a, lb = sb.arcs[ai].region_b;
+    std::vector<Triangle> tris;
+    if (sb.arcs[ai].closed)
+    {
+      const auto &ca = cyclic[2 * ai], &cb = cyclic[2 * ai + 1];
+      if (ca.size() != 1 || cb.size() != 1)
+      {
+        R.n_unmatched_chains += ca.size() + cb.size();
+        V0.push_back("closed arc " + std::to_string(ai) + " (" + std::to_string(la) + "|" + std::to_string(lb)
+          + "): " + std::to_string(ca.size()) + " / " + std::to_string(cb.size()) + " loops");
+        continue;
+      }
+      cyclic_zip(A.points, ca[0], cb[0], P, &tris);
+      ++R.n_cyclic_strips;
+    }
+    else
+    {
+      const auto &ca = chains[2 * ai], &cb = chains[2 * ai + 1];
+      if (ca.size() != 1 || cb.size() != 1)
+      {
+        R.n_unmatched_chains += ca.size() + cb.size();
+        V0.push_back("arc " + std::to_string(ai) + " (" + std::to_string(la) + "|" + std::to_string(lb)
+          + "): " + std::to_string(ca.size()) + " / " + std::to_string(cb.size()) + " chains");
+        continue;
+      }
+      std::vector<std::uint32_t> rb(cb[0].rbegin(), cb[0].rend());
+      zip_strip(A.points, ca[0], rb, P.gamma, P.zip, &tris);
+      ++R.n_strips;
+    }
+    for (const Triangle& t : tris)
+    {
+      A.triangles.push_back(t);
+      A.face_label.push_back(A.vertex_piece[t[2]] == la ? lb : la);
+      A.face_kind.push_back(StitchFaceKind::Strip);
+    }
+  }
+  R.seconds_zip = since(t_zip);
+
+  // Fallback: fill every remaining gap that is not on the border of S.
+  const auto t_fill = Clock::now();
+  if (P.fill_remaining_holes)
+  {
+    report_progress(P.progress, 0.6, "stitch: fallback fill");
+    const Boundaries rest = boundary_loops(A);
+    std::unordered_set<std::uint64_t> edges;
+    for (const Triangle& t : A.triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        edges.insert(ukey(t[k], t[(k + 1) % 3]));
+      }
+    }
+    auto exists = [&](std::uint32_t u, std::uint32_t v) { return edges.count(ukey(u, v)) > 0; };
+    std::vector<std::size_t> gaps;
+    for (std::size_t li = 0; li < rest.loops.size(); ++li)
+    {
+      const auto& loop = rest.loops[li];
+      bool on_border = false;
+      for (std::size_t i = 0; i < loop.size() && !on_border; ++i)
+      {
+        on_border = border_edges.count(ukey(loop[i], loop[(i + 1) % loop.size()])) > 0;
+      }
+      if (!on_border)
+      {
+        gaps.push_back(li);
+      }
+    }
+    // Two leftover loops facing each other across a gap of about one edge (a closed arc
+    // whose loops did not match one to one): zip them cyclically, then fill the rest.
+    std::vector<std::uint8_t> done(rest.loops.size(), 0);
+    if (gaps.size() >= 2 && gaps.size() <= 200)
+    {
+      const std::size_t g = gaps.size();
+      auto mean_edge = [&](const std::vector<std::uint32_t>& l) {
+        double s = 0;
+        for (std::size_t i = 0; i < l.size(); ++i)
+        {
+          s += distance(A.points[l[i]], A.points[l[(i + 1) % l.size()]]);
+        }
+        return s / static_cast<double>(l.size());
+      };
+      auto one_way = [&](const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+        double s = 0;
+        for (std::uint32_t u : a)
+        {
+          double d = std::numeric_limits<double>::infinity();
+          for (std::uint32_t v : b)
+          {
+            d = std::min(d, distance(A.points[u], A.points[v]));
+          }
+          s += d;
+        }
+        return s / static_cast<double>(a.size());
+      };
+      std::vector<double> gap(g * g, std::numeric_limits<double>::infinity());
+      for (std::size_t i = 0; i < g; ++i)
+      {
+        for (std::size_t j = i + 1; j < g; ++j)
+        {
+          const auto &a = rest.loops[gaps[i]], &b = rest.loops[gaps[j]];
+          if (a.size() < 3 || b.size() < 3)
+          {
+            continue;
+          }
+          const double d = std::max(one_way(a, b), one_way(b, a));
+          if (d < 1.5 * std::max(mean_edge(a), mean_edge(b)))
+          {
+            gap[i * g + j] = gap[j * g + i] = d;
+          }
+        }
+      }
+      for (std::size_t i = 0; i < g; ++i)
+      {
+        const std::size_t j = static_cast<std::size_t>(
+          std::min_element(gap.begin() + static_cast<std::ptrdiff_t>(i * g), gap.begin() + static_cast<std::ptrdiff_t>((i + 1) * g))
+          - (gap.begin() + static_cast<std::ptrdiff_t>(i * g)));
+        if (j <= i || !(gap[i * g + j] < std::numeric_limits<double>::infinity()) || done[gaps[i]] || done[gaps[j]])
+        {
+          continue;
+        }
+        const std::size_t jj = static_cast<std::size_t>(
+          std::min_element(gap.begin() + static_cast<std::ptrdiff_t>(j * g), gap.begin() + static_cast<std::ptrdiff_t>((j + 1) * g))
+          - (gap.begin() + static_cast<std::ptrdiff_t>(j * g)));
+        if (jj != i)
+        {
+          continue; // not mutual nearest
+        }
+        std::vector<Triangle> tris;
+        cyclic_zip(A.points, rest.loops[gaps[i]], rest.loops[gaps[j]], P, &tris);
+        for (const Triangle& t : tris)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            edges.insert(ukey(t[k], t[(k + 1) % 3]));
+          }
+          A.triangles.push_back(t);
+          A.face_label.push_back(A.vertex_piece[t[0]]);
+          A.face_kind.push_back(StitchFaceKind::Fallback);
+        }
+        done[gaps[i]] = done[gaps[j]] = 1;
+        ++R.n_fallback_zips;
+      }
+    }
+    for (std::size_t li : gaps)
+    {
+      const auto& loop = rest.loops[li];
+      if (done[li])
+      {
+        continue;
+      }
+      if (loop.size() > 600)
+      {
+        R.validation.messages.push_back("gap of " + std::to_string(loop.size()) + " edges too large to fill");
+        continue;
+      }
+      std::vector<std::uint32_t> rev(loop.rbegin(), loop.rend());
+      const std::vector<Triangle> fill = triangulate_polygon(A.points, rev, P.gamma, exists);
+      if (fill.empty())
+      {
+        R.validation.messages.push_back("gap of " + std::to_string(loop.size()) + " edges has no admissible fill");
+        continue;
+      }
+      for (const Triangle& t : fill)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          edges.insert(ukey(t[k], t[(k + 1) % 3]));
+        }
+        A.triangles.push_back(t);
+        A.face_label.push_back(A.vertex_piece[t[0]]);
+        A.face_kind.push_back(StitchFaceKind::Fallback);
+      }
+      ++R.n_fallback_holes;
+    }
+  }
+  R.seconds_fill = since(t_fill);
+
+  auto stitch_quality = [&](double& q, double& th) {
+    q = 1;
+    th = 60;
+    for (std::size_t f = 0; f < A.triangles.size(); ++f)
+    {
+      if (A.face_kind[f] != StitchFaceKind::Piece)
+      {
+        const Triangle& t = A.triangles[f];
+        q = std::min(q, triangle_quality(A.points[t[0]], A.points[t[1]], A.points[t[2]]));
+        th = std::min(th, triangle_min_angle_deg(A.points[t[0]], A.points[t[1]], A.points[t[2]]));
+      }
+    }
+  };
+  stitch_quality(R.stitch_q_min_before_relax, R.stitch_theta_min_before_relax_deg);
+  const auto t_relax = Clock::now();
+  if (P.relax_iterations > 0)
+  {
+    report_progress(P.progress, 0.8, "stitch: relaxation");
+    relax_stitch_vertices(A, surface, P.relax_iterations);
+  }
+  R.seconds_relax = since(t_relax);
+  stitch_quality(R.stitch_q_min, R.stitch_theta_min_deg);
+
+  // Validation.
+  const auto t_val = Clock::now();
+  R.mesh.points = std::move(A.points);
+  R.mesh.triangles = std::move(A.triangles);
+  R.face_label = std::move(A.face_label);
+  R.face_kind = std::move(A.face_kind);
+  R.vertex_piece = std::move(A.vertex_piece);
+  StitchValidation& V = R.validation;
+  V.topology = analyse_topology(R.mesh);
+  V.surface_topology = analyse_topology(surface);
+  V.homeomorphic = homeomorphic(V.topology, V.surface_topology);
+  V.euler_characteristic = V.topology.euler_characteristic;
+  V.surface_euler_characteristic = V.surface_topology.euler_characteristic;
+  {
+    std::vector<std::uint64_t> e;
+    for (const Triangle& t : R.mesh.triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        e.push_back(ukey(t[k], t[(k + 1) % 3]));
+      }
+    }
+    std::sort(e.begin(), e.end());
+    V.edge_valence.assign(5, 0);
+    for (std::size_t i = 0; i < e.size();)
+    {
+      std::size_t j = i;
+      while (j < e.size() && e[j] == e[i])
+      {
+        ++j;
+      }
+      ++V.edge_valence[std::min<std::size_t>(j - i, 4)];
+      i = j;
+    }
+  }
+  if (V.topology.n_boundary_loops > V.surface_topology.n_boundary_loops)
+  {
+    R.n_open_holes = V.topology.n_boundary_loops - V.surface_topology.n_boundary_loops;
+  }
+  auto msg = [&](bool bad, const std::string& s) {
+    if (bad)
+    {
+      V.messages.push_back(s);
+    }
+  };
+  msg(V.topology.n_nonmanifold_edges > 0, std::to_string(V.topology.n_nonmanifold_edges) + " non-manifold edges");
+  msg(V.topology.n_nonmanifold_vertices > 0, std::to_string(V.topology.n_nonmanifold_vertices) + " non-manifold vertices");
+  msg(!V.topology.consistently_oriented, "not consistently oriented");
+  msg(R.n_open_holes > 0, std::to_string(R.n_open_holes) + " gaps left open");
+  msg(V.topology.n_components != V.surface_topology.n_components,
+    std::to_string(V.topology.n_components) + " components, S has " + std::to_string(V.surface_topology.n_components));
+  msg(V.euler_characteristic != V.surface_euler_characteristic,
+    "Euler characteristic " + std::to_string(V.euler_characteristic) + ", S has " + std::to_string(V.surface_euler_characteristic));
+  msg(R.n_unmatched_chains > 0, std::to_string(R.n_unmatched_chains) + " unmatched boundary chains");
+  msg(R.n_inconsistent_loops > 0, std::to_string(R.n_inconsistent_loops) + " loops with inconsistent connectors");
+  msg(R.n_nonmanifold_piece_edges > 0, std::to_string(R.n_nonmanifold_piece_edges) + " non-manifold edges in the pieces");
+  msg(R.n_reoriented_piece_faces > 0, std::to_string(R.n_reoriented_piece_faces) + " piece faces reoriented");
+  msg(B.n_broken_walks > 0, std::to_string(B.n_broken_walks) + " broken boundary walks in the pieces");
+  R.seconds_validation = since(t_val);
+  R.seconds = since(t_start);
+  report_progress(P.progress, 1.0, "stitch: done");
+  return R;
+}
+
+StitchResult stitch_pieces(const TriangleMesh& surface, const PiecewiseCVTResult& remeshed,
+  const StitchParams& params)
+{
+  std::vector<int> label(surface.n_faces(), -1);
+  std::vector<PieceInput> pieces;
+  for (const PieceResult& p : remeshed.pieces)
+  {
+    for (std::uint32_t f : p.piece.face_to_parent)
+    {
+      if (f >= label.size())
+      {
+        throw InvalidInput("stitch_pieces: piece face index out of range");
+      }
+      label[f] = p.label;
+    }
+    pieces.push_back({ p.label, p.cvt.mesh });
+  }
+  return stitch_pieces(surface, label, pieces, params);
+}
+
+} // namespace kcvt

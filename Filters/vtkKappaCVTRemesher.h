@@ -1,0 +1,143 @@
+/**
+ * @class   vtkKappaCVTRemesher
+ * @brief   The whole κCVT pipeline in one filter: a remesh into NumberOfSamples vertices that
+ *          stays homeomorphic to the input where flat sheets pass close to each other.
+ *
+ * Method KappaCVT (the default) runs vtkLFSEstimate → vtkJetFittingCurvature →
+ * vtkCurvatureDominantSegmentation → vtkRestrictedCVT (per segment, ρ = √κ measured on the
+ * whole surface) → vtkSegmentStitcher → vtkRemeshQuality. The baselines of the paper's
+ * Table 1 are there too: UniformCVT (ρ = 1) and LFSCVT (ρ = 1/lfs²), one restricted CVT of
+ * the whole surface with no segmentation.
+ *
+ * The output carries the cell arrays `SegmentId`, `StitchFace` (κCVT), `Quality`,
+ * `MinAngle` and `NonManifold`, and field data with the metrics of vtkRemeshQuality against
+ * the input (when ComputeQuality is on), the stage filters' own field data, and the wall
+ * time of each stage: `LFSSeconds`, `CurvatureSeconds`, `SegmentationSeconds`,
+ * `CVTSeconds`, `StitchSeconds`, `QualitySeconds`, `PipelineSeconds`. Progress runs across
+ * the stages with the stage's name as progress text; aborting stops the running stage.
+ */
+#ifndef vtkKappaCVTRemesher_h
+#define vtkKappaCVTRemesher_h
+
+#include "KappaCVTFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class KAPPACVTFILTERS_EXPORT vtkKappaCVTRemesher : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkKappaCVTRemesher* New();
+  vtkTypeMacro(vtkKappaCVTRemesher, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Methods
+  {
+    KappaCVT = 0,   ///< segmentation + per-segment CVT with ρ = √κ + stitching
+    UniformCVT = 1, ///< one CVT with ρ = 1
+    LFSCVT = 2      ///< one CVT with ρ = 1/lfs²
+  };
+
+  ///@{
+  /// The method. Default KappaCVT.
+  vtkSetClampMacro(Method, int, KappaCVT, LFSCVT);
+  vtkGetMacro(Method, int);
+  void SetMethodToKappaCVT() { this->SetMethod(KappaCVT); }
+  void SetMethodToUniformCVT() { this->SetMethod(UniformCVT); }
+  void SetMethodToLFSCVT() { this->SetMethod(LFSCVT); }
+  ///@}
+
+  ///@{
+  /// Number of seeds, i.e. output vertices (stitching may split a few). Default 2000.
+  vtkSetMacro(NumberOfSamples, int);
+  vtkGetMacro(NumberOfSamples, int);
+  ///@}
+
+  ///@{
+  /// CVT schedule (see vtkRestrictedCVT). Defaults 5 and 30.
+  vtkSetClampMacro(LloydIterations, int, 0, 10000);
+  vtkGetMacro(LloydIterations, int);
+  vtkSetClampMacro(LBFGSIterations, int, 0, 10000);
+  vtkGetMacro(LBFGSIterations, int);
+  ///@}
+
+  ///@{
+  /// Project the output vertices onto the input surface. Default on.
+  vtkSetMacro(ProjectToSurface, bool);
+  vtkGetMacro(ProjectToSurface, bool);
+  vtkBooleanMacro(ProjectToSurface, bool);
+  ///@}
+
+  ///@{
+  /// Densify coarse triangles before computing lfs (vtkLFSEstimate::AddSurfaceSamples).
+  /// Default off.
+  vtkSetMacro(AddSurfaceSamples, bool);
+  vtkGetMacro(AddSurfaceSamples, bool);
+  vtkBooleanMacro(AddSurfaceSamples, bool);
+  ///@}
+
+  ///@{
+  /// κCVT segmentation: α and the radius cap (see vtkCurvatureDominantSegmentation).
+  /// Defaults 1.1 and on.
+  vtkSetClampMacro(RadiusFactor, double, 0.01, 100.0);
+  vtkGetMacro(RadiusFactor, double);
+  vtkSetMacro(CapRadius, bool);
+  vtkGetMacro(CapRadius, bool);
+  vtkBooleanMacro(CapRadius, bool);
+  ///@}
+
+  ///@{
+  /// κCVT: seeds per segment ∝ ∫ρ (0, the paper) or ∫√ρ (1). Default 0.
+  vtkSetClampMacro(SeedAllocation, int, 0, 1);
+  vtkGetMacro(SeedAllocation, int);
+  ///@}
+
+  ///@{
+  /// κCVT: relaxation sweeps over the stitches (0 = the paper's stitches). Default 3.
+  vtkSetClampMacro(StitchRelaxIterations, int, 0, 1000);
+  vtkGetMacro(StitchRelaxIterations, int);
+  ///@}
+
+  ///@{
+  /// Measure the result against the input (vtkRemeshQuality). Default on.
+  vtkSetMacro(ComputeQuality, bool);
+  vtkGetMacro(ComputeQuality, bool);
+  vtkBooleanMacro(ComputeQuality, bool);
+  ///@}
+
+  ///@{
+  /// Seed of the initial sampling. Default 1.
+  vtkSetMacro(RandomSeed, int);
+  vtkGetMacro(RandomSeed, int);
+  ///@}
+
+  ///@{
+  /// Threads (0 = all cores). The output does not depend on it. Default 0.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+protected:
+  vtkKappaCVTRemesher() = default;
+  ~vtkKappaCVTRemesher() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Method = KappaCVT;
+  int NumberOfSamples = 2000;
+  int LloydIterations = 5;
+  int LBFGSIterations = 30;
+  bool ProjectToSurface = true;
+  bool AddSurfaceSamples = false;
+  double RadiusFactor = 1.1;
+  bool CapRadius = true;
+  int SeedAllocation = 0;
+  int StitchRelaxIterations = 3;
+  bool ComputeQuality = true;
+  int RandomSeed = 1;
+  int NumberOfThreads = 0;
+
+private:
+  vtkKappaCVTRemesher(const vtkKappaCVTRemesher&) = delete;
+  void operator=(const vtkKappaCVTRemesher&) = delete;
+};
+
+#endif

@@ -1,0 +1,172 @@
+#include "vtkSegmentStitcher.h"
+
+#include "vtkKappaCVTArrayNames.h"
+#include "vtkKappaCVTFilterHelpers.h"
+
+#include "vtkCellData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "kcvt/stitching.h"
+#include "kcvt/submesh.h"
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkSegmentStitcher);
+
+namespace
+{
+/// The SegmentId of every triangle (the input has triangles only), or an error message.
+std::string ReadLabels(vtkPolyData* pd, std::vector<int>& labels, const char* port)
+{
+  vtkDataArray* ids = pd->GetCellData()->GetArray(kappacvt::arrays::SegmentId);
+  if (!ids || ids->GetNumberOfTuples() != pd->GetNumberOfCells())
+  {
+    return std::string(port) + " has no SegmentId cell array";
+  }
+  if (pd->GetNumberOfVerts() + pd->GetNumberOfLines() > 0)
+  {
+    return std::string(port) + " has vertex or line cells; remove them first";
+  }
+  labels.resize(static_cast<std::size_t>(pd->GetNumberOfCells()));
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+  {
+    labels[static_cast<std::size_t>(c)] = static_cast<int>(ids->GetComponent(c, 0));
+  }
+  return {};
+}
+}
+
+//------------------------------------------------------------------------------
+vtkSegmentStitcher::vtkSegmentStitcher()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+int vtkSegmentStitcher::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkSegmentStitcher::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* pieces = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* surface = vtkPolyData::GetData(inputVector[1], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!pieces || !surface)
+  {
+    vtkErrorMacro("Both inputs are required: port 0 the remeshed pieces, port 1 the segmented surface.");
+    return 0;
+  }
+  kcvt::TriangleMesh piecesMesh, surfaceMesh;
+  if (!kappacvt::ConvertInput(this, pieces, piecesMesh) ||
+    !kappacvt::ConvertInput(this, surface, surfaceMesh))
+  {
+    return 0;
+  }
+  std::vector<int> pieceLabels, surfaceLabels;
+  for (const std::string& err : { ReadLabels(pieces, pieceLabels, "The remeshed pieces (port 0)"),
+         ReadLabels(surface, surfaceLabels, "The segmented surface (port 1)") })
+  {
+    if (!err.empty())
+    {
+      vtkErrorMacro(<< err);
+      return 0;
+    }
+  }
+
+  kcvt::StitchParams params;
+  params.gamma = this->Gamma;
+  params.n_alpha = this->CandidatesPerPiece;
+  params.n_beta = this->LookAhead;
+  params.zip = this->ZipMethod == Greedy ? kcvt::ZipMethod::Greedy : kcvt::ZipMethod::Optimal;
+  params.split_bowties = this->SplitBowties;
+  params.fill_remaining_holes = this->FillRemainingHoles;
+  params.relax_iterations = this->RelaxIterations;
+  params.progress = kappacvt::ForwardProgress(this);
+
+  return kappacvt::RunCore(this, { output }, "Cannot stitch", [&] {
+    // One piece per label of port 0, with its own compact vertices.
+    const int nLabels =
+      pieceLabels.empty() ? 0 : *std::max_element(pieceLabels.begin(), pieceLabels.end()) + 1;
+    std::vector<kcvt::SubMesh> split = kcvt::split_by_label(piecesMesh, pieceLabels, nLabels);
+    std::vector<kcvt::PieceInput> inputs;
+    for (int label = 0; label < nLabels; ++label)
+    {
+      if (!split[label].mesh.triangles.empty())
+      {
+        inputs.push_back({ label, std::move(split[label].mesh) });
+      }
+    }
+    const kcvt::StitchResult r = kcvt::stitch_pieces(surfaceMesh, surfaceLabels, inputs, params);
+
+    vtkKappaCVTMeshAdapter::ToPolyData(r.mesh, output);
+    vtkNew<vtkIntArray> seg;
+    seg->SetName(kappacvt::arrays::SegmentId);
+    seg->SetNumberOfTuples(static_cast<vtkIdType>(r.face_label.size()));
+    vtkNew<vtkUnsignedCharArray> kind;
+    kind->SetName("StitchFace");
+    kind->SetNumberOfTuples(static_cast<vtkIdType>(r.face_kind.size()));
+    for (std::size_t f = 0; f < r.face_label.size(); ++f)
+    {
+      seg->SetValue(static_cast<vtkIdType>(f), r.face_label[f]);
+      kind->SetValue(static_cast<vtkIdType>(f), static_cast<unsigned char>(r.face_kind[f]));
+    }
+    output->GetCellData()->AddArray(seg);
+    output->GetCellData()->AddArray(kind);
+
+    const kcvt::StitchValidation& v = r.validation;
+    vtkNew<vtkFieldData> fd;
+    fd->ShallowCopy(pieces->GetFieldData());
+    using kappacvt::SetFieldValue;
+    SetFieldValue(fd, "Homeomorphic", v.homeomorphic ? 1 : 0);
+    SetFieldValue(fd, "EulerCharacteristic", static_cast<double>(v.euler_characteristic));
+    SetFieldValue(fd, "ReferenceEulerCharacteristic", static_cast<double>(v.surface_euler_characteristic));
+    SetFieldValue(fd, "NonManifoldEdges", static_cast<double>(v.topology.n_nonmanifold_edges));
+    SetFieldValue(fd, "NonManifoldVertices", static_cast<double>(v.topology.n_nonmanifold_vertices));
+    SetFieldValue(fd, "BoundaryEdges", static_cast<double>(v.topology.n_boundary_edges));
+    SetFieldValue(fd, "Orientable", v.topology.orientable ? 1 : 0);
+    SetFieldValue(fd, "ConsistentlyOriented", v.topology.consistently_oriented ? 1 : 0);
+    SetFieldValue(fd, "Connectors", static_cast<double>(r.n_connectors));
+    SetFieldValue(fd, "Strips", static_cast<double>(r.n_strips));
+    SetFieldValue(fd, "CyclicStrips", static_cast<double>(r.n_cyclic_strips));
+    SetFieldValue(fd, "FallbackHoles", static_cast<double>(r.n_fallback_holes));
+    SetFieldValue(fd, "OpenHoles", static_cast<double>(r.n_open_holes));
+    SetFieldValue(fd, "BowtiesSplit", static_cast<double>(r.n_bowties_split));
+    SetFieldValue(fd, "EmptyPieces", static_cast<double>(r.n_empty_pieces));
+    SetFieldValue(fd, "StitchQ_min", r.stitch_q_min);
+    SetFieldValue(fd, "StitchTheta_min", r.stitch_theta_min_deg);
+    SetFieldValue(fd, "StitchQ_minBeforeRelax", r.stitch_q_min_before_relax);
+    SetFieldValue(fd, "StitchTheta_minBeforeRelax", r.stitch_theta_min_before_relax_deg);
+    SetFieldValue(fd, "StitchSeconds", r.seconds);
+    vtkNew<vtkStringArray> messages;
+    messages->SetName("StitchMessages");
+    for (const std::string& m : v.messages)
+    {
+      messages->InsertNextValue(m);
+    }
+    fd->AddArray(messages);
+    output->SetFieldData(fd);
+  });
+}
+
+//------------------------------------------------------------------------------
+void vtkSegmentStitcher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Gamma: " << this->Gamma << "\n";
+  os << indent << "CandidatesPerPiece: " << this->CandidatesPerPiece << "\n";
+  os << indent << "LookAhead: " << this->LookAhead << "\n";
+  os << indent << "ZipMethod: " << this->ZipMethod << "\n";
+  os << indent << "SplitBowties: " << this->SplitBowties << "\n";
+  os << indent << "FillRemainingHoles: " << this->FillRemainingHoles << "\n";
+  os << indent << "RelaxIterations: " << this->RelaxIterations << "\n";
+}

@@ -1,0 +1,113 @@
+/**
+ * @class   vtkSegmentStitcher
+ * @brief   Stitches separately remeshed segments back into one oriented manifold.
+ *
+ * Input port 0: the remeshed pieces, e.g. vtkRestrictedCVT's output with PerSegment on:
+ * triangles with the cell array `SegmentId`, each piece with its own vertices. Input port 1:
+ * the segmented original surface (vtkCurvatureDominantSegmentation's output, cell array
+ * `SegmentId`), whose junctions and boundary arcs say which pieces meet where.
+ *
+ * At every junction a connector polygon joins one boundary vertex of each piece meeting
+ * there, chosen by the paper's cost Σ area·Q^-γ over the connector and a few zip triangles;
+ * between connectors, and around closed boundary loops, the gap between two pieces is
+ * filled by the minimum-cost strip (dynamic programming; the paper's greedy walk as an
+ * option). Gaps left over are filled by a min-cost polygon triangulation. Finally the
+ * vertices of the stitch triangles are relaxed on the surface to raise their worst angles
+ * (beyond the paper: its future work).
+ *
+ * The output is checked, not trusted: field data has `Homeomorphic`, `EulerCharacteristic`
+ * and `ReferenceEulerCharacteristic`, `NonManifoldEdges`, `NonManifoldVertices`,
+ * `BoundaryEdges`, `Orientable`, the counts `Connectors`, `Strips`, `CyclicStrips`,
+ * `FallbackHoles`, `OpenHoles`, `BowtiesSplit`, `EmptyPieces`, the stitch quality
+ * `StitchQ_min`, `StitchTheta_min` (and before relaxation), `StitchSeconds`, and a string
+ * array `StitchMessages` naming every defect. Cell arrays: `SegmentId` and `StitchFace`
+ * (0 piece, 1 strip, 2 connector, 3 fallback fill).
+ */
+#ifndef vtkSegmentStitcher_h
+#define vtkSegmentStitcher_h
+
+#include "KappaCVTFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class KAPPACVTFILTERS_EXPORT vtkSegmentStitcher : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSegmentStitcher* New();
+  vtkTypeMacro(vtkSegmentStitcher, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ZipMethods
+  {
+    Optimal = 0, ///< minimum-cost strip by dynamic programming
+    Greedy = 1   ///< the paper's walk
+  };
+
+  /// Connects the segmented original surface (input port 1).
+  void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetSurfaceData(vtkDataObject* data) { this->SetInputData(1, data); }
+
+  ///@{
+  /// γ of the cost area · Q^-γ (paper eq. 6). Default 0.5.
+  vtkSetClampMacro(Gamma, double, 0.0, 10.0);
+  vtkGetMacro(Gamma, double);
+  ///@}
+
+  ///@{
+  /// Candidate vertices per further piece of a connector (n_α). Default 4.
+  vtkSetClampMacro(CandidatesPerPiece, int, 1, 64);
+  vtkGetMacro(CandidatesPerPiece, int);
+  ///@}
+
+  ///@{
+  /// Zip triangles per arc looked ahead when scoring a connector (n_β). Default 5.
+  vtkSetClampMacro(LookAhead, int, 0, 64);
+  vtkGetMacro(LookAhead, int);
+  ///@}
+
+  ///@{
+  /// How a strip is triangulated. Default Optimal.
+  vtkSetClampMacro(ZipMethod, int, Optimal, Greedy);
+  vtkGetMacro(ZipMethod, int);
+  ///@}
+
+  ///@{
+  /// Duplicate piece vertices whose faces form several fans (bow ties). Default on.
+  vtkSetMacro(SplitBowties, bool);
+  vtkGetMacro(SplitBowties, bool);
+  vtkBooleanMacro(SplitBowties, bool);
+  ///@}
+
+  ///@{
+  /// Fill gaps the strips did not close with a min-cost polygon triangulation. Default on.
+  vtkSetMacro(FillRemainingHoles, bool);
+  vtkGetMacro(FillRemainingHoles, bool);
+  vtkBooleanMacro(FillRemainingHoles, bool);
+  ///@}
+
+  ///@{
+  /// Relaxation sweeps over the stitch vertices (0 = off). Default 3.
+  vtkSetClampMacro(RelaxIterations, int, 0, 1000);
+  vtkGetMacro(RelaxIterations, int);
+  ///@}
+
+protected:
+  vtkSegmentStitcher();
+  ~vtkSegmentStitcher() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Gamma = 0.5;
+  int CandidatesPerPiece = 4;
+  int LookAhead = 5;
+  int ZipMethod = Optimal;
+  bool SplitBowties = true;
+  bool FillRemainingHoles = true;
+  int RelaxIterations = 3;
+
+private:
+  vtkSegmentStitcher(const vtkSegmentStitcher&) = delete;
+  void operator=(const vtkSegmentStitcher&) = delete;
+};
+
+#endif

@@ -1,0 +1,109 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="KappaCVTRemesher" class="vtkKappaCVTRemesher" label="KappaCVT Remesh">
+      <Documentation short_help="Remesh into N vertices, homeomorphic even with few samples (kappa-CVT)."
+                     long_help="The whole kappa-CVT pipeline: local feature size, curvature, curvature-dominant segmentation, restricted CVT of each segment with density sqrt(kappa), stitching, and the Table 1 metrics against the input. The paper's baselines (uniform and lfs CVT) are the other methods.">
+        kappa-CVT cuts the surface where flat sheets pass close to each other, remeshes
+        each piece with seeds allocated by curvature, and stitches the pieces into one
+        oriented manifold; Uniform CVT and LFS CVT remesh the whole surface at once
+        (density 1 and 1/lfs^2) and are the paper's baselines. The output carries
+        SegmentId, StitchFace, Quality, MinAngle and NonManifold cell arrays (colour by
+        SegmentId to see the pieces, by NonManifold to see errors) and field data with
+        the metrics (errors, Homeomorphic, H_mean, Q_min, ...) and the time of each stage.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A manifold triangle surface.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="KappaCVT"/>
+          <Entry value="1" text="Uniform CVT"/>
+          <Entry value="2" text="LFS CVT"/>
+        </EnumerationDomain>
+        <Documentation>kappa-CVT, or one of the paper's baselines.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfSamples" command="SetNumberOfSamples" number_of_elements="1" default_values="2000">
+        <IntRangeDomain name="range" min="4" max="10000000"/>
+        <Documentation>Number of output vertices (seeds).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ProjectToSurface" command="SetProjectToSurface" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Move the output vertices onto the input surface.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="StitchRelaxIterations" command="SetStitchRelaxIterations" number_of_elements="1"
+                         default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Relaxation sweeps over the stitches (0: the paper's stitches).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
+        </Hints>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RadiusFactor" command="SetRadiusFactor" number_of_elements="1"
+                            default_values="1.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="100"/>
+        <Documentation>Segmentation: alpha, the ball radius is 2 alpha lfs.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CapRadius" command="SetCapRadius" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Segmentation: cap the ball radius by twice the predicted seed spacing (off: the paper, slower).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
+        </Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="SeedAllocation" command="SetSeedAllocation" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="By Density"/>
+          <Entry value="1" text="By Sqrt Density"/>
+        </EnumerationDomain>
+        <Documentation>Seeds per segment proportional to the integral of rho (the paper) or of sqrt(rho).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
+        </Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="AddSurfaceSamples" command="SetAddSurfaceSamples" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Densify coarse triangles before estimating lfs (for coarse meshes of thin parts).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LloydIterations" command="SetLloydIterations" number_of_elements="1"
+                         default_values="5" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>Lloyd iterations before L-BFGS.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LBFGSIterations" command="SetLBFGSIterations" number_of_elements="1"
+                         default_values="30" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>L-BFGS iterations.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeQuality" command="SetComputeQuality" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Measure the result against the input (Remesh Quality).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RandomSeed" command="SetRandomSeed" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <Documentation>Seed of the initial sampling: the same value gives the same output.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>Threads (0: all cores). The output does not depend on it.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Remeshing"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

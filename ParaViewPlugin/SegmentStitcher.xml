@@ -1,0 +1,75 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="SegmentStitcher" class="vtkSegmentStitcher" label="Segment Stitcher">
+      <Documentation short_help="Stitches remeshed segments into one watertight manifold."
+                     long_help="Joins the separately remeshed segments (Restricted CVT with Per Segment) along the boundaries of the segmented surface: connector polygons at junctions, minimum-cost strips along arcs and closed loops, a fill for any gap left, then a relaxation of the stitch vertices.">
+        Input: the remeshed pieces (cell array SegmentId, one vertex set per piece).
+        Surface: the segmented original (Curvature Dominant Segmentation, output 0). The
+        result is validated, not trusted: field data Homeomorphic, EulerCharacteristic and
+        ReferenceEulerCharacteristic, NonManifoldEdges, BoundaryEdges, OpenHoles, ...; the
+        string array StitchMessages names every defect. Cell array StitchFace: 0 piece,
+        1 strip, 2 connector, 3 fill.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The remeshed pieces (Restricted CVT with Per Segment on).</Documentation>
+      </InputProperty>
+      <InputProperty name="Surface" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The segmented original surface (cell array SegmentId).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="RelaxIterations" command="SetRelaxIterations" number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Relaxation sweeps of the stitch vertices on the surface, raising their worst angles (0: the paper's stitches).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ZipMethod" command="SetZipMethod" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Optimal"/>
+          <Entry value="1" text="Greedy"/>
+        </EnumerationDomain>
+        <Documentation>Minimum-cost strips by dynamic programming, or the paper's greedy walk.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Gamma" command="SetGamma" number_of_elements="1"
+                            default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>gamma of the triangle cost area x Q^-gamma (paper eq. 6).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CandidatesPerPiece" command="SetCandidatesPerPiece" number_of_elements="1"
+                         default_values="4" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Documentation>Candidate vertices per further piece of a junction connector (n_alpha).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LookAhead" command="SetLookAhead" number_of_elements="1"
+                         default_values="5" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="64"/>
+        <Documentation>Zip triangles per arc used to score a connector (n_beta).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SplitBowties" command="SetSplitBowties" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Duplicate piece vertices whose faces form several fans before stitching.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FillRemainingHoles" command="SetFillRemainingHoles" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Fill gaps the strips did not close with a min-cost polygon triangulation.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Remeshing"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,263 @@
+// Stitching of separately remeshed pieces (DESIGN §8): generated shapes cut into pieces,
+// each piece remeshed with run_piecewise_cvt, then stitched back.
+#include "kcvt/cvt.h"
+#include "kcvt/errors.h"
+#include "kcvt/metrics.h"
+#include "kcvt/piecewise_cvt.h"
+#include "kcvt/primitives.h"
+#include "kcvt/stitching.h"
+#include "kcvt/topology.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+using namespace kcvt;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::vector<int> label_faces(const TriangleMesh& m, const std::function<int(const Vec3&)>& f)
+{
+  std::vector<int> label(m.n_faces());
+  for (std::size_t i = 0; i < m.n_faces(); ++i)
+  {
+    const Vec3 c = (m.corner(i, 0) + m.corner(i, 1) + m.corner(i, 2)) / 3.0;
+    label[i] = f(c);
+  }
+  return label;
+}
+
+StitchResult remesh_and_stitch(const TriangleMesh& s, const std::vector<int>& label, std::size_t n,
+  const StitchParams& sp = {})
+{
+  PiecewiseCVTParams params;
+  params.cvt.n_samples = n;
+  params.cvt.threads = 2;
+  const PiecewiseCVTResult r = run_piecewise_cvt(s, label, {}, params);
+  return stitch_pieces(s, r, sp);
+}
+
+//! The invariants every successful stitch must have.
+void expect_closed_like(const StitchResult& r, const TriangleMesh& s, long long chi, std::size_t n_seeds,
+  double max_from_s = 1.0)
+{
+  const TopologyReport& t = r.validation.topology;
+  // Stitches span a gap of about one cell and never reach far: both one-sided Hausdorff
+  // distances are below the cell size h = sqrt(area / N).
+  const double h = std::sqrt(surface_area(s) / double(n_seeds));
+  const DistanceStats to_s = one_way_distance(r.mesh, s, 20000, 2);
+  const DistanceStats from_s = one_way_distance(s, r.mesh, 20000, 2);
+  std::printf("  H(W->S) = %.3f h, H(S->W) = %.3f h, Q_min stitch %.3f (before relax %.3f), theta_min %.1f (%.1f) deg\n",
+    to_s.max / h, from_s.max / h, r.stitch_q_min, r.stitch_q_min_before_relax, r.stitch_theta_min_deg,
+    r.stitch_theta_min_before_relax_deg);
+  EXPECT_LT(to_s.max, 0.5 * h);
+  EXPECT_LT(from_s.max, max_from_s * h);
+  EXPECT_TRUE(t.is_manifold()) << t.n_nonmanifold_edges << " nm edges, " << t.n_nonmanifold_vertices << " nm vertices";
+  EXPECT_EQ(t.n_boundary_edges, 0u);
+  EXPECT_TRUE(t.consistently_oriented);
+  EXPECT_EQ(t.euler_characteristic, chi);
+  EXPECT_EQ(t.n_components, 1u);
+  EXPECT_TRUE(r.validation.homeomorphic);
+  EXPECT_EQ(r.n_open_holes, 0u);
+  // Every edge has valence 2 on a closed result.
+  for (std::size_t k = 0; k < r.validation.edge_valence.size(); ++k)
+  {
+    if (k != 2)
+    {
+      EXPECT_EQ(r.validation.edge_valence[k], 0u) << "valence " << k;
+    }
+  }
+  EXPECT_EQ(r.face_kind.size(), r.mesh.n_faces());
+  EXPECT_EQ(r.face_label.size(), r.mesh.n_faces());
+}
+
+std::size_t count_kind(const StitchResult& r, StitchFaceKind k)
+{
+  std::size_t n = 0;
+  for (auto x : r.face_kind)
+  {
+    n += (x == k) ? 1 : 0;
+  }
+  return n;
+}
+
+} // namespace
+
+TEST(StitchPolygon, MinCostTriangulationOfConvexPolygon)
+{
+  // A regular hexagon: n-2 triangles, same orientation as the polygon, area preserved.
+  std::vector<Vec3> p;
+  std::vector<std::uint32_t> poly;
+  for (int i = 0; i < 6; ++i)
+  {
+    p.push_back({ std::cos(i * kPi / 3), std::sin(i * kPi / 3), 0 });
+    poly.push_back(static_cast<std::uint32_t>(i));
+  }
+  const auto t = triangulate_polygon_min_cost(p, poly);
+  ASSERT_EQ(t.size(), 4u);
+  double area = 0;
+  for (const auto& tr : t)
+  {
+    const Vec3 n = cross(p[tr[1]] - p[tr[0]], p[tr[2]] - p[tr[0]]);
+    EXPECT_GT(n.z, 0);
+    area += 0.5 * n.z;
+  }
+  EXPECT_NEAR(area, 1.5 * std::sqrt(3.0), 1e-12);
+  // An equilateral triangle costs its area (Q = 1).
+  EXPECT_NEAR(stitch_triangle_cost(p[0], p[2], p[4]), 0.75 * std::sqrt(3.0), 1e-12);
+}
+
+TEST(Stitching, HemispheresOneClosedLoop)
+{
+  const TriangleMesh s = make_icosphere(4);
+  const auto label = label_faces(s, [](const Vec3& c) { return c.z > 0 ? 1 : 0; });
+  const StitchResult r = remesh_and_stitch(s, label, 500);
+  expect_closed_like(r, s, 2, 500);
+  EXPECT_EQ(r.n_cyclic_strips, 1u);
+  EXPECT_EQ(r.n_connectors, 0u);
+  EXPECT_EQ(count_kind(r, StitchFaceKind::Piece) + count_kind(r, StitchFaceKind::Strip), r.mesh.n_faces());
+  EXPECT_EQ(r.n_fallback_holes, 0u);
+  EXPECT_GT(count_kind(r, StitchFaceKind::Strip), 20u);
+  EXPECT_GT(r.stitch_q_min, 0.05);
+}
+
+TEST(Stitching, SphereLunesJunctionsAtThePoles)
+{
+  const TriangleMesh s = make_icosphere(4);
+  for (int k : { 3, 4 })
+  {
+    const auto label = label_faces(s, [k](const Vec3& c) {
+      const double a = std::atan2(c.y, c.x) + kPi; // 0..2pi
+      return std::min(k - 1, static_cast<int>(a / (2 * kPi / k)));
+    });
+    const StitchResult r = remesh_and_stitch(s, label, 600);
+    SCOPED_TRACE(k);
+    expect_closed_like(r, s, 2, 600);
+    EXPECT_EQ(r.n_connectors, 2u); // one per pole
+    EXPECT_EQ(r.n_strips, static_cast<std::size_t>(k));
+    EXPECT_EQ(r.n_fallback_holes, 0u);
+    EXPECT_EQ(count_kind(r, StitchFaceKind::Connector), 2u * (k - 2));
+  }
+}
+
+TEST(Stitching, TorusRingsTwoLoopsEach)
+{
+  const TriangleMesh s = make_torus(1.0, 0.35, 64, 24);
+  const auto label = label_faces(s, [](const Vec3& c) { return c.x > 0 ? 1 : 0; });
+  const StitchResult r = remesh_and_stitch(s, label, 600);
+  expect_closed_like(r, s, 0, 600);
+  EXPECT_DOUBLE_EQ(r.validation.topology.genus(), 1.0);
+  EXPECT_EQ(r.n_cyclic_strips, 2u);
+}
+
+TEST(Stitching, ThinSlabTopBottomRim)
+{
+  const double t = 0.05;
+  const TriangleMesh s = make_box(1, 1, t, 0.02);
+  std::vector<int> label(s.n_faces());
+  for (std::size_t f = 0; f < s.n_faces(); ++f)
+  {
+    const Vec3 n = face_normal(s, f);
+    label[f] = n.z > 0.5 ? 0 : (n.z < -0.5 ? 1 : 2);
+  }
+  const StitchResult r = remesh_and_stitch(s, label, 300);
+  // The slab's corners are cut by about one cell (no feature preservation): 1.5 h.
+  expect_closed_like(r, s, 2, 300, 1.5);
+  EXPECT_DOUBLE_EQ(r.validation.topology.genus(), 0.0);
+  std::printf("slab: Q_min stitch %.3f -> %.3f, theta_min %.1f -> %.1f deg, degenerate pieces %zu\n",
+    r.stitch_q_min_before_relax, r.stitch_q_min, r.stitch_theta_min_before_relax_deg,
+    r.stitch_theta_min_deg, r.n_empty_pieces);
+  // The same budget without segmentation is not homeomorphic (the motivating example).
+  CVTParams u;
+  u.n_samples = 300;
+  u.threads = 2;
+  EXPECT_FALSE(homeomorphic(analyse_topology(run_cvt(s, u).mesh), analyse_topology(s)));
+}
+
+TEST(Stitching, CubeFacesEightThreeWayConnectors)
+{
+  // Six faces of a cube: 8 corner junctions (3-way), 12 arcs.
+  const TriangleMesh s = make_box(1, 1, 1, 0.05);
+  std::vector<int> label(s.n_faces());
+  for (std::size_t f = 0; f < s.n_faces(); ++f)
+  {
+    const Vec3 n = face_normal(s, f);
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+    {
+      if (std::fabs(n[a]) > std::fabs(n[axis]))
+      {
+        axis = a;
+      }
+    }
+    label[f] = 2 * axis + (n[axis] > 0 ? 1 : 0);
+  }
+  const StitchResult r = remesh_and_stitch(s, label, 600);
+  expect_closed_like(r, s, 2, 600);
+  EXPECT_EQ(r.n_connectors, 8u);
+  EXPECT_EQ(r.n_strips, 12u);
+  EXPECT_EQ(count_kind(r, StitchFaceKind::Connector), 8u);
+  EXPECT_EQ(r.n_fallback_holes, 0u);
+}
+
+TEST(Stitching, ThickSlabRimIsAnAnnulus)
+{
+  // The rim is wide enough for its own RDT: two closed arcs, two cyclic zippers.
+  const TriangleMesh s = make_box(1, 1, 0.3, 0.04);
+  std::vector<int> label(s.n_faces());
+  for (std::size_t f = 0; f < s.n_faces(); ++f)
+  {
+    const Vec3 n = face_normal(s, f);
+    label[f] = n.z > 0.5 ? 0 : (n.z < -0.5 ? 1 : 2);
+  }
+  const StitchResult r = remesh_and_stitch(s, label, 600);
+  expect_closed_like(r, s, 2, 600);
+  EXPECT_EQ(r.n_empty_pieces, 0u);
+  EXPECT_EQ(r.n_cyclic_strips, 2u);
+}
+
+TEST(Stitching, OpenGridKeepsItsBorder)
+{
+  // Two halves of an open square: the cut arc is zipped, the border stays open.
+  const TriangleMesh s = make_grid(40, 1.0);
+  const auto label = label_faces(s, [](const Vec3& c) { return c.x > 0.5 ? 1 : 0; });
+  const StitchResult r = remesh_and_stitch(s, label, 400);
+  const TopologyReport& t = r.validation.topology;
+  EXPECT_TRUE(t.is_manifold());
+  EXPECT_TRUE(t.consistently_oriented);
+  EXPECT_EQ(t.n_boundary_loops, 1u);
+  EXPECT_EQ(t.euler_characteristic, 1);
+  EXPECT_TRUE(r.validation.homeomorphic);
+  EXPECT_EQ(r.n_strips, 1u);
+}
+
+TEST(Stitching, GreedyZipAlsoCloses)
+{
+  const TriangleMesh s = make_icosphere(4);
+  const auto label = label_faces(s, [](const Vec3& c) { return c.z > 0 ? 1 : 0; });
+  StitchParams sp;
+  sp.zip = ZipMethod::Greedy;
+  sp.relax_iterations = 0;
+  const StitchResult r = remesh_and_stitch(s, label, 400, sp);
+  expect_closed_like(r, s, 2, 400);
+  EXPECT_EQ(r.stitch_q_min, r.stitch_q_min_before_relax);
+}
+
+TEST(Stitching, RejectsBadInput)
+{
+  const TriangleMesh s = make_icosphere(1);
+  std::vector<int> label(s.n_faces(), 0);
+  EXPECT_THROW(stitch_pieces(s, std::vector<int>(3, 0), {}), InvalidInput);
+  label[0] = -2;
+  EXPECT_THROW(stitch_pieces(s, label, {}), InvalidInput);
+  label[0] = 0;
+  EXPECT_THROW(stitch_pieces(s, label, { PieceInput{ 0, s }, PieceInput{ 0, s } }), InvalidInput);
+  // A single piece that is S itself: nothing to stitch, result = S.
+  const StitchResult r = stitch_pieces(s, label, { PieceInput{ 0, s } });
+  EXPECT_EQ(r.mesh.n_faces(), s.n_faces());
+  EXPECT_TRUE(r.validation.homeomorphic);
+}
