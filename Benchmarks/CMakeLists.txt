@@ -11,3 +11,7 @@ kcvt_add_benchmark(bench_size_fields)
 kcvt_add_benchmark(bench_rvd)
 kcvt_add_benchmark(bench_segmentation)
 kcvt_add_benchmark(bench_stitching)
+# The CGAL isotropic_remeshing peer of Benchmarks/table1 (a plain tool, not Google Benchmark).
+find_package(CGAL REQUIRED)
+add_executable(cgal_isotropic_peer cgal_isotropic_peer.cpp)
+target_link_libraries(cgal_isotropic_peer PRIVATE KappaCVT::Core CGAL::CGAL)

@@ -6,7 +6,8 @@
 // Arguments: mesh (0 toy_elk_vmas, 1 fish_vhacd, 2 casting_vhacd), N, threads of the set-up.
 // Counters: homeomorphic (1/0), errors (faces touching a non-manifold edge or vertex),
 // open_holes, chi and chi_S, segments, pieces with degenerate remeshes, connectors, strips,
-// cyclic strips, fallback fills, unmatched chains, inconsistent loops, Q_min / theta_min of
+// cyclic strips, fallback fills, unmatched chains, inconsistent loops, pieces whose remesh
+// has other loop or component counts than M_i (piece_mismatch), Q_min / theta_min of
 // the stitch faces before and after the relaxation and of the whole result, the unstitched
 // pieces' own errors and the set-up time.
 #include "kcvt/curvature.h"
@@ -118,6 +119,7 @@ void BM_Stitch(benchmark::State& state)
   state.counters["fallback"] = double(r.n_fallback_holes);
   state.counters["unmatched"] = double(r.n_unmatched_chains);
   state.counters["inconsistent"] = double(r.n_inconsistent_loops);
+  state.counters["piece_mismatch"] = double(r.n_piece_mismatches);
   state.counters["piece_nm_edges"] = double(r.n_nonmanifold_piece_edges);
   state.counters["bowties"] = double(r.n_bowties_split);
   state.counters["Qmin_stitch0"] = r.stitch_q_min_before_relax;

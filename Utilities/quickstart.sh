@@ -76,9 +76,12 @@ demo() {
   default_meshes
   local out="$BUILD/demo"
   mkdir -p "$out"
-  say "demo: uniform restricted-CVT remesh of $(basename "$REF") into 2000 vertices"
-  "$BUILD/bin/kcvt" remesh "$REF" -n 2000 -o "$out/remesh.vtp" | tee "$out/metrics.txt"
-  say "result: $out/remesh.vtp (open it in ParaView), metrics in $out/metrics.txt"
+  local run=""
+  [ -n "${DISPLAY:-}" ] || run="xvfb-run -a" # the picture needs an X display
+  say "demo: kappa-CVT remesh of $(basename "$REF") into 2000 vertices"
+  $run "$BUILD/bin/kcvt" remesh "$REF" -n 2000 -o "$out/kcvt.vtp" --png "$out/kcvt.png" | tee "$out/metrics.txt"
+  say "result: $out/kcvt.vtp (open it in ParaView, colour by SegmentId), picture $out/kcvt.png,"
+  say "metrics in $out/metrics.txt (errors = non-manifold faces; Homeomorphic = 1 is the goal)"
 }
 
 run_tests() {

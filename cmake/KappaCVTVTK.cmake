@@ -7,14 +7,16 @@ set(kcvt_vtk_components
   IOCore IOGeometry IOImage IOLegacy IOPLY IOXML
   RenderingCore RenderingOpenGL2 RenderingFreeType)
 
+option(KAPPACVT_WRAP_PYTHON "Wrap the VTK module for Python (import kappacvt)" ON)
+if(KAPPACVT_WRAP_PYTHON)
+  list(APPEND kcvt_vtk_components Python)
+endif()
 if(KAPPACVT_BUILD_PARAVIEW_PLUGIN)
   # PLATFORM.md: MPI before ParaView, and only the components we use.
   find_package(MPI REQUIRED COMPONENTS C)
   find_package(ParaView REQUIRED COMPONENTS RemotingServerManager VTKExtensionsCore)
-  find_package(VTK REQUIRED COMPONENTS ${kcvt_vtk_components} Python)
-else()
-  find_package(VTK REQUIRED COMPONENTS ${kcvt_vtk_components})
 endif()
+find_package(VTK REQUIRED COMPONENTS ${kcvt_vtk_components})
 message(STATUS "KappaCVT: building against VTK ${VTK_VERSION} from ${VTK_DIR}")
 
 set(kcvt_python_destination "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
@@ -34,8 +36,7 @@ vtk_module_build(
   SOVERSION "${PROJECT_VERSION_MAJOR}")
 
 # `import kappacvt` gives the wrapped VTK classes (needs VTK's Python: ParaView's pvpython).
-if(KAPPACVT_BUILD_PARAVIEW_PLUGIN OR TARGET VTK::Python)
-  set(KAPPACVT_WRAP_PYTHON ON)
+if(KAPPACVT_WRAP_PYTHON)
   vtk_module_wrap_python(
     MODULES ${kcvt_modules}
     PYTHON_PACKAGE "kappacvt"

@@ -19,9 +19,9 @@ namespace kcvtcli
 int RunFieldCommand(const std::vector<std::string>& args, const std::string& which)
 {
   std::vector<std::string> files;
-  std::string output;
+  std::string output, png;
   int threads = 0, samples = 2000;
-  bool addSamples = false, paper = false;
+  bool addSamples = false, paper = false, json = false;
   Options o(args, which);
   while (o.Next())
   {
@@ -41,11 +41,13 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
       }
       else
       {
-        std::cout << "usage: kcvt segment IN -o OUT.vtp [-n N] [--paper] [--threads T]\n\n"
+        std::cout << "usage: kcvt segment IN -o OUT.vtp [-n N] [--paper] [--png FILE] [--json] [--threads T]\n\n"
                      "Writes IN with the cell array SegmentId (curvature-dominant segments) and\n"
                      "the point array JunctionValence. -n N is the number of seeds the remesh\n"
                      "will use (default 2000): it caps the ball radius and sets the smallest\n"
-                     "segment; --paper turns the cap off (slow on large flat parts).\n";
+                     "segment; --paper turns the cap off (slow on large flat parts).\n"
+                     "--png FILE renders the segments, one colour each (needs an X display,\n"
+                     "e.g. xvfb-run). --json prints the counts and timings as one JSON object.\n";
       }
       return 0;
     }
@@ -69,6 +71,14 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
     {
       paper = true;
     }
+    else if (o.Is("--json"))
+    {
+      json = true;
+    }
+    else if (which == "segment" && o.Is("--png"))
+    {
+      png = o.Value();
+    }
     else if (o.IsPositional())
     {
       files.push_back(o.Arg());
@@ -86,6 +96,10 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
   {
     throw UsageError(
       which + " writes .vtp (the format that keeps point arrays), not '" + output + "'");
+  }
+  if (!png.empty())
+  {
+    CheckCanRender(png);
   }
   vtkSmartPointer<vtkPolyData> input = ReadSurface(files[0]);
   vtkSmartPointer<vtkPolyDataAlgorithm> filter;
@@ -122,6 +136,16 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
   if (which == "segment")
   {
     vtkFieldData* fd = filter->GetOutput()->GetFieldData();
+    if (!png.empty())
+    {
+      RenderToPNG(filter->GetOutput(), png,
+        std::to_string(static_cast<int>(fd->GetArray("NumberOfSegments")->GetTuple1(0))) + " segments");
+    }
+    if (json)
+    {
+      PrintJson(FieldValues(fd));
+      return 0;
+    }
     std::cout << "wrote " << output << " with " << fd->GetArray("NumberOfSegments")->GetTuple1(0)
               << " segments (SegmentId), " << fd->GetArray("NumberOfJunctions")->GetTuple1(0)
               << " junction points, " << fd->GetArray("IncompatiblePairs")->GetTuple1(0)

@@ -2,10 +2,12 @@
 
 #include "kcvt/density.h"
 #include "kcvt/errors.h"
+#include "kcvt/parallel.h"
 #include "kcvt/topology.h"
 
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 #include <cmath>
 #include <numeric>
 
@@ -89,15 +91,26 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
     allocate_seeds(weights, params.cvt.n_samples, params.min_seeds_per_piece);
   std::vector<SubMesh> pieces = split_by_label(surface, face_label, n_labels);
 
-  PiecewiseCVTResult result;
+  // Pieces are independent: they run concurrently (largest first, for balance), each
+  // with its own deterministic CVT, so the result does not depend on the scheduling.
+  std::vector<int> order;
+  std::size_t total_seeds = 0;
   for (int l = 0; l < n_labels; ++l)
   {
-    const auto li = static_cast<std::size_t>(l);
-    if (pieces[li].mesh.triangles.empty())
+    if (!pieces[static_cast<std::size_t>(l)].mesh.triangles.empty())
     {
-      continue;
+      order.push_back(l);
+      total_seeds += seeds[static_cast<std::size_t>(l)];
     }
-    PieceResult piece;
+  }
+  std::stable_sort(order.begin(), order.end(),
+    [&](int a, int b) { return seeds[static_cast<std::size_t>(a)] > seeds[static_cast<std::size_t>(b)]; });
+  std::vector<PieceResult> slots(static_cast<std::size_t>(std::max(n_labels, 0)));
+  std::vector<double> piece_progress(slots.size(), 0.0);
+  std::mutex progress_mutex;
+  auto run_piece = [&](int l) {
+    const auto li = static_cast<std::size_t>(l);
+    PieceResult& piece = slots[li];
     piece.label = l;
     piece.n_seeds = seeds[li];
     piece.weight = weights[li];
@@ -108,12 +121,40 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
     cvt.random_seed = params.cvt.random_seed + static_cast<std::uint64_t>(l);
     if (params.cvt.progress)
     {
-      const double begin = static_cast<double>(l) / n_labels, span = 1.0 / n_labels;
-      cvt.progress = [&, begin, span](double f, const std::string& stage)
-      { return params.cvt.progress(begin + span * f, stage); };
+      // One caller at a time (VTK's progress is not thread safe); the fraction is the
+      // seed-weighted mean over the pieces.
+      cvt.progress = [&, li](double f, const std::string& stage) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        piece_progress[li] = std::max(piece_progress[li], f); // a bar never moves back
+        double sum = 0;
+        for (std::size_t k = 0; k < piece_progress.size(); ++k)
+        {
+          sum += piece_progress[k] * static_cast<double>(seeds[k]);
+        }
+        return params.cvt.progress(total_seeds ? sum / static_cast<double>(total_seeds) : f, stage);
+      };
     }
     piece.cvt = run_cvt(pieces[li].mesh, cvt);
     piece.piece = std::move(pieces[li]);
+  };
+  if (params.concurrent_pieces && order.size() > 1)
+  {
+    parallel_chunks(order.size(), 1, params.cvt.threads,
+      [&](std::size_t, std::size_t b, std::size_t) { run_piece(order[b]); });
+  }
+  else
+  {
+    for (int l : order)
+    {
+      run_piece(l);
+    }
+  }
+
+  PiecewiseCVTResult result;
+  std::sort(order.begin(), order.end());
+  for (int l : order)
+  {
+    PieceResult& piece = slots[static_cast<std::size_t>(l)];
     result.n_seeds += piece.cvt.seeds.size();
     result.n_tbp_violations += piece.cvt.n_tbp_violations;
     result.n_duplicate_triangles += piece.cvt.n_duplicate_triangles;

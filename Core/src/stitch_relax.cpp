@@ -1,7 +1,7 @@
 // Stitcher, part 4 (beyond the paper): relaxation of the stitch vertices. Gauss-Seidel
 // tangential Laplacian, each move projected back onto S (CGAL AABB tree) and kept only if
-// it raises the smallest angle of the vertex's fan without flipping a face, so the
-// connectivity (and hence the topology) never changes. Sequential on purpose: the sweeps
+// it raises the smallest angle of the vertex's fan without lowering its smallest Q or
+// flipping a face, so the connectivity (and hence the topology) never changes. Sequential on purpose: the sweeps
 // touch a few thousand vertices, and a fixed order keeps the result deterministic.
 #include "stitch_detail.h"
 
@@ -77,14 +77,17 @@ void relax_stitch_vertices(Assembly& out, const TriangleMesh& surface, int itera
   Tree tree(tris.cbegin(), tris.cend());
   tree.accelerate_distance_queries();
 
-  auto fan_min_angle = [&](std::size_t v) {
-    double th = 180;
+  // Smallest angle and smallest Q of the fan of v.
+  auto fan_quality = [&](std::size_t v) {
+    std::pair<double, double> r{ 180, 1 };
     for (std::uint32_t i = vf.offsets[v]; i < vf.offsets[v + 1]; ++i)
     {
       const Triangle& t = m.triangles[vf.faces[i]];
-      th = std::min(th, triangle_min_angle_deg(m.points[t[0]], m.points[t[1]], m.points[t[2]]));
+      const Vec3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
+      r.first = std::min(r.first, triangle_min_angle_deg(a, b, c));
+      r.second = std::min(r.second, triangle_quality(a, b, c));
     }
-    return th;
+    return r;
   };
   auto normal = [&](std::uint32_t f) {
     const Triangle& t = m.triangles[f];
@@ -118,9 +121,10 @@ void relax_stitch_vertices(Assembly& out, const TriangleMesh& surface, int itera
       const auto q = tree.closest_point(pt(m.points[v] + d));
       const Vec3 target{ q.x(), q.y(), q.z() };
       const Vec3 saved = m.points[v];
-      const double before = fan_min_angle(v);
+      const auto before = fan_quality(v);
       m.points[v] = target;
-      bool ok = fan_min_angle(v) > before;
+      const auto after = fan_quality(v);
+      bool ok = after.first > before.first && after.second >= before.second;
       for (std::uint32_t i = vf.offsets[v]; ok && i < vf.offsets[v + 1]; ++i)
       {
         const Vec3 nn = normal(vf.faces[i]);

@@ -13,7 +13,10 @@ namespace kcvt {
 
 double stitch_triangle_cost(const Vec3& a, const Vec3& b, const Vec3& c, double gamma)
 {
-  const double area = 0.5 * norm(cross(b - a, c - a));
+  // Paper eq. 6 is area * Q^-gamma, which gives a zero-area sliver zero cost; the area is
+  // floored at 1% of the squared longest edge so that slivers are penalised instead.
+  const double h2 = std::max({ squared_norm(b - a), squared_norm(c - b), squared_norm(a - c) });
+  const double area = std::max(0.5 * norm(cross(b - a, c - a)), 0.01 * h2);
   const double q = std::max(triangle_quality(a, b, c), 1e-6);
   return area * std::pow(q, -gamma);
 }

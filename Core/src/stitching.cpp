@@ -5,6 +5,7 @@
 #include "kcvt/errors.h"
 #include "kcvt/metrics.h"
 #include "kcvt/piecewise_cvt.h"
+#include "kcvt/submesh.h"
 
 #include <algorithm>
 #include <chrono>
@@ -176,7 +177,7 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
   StitchResult R;
   report_progress(P.progress, 0.0, "stitch: boundaries");
 
-  // Degenerate pieces (no piece, or a remesh covering < 25% of M_i's area) are dropped and
+  // Degenerate pieces (no piece, or a remesh covering too little of M_i's area) are dropped and
   // their region merged into a neighbour: the neighbours' strips then bridge the gap.
   const FaceAdjacency adj = compute_face_adjacency(surface);
   std::vector<double> area_m(n_labels, 0), area_w(n_labels, 0);
@@ -195,7 +196,7 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
     {
       area_w[l] = surface_area(pieces[piece_of_label[l]].mesh);
     }
-    if (area_w[l] < 0.25 * area_m[l])
+    if (area_w[l] < P.degenerate_area_ratio * area_m[l])
     {
       degenerate[l] = 1;
       ++R.n_empty_pieces;
@@ -221,6 +222,91 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
   }
   Boundaries B = boundary_loops(A);
   label_boundary(B, A, surface, sb);
+  {
+    const std::vector<int> merged(labels.begin(), labels.end());
+    const std::vector<SubMesh> ms = split_by_label(surface, merged, n_labels);
+    std::vector<std::size_t> w_loops(n_labels, 0);
+    for (int l : B.loop_piece)
+    {
+      ++w_loops[l];
+    }
+    for (int l = 0; l < n_labels; ++l)
+    {
+      PieceCheck c;
+      c.label = l;
+      c.degenerate = degenerate[l] != 0;
+      if (!c.degenerate && ms[l].mesh.n_faces() > 0)
+      {
+        const TopologyReport tm = analyse_topology(ms[l].mesh);
+        c.m_loops = tm.n_boundary_loops;
+        c.m_components = tm.n_components;
+        c.w_loops = w_loops[l];
+        if (piece_of_label[l] >= 0)
+        {
+          c.w_components = analyse_topology(pieces[piece_of_label[l]].mesh).n_components;
+        }
+        if (c.w_loops != c.m_loops || c.w_components != c.m_components)
+        {
+          ++R.n_piece_mismatches;
+          R.validation.messages.push_back("piece " + std::to_string(l) + ": remesh has " + std::to_string(c.w_loops)
+            + " loops / " + std::to_string(c.w_components) + " components, M_i has " + std::to_string(c.m_loops)
+            + " / " + std::to_string(c.m_components));
+        }
+      }
+      R.piece_checks.push_back(c);
+    }
+    // A remesh with more loops than M_i has spurious holes (TBP violations): fill its
+    // smallest extra loops (at most 12 vertices each) before matching, so that they
+    // neither attract connectors nor split the loop along a closed arc.
+    std::unordered_set<std::uint64_t> edges;
+    for (const Triangle& t : A.triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        edges.insert(ukey(t[k], t[(k + 1) % 3]));
+      }
+    }
+    auto exists = [&](std::uint32_t u, std::uint32_t v) { return edges.count(ukey(u, v)) > 0; };
+    bool filled = false;
+    for (const PieceCheck& c : R.piece_checks)
+    {
+      if (c.degenerate || c.w_loops <= c.m_loops)
+      {
+        continue;
+      }
+      std::vector<std::pair<std::size_t, std::size_t>> by_size;
+      for (std::size_t li = 0; li < B.loops.size(); ++li)
+      {
+        if (B.loop_piece[li] == c.label)
+        {
+          by_size.emplace_back(B.loops[li].size(), li);
+        }
+      }
+      std::sort(by_size.begin(), by_size.end());
+      for (std::size_t k = 0; k < c.w_loops - c.m_loops && by_size[k].first <= 12; ++k)
+      {
+        const auto& loop = B.loops[by_size[k].second];
+        const std::vector<std::uint32_t> rev(loop.rbegin(), loop.rend());
+        for (const Triangle& t : triangulate_polygon(A.points, rev, P.gamma, exists))
+        {
+          for (int e = 0; e < 3; ++e)
+          {
+            edges.insert(ukey(t[e], t[(e + 1) % 3]));
+          }
+          A.triangles.push_back(t);
+          A.face_label.push_back(c.label);
+          A.face_kind.push_back(StitchFaceKind::Fallback);
+          filled = true;
+        }
+        ++R.n_prefilled_holes;
+      }
+    }
+    if (filled)
+    {
+      B = boundary_loops(A);
+      label_boundary(B, A, surface, sb);
+    }
+  }
   const std::vector<JunctionWedges> jws = junction_wedges(surface, adj, labels, sb);
   R.seconds_boundary = since(t_start);
 
@@ -754,6 +840,7 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
   msg(R.n_unmatched_chains > 0, std::to_string(R.n_unmatched_chains) + " unmatched boundary chains");
   msg(R.n_inconsistent_loops > 0, std::to_string(R.n_inconsistent_loops) + " loops with inconsistent connectors");
   msg(R.n_nonmanifold_piece_edges > 0, std::to_string(R.n_nonmanifold_piece_edges) + " non-manifold edges in the pieces");
+  msg(R.n_prefilled_holes > 0, std::to_string(R.n_prefilled_holes) + " spurious holes of the pieces filled");
   msg(R.n_reoriented_piece_faces > 0, std::to_string(R.n_reoriented_piece_faces) + " piece faces reoriented");
   msg(B.n_broken_walks > 0, std::to_string(B.n_broken_walks) + " broken boundary walks in the pieces");
   R.seconds_validation = since(t_val);

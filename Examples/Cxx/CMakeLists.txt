@@ -1,4 +1,5 @@
-# A VTK application that embeds KappaCVT through its installed CMake package.
+# A VTK application that embeds KappaCVT through its installed CMake package (kappa-CVT
+# remesh of a sphere).
 #   cmake -S Examples/Cxx -B build-example -DCMAKE_PREFIX_PATH=<KappaCVT install prefix>
 cmake_minimum_required(VERSION 3.16)
 project(KappaCVTEmbeddingExample C CXX)

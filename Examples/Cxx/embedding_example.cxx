@@ -1,5 +1,6 @@
-// Embedding KappaCVT in a VTK application: measure a coarse sphere against a fine one.
-#include "vtkRemeshQuality.h"
+// Embedding KappaCVT in a VTK application: remesh a sphere by kappa-CVT into 300 vertices
+// and read the Table 1 metrics the remesher attaches to its output.
+#include "vtkKappaCVTRemesher.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -11,22 +12,24 @@
 
 int main()
 {
-  vtkNew<vtkSphereSource> coarse, fine;
-  coarse->SetThetaResolution(20);
-  coarse->SetPhiResolution(20);
-  fine->SetThetaResolution(80);
-  fine->SetPhiResolution(80);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(80);
+  sphere->SetPhiResolution(60);
 
-  vtkNew<vtkRemeshQuality> quality;
-  quality->SetInputConnection(coarse->GetOutputPort());
-  quality->SetReferenceConnection(fine->GetOutputPort());
-  quality->Update();
+  vtkNew<vtkKappaCVTRemesher> remesher;
+  remesher->SetInputConnection(sphere->GetOutputPort());
+  remesher->SetNumberOfSamples(300);
+  remesher->Update();
 
-  vtkFieldData* fd = quality->GetOutput()->GetFieldData();
-  for (const char* name : { "errors", "Homeomorphic", "H_mean", "H_max", "Q_ave", "theta_min" })
+  vtkPolyData* mesh = remesher->GetOutput();
+  vtkFieldData* fd = mesh->GetFieldData();
+  std::cout << "vertices " << mesh->GetNumberOfPoints() << ", triangles " << mesh->GetNumberOfPolys()
+            << "\n";
+  for (const char* name : { "errors", "Homeomorphic", "H_mean", "Q_min", "Q_ave", "theta_min",
+         "NumberOfSegments", "PipelineSeconds" })
   {
     std::cout << name << " " << fd->GetArray(name)->GetTuple1(0) << "\n";
   }
-  // A sphere against a sphere: the embedding works when the answer is right.
+  // A sphere stays a sphere: the embedding works when the answer is right.
   return fd->GetArray("Homeomorphic")->GetTuple1(0) == 1.0 ? 0 : 1;
 }

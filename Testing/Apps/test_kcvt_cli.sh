@@ -137,12 +137,14 @@ if tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz data/meshes/elk.off 2>/dev/nu
   check "kcvt reports its segments" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Method"] == 0 and d["NumberOfSegments"] >= 2, d'
   check "kcvt output keeps SegmentId" grep -q 'Name="SegmentId"' elk_kcvt.vtp
   check "kcvt is deterministic across threads" bash -c "\"$KCVT\" remesh $ELK -n 500 -o k1.off --threads 1 --quiet && \"$KCVT\" remesh $ELK -n 500 -o k2.off --threads 2 --quiet && cmp -s k1.off k2.off"
-  if [ -n "${DISPLAY:-}" ]; then
-    check "remesh --png" run 0 "$KCVT" remesh "$ELK" -n 500 -o k.off --png k.png --quiet
-    check "png written" bash -c 'head -c 8 k.png | od -c | grep -q "P   N   G"'
-  else
-    check "remesh --png without a display is a clear error" run 1 "$KCVT" remesh "$ELK" -n 500 -o k.off --png k.png
-    check "png error names xvfb-run" has "xvfb-run" err.txt
+  check "remesh --png without a display is a clear error" run 1 env -u DISPLAY "$KCVT" remesh "$ELK" -n 500 -o k.off --png k.png
+  check "png error names xvfb-run" has "xvfb-run" err.txt
+  check "no output when the picture cannot be made" bash -c '[ ! -e k.off ]'
+  if command -v xvfb-run >/dev/null; then
+    check "remesh --png under xvfb-run" run 0 xvfb-run -a "$KCVT" remesh "$ELK" -n 500 -o k.off --png k.png --quiet
+    check "png written" python3 -c 'import struct; d = open("k.png", "rb").read(); assert d[:8] == b"\x89PNG\r\n\x1a\n"; w, h = struct.unpack(">II", d[16:24]); assert (w, h) == (1200, 900)'
+    check "segment --png" run 0 xvfb-run -a "$KCVT" segment "$ELK" -n 1000 -o s.vtp --png s.png
+    check "segment png written" test -s s.png
   fi
   check "remesh lfs" run 0 "$KCVT" remesh "$ELK" -n 300 -o elk_lfs.vtp --method lfs --quiet
   check "remesh lfs wrote the file" test -s elk_lfs.vtp

@@ -141,3 +141,40 @@ TEST(PiecewiseCVT, ThinSlabPiecesAreDisksWithTheirShareOfSeeds)
   EXPECT_EQ(r.face_label.size(), r.mesh.n_faces());
   EXPECT_THROW(run_piecewise_cvt(slab, { 0, 1 }, {}, params), InvalidInput);
 }
+
+TEST(PiecewiseCVT, ConcurrentPiecesGiveTheSameResult)
+{
+  const TriangleMesh slab = make_box(1, 1, 0.05, 0.025);
+  const std::vector<int> label = label_by_normal(slab);
+  PiecewiseCVTParams params;
+  params.cvt.n_samples = 300;
+  params.cvt.threads = 1;
+  params.concurrent_pieces = false;
+  const PiecewiseCVTResult serial = run_piecewise_cvt(slab, label, {}, params);
+  params.cvt.threads = 2;
+  params.concurrent_pieces = true;
+  double last = 0;
+  bool monotone = true;
+  params.cvt.progress = [&](double f, const std::string&) {
+    monotone = monotone && f >= last - 1e-12;
+    last = f;
+    return true;
+  };
+  const PiecewiseCVTResult concurrent = run_piecewise_cvt(slab, label, {}, params);
+  ASSERT_EQ(serial.pieces.size(), concurrent.pieces.size());
+  for (std::size_t i = 0; i < serial.pieces.size(); ++i)
+  {
+    EXPECT_EQ(serial.pieces[i].label, concurrent.pieces[i].label);
+  }
+  EXPECT_EQ(serial.mesh.triangles, concurrent.mesh.triangles);
+  ASSERT_EQ(serial.mesh.points.size(), concurrent.mesh.points.size());
+  for (std::size_t v = 0; v < serial.mesh.points.size(); ++v)
+  {
+    EXPECT_EQ(serial.mesh.points[v], concurrent.mesh.points[v]);
+  }
+  EXPECT_TRUE(monotone);
+  EXPECT_NEAR(last, 1.0, 1e-9);
+  // Abort from the callback stops every piece.
+  params.cvt.progress = [](double f, const std::string&) { return f < 0.3; };
+  EXPECT_THROW(run_piecewise_cvt(slab, label, {}, params), Aborted);
+}

@@ -63,6 +63,7 @@ void expect_closed_like(const StitchResult& r, const TriangleMesh& s, long long 
   EXPECT_EQ(t.n_components, 1u);
   EXPECT_TRUE(r.validation.homeomorphic);
   EXPECT_EQ(r.n_open_holes, 0u);
+  EXPECT_EQ(r.n_piece_mismatches, 0u);
   // Every edge has valence 2 on a closed result.
   for (std::size_t k = 0; k < r.validation.edge_valence.size(); ++k)
   {
@@ -245,6 +246,65 @@ TEST(Stitching, GreedyZipAlsoCloses)
   const StitchResult r = remesh_and_stitch(s, label, 400, sp);
   expect_closed_like(r, s, 2, 400);
   EXPECT_EQ(r.stitch_q_min, r.stitch_q_min_before_relax);
+}
+
+TEST(Stitching, MissingPieceIsReportedAndBridged)
+{
+  // Three bands of a sphere; the middle band comes without a remesh: it is reported,
+  // merged into a neighbour, and the two caps are zipped across the gap.
+  const TriangleMesh s = make_icosphere(4);
+  const auto label = label_faces(s, [](const Vec3& c) { return c.z > 0.15 ? 0 : (c.z < -0.15 ? 2 : 1); });
+  PiecewiseCVTParams params;
+  params.cvt.n_samples = 500;
+  params.cvt.threads = 2;
+  const PiecewiseCVTResult rem = run_piecewise_cvt(s, label, {}, params);
+  std::vector<PieceInput> pieces;
+  for (const PieceResult& p : rem.pieces)
+  {
+    if (p.label != 1)
+    {
+      pieces.push_back({ p.label, p.cvt.mesh });
+    }
+  }
+  const StitchResult r = stitch_pieces(s, label, pieces);
+  EXPECT_EQ(r.n_empty_pieces, 1u);
+  EXPECT_FALSE(r.validation.messages.empty());
+  EXPECT_EQ(r.n_cyclic_strips, 1u);
+  EXPECT_TRUE(r.validation.topology.is_closed_manifold());
+  EXPECT_TRUE(r.validation.homeomorphic);
+  // Without the merge the gap cannot be bridged: two caps closed separately.
+  StitchParams keep;
+  keep.degenerate_area_ratio = 0;
+  const StitchResult k = stitch_pieces(s, label, pieces, keep);
+  EXPECT_FALSE(k.validation.homeomorphic);
+}
+
+TEST(Stitching, RelaxationKeepsConnectivityAndRaisesTheWorstTriangle)
+{
+  const TriangleMesh s = make_icosphere(4);
+  const auto label = label_faces(s, [](const Vec3& c) { return c.y > 0.2 ? 1 : 0; });
+  PiecewiseCVTParams params;
+  params.cvt.n_samples = 400;
+  params.cvt.threads = 2;
+  const PiecewiseCVTResult rem = run_piecewise_cvt(s, label, {}, params);
+  StitchParams off;
+  off.relax_iterations = 0;
+  const StitchResult a = stitch_pieces(s, rem, off);
+  const StitchResult b = stitch_pieces(s, rem);
+  ASSERT_EQ(a.mesh.triangles, b.mesh.triangles);
+  auto worst = [](const TriangleMesh& m) {
+    double q = 1, th = 60;
+    for (std::size_t f = 0; f < m.n_faces(); ++f)
+    {
+      q = std::min(q, triangle_quality(m.corner(f, 0), m.corner(f, 1), m.corner(f, 2)));
+      th = std::min(th, triangle_min_angle_deg(m.corner(f, 0), m.corner(f, 1), m.corner(f, 2)));
+    }
+    return std::make_pair(q, th);
+  };
+  EXPECT_GE(worst(b.mesh).first, worst(a.mesh).first);
+  EXPECT_GE(worst(b.mesh).second, worst(a.mesh).second);
+  EXPECT_GT(b.stitch_theta_min_deg, a.stitch_theta_min_deg);
+  EXPECT_TRUE(b.validation.homeomorphic);
 }
 
 TEST(Stitching, RejectsBadInput)

@@ -37,6 +37,9 @@ struct PiecewiseCVTParams
   SeedAllocation allocation = SeedAllocation::Density;
   //! Every piece gets at least this many seeds. Default 4 (the least a CVT accepts).
   std::size_t min_seeds_per_piece = 4;
+  //! Remesh the pieces concurrently (on cvt.threads threads, on top of each CVT's own
+  //! threads). The result is the same either way. Default true.
+  bool concurrent_pieces = true;
 };
 
 //! One remeshed piece.

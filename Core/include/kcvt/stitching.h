@@ -40,17 +40,22 @@ enum class ZipMethod
 //! Parameters of stitch_pieces().
 struct StitchParams
 {
-  double gamma = 0.5;        //!< cost of a triangle t: area(t) * Q(t)^-gamma (paper eq. 6)
+  double gamma = 0.5;        //!< cost of a triangle t: area(t) * Q(t)^-gamma (paper eq. 6, see stitch_triangle_cost)
   int n_alpha = 4;           //!< candidates per further region of a connector
   int n_first = 8;           //!< candidates of the first region (near the junction)
   int n_beta = 5;            //!< greedy look-ahead triangles per arc scoring a connector
   ZipMethod zip = ZipMethod::Optimal;
   bool split_bowties = true; //!< duplicate a W vertex per fan of faces (DESIGN §7)
+  //! A piece whose remesh covers less than this fraction of the area of M_i (narrower than
+  //! a cell, or missing) is dropped and M_i merged into the neighbour with the longest
+  //! shared boundary, whose strips then bridge the gap. Default 0.25.
+  double degenerate_area_ratio = 0.25;
   //! Fill every gap left after the strips (not on the border of S) by the min-cost
   //! polygon triangulation. Default true.
   bool fill_remaining_holes = true;
   //! Relaxation sweeps of the vertices of stitch triangles (tangential Laplacian projected
-  //! back onto S, a move kept only if it raises the worst angle of its fan). 0 = off.
+  //! back onto S, a move kept only if it raises the worst angle of its fan without lowering
+  //! its worst Q or flipping a face). 0 = off. Default 3.
   int relax_iterations = 3;
   ProgressCallback progress; //!< stage names "stitch: ..."
 };
@@ -77,6 +82,17 @@ struct StitchValidation
   std::vector<std::string> messages; //!< human-readable defects, empty when none
 };
 
+//! Boundary check of one piece (DESIGN §8.1): W_i should have as many boundary loops and
+//! components as M_i (after the merge of degenerate pieces); a mismatch is a defect of the
+//! remesh that the stitcher can only patch (fallback), not repair.
+struct PieceCheck
+{
+  int label = 0;
+  bool degenerate = false;        //!< dropped and merged into a neighbour
+  std::size_t w_loops = 0, m_loops = 0;
+  std::size_t w_components = 0, m_components = 0;
+};
+
 //! What stitch_pieces() returns.
 struct StitchResult
 {
@@ -85,10 +101,13 @@ struct StitchResult
   std::vector<StitchFaceKind> face_kind; //!< per face
   std::vector<int> vertex_piece;         //!< label of the piece each vertex comes from
   StitchValidation validation;
+  std::vector<PieceCheck> piece_checks;  //!< one per label of S
+  std::size_t n_piece_mismatches = 0;    //!< non-degenerate pieces whose loops or components differ from M_i
   std::size_t n_connectors = 0;          //!< connector polygons built at junctions
   std::size_t n_strips = 0;              //!< open zippers along arcs
   std::size_t n_cyclic_strips = 0;       //!< zippers along closed arcs
   std::size_t n_fallback_holes = 0;      //!< gaps filled by the fallback polygon fill
+  std::size_t n_prefilled_holes = 0;     //!< small extra loops of a W_i filled before matching (W_i has more loops than M_i)
   std::size_t n_fallback_zips = 0;       //!< pairs of leftover loops zipped cyclically by the fallback
   std::size_t n_bowties_split = 0;       //!< W vertices duplicated
   std::size_t n_nonmanifold_piece_edges = 0; //!< W edges with > 2 faces (left as they are)
@@ -103,7 +122,8 @@ struct StitchResult
          seconds_fill = 0, seconds_relax = 0, seconds_validation = 0;
 };
 
-//! Cost of a triangle for the stitcher: area * max(Q, 1e-6)^-gamma.
+//! Cost of a triangle for the stitcher: max(area, 0.01 h_max^2) * max(Q, 1e-6)^-gamma
+//! (paper eq. 6, with the area floored so that zero-area slivers are not free).
 double stitch_triangle_cost(const Vec3& a, const Vec3& b, const Vec3& c, double gamma = 0.5);
 
 //! Min-cost triangulation of the polygon \p polygon (indices into \p points, in order) by
