@@ -9,18 +9,23 @@
 #include "vtkRestrictedCVT.h"
 #include "vtkSegmentStitcher.h"
 
+#include "vtkAppendPolyData.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkCommunicator.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkStaticCleanPolyData.h"
 
 #include <chrono>
 #include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkKappaCVTRemesher);
+vtkCxxSetObjectMacro(vtkKappaCVTRemesher, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -65,6 +70,86 @@ void OnStageEvent(vtkObject* caller, unsigned long event, void* clientData, void
     stage->SetAbortExecute(1);
   }
 }
+
+/// Runs one stage with its progress mapped to [begin, end] of the owner's; records its wall
+/// time. Returns 1 when done, 0 when it failed (the error is reported on the owner), -1
+/// when the user aborted.
+int RunStage(vtkKappaCVTRemesher* owner, const Stage& s, double begin, double end,
+  std::vector<std::pair<const char*, double>>& seconds)
+{
+  ProgressRelay relay{ owner, begin, end, s.Name, {} };
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetCallback(OnStageEvent);
+  cb->SetClientData(&relay);
+  const unsigned long progressTag = s.Filter->AddObserver(vtkCommand::ProgressEvent, cb);
+  const unsigned long errorTag = s.Filter->AddObserver(vtkCommand::ErrorEvent, cb);
+  const auto t0 = std::chrono::steady_clock::now();
+  s.Filter->Update();
+  seconds.emplace_back(
+    s.Seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  s.Filter->RemoveObserver(progressTag);
+  s.Filter->RemoveObserver(errorTag);
+  if (owner->CheckAbort())
+  {
+    return -1;
+  }
+  if (!relay.Error.empty())
+  {
+    vtkErrorWithObjectMacro(owner, "The " << s.Name << " stage failed: " << relay.Error);
+    return 0;
+  }
+  return 1;
+}
+
+/// Every rank's surface on rank 0: one non-empty part is taken as is; several parts (a
+/// partitioned surface) are appended and welded at their coincident points. Other ranks
+/// get an empty surface.
+vtkSmartPointer<vtkPolyData> GatherSurface(vtkMultiProcessController* c, vtkPolyData* local)
+{
+  std::vector<vtkSmartPointer<vtkDataObject>> parts;
+  vtkNew<vtkPolyData> mine;
+  mine->ShallowCopy(local);
+  c->Gather(mine, parts, 0);
+  auto whole = vtkSmartPointer<vtkPolyData>::New();
+  if (c->GetLocalProcessId() != 0)
+  {
+    return whole;
+  }
+  vtkNew<vtkAppendPolyData> append;
+  int nonEmpty = 0;
+  for (auto& p : parts)
+  {
+    auto* pd = vtkPolyData::SafeDownCast(p);
+    if (pd && pd->GetNumberOfCells() > 0)
+    {
+      append->AddInputData(pd);
+      ++nonEmpty;
+      whole->ShallowCopy(pd);
+    }
+  }
+  if (nonEmpty > 1)
+  {
+    vtkNew<vtkStaticCleanPolyData> weld;
+    weld->SetInputConnection(append->GetOutputPort());
+    weld->SetTolerance(0.0);
+    weld->ToleranceIsAbsoluteOn();
+    weld->Update();
+    whole->ShallowCopy(weld->GetOutput());
+  }
+  return whole;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkKappaCVTRemesher::vtkKappaCVTRemesher()
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+//------------------------------------------------------------------------------
+vtkKappaCVTRemesher::~vtkKappaCVTRemesher()
+{
+  this->SetController(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -73,8 +158,23 @@ int vtkKappaCVTRemesher::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkMultiProcessController* ctrl = this->Controller;
+  const int nRanks = ctrl ? ctrl->GetNumberOfProcesses() : 1;
+  const int rank = ctrl ? ctrl->GetLocalProcessId() : 0;
   vtkNew<vtkPolyData> source;
-  source->ShallowCopy(input);
+  if (nRanks > 1)
+  {
+    source->ShallowCopy(GatherSurface(ctrl, input));
+  }
+  else
+  {
+    source->ShallowCopy(input);
+  }
+  const bool distributed = nRanks > 1 && this->Method == KappaCVT;
+  if (nRanks > 1 && !distributed && rank != 0)
+  {
+    return 1; // the baselines are one piece: rank 0 does it all
+  }
 
   vtkNew<vtkLFSEstimate> lfs;
   vtkNew<vtkJetFittingCurvature> curvature;
@@ -97,6 +197,7 @@ int vtkKappaCVTRemesher::RequestData(
   cvt->SetRandomSeed(this->RandomSeed);
   cvt->SetNumberOfThreads(this->NumberOfThreads);
   cvt->SetSeedAllocation(this->SeedAllocation);
+  cvt->SetRepairTopology(this->RepairTopology && this->Method == KappaCVT);
   stitcher->SetRelaxIterations(this->StitchRelaxIterations);
   quality->SetNumberOfThreads(this->NumberOfThreads);
 
@@ -150,30 +251,98 @@ int vtkKappaCVTRemesher::RequestData(
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::pair<const char*, double>> seconds;
   double begin = 0;
-  for (const Stage& s : stages)
+  // Distributed kappa-CVT: rank 0 runs lfs, curvature and segmentation (stages 0-2), every
+  // rank its share of the CVT (stage 3), rank 0 the stitcher and the quality.
+  for (std::size_t i = 0; i < stages.size(); ++i)
   {
-    ProgressRelay relay{ this, begin / total, (begin + s.Weight) / total, s.Name, {} };
+    const Stage& s = stages[i];
+    const double b0 = begin / total, b1 = (begin + s.Weight) / total;
     begin += s.Weight;
-    vtkNew<vtkCallbackCommand> cb;
-    cb->SetCallback(OnStageEvent);
-    cb->SetClientData(&relay);
-    const unsigned long progressTag = s.Filter->AddObserver(vtkCommand::ProgressEvent, cb);
-    const unsigned long errorTag = s.Filter->AddObserver(vtkCommand::ErrorEvent, cb);
-    const auto t0 = std::chrono::steady_clock::now();
-    s.Filter->Update();
-    seconds.emplace_back(s.Seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    s.Filter->RemoveObserver(progressTag);
-    s.Filter->RemoveObserver(errorTag);
-    if (this->CheckAbort())
+    if (distributed && i == 3)
     {
-      output->Initialize();
-      return 1;
+      // Broadcast the segmented surface (or the news that rank 0 failed).
+      int ok = rank == 0 ? 1 : 0;
+      ctrl->Broadcast(&ok, 1, 0);
+      if (!ok)
+      {
+        output->Initialize();
+        return rank == 0 ? 0 : 1;
+      }
+      vtkNew<vtkPolyData> segmented;
+      if (rank == 0)
+      {
+        segmented->ShallowCopy(segmentation->GetOutput(0));
+      }
+      ctrl->Broadcast(segmented, 0);
+      cvt->SetInputData(segmented);
+      cvt->SetPartitionIndex(rank);
+      cvt->SetPartitionCount(nRanks);
+      const int status = RunStage(this, s, b0, b1, seconds);
+      // Gather the pieces on rank 0 (every rank takes part, whatever its status).
+      vtkNew<vtkPolyData> mine;
+      if (status == 1)
+      {
+        mine->ShallowCopy(cvt->GetOutput());
+      }
+      int failed = status == 1 ? 0 : 1, anyFailed = 0;
+      ctrl->AllReduce(&failed, &anyFailed, 1, vtkCommunicator::MAX_OP);
+      std::vector<vtkSmartPointer<vtkDataObject>> parts;
+      ctrl->Gather(mine, parts, 0);
+      if (anyFailed)
+      {
+        output->Initialize();
+        return status == 0 ? 0 : 1;
+      }
+      if (rank != 0)
+      {
+        output->Initialize();
+        return 1;
+      }
+      vtkNew<vtkAppendPolyData> append;
+      double sums[4] = { 0, 0, 0, 0 };
+      const char* const summed[4] = { "NumberOfSeeds", "TBPViolations", "DuplicateTriangles", "SeedsAdded" };
+      for (auto& p : parts)
+      {
+        auto* pd = vtkPolyData::SafeDownCast(p);
+        if (pd && pd->GetNumberOfCells() > 0)
+        {
+          append->AddInputData(pd);
+          for (int k = 0; k < 4; ++k)
+          {
+            if (vtkDataArray* a = pd->GetFieldData()->GetArray(summed[k]))
+            {
+              sums[k] += a->GetTuple1(0);
+            }
+          }
+        }
+      }
+      append->Update();
+      vtkNew<vtkPolyData> pieces;
+      pieces->ShallowCopy(append->GetOutput());
+      vtkNew<vtkFieldData> pfd;
+      for (int k = 0; k < 4; ++k)
+      {
+        kappacvt::SetFieldValue(pfd, summed[k], sums[k]);
+      }
+      kappacvt::SetFieldValue(pfd, "Ranks", nRanks);
+      pieces->SetFieldData(pfd);
+      stitcher->SetInputData(0, pieces);
+      continue;
     }
-    if (!relay.Error.empty())
+    if (distributed && rank != 0)
     {
-      vtkErrorMacro("The " << s.Name << " stage failed: " << relay.Error);
+      continue; // only the CVT stage runs on every rank
+    }
+    const int status = RunStage(this, s, b0, b1, seconds);
+    if (status != 1)
+    {
+      if (distributed && i < 3)
+      {
+        int ok = 0;
+        ctrl->Broadcast(&ok, 1, 0); // release the other ranks
+      }
       output->Initialize();
-      return 0;
+      return status == 0 ? 0 : 1;
     }
   }
 
@@ -221,6 +390,7 @@ void vtkKappaCVTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LloydIterations: " << this->LloydIterations << "\n";
   os << indent << "LBFGSIterations: " << this->LBFGSIterations << "\n";
   os << indent << "ProjectToSurface: " << this->ProjectToSurface << "\n";
+  os << indent << "RepairTopology: " << this->RepairTopology << "\n";
   os << indent << "AddSurfaceSamples: " << this->AddSurfaceSamples << "\n";
   os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";
   os << indent << "CapRadius: " << this->CapRadius << "\n";
@@ -229,4 +399,5 @@ void vtkKappaCVTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeQuality: " << this->ComputeQuality << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
 }

@@ -15,12 +15,22 @@
  * time of each stage: `LFSSeconds`, `CurvatureSeconds`, `SegmentationSeconds`,
  * `CVTSeconds`, `StitchSeconds`, `QualitySeconds`, `PipelineSeconds`. Progress runs across
  * the stages with the stage's name as progress text; aborting stops the running stage.
+ *
+ * Distributed (pvbatch or pvserver with several MPI ranks, or any Controller with more
+ * than one process): the input, on one rank or partitioned across ranks, is gathered on
+ * rank 0 (partitions are welded at their shared points), which computes lfs, curvature and
+ * the segmentation; the segmented surface is broadcast, each rank remeshes its share of
+ * the segments (dealt by seed count), the pieces are gathered on rank 0, which stitches
+ * and measures. The result, on rank 0 (the other ranks output nothing), is identical to
+ * the serial one. The baselines (one piece) run on rank 0 alone.
  */
 #ifndef vtkKappaCVTRemesher_h
 #define vtkKappaCVTRemesher_h
 
 #include "KappaCVTFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+class vtkMultiProcessController;
 
 class KAPPACVTFILTERS_EXPORT vtkKappaCVTRemesher : public vtkPolyDataAlgorithm
 {
@@ -64,6 +74,16 @@ public:
   vtkSetMacro(ProjectToSurface, bool);
   vtkGetMacro(ProjectToSurface, bool);
   vtkBooleanMacro(ProjectToSurface, bool);
+  ///@}
+
+  ///@{
+  /// Insert seeds where a restricted Voronoi cell is not a disk and re-optimise (Yan et al.
+  /// 2009), in every piece: the result may have a few more vertices than NumberOfSamples.
+  /// Default on for KappaCVT (where it repairs what the segmentation could not prevent, e.g.
+  /// thin cylinders), off for the baselines (whose errors the paper's Table 1 counts).
+  vtkSetMacro(RepairTopology, bool);
+  vtkGetMacro(RepairTopology, bool);
+  vtkBooleanMacro(RepairTopology, bool);
   ///@}
 
   ///@{
@@ -115,17 +135,27 @@ public:
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
+  ///@{
+  /// The processes the pieces are distributed over. Default: the global controller (the
+  /// MPI ranks under pvbatch or pvserver; nothing or one process in a serial program).
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
-  vtkKappaCVTRemesher() = default;
-  ~vtkKappaCVTRemesher() override = default;
+  vtkKappaCVTRemesher();
+  ~vtkKappaCVTRemesher() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkMultiProcessController* Controller = nullptr;
 
   int Method = KappaCVT;
   int NumberOfSamples = 2000;
   int LloydIterations = 5;
   int LBFGSIterations = 30;
   bool ProjectToSurface = true;
+  bool RepairTopology = true;
   bool AddSurfaceSamples = false;
   double RadiusFactor = 1.1;
   bool CapRadius = true;

@@ -5,6 +5,9 @@
  * VTK and ParaView 5.11 have no OFF reader. This one reads ASCII OFF (comments allowed);
  * polygons with more than three corners are fan-triangulated with a warning. COFF/NOFF and
  * binary OFF are reported as errors.
+ *
+ * In a parallel pipeline (pvbatch, pvserver with several ranks) the whole surface goes to
+ * piece 0 and the other pieces are empty, so that the data is not duplicated on every rank.
  */
 #ifndef vtkOFFReader_h
 #define vtkOFFReader_h
@@ -34,6 +37,7 @@ protected:
   vtkOFFReader();
   ~vtkOFFReader() override = default;
 
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   std::string FileName;

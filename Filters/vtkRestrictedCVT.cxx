@@ -99,6 +99,8 @@ int vtkRestrictedCVT::RequestData(vtkInformation*,
   cvt.random_seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
   cvt.threads = this->NumberOfThreads;
   cvt.progress = kappacvt::ForwardProgress(this);
+  params.partition_index = this->PartitionIndex;
+  params.partition_count = this->PartitionCount;
   params.allocation = this->SeedAllocation == AllocateBySqrtDensity
     ? kcvt::SeedAllocation::SqrtDensity
     : kcvt::SeedAllocation::Density;
@@ -217,5 +219,7 @@ void vtkRestrictedCVT::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PerSegment: " << this->PerSegment << "\n";
   os << indent << "SeedAllocation: " << this->SeedAllocation << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  os << indent << "PartitionIndex: " << this->PartitionIndex << "\n";
+  os << indent << "PartitionCount: " << this->PartitionCount << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -124,6 +124,17 @@ public:
   ///@}
 
   ///@{
+  /// Distributed remeshing (PerSegment only): the segments are dealt to PartitionCount
+  /// workers by seed count, largest first, and this filter remeshes only those of worker
+  /// PartitionIndex; the seed allocation stays global, so the workers' outputs together
+  /// are the serial output. vtkKappaCVTRemesher sets these on each MPI rank. Defaults 0, 1.
+  vtkSetClampMacro(PartitionIndex, int, 0, 1000000);
+  vtkGetMacro(PartitionIndex, int);
+  vtkSetClampMacro(PartitionCount, int, 1, 1000000);
+  vtkGetMacro(PartitionCount, int);
+  ///@}
+
+  ///@{
   /// Threads (0 = all cores). The output does not depend on it. Default 0.
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
@@ -146,6 +157,8 @@ protected:
   bool PerSegment = true;
   int SeedAllocation = AllocateByDensity;
   int RandomSeed = 1;
+  int PartitionIndex = 0;
+  int PartitionCount = 1;
   int NumberOfThreads = 0;
 
 private:

@@ -4,7 +4,7 @@
 set(kcvt_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonSystem
   FiltersCore FiltersGeneral FiltersSources
-  IOCore IOGeometry IOImage IOLegacy IOPLY IOXML
+  IOCore IOGeometry IOImage IOLegacy IOPLY IOXML ParallelCore
   RenderingCore RenderingOpenGL2 RenderingFreeType)
 
 option(KAPPACVT_WRAP_PYTHON "Wrap the VTK module for Python (import kappacvt)" ON)

@@ -51,6 +51,31 @@ std::vector<std::size_t> allocate_seeds(const std::vector<double>& weights,
   return n;
 }
 
+std::vector<int> assign_pieces(const std::vector<std::size_t>& seeds_per_piece, int n_workers)
+{
+  std::vector<int> worker(seeds_per_piece.size(), -1);
+  if (n_workers < 1)
+  {
+    throw InvalidInput("assign_pieces: need at least one worker");
+  }
+  std::vector<std::size_t> order(seeds_per_piece.size());
+  std::iota(order.begin(), order.end(), std::size_t{ 0 });
+  std::stable_sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b) { return seeds_per_piece[a] > seeds_per_piece[b]; });
+  std::vector<std::size_t> load(static_cast<std::size_t>(n_workers), 0);
+  for (std::size_t p : order)
+  {
+    if (seeds_per_piece[p] == 0)
+    {
+      continue;
+    }
+    const auto w = static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    worker[p] = static_cast<int>(w);
+    load[w] += seeds_per_piece[p];
+  }
+  return worker;
+}
+
 PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
   const std::vector<int>& face_label,
   const std::vector<double>& density,
@@ -93,11 +118,24 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
 
   // Pieces are independent: they run concurrently (largest first, for balance), each
   // with its own deterministic CVT, so the result does not depend on the scheduling.
+  if (params.partition_count < 1 || params.partition_index < 0 ||
+    params.partition_index >= params.partition_count)
+  {
+    throw InvalidInput("piecewise CVT: partition " + std::to_string(params.partition_index) +
+      " of " + std::to_string(params.partition_count) + " does not exist");
+  }
+  std::vector<std::size_t> present(seeds.size(), 0);
+  for (std::size_t l = 0; l < seeds.size(); ++l)
+  {
+    present[l] = pieces[l].mesh.triangles.empty() ? 0 : seeds[l];
+  }
+  const std::vector<int> worker = assign_pieces(present, params.partition_count);
   std::vector<int> order;
   std::size_t total_seeds = 0;
   for (int l = 0; l < n_labels; ++l)
   {
-    if (!pieces[static_cast<std::size_t>(l)].mesh.triangles.empty())
+    if (!pieces[static_cast<std::size_t>(l)].mesh.triangles.empty() &&
+      worker[static_cast<std::size_t>(l)] == params.partition_index)
     {
       order.push_back(l);
       total_seeds += seeds[static_cast<std::size_t>(l)];

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <vector>
 
 namespace kcvt::stitch_detail {
@@ -71,6 +72,14 @@ std::vector<JunctionWedges> junction_wedges(const TriangleMesh& surface,
 //! Tangential Laplacian sweeps of the stitch faces' vertices, projected onto \p surface;
 //! a move is kept only if it raises the smallest angle of the vertex's fan.
 void relax_stitch_vertices(Assembly& out, const TriangleMesh& surface, int iterations);
+
+// stitch_fill.cpp
+//! Zips mutually nearest leftover loops (gap < 1.5 mean edge) and fills the other gaps
+//! that carry no edge of \p border_edges (undirected keys) with the polygon DP.
+void fill_remaining_gaps(Assembly& out, const std::set<std::uint64_t>& border_edges,
+  const StitchParams& params, StitchResult& result);
+//! Fills result.validation from result.mesh (moved in) and the counters, with messages.
+void validate_stitch(StitchResult& result, const TriangleMesh& surface, std::size_t n_broken_walks);
 
 // stitch_zipper.cpp
 //! Min-cost polygon triangulation; with \p edge_exists, chords that already are edges (and

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numeric>
 
 using namespace kcvt;
@@ -177,4 +178,44 @@ TEST(PiecewiseCVT, ConcurrentPiecesGiveTheSameResult)
   // Abort from the callback stops every piece.
   params.cvt.progress = [](double f, const std::string&) { return f < 0.3; };
   EXPECT_THROW(run_piecewise_cvt(slab, label, {}, params), Aborted);
+}
+
+TEST(PiecewiseCVT, PartitionsTogetherGiveTheSerialResult)
+{
+  // 50 -> 0, 30 -> 1, 20 -> 1 (30 < 50), 10 -> 0 (a 50/50 tie goes to the lower index).
+  EXPECT_EQ(assign_pieces({ 10, 50, 20, 0, 30 }, 2), (std::vector<int>{ 0, 0, 1, -1, 1 }));
+  EXPECT_THROW(assign_pieces({ 1 }, 0), InvalidInput);
+
+  const TriangleMesh slab = make_box(1, 1, 0.05, 0.025);
+  const std::vector<int> label = label_by_normal(slab);
+  PiecewiseCVTParams params;
+  params.cvt.n_samples = 300;
+  const PiecewiseCVTResult serial = run_piecewise_cvt(slab, label, {}, params);
+  std::map<int, const PieceResult*> by_label;
+  for (const PieceResult& p : serial.pieces)
+  {
+    by_label[p.label] = &p;
+  }
+  std::size_t seen = 0;
+  params.partition_count = 3;
+  for (int w = 0; w < 3; ++w)
+  {
+    params.partition_index = w;
+    const PiecewiseCVTResult part = run_piecewise_cvt(slab, label, {}, params);
+    for (const PieceResult& p : part.pieces)
+    {
+      ++seen;
+      ASSERT_TRUE(by_label.count(p.label));
+      EXPECT_EQ(p.n_seeds, by_label[p.label]->n_seeds);
+      EXPECT_EQ(p.cvt.mesh.triangles, by_label[p.label]->cvt.mesh.triangles);
+      EXPECT_EQ(p.cvt.seeds.size(), by_label[p.label]->cvt.seeds.size());
+      for (std::size_t v = 0; v < p.cvt.mesh.points.size(); ++v)
+      {
+        ASSERT_EQ(p.cvt.mesh.points[v], by_label[p.label]->cvt.mesh.points[v]);
+      }
+    }
+  }
+  EXPECT_EQ(seen, serial.pieces.size());
+  params.partition_index = 3;
+  EXPECT_THROW(run_piecewise_cvt(slab, label, {}, params), InvalidInput);
 }

@@ -40,7 +40,18 @@ struct PiecewiseCVTParams
   //! Remesh the pieces concurrently (on cvt.threads threads, on top of each CVT's own
   //! threads). The result is the same either way. Default true.
   bool concurrent_pieces = true;
+  //! Distributed runs: the pieces are dealt to partition_count workers (largest first to
+  //! the least loaded, by seed count: deterministic) and this call remeshes only those of
+  //! worker partition_index. The seed allocation is the global one, so the union of the
+  //! workers' pieces is exactly the serial result. Defaults 1 and 0 (everything here).
+  int partition_count = 1;
+  int partition_index = 0;
 };
+
+//! The worker (0..n_workers-1) each piece goes to: pieces sorted by decreasing seed count
+//! (ties by label), each given to the worker with the fewest seeds so far (ties: lowest
+//! index). Pieces with 0 seeds get -1.
+std::vector<int> assign_pieces(const std::vector<std::size_t>& seeds_per_piece, int n_workers);
 
 //! One remeshed piece.
 struct PieceResult
