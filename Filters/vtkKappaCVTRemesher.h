@@ -78,9 +78,11 @@ public:
 
   ///@{
   /// Insert seeds where a restricted Voronoi cell is not a disk and re-optimise (Yan et al.
-  /// 2009), in every piece: the result may have a few more vertices than NumberOfSamples.
-  /// Default on for KappaCVT (where it repairs what the segmentation could not prevent, e.g.
-  /// thin cylinders), off for the baselines (whose errors the paper's Table 1 counts).
+  /// 2009), in every piece of a KappaCVT remesh (the baselines are never repaired: Table 1
+  /// counts their errors). The result may have a few more vertices than NumberOfSamples.
+  /// Measured on the Table 1 meshes it fixes little (see Benchmarks/table1), so it is off by
+  /// default and the output has exactly NumberOfSamples vertices before stitching. Default
+  /// off.
   vtkSetMacro(RepairTopology, bool);
   vtkGetMacro(RepairTopology, bool);
   vtkBooleanMacro(RepairTopology, bool);
@@ -155,7 +157,7 @@ protected:
   int LloydIterations = 5;
   int LBFGSIterations = 30;
   bool ProjectToSurface = true;
-  bool RepairTopology = true;
+  bool RepairTopology = false;
   bool AddSurfaceSamples = false;
   double RadiusFactor = 1.1;
   bool CapRadius = true;

@@ -72,6 +72,14 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="RepairTopology" command="SetRepairTopology" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>KappaCVT: insert seeds in every piece where a restricted Voronoi cell is not a disk, and re-optimise (adds a few vertices).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
+        </Hints>
+      </IntVectorProperty>
       <IntVectorProperty name="AddSurfaceSamples" command="SetAddSurfaceSamples" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

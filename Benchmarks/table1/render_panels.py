@@ -1,13 +1,15 @@
 """Renders several surfaces side by side into one PNG, faces touching a non-manifold edge or
 vertex in red (the paper's Fig. 1), one label per panel.
 
-    render_panels.py OUT.png WIDTHxHEIGHT AZIMUTH ELEVATION FILE LABEL [FILE LABEL ...]
+    render_panels.py OUT.png WIDTHxHEIGHT AZIMUTH ELEVATION ZOOM FILE LABEL [FILE LABEL ...]
 
 FILE is a .vtp (kcvt remesh output) or an .off file. All panels share one camera, fitted to
-the first surface, so that the panels are comparable. The non-manifold faces are found here
+the first surface (turned by AZIMUTH and ELEVATION degrees, then zoomed by ZOOM), so that
+the panels are comparable. The non-manifold faces are found here
 (edge valence > 2, or more than one edge-connected fan of faces around a vertex: the
 definition of Table 1's `errors`), so any mesh can be shown, not only kcvt's; the count is
-printed, one line per panel, for run_table1.py to check against `kcvt eval`.
+printed, one line per panel, for run_table1.py to check against `kcvt eval`. With Pillow
+available the picture is stored with a 64-colour palette (about 3x smaller).
 
 Needs VTK's Python modules (/usr/bin/python3 on Debian with ParaView, or pvpython) and an X
 display (run_table1.py starts it under xvfb-run when DISPLAY is not set).
@@ -119,11 +121,12 @@ def make_polydata(pts, tris, bad):
 
 
 def main(argv):
-    if len(argv) < 7 or (len(argv) - 5) % 2:
+    if len(argv) < 8 or (len(argv) - 6) % 2:
         sys.exit(__doc__)
     out, size, azimuth, elevation = argv[1], argv[2], float(argv[3]), float(argv[4])
+    zoom = float(argv[5])
     width, height = (int(s) for s in size.lower().split("x"))
-    panels = list(zip(argv[5::2], argv[6::2]))
+    panels = list(zip(argv[6::2], argv[7::2]))
     window = vtkRenderWindow()
     window.SetOffScreenRendering(1)
     window.SetSize(width, height)
@@ -141,8 +144,8 @@ def main(argv):
         actor.SetMapper(mapper)
         prop = actor.GetProperty()
         prop.EdgeVisibilityOn()
-        prop.SetEdgeColor(0.3, 0.3, 0.35)
-        prop.SetLineWidth(0.6)
+        prop.SetEdgeColor(0.4, 0.4, 0.45)
+        prop.SetLineWidth(0.5)
         ren = vtkRenderer()
         ren.SetViewport(i / len(panels), 0.0, (i + 1) / len(panels), 1.0)
         ren.SetBackground(1, 1, 1)
@@ -163,7 +166,7 @@ def main(argv):
             camera.Elevation(elevation)
             camera.OrthogonalizeViewUp()
             ren.ResetCamera()
-            camera.Zoom(1.15)
+            camera.Zoom(zoom)
         else:
             ren.SetActiveCamera(camera)
         window.AddRenderer(ren)
@@ -174,6 +177,13 @@ def main(argv):
     writer.SetInputConnection(grab.GetOutputPort())
     writer.SetFileName(out)
     writer.Write()
+    try:
+        from PIL import Image
+    except ImportError:
+        return
+    image = Image.open(out).convert("RGB")
+    image.quantize(colors=64, method=Image.Quantize.MEDIANCUT,
+                   dither=Image.Dither.NONE).save(out, optimize=True)
 
 
 if __name__ == "__main__":

@@ -30,12 +30,12 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 
-# (name shown, file, sample counts, camera azimuth, camera elevation)
+# (name shown, file, sample counts, camera azimuth, elevation and zoom of the pictures)
 MODELS = [
-    ("Toy Elk", "toy_elk_vmas.off", [500, 1000, 2000, 8000], 35, 20),
-    ("Fish", "fish_vhacd.off", [1000, 4000], 30, 20),
-    ("Casting", "casting_vhacd.off", [1000, 2000], 30, 35),
-    ("Turbine", "turbine_cgal.off", [800], 20, 40),
+    ("Toy Elk", "toy_elk_vmas.off", [500, 1000, 2000, 8000], -55, 20, 1.15),
+    ("Fish", "fish_vhacd.off", [1000, 4000], 30, 20, 1.1),
+    ("Casting", "casting_vhacd.off", [1000, 2000], 30, 35, 1.0),
+    ("Turbine", "turbine_cgal.off", [800], 75, 25, 1.0),
 ]
 QUICK = {"Toy Elk": [1000], "Turbine": [800]}
 METHODS = ["uniform", "lfs", "kcvt", "cgal"]
@@ -166,12 +166,12 @@ def topology_notes(rows):
     return notes
 
 
-def render(args, model, stem, n, results, az, el):
+def render(args, model, stem, n, results, view):
     images = os.path.join(args.out, "images")
     os.makedirs(images, exist_ok=True)
     png = os.path.join(images, "%s_%d.png" % (stem, n))
-    cmd = [sys.executable, os.path.join(HERE, "render_panels.py"), png, "1600x450", str(az),
-           str(el)]
+    cmd = [sys.executable, os.path.join(HERE, "render_panels.py"), png, "1600x450"] + [
+        str(v) for v in view]
     for m in METHODS:
         r = results[m]
         cmd += [r["File"], "%s\nV %d, errors %d%s" % (LABEL[m], r["Vertices"], r["errors"],
@@ -196,14 +196,15 @@ def plot(args, table):
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        import matplotlib.ticker
     except ImportError:
         print("no matplotlib: no plot")
         return None
     models = [m for m in MODELS if m[0] in table]
-    fig, axes = plt.subplots(1, len(models), figsize=(4.0 * len(models), 3.4), squeeze=False)
+    fig, axes = plt.subplots(1, len(models), figsize=(4.0 * len(models), 3.8), squeeze=False)
     style = {"uniform": ("tab:blue", "o"), "lfs": ("tab:orange", "s"),
              "kcvt": ("tab:green", "D"), "cgal": ("tab:gray", "^")}
-    for ax, (name, _, _, _, _) in zip(axes[0], models):
+    for ax, (name, _, _, _, _, _) in zip(axes[0], models):
         rows = table[name]
         for m in METHODS:
             pts = sorted((n, r) for n, mm, r in rows if mm == m)
@@ -220,13 +221,19 @@ def plot(args, table):
         ns = sorted({n for n, _, _ in rows})
         ax.set_xticks(ns)
         ax.set_xticklabels([str(n) for n in ns])
-        ax.minorticks_off()
+        ax.xaxis.set_minor_locator(matplotlib.ticker.NullLocator())
+        ax.yaxis.set_major_locator(matplotlib.ticker.LogLocator(subs=(1.0, 1.5, 2.0, 3.0, 5.0, 7.0)))
+        ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+        ax.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_title(name)
         ax.set_xlabel("N (samples)")
         ax.grid(True, which="both", alpha=0.3)
     axes[0][0].set_ylabel("H_mean x 1e3 (of bbox diagonal)")
-    axes[0][0].legend(fontsize=8, title="hollow: not homeomorphic", title_fontsize=7)
-    fig.tight_layout()
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=len(METHODS), fontsize=9,
+               title="filled marker: homeomorphic to the input, hollow: not",
+               title_fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.14, 1, 1))
     png = os.path.join(args.out, "h_mean_vs_n.png")
     fig.savefig(png, dpi=100)
     return png
@@ -271,6 +278,8 @@ def main():
     ap.add_argument("--reuse", action="store_true",
                     help="reuse the cached results in --work (only re-render and rewrite)")
     ap.add_argument("--no-images", action="store_true", help="skip the pictures")
+    ap.add_argument("--note", default="", help="a line added to the header of results.md "
+                    "(e.g. how the kcvt tested was built)")
     args = ap.parse_args()
     for tool in (args.kcvt, args.peer):
         if not (os.path.isfile(tool) and os.access(tool, os.X_OK)):
@@ -281,7 +290,7 @@ def main():
     started = datetime.datetime.now(datetime.timezone.utc)
     t0 = time.monotonic()
     table, images, everything = {}, {}, []
-    for name, fname, counts, az, el in MODELS:
+    for name, fname, counts, *view in MODELS:
         if args.quick:
             if name not in QUICK:
                 continue
@@ -303,7 +312,7 @@ def main():
                     name, n, m, r["errors"], 1e3 * r["H_mean"], r.get("Homeomorphic", 0),
                     r["Vertices"], time.monotonic() - t), flush=True)
             if not args.no_images:
-                png = render(args, name, stem, n, results, az, el)
+                png = render(args, name, stem, n, results, view)
                 if png:
                     images.setdefault(name, []).append((n, png))
     elapsed = time.monotonic() - t0
@@ -319,7 +328,7 @@ def main():
           "- date: %s" % started.strftime("%Y-%m-%d %H:%M UTC"),
           "- machine: %s, nproc = %d (%s, Python %s)" % (
               cpu_model(), os.cpu_count() or 0, platform.platform(), platform.python_version()),
-          "- git commit: %s" % git_commit(),
+          "- repository HEAD at run time: %s" % git_commit(),
           "- kcvt: `%s`%s, `--threads %d`; defaults otherwise (5 Lloyd + 30 L-BFGS, seed 1)" % (
               args.kcvt, (" (" + kcvt_version.strip().splitlines()[0] + ")")
               if kcvt_version.strip() and "unknown" not in kcvt_version.lower() else "",
@@ -327,13 +336,16 @@ def main():
           "- CGAL peer: `%s` (isotropic_remeshing, 5 iterations, nothing protected, edge "
           "length tuned to N within 2%%)" % args.peer,
           "- meshes: `%s`" % args.meshes,
-          "- whole run: %.0f s (remeshing, metrics and pictures)" % elapsed, "",
+          ] + (["- note: " + args.note] if args.note else []) + [
+          "- whole run: %.0f s (%s)" % (elapsed, "cached results reused from --work, "
+                                        "pictures redrawn" if args.reuse
+                                        else "remeshing, metrics and pictures"), "",
           "H is the one-way distance input → output over the input's bounding-box diagonal, "
           "×10³. Times in seconds: kcvt's per-stage field data (`pipeline` = the whole remesh, "
           "without the metrics); for the CGAL peer `pipeline` is the chosen "
           "isotropic_remeshing run and `wall` the tuning runs together. "
           "The machine is shared: times are indicative.", ""]
-    for name, fname, _, _, _ in MODELS:
+    for name, fname, *_ in MODELS:
         if name not in table:
             continue
         md += ["## %s (`%s`)" % (name, fname), "", model_table(table[name]), ""]
