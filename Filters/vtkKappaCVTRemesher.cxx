@@ -20,6 +20,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkStaticCleanPolyData.h"
 
+#include <cctype>
 #include <chrono>
 #include <string>
 #include <vector>
@@ -56,7 +57,14 @@ void OnStageEvent(vtkObject* caller, unsigned long event, void* clientData, void
   {
     if (relay->Error.empty() && callData)
     {
-      relay->Error = static_cast<const char*>(callData);
+      // "ERROR: In file, line N\nclass (0x...): message": keep the message.
+      std::string text = static_cast<const char*>(callData);
+      const auto colon = text.find("): ");
+      relay->Error = colon == std::string::npos ? text : text.substr(colon + 3);
+      while (!relay->Error.empty() && std::isspace(static_cast<unsigned char>(relay->Error.back())))
+      {
+        relay->Error.pop_back();
+      }
     }
     return;
   }

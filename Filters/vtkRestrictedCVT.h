@@ -53,7 +53,7 @@ public:
 
   ///@{
   /// Number of seeds, i.e. output vertices (before RepairTopology). At least 4 and at most
-  /// 16 per input triangle; else an error. Default 1000.
+  /// 16 per input triangle; else an error. Default 2000.
   vtkSetMacro(NumberOfSamples, int);
   vtkGetMacro(NumberOfSamples, int);
   ///@}
@@ -146,7 +146,7 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int NumberOfSamples = 1000;
+  int NumberOfSamples = 2000;
   int DensityMode = Uniform;
   double DensityExponent = 1.0;
   int LloydIterations = 5;

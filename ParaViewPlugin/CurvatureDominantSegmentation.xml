@@ -26,7 +26,7 @@
       <OutputPort name="Segments" index="0"/>
       <OutputPort name="Boundaries" index="1"/>
       <IntVectorProperty name="NumberOfSamples" command="SetNumberOfSamples" number_of_elements="1" default_values="2000">
-        <IntRangeDomain name="range" min="4" max="100000000"/>
+        <IntRangeDomain name="range" min="4" max="10000000"/>
         <Documentation>Seeds the remesh will use: sets the radius cap and the smallest segment worth keeping.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RadiusFactor" command="SetRadiusFactor" number_of_elements="1" default_values="1.1">

@@ -102,6 +102,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="RandomSeed" command="SetRandomSeed" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="2147483647"/>
         <Documentation>Seed of the initial sampling: the same value gives the same output.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"

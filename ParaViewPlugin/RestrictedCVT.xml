@@ -25,8 +25,8 @@
         <Documentation>A triangle surface.</Documentation>
       </InputProperty>
       <IntVectorProperty name="NumberOfSamples" command="SetNumberOfSamples" number_of_elements="1"
-                         default_values="1000">
-        <IntRangeDomain name="range" min="4" max="1000000"/>
+                         default_values="2000">
+        <IntRangeDomain name="range" min="4" max="10000000"/>
         <Documentation>Number of seeds, i.e. of output vertices (before topology repair). At most 16 per input triangle.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="DensityMode" command="SetDensityMode" number_of_elements="1" default_values="0">
@@ -103,6 +103,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="RandomSeed" command="SetRandomSeed" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="2147483647"/>
         <Documentation>Seed of the initial sampling: the same value gives the same output.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
