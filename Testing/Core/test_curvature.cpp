@@ -4,6 +4,8 @@
 #include "kcvt/mesh_io.h"
 #include "kcvt/primitives.h"
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -397,17 +399,8 @@ TEST(Curvature, RealMeshScalesAsOneOverLength)
 {
   // fandisk (CAD, sharp creases): no fit fails, and scaling by 2 (exact in floating point)
   // halves every curvature.
-  const std::string path = std::string(KCVT_SHARED_MESHES) + "/fandisk_cgal.off";
-  if (!std::ifstream(path))
-  {
-    GTEST_SKIP() << path << " not found";
-  }
-  const TriangleMesh m = read_off(path);
-  TriangleMesh m2 = m;
-  for (Vec3& p : m2.points)
-  {
-    p *= 2.0;
-  }
+  KCVT_READ_SHARED_MESH_OR_SKIP(m, "fandisk_cgal.off");
+  const TriangleMesh m2 = kcvt_test::scaled(m, 2.0);
   const CurvatureResult a = estimate_curvature(m);
   const CurvatureResult b = estimate_curvature(m2);
   EXPECT_EQ(a.n_failed, 0u);

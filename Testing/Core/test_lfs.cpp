@@ -4,6 +4,8 @@
 #include "kcvt/mesh_io.h"
 #include "kcvt/primitives.h"
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -341,17 +343,8 @@ TEST(LFS, RealMeshScalesWithLength)
 {
   // fandisk (CAD, sharp creases): scaling by 2 (exact in floating point) doubles lfs and
   // keeps the same poles and clamps.
-  const std::string path = std::string(KCVT_SHARED_MESHES) + "/fandisk_cgal.off";
-  if (!std::ifstream(path))
-  {
-    GTEST_SKIP() << path << " not found";
-  }
-  const TriangleMesh m = read_off(path);
-  TriangleMesh m2 = m;
-  for (Vec3& p : m2.points)
-  {
-    p *= 2.0;
-  }
+  KCVT_READ_SHARED_MESH_OR_SKIP(m, "fandisk_cgal.off");
+  const TriangleMesh m2 = kcvt_test::scaled(m, 2.0);
   const LFSResult a = estimate_lfs(m);
   const LFSResult b = estimate_lfs(m2);
   ASSERT_EQ(a.poles.size(), b.poles.size());
