@@ -21,7 +21,9 @@ out="$HERE/results.md"
   echo
   echo "\`kcvt segment MESH -n 2000\` (radius cap for 2000 seeds, lfs computed by the poles),"
   echo "$(nproc) cores, $(date -u +%Y-%m-%d), commit $(git -C "$HERE" rev-parse --short HEAD)."
-  echo "Seconds are medians of $REPEAT runs, all threads; peak memory from /usr/bin/time."
+  echo "Seconds are medians of $REPEAT runs, all threads; peak memory of the whole kcvt process"
+  echo "from /usr/bin/time (about 200 MB of it is VTK's libraries; bench_segmentation measures the"
+  echo "Core step alone: about 45 MB on these meshes)."
   echo
   echo "| mesh | faces | segments | junction points | incompatible pairs | lfs s | candidates s | incompatibility s | merging s | total s | peak MB |"
   echo "|---|---|---|---|---|---|---|---|---|---|---|"
