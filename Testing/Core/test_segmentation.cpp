@@ -573,6 +573,8 @@ TEST(Segmentation, ThinSlabSeparatesTopAndBottomSheets)
   // The brute-force condition holds in every segment...
   const BallCounts counts = worst_over_segments(slab, r, 4, 3);
   EXPECT_EQ(counts.through_surface, 1);
+  // The property kappa-CVT rests on: a ball meets its own segment in one piece.
+  EXPECT_EQ(counts.within_segment, 1);
   std::printf("slab: %zu segments, ball components within a segment: up to %d\n", r.n_segments,
     counts.within_segment);
   // ...and fails for the unsegmented slab, so the checker can detect a violation.
@@ -701,6 +703,11 @@ TEST(Segmentation, FoldedSlabSeparatesTheCloseSheets)
     EXPECT_TRUE(facing_pairs_separated(r, 2, 3));
     const BallCounts counts = worst_over_segments(fold, r, 4, 3);
     EXPECT_EQ(counts.through_surface, 1);
+    if (order != MergeOrder::SeededGrowth)
+    {
+      // Our addition, seeded growth, leaves 2 here (see its documentation).
+      EXPECT_EQ(counts.within_segment, 1) << "order " << int(order);
+    }
     std::printf("fold, order %d: %zu segments, ball components within a segment: up to %d\n",
       int(order), r.n_segments, counts.within_segment);
     if (order == MergeOrder::Sweep)
@@ -748,6 +755,7 @@ TEST(Segmentation, CupSeparatesInnerAndOuterWalls)
   EXPECT_NE(outer.begin()->first, inner.begin()->first);
   const BallCounts counts = worst_over_segments(cup, r, 4, 3);
   EXPECT_EQ(counts.through_surface, 1);
+  EXPECT_EQ(counts.within_segment, 1);
   std::printf("cup: %zu segments, ball components within a segment: up to %d\n", r.n_segments,
     counts.within_segment);
 }
