@@ -13,18 +13,20 @@ kcvt_add_pvpython_test(ImportKappaCVT test_import_kappacvt.py)
 kcvt_add_pvpython_test(PluginPipeline test_plugin_pipeline.py "${KAPPACVT_PLUGIN_FILE}"
   "${CMAKE_SOURCE_DIR}/Testing/Data")
 
-# KappaCVT Remesh distributed over 2 MPI ranks under pvbatch equals the serial result.
+# KappaCVT Remesh distributed over 2 and 4 MPI ranks under pvbatch equals the serial result.
 find_program(KAPPACVT_PVBATCH pvbatch)
 find_program(KAPPACVT_MPIRUN NAMES mpirun mpiexec)
 if(KAPPACVT_PVBATCH AND KAPPACVT_MPIRUN)
-  set(kcvt_mpi_dir "${CMAKE_CURRENT_BINARY_DIR}/mpi")
-  add_test(NAME Python.MPIRemeshTwoRanks
-    COMMAND "${KAPPACVT_MPIRUN}" --allow-run-as-root --oversubscribe -np 2
-            "${KAPPACVT_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_remesh.py"
-            "${KAPPACVT_PLUGIN_FILE}" "${CMAKE_SOURCE_DIR}/Testing/Data" "${kcvt_mpi_dir}" run)
-  set_tests_properties(Python.MPIRemeshTwoRanks PROPERTIES LABELS "python;mpi" TIMEOUT 300
-    RUN_SERIAL ON FIXTURES_SETUP kcvt_mpi)
-  kcvt_add_pvpython_test(MPIRemeshEqualsSerial test_mpi_remesh.py "${KAPPACVT_PLUGIN_FILE}"
-    "${CMAKE_SOURCE_DIR}/Testing/Data" "${kcvt_mpi_dir}" compare)
-  set_tests_properties(Python.MPIRemeshEqualsSerial PROPERTIES FIXTURES_REQUIRED kcvt_mpi)
+  foreach(ranks 2 4)
+    set(kcvt_mpi_dir "${CMAKE_CURRENT_BINARY_DIR}/mpi${ranks}")
+    add_test(NAME Python.MPIRemesh${ranks}Ranks
+      COMMAND "${KAPPACVT_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks}
+              "${KAPPACVT_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_remesh.py"
+              "${KAPPACVT_PLUGIN_FILE}" "${CMAKE_SOURCE_DIR}/Testing/Data" "${kcvt_mpi_dir}" run)
+    set_tests_properties(Python.MPIRemesh${ranks}Ranks PROPERTIES LABELS "python;mpi" TIMEOUT 300
+      RUN_SERIAL ON FIXTURES_SETUP kcvt_mpi${ranks})
+    kcvt_add_pvpython_test(MPIRemesh${ranks}RanksEqualsSerial test_mpi_remesh.py
+      "${KAPPACVT_PLUGIN_FILE}" "${CMAKE_SOURCE_DIR}/Testing/Data" "${kcvt_mpi_dir}" compare)
+    set_tests_properties(Python.MPIRemesh${ranks}RanksEqualsSerial PROPERTIES FIXTURES_REQUIRED kcvt_mpi${ranks})
+  endforeach()
 endif()
