@@ -34,7 +34,7 @@ for m in toy_elk_vmas fish_vhacd casting_vhacd turbine_cgal; do
   [ -f "$f" ] || { echo "skip $m (no $f)"; continue; }
   for r in $(seq "$REPEAT"); do
     /usr/bin/time -f "%M" -o "$WORK/mem.$r" $RUN "$KCVT" segment "$f" -n 2000 -o "$WORK/$m.vtp" \
-      --png "$HERE/images/$m.png" --json > "$WORK/log.$r"
+      --png "$HERE/images/segments_$m.png" --json > "$WORK/log.$r"
     python3 -c 'import json, sys
 d = json.loads(open(sys.argv[1]).read().splitlines()[-1])
 print(" ".join(str(d[n]) for n in ("NumberOfSegments", "NumberOfJunctions", "IncompatiblePairs", "LFSSeconds",
@@ -53,7 +53,7 @@ done
 {
   echo
   for m in toy_elk_vmas fish_vhacd casting_vhacd turbine_cgal; do
-    [ -f "$HERE/images/$m.png" ] && echo "![$m](images/$m.png)"
+    [ -f "$HERE/images/segments_$m.png" ] && echo "![$m](images/segments_$m.png)"
   done
 } >> "$out"
 echo "wrote $out"

@@ -7,7 +7,9 @@ measured by `kcvt eval`). Writes, under --out (default: this folder):
 
   results.md               one Markdown table per model (the paper's columns, topology, times)
   results.json             every metric of every run (the raw JSON lines of kcvt)
-  images/MODEL_N.png       the four results side by side, non-manifold faces in red
+  images/remesh_MODEL_N.png the four results side by side, non-manifold faces in red
+                           (not MODEL_N.png: names that start like a mesh file look like
+                           a committed copy of one)
   h_mean_vs_n.png          H_mean x 1e3 against N, one panel per model
 
 The remeshed surfaces go to --work (default /tmp/kcvt-table1), never into the repository.
@@ -169,7 +171,7 @@ def topology_notes(rows):
 def render(args, model, stem, n, results, view):
     images = os.path.join(args.out, "images")
     os.makedirs(images, exist_ok=True)
-    png = os.path.join(images, "%s_%d.png" % (stem, n))
+    png = os.path.join(images, "remesh_%s_%d.png" % (stem, n))
     cmd = [sys.executable, os.path.join(HERE, "render_panels.py"), png, "1600x450"] + [
         str(v) for v in view]
     for m in METHODS:
