@@ -1,6 +1,7 @@
 // Stitcher, part 3: the driver. Degenerate pieces, connectors at junctions, chains along
 // arcs, strips and cyclic zippers, fallback fill, relaxation and validation (DESIGN §8).
 #include "stitch_detail.h"
+#include "union_find.h"
 
 #include "kcvt/errors.h"
 #include "kcvt/metrics.h"
@@ -16,9 +17,55 @@
 #include <string>
 #include <unordered_set>
 
-namespace kcvt {
+namespace kcvt
+{
 
-namespace {
+namespace
+{
+
+//! The faces of the \p keep largest (by area) vertex-connected components of \p w: a piece
+//! whose remesh has more components than the piece itself has stray bits (a thin strip or a
+//! corner the seeds could not cover); they are dropped and their gap is stitched over.
+TriangleMesh keep_largest_components(const TriangleMesh& w, std::size_t keep, std::size_t& dropped)
+{
+  detail::UnionFind uf(w.n_vertices());
+  for (const Triangle& t : w.triangles)
+  {
+    uf.unite(t[0], t[1]);
+    uf.unite(t[1], t[2]);
+  }
+  std::map<std::uint32_t, double> area;
+  for (std::size_t f = 0; f < w.n_faces(); ++f)
+  {
+    area[uf.find(w.triangles[f][0])] += face_area(w, f);
+  }
+  if (area.size() <= keep)
+  {
+    return w;
+  }
+  std::vector<std::pair<double, std::uint32_t>> order;
+  for (const auto& [root, a] : area)
+  {
+    order.push_back({ -a, root });
+  }
+  std::sort(order.begin(), order.end());
+  std::set<std::uint32_t> kept;
+  for (std::size_t i = 0; i < keep; ++i)
+  {
+    kept.insert(order[i].second);
+  }
+  TriangleMesh out;
+  out.points = w.points;
+  for (std::size_t f = 0; f < w.n_faces(); ++f)
+  {
+    if (kept.count(uf.find(w.triangles[f][0])))
+    {
+      out.triangles.push_back(w.triangles[f]);
+    }
+  }
+  dropped += area.size() - keep;
+  return out;
+}
 
 using namespace stitch_detail;
 using Clock = std::chrono::steady_clock;
@@ -34,8 +81,10 @@ std::uint64_t ukey(std::uint32_t u, std::uint32_t v)
 }
 
 //! The k entries of \p cands nearest to \p x (stable by distance, then id).
-std::vector<std::uint32_t> nearest(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& cands,
-  const Vec3& x, std::size_t k)
+std::vector<std::uint32_t> nearest(const std::vector<Vec3>& p,
+  const std::vector<std::uint32_t>& cands,
+  const Vec3& x,
+  std::size_t k)
 {
   std::vector<std::pair<double, std::uint32_t>> d;
   d.reserve(cands.size());
@@ -75,8 +124,10 @@ struct Mark
 
 //! Merges labels of empty/degenerate pieces into the neighbour with the longest shared
 //! boundary; returns the new per-face labels.
-std::vector<std::uint32_t> merge_degenerate(const TriangleMesh& s, const FaceAdjacency& adj,
-  std::vector<std::uint32_t> labels, std::vector<std::uint8_t> degenerate)
+std::vector<std::uint32_t> merge_degenerate(const TriangleMesh& s,
+  const FaceAdjacency& adj,
+  std::vector<std::uint32_t> labels,
+  std::vector<std::uint8_t> degenerate)
 {
   for (int round = 0; round < 64; ++round)
   {
@@ -128,8 +179,10 @@ std::vector<std::uint32_t> merge_degenerate(const TriangleMesh& s, const FaceAdj
 
 } // namespace
 
-StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& face_label,
-  const std::vector<PieceInput>& pieces, const StitchParams& params)
+StitchResult stitch_pieces(const TriangleMesh& surface,
+  const std::vector<int>& face_label,
+  const std::vector<PieceInput>& pieces,
+  const StitchParams& params)
 {
   const auto t_start = Clock::now();
   require_valid_input(surface, "stitch_pieces: surface");
@@ -152,7 +205,8 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
     const int l = pieces[i].label;
     if (l < 0 || l >= n_labels || piece_of_label[l] >= 0)
     {
-      throw InvalidInput("stitch_pieces: piece label out of range or repeated: " + std::to_string(l));
+      throw InvalidInput(
+        "stitch_pieces: piece label out of range or repeated: " + std::to_string(l));
     }
     piece_of_label[l] = static_cast<int>(i);
     for (const Vec3& p : pieces[i].mesh.points)
@@ -200,8 +254,9 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
     {
       degenerate[l] = 1;
       ++R.n_empty_pieces;
-      R.validation.messages.push_back("piece " + std::to_string(l) + " degenerate (remesh area "
-        + std::to_string(area_w[l]) + " of " + std::to_string(area_m[l]) + "), merged into a neighbour");
+      R.validation.messages.push_back("piece " + std::to_string(l) + " degenerate (remesh area " +
+        std::to_string(area_w[l]) + " of " + std::to_string(area_m[l]) +
+        "), merged into a neighbour");
     }
   }
   std::vector<std::uint32_t> labels(face_label.begin(), face_label.end());
@@ -211,13 +266,32 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
   }
   const SegmentBoundaries sb = compute_segment_boundaries(surface, adj, labels);
 
+  // Components of each (merged) piece M_i: its remesh keeps at most that many.
+  std::vector<std::size_t> m_components(n_labels, 0);
+  {
+    const std::vector<int> merged(labels.begin(), labels.end());
+    const std::vector<SubMesh> ms = split_by_label(surface, merged, n_labels);
+    for (int l = 0; l < n_labels; ++l)
+    {
+      m_components[l] = ms[l].mesh.n_faces() ? analyse_topology(ms[l].mesh).n_components : 0;
+    }
+  }
   Assembly A;
   for (int l = 0; l < n_labels; ++l)
   {
     if (piece_of_label[l] >= 0 && !degenerate[l])
     {
-      R.n_bowties_split += append_piece(A, pieces[piece_of_label[l]].mesh, l, P.split_bowties,
-        R.n_nonmanifold_piece_edges, R.n_reoriented_piece_faces);
+      std::size_t dropped = 0;
+      const TriangleMesh w = keep_largest_components(
+        pieces[piece_of_label[l]].mesh, std::max<std::size_t>(1, m_components[l]), dropped);
+      if (dropped > 0)
+      {
+        R.validation.messages.push_back("piece " + std::to_string(l) + ": " +
+          std::to_string(dropped) + " stray component(s) of its remesh dropped (M_i has " +
+          std::to_string(m_components[l]) + ")");
+      }
+      R.n_bowties_split += append_piece(
+        A, w, l, P.split_bowties, R.n_nonmanifold_piece_edges, R.n_reoriented_piece_faces);
     }
   }
   Boundaries B = boundary_loops(A);
@@ -248,9 +322,10 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
         if (c.w_loops != c.m_loops || c.w_components != c.m_components)
         {
           ++R.n_piece_mismatches;
-          R.validation.messages.push_back("piece " + std::to_string(l) + ": remesh has " + std::to_string(c.w_loops)
-            + " loops / " + std::to_string(c.w_components) + " components, M_i has " + std::to_string(c.m_loops)
-            + " / " + std::to_string(c.m_components));
+          R.validation.messages.push_back("piece " + std::to_string(l) + ": remesh has " +
+            std::to_string(c.w_loops) + " loops / " + std::to_string(c.w_components) +
+            " components, M_i has " + std::to_string(c.m_loops) + " / " +
+            std::to_string(c.m_components));
         }
       }
       R.piece_checks.push_back(c);
@@ -315,8 +390,10 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
   report_progress(P.progress, 0.2, "stitch: connectors");
   std::set<std::uint64_t> border_edges;
   std::vector<std::vector<Mark>> marks(B.loops.size());
-  auto side_of = [&](std::uint32_t arc, int label) { return sb.arcs[arc].region_a == label ? 0 : 1; };
-  auto is_real = [&](std::uint32_t arc) { return arc != kNone && sb.arcs[arc].region_b != kOutside; };
+  auto side_of = [&](std::uint32_t arc, int label)
+  { return sb.arcs[arc].region_a == label ? 0 : 1; };
+  auto is_real = [&](std::uint32_t arc)
+  { return arc != kNone && sb.arcs[arc].region_b != kOutside; };
   std::vector<std::vector<std::uint32_t>> loop_arcs(B.loops.size());
   for (std::size_t li = 0; li < B.loops.size(); ++li)
   {
@@ -325,11 +402,11 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
       loop_arcs[li].push_back(B.arc_of[v]);
     }
     std::sort(loop_arcs[li].begin(), loop_arcs[li].end());
-    loop_arcs[li].erase(std::unique(loop_arcs[li].begin(), loop_arcs[li].end()), loop_arcs[li].end());
+    loop_arcs[li].erase(
+      std::unique(loop_arcs[li].begin(), loop_arcs[li].end()), loop_arcs[li].end());
   }
-  auto loop_has_arc = [&](std::uint32_t li, std::uint32_t arc) {
-    return std::binary_search(loop_arcs[li].begin(), loop_arcs[li].end(), arc);
-  };
+  auto loop_has_arc = [&](std::uint32_t li, std::uint32_t arc)
+  { return std::binary_search(loop_arcs[li].begin(), loop_arcs[li].end(), arc); };
   for (std::size_t ji = 0; ji < jws.size(); ++ji)
   {
     std::vector<Wedge> ws;
@@ -385,13 +462,16 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
     const bool border = jws[ji].on_border;
     const Vec3 J = sb.junctions[ji].position;
     std::size_t n_alpha = static_cast<std::size_t>(std::max(1, P.n_alpha));
-    while (n > 2 && std::pow(static_cast<double>(n_alpha), static_cast<double>(n - 1)) * P.n_first > 4096 && n_alpha > 1)
+    while (n > 2 &&
+      std::pow(static_cast<double>(n_alpha), static_cast<double>(n - 1)) * P.n_first > 4096 &&
+      n_alpha > 1)
     {
       --n_alpha;
     }
     double best = std::numeric_limits<double>::infinity();
     std::vector<std::uint32_t> best_poly;
-    for (std::uint32_t p0 : nearest(A.points, cands[0], J, static_cast<std::size_t>(std::max(1, P.n_first))))
+    for (std::uint32_t p0 :
+      nearest(A.points, cands[0], J, static_cast<std::size_t>(std::max(1, P.n_first))))
     {
       std::vector<std::vector<std::uint32_t>> near(n);
       near[0] = { p0 };
@@ -425,8 +505,11 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
               continue;
             }
             const std::size_t len = static_cast<std::size_t>(P.n_beta) + 1;
-            c += greedy_lookahead(A.points, walk(B, poly[k], len, false), walk(B, poly[k1], len, true),
-              P.n_beta, P.gamma);
+            c += greedy_lookahead(A.points,
+              walk(B, poly[k], len, false),
+              walk(B, poly[k1], len, true),
+              P.n_beta,
+              P.gamma);
           }
           if (c < best)
           {
@@ -473,8 +556,10 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
   const auto t_zip = Clock::now();
   report_progress(P.progress, 0.4, "stitch: zippers");
   std::vector<std::string>& V0 = R.validation.messages;
-  std::vector<std::vector<std::vector<std::uint32_t>>> chains(2 * sb.arcs.size()), cyclic(2 * sb.arcs.size());
-  auto mark_border = [&](const std::vector<std::uint32_t>& ch, bool closed) {
+  std::vector<std::vector<std::vector<std::uint32_t>>> chains(2 * sb.arcs.size()),
+    cyclic(2 * sb.arcs.size());
+  auto mark_border = [&](const std::vector<std::uint32_t>& ch, bool closed)
+  {
     for (std::size_t i = 0; i + 1 < ch.size(); ++i)
     {
       border_edges.insert(ukey(ch[i], ch[i + 1]));
@@ -522,9 +607,10 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
       else
       {
         ++R.n_unmatched_chains;
-        V0.push_back("piece " + std::to_string(label) + ": loop of " + std::to_string(n)
-          + " vertices along arc " + std::to_string(arc) + " (" + std::to_string(sb.arcs[arc].region_a) + "|"
-          + std::to_string(sb.arcs[arc].region_b) + ") has no connector");
+        V0.push_back("piece " + std::to_string(label) + ": loop of " + std::to_string(n) +
+          " vertices along arc " + std::to_string(arc) + " (" +
+          std::to_string(sb.arcs[arc].region_a) + "|" + std::to_string(sb.arcs[arc].region_b) +
+          ") has no connector");
       }
       continue;
     }
@@ -533,7 +619,8 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
     {
       // Same vertex at two junctions: order them so that the empty chain between them is
       // consistent.
-      if (mk[i].pos == mk[i + 1].pos && mk[i].arc_out != mk[i + 1].arc_in && mk[i + 1].arc_out == mk[i].arc_in)
+      if (mk[i].pos == mk[i + 1].pos && mk[i].arc_out != mk[i + 1].arc_in &&
+        mk[i + 1].arc_out == mk[i].arc_in)
       {
         std::swap(mk[i], mk[i + 1]);
       }
@@ -557,9 +644,9 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
       {
         if (consistent)
         {
-          V0.push_back("piece " + std::to_string(label) + ": loop of " + std::to_string(n)
-            + " vertices, connector order contradicts the arcs (" + std::to_string(a.arc_out) + " then "
-            + std::to_string(b.arc_in) + ")");
+          V0.push_back("piece " + std::to_string(label) + ": loop of " + std::to_string(n) +
+            " vertices, connector order contradicts the arcs (" + std::to_string(a.arc_out) +
+            " then " + std::to_string(b.arc_in) + ")");
         }
         consistent = false;
         continue;
@@ -592,8 +679,9 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
       if (ca.size() != 1 || cb.size() != 1)
       {
         R.n_unmatched_chains += ca.size() + cb.size();
-        V0.push_back("closed arc " + std::to_string(ai) + " (" + std::to_string(la) + "|" + std::to_string(lb)
-          + "): " + std::to_string(ca.size()) + " / " + std::to_string(cb.size()) + " loops");
+        V0.push_back("closed arc " + std::to_string(ai) + " (" + std::to_string(la) + "|" +
+          std::to_string(lb) + "): " + std::to_string(ca.size()) + " / " +
+          std::to_string(cb.size()) + " loops");
         continue;
       }
       cyclic_zip(A.points, ca[0], cb[0], P, &tris);
@@ -605,8 +693,9 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
       if (ca.size() != 1 || cb.size() != 1)
       {
         R.n_unmatched_chains += ca.size() + cb.size();
-        V0.push_back("arc " + std::to_string(ai) + " (" + std::to_string(la) + "|" + std::to_string(lb)
-          + "): " + std::to_string(ca.size()) + " / " + std::to_string(cb.size()) + " chains");
+        V0.push_back("arc " + std::to_string(ai) + " (" + std::to_string(la) + "|" +
+          std::to_string(lb) + "): " + std::to_string(ca.size()) + " / " +
+          std::to_string(cb.size()) + " chains");
         continue;
       }
       std::vector<std::uint32_t> rb(cb[0].rbegin(), cb[0].rend());
@@ -631,7 +720,8 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
   }
   R.seconds_fill = since(t_fill);
 
-  auto stitch_quality = [&](double& q, double& th) {
+  auto stitch_quality = [&](double& q, double& th)
+  {
     q = 1;
     th = 60;
     for (std::size_t f = 0; f < A.triangles.size(); ++f)
@@ -668,7 +758,8 @@ StitchResult stitch_pieces(const TriangleMesh& surface, const std::vector<int>& 
   return R;
 }
 
-StitchResult stitch_pieces(const TriangleMesh& surface, const PiecewiseCVTResult& remeshed,
+StitchResult stitch_pieces(const TriangleMesh& surface,
+  const PiecewiseCVTResult& remeshed,
   const StitchParams& params)
 {
   std::vector<int> label(surface.n_faces(), -1);

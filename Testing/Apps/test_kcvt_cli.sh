@@ -120,8 +120,12 @@ check "bad number" run 2 "$KCVT" eval octa.off octa.off --threads many
 python3 "$DATA/make_slab.py" slab.off 0.05 0.025
 check "uniform CVT on the slab" run 0 "$KCVT" remesh slab.off -n 300 -o slab_uniform.off --method uniform --json
 check "uniform CVT breaks the slab's topology" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Homeomorphic"] == 0, d'
-check "kcvt on the slab" run 0 "$KCVT" remesh slab.off -n 300 -o slab_kcvt.off --json
-check "kcvt keeps the slab's topology" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Homeomorphic"] == 1 and d["errors"] == 0 and d["EulerCharacteristic"] == 2, d'
+for n in 300 1000; do
+  # At 1000 the rim is its own segment and a corner of the other sheet rides along with a
+  # sheet: the stitcher drops the stray bit of that piece's remesh and closes over it.
+  check "kcvt on the slab, $n samples" run 0 "$KCVT" remesh slab.off -n $n -o slab_kcvt.off --json
+  check "kcvt keeps the slab's topology at $n" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Homeomorphic"] == 1 and d["errors"] == 0 and d["EulerCharacteristic"] == 2 and d["Q_min"] > 0.3, d'
+done
 
 # Remeshing and the size fields, on Debian's libcgal-demo elk (3290 triangles, genus 1).
 if tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz data/meshes/elk.off 2>/dev/null; then
