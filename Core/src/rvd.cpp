@@ -42,6 +42,21 @@ inline const ClipPolygon* RestrictedVoronoiDiagram::Impl::clip_cell(
     cur->v[v].point -= xi;
   }
   double r2 = detail::max_squared_radius(*cur);
+  // Clips the cell by the bisector of seed j (at squared distance d2); false when the cell
+  // is gone (clipped away, or j is a duplicate of i with a lower index, which owns it).
+  auto clip_by = [&](std::uint32_t j, double d2) {
+    if (d2 == 0)
+    {
+      return j > i;
+    }
+    const ClipResult r = detail::clip_by_bisector(*cur, *other, seeds[j] - xi, j, S.s);
+    if (r == ClipResult::clipped)
+    {
+      std::swap(cur, other);
+      r2 = detail::max_squared_radius(*cur);
+    }
+    return r != ClipResult::empty;
+  };
   const std::size_t base = static_cast<std::size_t>(i) * k;
   const std::uint32_t cnt = nbr_n[i];
   bool done = false;
@@ -54,23 +69,9 @@ inline const ClipPolygon* RestrictedVoronoiDiagram::Impl::clip_cell(
       break;
     }
     const std::uint32_t j = nbr[base + t];
-    if (d2 == 0)
-    { // duplicate seeds: the lowest index owns the cell
-      if (j < i)
-      {
-        return nullptr;
-      }
-      continue;
-    }
-    const ClipResult r = detail::clip_by_bisector(*cur, *other, seeds[j] - xi, j, S.s);
-    if (r == ClipResult::empty)
+    if (!clip_by(j, d2))
     {
       return nullptr;
-    }
-    if (r == ClipResult::clipped)
-    {
-      std::swap(cur, other);
-      r2 = detail::max_squared_radius(*cur);
     }
   }
   if (!done && check_sr && cnt + 1 < seeds.size())
@@ -98,23 +99,9 @@ inline const ClipPolygon* RestrictedVoronoiDiagram::Impl::clip_cell(
       {
         break;
       }
-      if (d2 == 0)
-      {
-        if (j < i)
-        {
-          return nullptr;
-        }
-        continue;
-      }
-      const ClipResult r = detail::clip_by_bisector(*cur, *other, seeds[j] - xi, j, S.s);
-      if (r == ClipResult::empty)
+      if (!clip_by(j, d2))
       {
         return nullptr;
-      }
-      if (r == ClipResult::clipped)
-      {
-        std::swap(cur, other);
-        r2 = detail::max_squared_radius(*cur);
       }
     }
   }
