@@ -130,12 +130,7 @@ int TestRemeshQuality(int, char*[])
   KCVT_CHECK(flags && flags->GetTuple1(0) == 1 && flags->GetTuple1(1) == 1);
 
   // A quad is not accepted: a clear error, empty output.
-  vtkNew<vtkPolyData> quad;
-  vtkNew<vtkCellArray> quads;
-  const vtkIdType q0[4] = { 0, 1, 2, 3 };
-  quads->InsertNextCell(4, q0);
-  quad->SetPoints(pts);
-  quad->SetPolys(quads);
+  vtkSmartPointer<vtkPolyData> quad = kcvttest::MakeQuad();
   vtkNew<vtkRemeshQuality> bad;
   vtkNew<kcvttest::ErrorObserver> obs;
   obs->Observe(bad);

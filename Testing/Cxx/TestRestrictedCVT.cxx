@@ -169,17 +169,7 @@ int main(int, char*[])
   tooMany->SetInputData(input);
   tooMany->SetNumberOfSamples(100000000);
   expectError(tooMany, "at most");
-  vtkNew<vtkPolyData> quad;
-  vtkNew<vtkPoints> pts;
-  for (int i = 0; i < 4; ++i)
-  {
-    pts->InsertNextPoint(i % 2, i / 2, 0);
-  }
-  vtkNew<vtkCellArray> cells;
-  const vtkIdType qd[4] = { 0, 1, 3, 2 };
-  cells->InsertNextCell(4, qd);
-  quad->SetPoints(pts);
-  quad->SetPolys(cells);
+  vtkSmartPointer<vtkPolyData> quad = kcvttest::MakeQuad();
   vtkNew<vtkRestrictedCVT> quads;
   quads->SetInputData(quad);
   expectError(quads, "not triangles");

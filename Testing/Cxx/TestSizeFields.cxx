@@ -71,17 +71,7 @@ int main(int, char*[])
   KCVT_CHECK(input->GetPointData()->GetNumberOfArrays() == inputArrays);
 
   // Non-triangle input is a clear error with an empty output.
-  vtkNew<vtkPolyData> quad;
-  vtkNew<vtkPoints> pts;
-  for (int i = 0; i < 4; ++i)
-  {
-    pts->InsertNextPoint(i % 2, i / 2, 0);
-  }
-  vtkNew<vtkCellArray> cells;
-  const vtkIdType q[4] = { 0, 1, 3, 2 };
-  cells->InsertNextCell(4, q);
-  quad->SetPoints(pts);
-  quad->SetPolys(cells);
+  vtkSmartPointer<vtkPolyData> quad = kcvttest::MakeQuad();
   for (vtkPolyDataAlgorithm* f : { static_cast<vtkPolyDataAlgorithm*>(vtkLFSEstimate::New()),
          static_cast<vtkPolyDataAlgorithm*>(vtkJetFittingCurvature::New()) })
   {

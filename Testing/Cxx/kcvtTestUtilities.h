@@ -74,6 +74,23 @@ inline vtkSmartPointer<vtkPolyData> ToPolyData(const kcvt::TriangleMesh& m)
   return pd;
 }
 
+/// One unit square as a single quad cell: the non-triangle input every filter must reject.
+inline vtkSmartPointer<vtkPolyData> MakeQuad()
+{
+  vtkNew<vtkPoints> points;
+  for (int i = 0; i < 4; ++i)
+  {
+    points->InsertNextPoint(i % 2, i / 2, 0);
+  }
+  vtkNew<vtkCellArray> cells;
+  const vtkIdType ids[4] = { 0, 1, 3, 2 };
+  cells->InsertNextCell(4, ids);
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetPolys(cells);
+  return pd;
+}
+
 /// The single value of a field-data array (NaN when absent).
 inline double Value(vtkFieldData* fd, const char* name)
 {
