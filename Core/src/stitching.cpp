@@ -266,14 +266,18 @@ StitchResult stitch_pieces(const TriangleMesh& surface,
   }
   const SegmentBoundaries sb = compute_segment_boundaries(surface, adj, labels);
 
-  // Components of each (merged) piece M_i: its remesh keeps at most that many.
-  std::vector<std::size_t> m_components(n_labels, 0);
+  // Topology of each (merged) piece M_i, once: its remesh keeps at most M_i's number of
+  // components, and the piece checks below compare loops and components.
+  std::vector<TopologyReport> m_topology(n_labels);
   {
     const std::vector<int> merged(labels.begin(), labels.end());
     const std::vector<SubMesh> ms = split_by_label(surface, merged, n_labels);
     for (int l = 0; l < n_labels; ++l)
     {
-      m_components[l] = ms[l].mesh.n_faces() ? analyse_topology(ms[l].mesh).n_components : 0;
+      if (ms[l].mesh.n_faces() > 0)
+      {
+        m_topology[l] = analyse_topology(ms[l].mesh);
+      }
     }
   }
   Assembly A;
@@ -283,12 +287,12 @@ StitchResult stitch_pieces(const TriangleMesh& surface,
     {
       std::size_t dropped = 0;
       const TriangleMesh w = keep_largest_components(
-        pieces[piece_of_label[l]].mesh, std::max<std::size_t>(1, m_components[l]), dropped);
+        pieces[piece_of_label[l]].mesh, std::max<std::size_t>(1, m_topology[l].n_components), dropped);
       if (dropped > 0)
       {
         R.validation.messages.push_back("piece " + std::to_string(l) + ": " +
           std::to_string(dropped) + " stray component(s) of its remesh dropped (M_i has " +
-          std::to_string(m_components[l]) + ")");
+          std::to_string(m_topology[l].n_components) + ")");
       }
       R.n_bowties_split += append_piece(
         A, w, l, P.split_bowties, R.n_nonmanifold_piece_edges, R.n_reoriented_piece_faces);
@@ -297,8 +301,6 @@ StitchResult stitch_pieces(const TriangleMesh& surface,
   Boundaries B = boundary_loops(A);
   label_boundary(B, A, surface, sb);
   {
-    const std::vector<int> merged(labels.begin(), labels.end());
-    const std::vector<SubMesh> ms = split_by_label(surface, merged, n_labels);
     std::vector<std::size_t> w_loops(n_labels, 0);
     for (int l : B.loop_piece)
     {
@@ -309,9 +311,9 @@ StitchResult stitch_pieces(const TriangleMesh& surface,
       PieceCheck c;
       c.label = l;
       c.degenerate = degenerate[l] != 0;
-      if (!c.degenerate && ms[l].mesh.n_faces() > 0)
+      if (!c.degenerate && m_topology[l].n_faces > 0)
       {
-        const TopologyReport tm = analyse_topology(ms[l].mesh);
+        const TopologyReport& tm = m_topology[l];
         c.m_loops = tm.n_boundary_loops;
         c.m_components = tm.n_components;
         c.w_loops = w_loops[l];
