@@ -30,6 +30,7 @@ set(kcvt_core_sources
   src/stitching.cpp
   src/submesh.cpp
   src/surface_distance.cpp
+  src/surface_fit.cpp
   src/topology.cpp
 )
 # Stages: one algorithm per .h/.cpp pair, listed here.

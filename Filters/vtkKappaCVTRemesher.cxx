@@ -202,6 +202,10 @@ int vtkKappaCVTRemesher::RequestData(
   cvt->SetLloydIterations(this->LloydIterations);
   cvt->SetLBFGSIterations(this->LBFGSIterations);
   cvt->SetProjectToSurface(this->ProjectToSurface);
+  // κCVT fits once, after the stitching; the baselines fit their one piece.
+  cvt->SetFitToSurface(this->FitToSurface && this->Method != KappaCVT);
+  stitcher->SetFitToSurface(this->FitToSurface);
+  stitcher->SetNumberOfThreads(this->NumberOfThreads);
   cvt->SetRandomSeed(this->RandomSeed);
   cvt->SetNumberOfThreads(this->NumberOfThreads);
   cvt->SetSeedAllocation(this->SeedAllocation);
@@ -398,6 +402,7 @@ void vtkKappaCVTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LloydIterations: " << this->LloydIterations << "\n";
   os << indent << "LBFGSIterations: " << this->LBFGSIterations << "\n";
   os << indent << "ProjectToSurface: " << this->ProjectToSurface << "\n";
+  os << indent << "FitToSurface: " << this->FitToSurface << "\n";
   os << indent << "RepairTopology: " << this->RepairTopology << "\n";
   os << indent << "AddSurfaceSamples: " << this->AddSurfaceSamples << "\n";
   os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";

@@ -77,6 +77,15 @@ public:
   ///@}
 
   ///@{
+  /// Finally fit the result to the input: vertices offset along their normals so that the
+  /// triangles straddle the surface (vtkRestrictedCVT::FitToSurface for the baselines,
+  /// vtkSegmentStitcher::FitToSurface after the stitching for κCVT). Default on.
+  vtkSetMacro(FitToSurface, bool);
+  vtkGetMacro(FitToSurface, bool);
+  vtkBooleanMacro(FitToSurface, bool);
+  ///@}
+
+  ///@{
   /// Insert seeds where a restricted Voronoi cell is not a disk and re-optimise (Yan et al.
   /// 2009), in every piece of a KappaCVT remesh (the baselines are never repaired: Table 1
   /// counts their errors). The result may have a few more vertices than NumberOfSamples.
@@ -157,6 +166,7 @@ protected:
   int LloydIterations = 5;
   int LBFGSIterations = 30;
   bool ProjectToSurface = true;
+  bool FitToSurface = true;
   bool RepairTopology = false;
   bool AddSurfaceSamples = false;
   double RadiusFactor = 1.1;

@@ -17,6 +17,9 @@
 #include "kcvt/density.h"
 #include "kcvt/errors.h"
 #include "kcvt/piecewise_cvt.h"
+#include "kcvt/surface_fit.h"
+
+#include <chrono>
 
 #include <sstream>
 
@@ -188,6 +191,18 @@ int vtkRestrictedCVT::RequestData(vtkInformation*,
         kappacvt::SetFieldValue(fd, "RDTSeconds", r.time_rdt);
         kappacvt::SetFieldValue(fd, "TotalSeconds", r.time_total);
       }
+      if (this->FitToSurface)
+      {
+        const auto t0 = std::chrono::steady_clock::now();
+        kcvt::SurfaceFitParams fit;
+        fit.threads = this->NumberOfThreads;
+        const kcvt::SurfaceFitReport report = kcvt::fit_to_surface(result, mesh, fit);
+        kappacvt::SetFieldValue(fd, "FitSeconds",
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        kappacvt::SetFieldValue(fd, "FitMaxDisplacement", report.max_displacement);
+        kappacvt::SetFieldValue(
+          fd, "FitRevertedVertices", static_cast<double>(report.n_reverted));
+      }
       vtkKappaCVTMeshAdapter::ToPolyData(result, output);
       if (perSegment)
       {
@@ -214,6 +229,7 @@ void vtkRestrictedCVT::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LloydIterations: " << this->LloydIterations << "\n";
   os << indent << "LBFGSIterations: " << this->LBFGSIterations << "\n";
   os << indent << "ProjectToSurface: " << this->ProjectToSurface << "\n";
+  os << indent << "FitToSurface: " << this->FitToSurface << "\n";
   os << indent << "RepairTopology: " << this->RepairTopology << "\n";
   os << indent << "MaximumRepairRounds: " << this->MaximumRepairRounds << "\n";
   os << indent << "PerSegment: " << this->PerSegment << "\n";

@@ -95,6 +95,18 @@ public:
   ///@}
 
   ///@{
+  /// Then offset the output vertices along their normals so that the remesh fits the input
+  /// in the least-squares sense: its triangles straddle the surface instead of cutting
+  /// chords under it, which halves the distance to it on smooth parts (geogram's
+  /// `remesh_smooth` does the same after its CVT). Border vertices, including those of
+  /// each piece in PerSegment mode, stay; the connectivity never changes. Field data
+  /// `FitSeconds`, `FitMaxDisplacement`, `FitRevertedVertices`. Default on.
+  vtkSetMacro(FitToSurface, bool);
+  vtkGetMacro(FitToSurface, bool);
+  vtkBooleanMacro(FitToSurface, bool);
+  ///@}
+
+  ///@{
   /// Insert a seed in each extra component of a restricted cell and re-optimise (Yan et al.
   /// 2009), up to MaximumRepairRounds rounds. Default off.
   vtkSetMacro(RepairTopology, bool);
@@ -152,6 +164,7 @@ protected:
   int LloydIterations = 5;
   int LBFGSIterations = 30;
   bool ProjectToSurface = true;
+  bool FitToSurface = true;
   bool RepairTopology = false;
   int MaximumRepairRounds = 3;
   bool PerSegment = true;

@@ -91,6 +91,8 @@ int vtkSegmentStitcher::RequestData(
   params.split_bowties = this->SplitBowties;
   params.fill_remaining_holes = this->FillRemainingHoles;
   params.relax_iterations = this->RelaxIterations;
+  params.fit_to_surface = this->FitToSurface;
+  params.threads = this->NumberOfThreads;
   params.progress = kappacvt::ForwardProgress(this);
 
   return kappacvt::RunCore(this, { output }, "Cannot stitch", [&] {
@@ -147,6 +149,9 @@ int vtkSegmentStitcher::RequestData(
     SetFieldValue(fd, "StitchQ_minBeforeRelax", r.stitch_q_min_before_relax);
     SetFieldValue(fd, "StitchTheta_minBeforeRelax", r.stitch_theta_min_before_relax_deg);
     SetFieldValue(fd, "StitchSeconds", r.seconds);
+    SetFieldValue(fd, "FitSeconds", r.seconds_fit);
+    SetFieldValue(fd, "FitMaxDisplacement", r.fit.max_displacement);
+    SetFieldValue(fd, "FitRevertedVertices", static_cast<double>(r.fit.n_reverted));
     vtkNew<vtkStringArray> messages;
     messages->SetName("StitchMessages");
     for (const std::string& m : v.messages)
@@ -169,4 +174,6 @@ void vtkSegmentStitcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SplitBowties: " << this->SplitBowties << "\n";
   os << indent << "FillRemainingHoles: " << this->FillRemainingHoles << "\n";
   os << indent << "RelaxIterations: " << this->RelaxIterations << "\n";
+  os << indent << "FitToSurface: " << this->FitToSurface << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

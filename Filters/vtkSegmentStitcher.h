@@ -90,6 +90,24 @@ public:
   vtkGetMacro(RelaxIterations, int);
   ///@}
 
+  ///@{
+  /// Finally offset the vertices along their normals so that the result fits the surface
+  /// in the least-squares sense (its triangles straddle it instead of cutting chords
+  /// under it; about half the distance to the surface on smooth parts, see
+  /// kcvt::fit_to_surface). Border vertices stay; the connectivity never changes. Field
+  /// data: `FitSeconds`, `FitMaxDisplacement`, `FitRevertedVertices`. Default on.
+  vtkSetMacro(FitToSurface, bool);
+  vtkGetMacro(FitToSurface, bool);
+  vtkBooleanMacro(FitToSurface, bool);
+  ///@}
+
+  ///@{
+  /// Threads of the surface fit (0 = all cores). The output does not depend on it.
+  /// Default 0.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
 protected:
   vtkSegmentStitcher();
   ~vtkSegmentStitcher() override = default;
@@ -104,6 +122,8 @@ protected:
   bool SplitBowties = true;
   bool FillRemainingHoles = true;
   int RelaxIterations = 3;
+  bool FitToSurface = true;
+  int NumberOfThreads = 0;
 
 private:
   vtkSegmentStitcher(const vtkSegmentStitcher&) = delete;

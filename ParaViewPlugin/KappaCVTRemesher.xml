@@ -37,6 +37,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Move the output vertices onto the input surface.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="FitToSurface" command="SetFitToSurface" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Then offset the vertices along their normals so that the triangles straddle the input surface instead of cutting chords under it (least squares; about half the distance to the surface on smooth parts). Border vertices stay; the connectivity never changes. For κCVT it runs once, after the stitching.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="StitchRelaxIterations" command="SetStitchRelaxIterations" number_of_elements="1"
                          default_values="3" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>

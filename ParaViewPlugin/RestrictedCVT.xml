@@ -73,6 +73,11 @@
         <BooleanDomain name="bool"/>
         <Documentation>Move the output vertices onto the input surface (closest point) instead of keeping the seeds.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="FitToSurface" command="SetFitToSurface" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Then offset the vertices along their normals so that the triangles straddle the input surface instead of cutting chords under it (least squares; about half the distance to the surface on smooth parts). Border vertices stay; the connectivity never changes.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RepairTopology" command="SetRepairTopology" number_of_elements="1"
                          default_values="0">
         <BooleanDomain name="bool"/>

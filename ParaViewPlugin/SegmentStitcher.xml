@@ -34,6 +34,15 @@
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>Relaxation sweeps of the stitch vertices on the surface, raising their worst angles (0: the paper's stitches).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="FitToSurface" command="SetFitToSurface" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Finally fit the stitched surface to the input. Then offset the vertices along their normals so that the triangles straddle the input surface instead of cutting chords under it (least squares; about half the distance to the surface on smooth parts). Border vertices stay; the connectivity never changes.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>Threads of the surface fit (0: all cores). The output does not depend on it.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ZipMethod" command="SetZipMethod" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">

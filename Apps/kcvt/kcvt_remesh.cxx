@@ -31,6 +31,9 @@ manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
   --lloyd K           Lloyd iterations (default 5)
   --lbfgs K           L-BFGS iterations (default 30)
   --no-project        keep the seeds as vertices instead of projecting them onto IN
+  --no-fit            keep the vertices where the CVT (and the stitcher) put them, instead
+                      of offsetting them along their normals so that the triangles
+                      straddle IN (about half the distance to IN on smooth parts)
   --no-relax          kcvt: keep the paper's stitches (no relaxation of the stitch vertices)
   --png FILE          render the result to FILE (faces touching a non-manifold edge or
                       vertex in red, kcvt segments in colours); needs an X display (e.g.
@@ -51,7 +54,7 @@ int RunRemesh(const std::vector<std::string>& args)
   std::vector<std::string> files;
   std::string output, method = "kcvt", png;
   int samples = 0, lloyd = 5, lbfgs = 30, seed = 1, threads = 0;
-  bool project = true, relax = true, json = false, quiet = false;
+  bool project = true, fit = true, relax = true, json = false, quiet = false;
   Options o(args, "remesh");
   while (o.Next())
   {
@@ -95,6 +98,10 @@ int RunRemesh(const std::vector<std::string>& args)
     else if (o.Is("--no-project"))
     {
       project = false;
+    }
+    else if (o.Is("--no-fit"))
+    {
+      fit = false;
     }
     else if (o.Is("--no-relax"))
     {
@@ -148,6 +155,7 @@ int RunRemesh(const std::vector<std::string>& args)
   remesher->SetLloydIterations(lloyd);
   remesher->SetLBFGSIterations(lbfgs);
   remesher->SetProjectToSurface(project);
+  remesher->SetFitToSurface(fit);
   remesher->SetStitchRelaxIterations(relax ? 3 : 0);
   remesher->SetRandomSeed(seed);
   remesher->SetNumberOfThreads(threads);

@@ -744,6 +744,17 @@ StitchResult stitch_pieces(const TriangleMesh& surface,
     relax_stitch_vertices(A, surface, P.relax_iterations);
   }
   R.seconds_relax = since(t_relax);
+  const auto t_fit = Clock::now();
+  if (P.fit_to_surface && !A.triangles.empty())
+  {
+    report_progress(P.progress, 0.9, "stitch: surface fit");
+    TriangleMesh fitted{ std::move(A.points), A.triangles };
+    SurfaceFitParams fp;
+    fp.threads = P.threads;
+    R.fit = fit_to_surface(fitted, surface, fp);
+    A.points = std::move(fitted.points);
+  }
+  R.seconds_fit = since(t_fit);
   stitch_quality(R.stitch_q_min, R.stitch_theta_min_deg);
 
   // Validation.

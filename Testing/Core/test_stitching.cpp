@@ -243,6 +243,7 @@ TEST(Stitching, GreedyZipAlsoCloses)
   StitchParams sp;
   sp.zip = ZipMethod::Greedy;
   sp.relax_iterations = 0;
+  sp.fit_to_surface = false; // nothing may move the stitch vertices
   const StitchResult r = remesh_and_stitch(s, label, 400, sp);
   expect_closed_like(r, s, 2, 400);
   EXPECT_EQ(r.stitch_q_min, r.stitch_q_min_before_relax);

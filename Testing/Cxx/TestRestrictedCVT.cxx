@@ -81,6 +81,23 @@ int main(int, char*[])
   KCVT_CHECK(Value(qfd, "EulerCharacteristic") == 2);
   KCVT_CHECK(Value(qfd, "Q_ave") > 0.85);
   KCVT_CHECK(input->GetNumberOfPoints() == inputPoints);
+  KCVT_CHECK(out->GetFieldData()->GetArray("FitSeconds") != nullptr);
+
+  // FitToSurface off: the vertices are the projected seeds, all triangles chords under the
+  // sphere; on (the default), the triangles straddle it and the distance drops.
+  vtkNew<vtkRestrictedCVT> unfitted;
+  unfitted->SetInputData(input);
+  unfitted->SetNumberOfSamples(500);
+  unfitted->FitToSurfaceOff();
+  unfitted->Update();
+  KCVT_CHECK(unfitted->GetOutput()->GetFieldData()->GetArray("FitSeconds") == nullptr);
+  vtkNew<vtkRemeshQuality> uq;
+  uq->SetInputConnection(0, unfitted->GetOutputPort());
+  uq->SetInputData(1, input);
+  uq->Update();
+  const double hFit = Value(qfd, "H_mean"), hRaw = Value(uq->GetOutput()->GetFieldData(), "H_mean");
+  KCVT_CHECK(hFit < 0.7 * hRaw);
+  KCVT_CHECK(Value(uq->GetOutput()->GetFieldData(), "Homeomorphic") == 1);
 
   // The same output for 1 and 2 threads.
   KCVT_CHECK(SamePoints(Remesh(input, 300, 1), Remesh(input, 300, 2)));

@@ -13,6 +13,7 @@
 
 #include "kcvt/mesh.h"
 #include "kcvt/progress.h"
+#include "kcvt/surface_fit.h"
 #include "kcvt/topology.h"
 
 #include <cstdint>
@@ -57,6 +58,10 @@ struct StitchParams
   //! back onto S, a move kept only if it raises the worst angle of its fan without lowering
   //! its worst Q or flipping a face). 0 = off. Default 3.
   int relax_iterations = 3;
+  //! Finally fit the whole result to S by offsetting its vertices along their normals
+  //! (fit_to_surface(), surface_fit.h; border vertices stay). Default true.
+  bool fit_to_surface = true;
+  int threads = 0; //!< Worker threads of the fit (0 = all); the result does not depend on it.
   ProgressCallback progress; //!< stage names "stitch: ..."
 };
 
@@ -118,8 +123,9 @@ struct StitchResult
   std::size_t n_open_holes = 0;          //!< gaps still open at the end (not S's border)
   double stitch_q_min = 0, stitch_theta_min_deg = 0;               //!< over stitch faces, final
   double stitch_q_min_before_relax = 0, stitch_theta_min_before_relax_deg = 0;
+  SurfaceFitReport fit;                  //!< what the final surface fit did (zero when off)
   double seconds = 0, seconds_boundary = 0, seconds_connectors = 0, seconds_zip = 0,
-         seconds_fill = 0, seconds_relax = 0, seconds_validation = 0;
+         seconds_fill = 0, seconds_relax = 0, seconds_fit = 0, seconds_validation = 0;
 };
 
 //! Cost of a triangle for the stitcher: max(area, 0.01 h_max^2) * max(Q, 1e-6)^-gamma
