@@ -10,6 +10,7 @@ set(kcvt_core_sources
   src/cvt.cpp
   src/density.cpp
   src/lfs.cpp
+  src/loop_refinement.cpp
   src/junctions.cpp
   src/mesh.cpp
   src/mesh_io.cpp

@@ -210,6 +210,8 @@ int vtkKappaCVTRemesher::RequestData(
   cvt->SetNumberOfThreads(this->NumberOfThreads);
   cvt->SetSeedAllocation(this->SeedAllocation);
   cvt->SetRepairTopology(this->RepairTopology && this->Method == KappaCVT);
+  cvt->SetRefineShortLoops(this->EnforcePieceTopology);
+  cvt->SetTopologyRetries(this->EnforcePieceTopology ? 3 : 0);
   stitcher->SetRelaxIterations(this->StitchRelaxIterations);
   quality->SetNumberOfThreads(this->NumberOfThreads);
 
@@ -311,15 +313,18 @@ int vtkKappaCVTRemesher::RequestData(
         return 1;
       }
       vtkNew<vtkAppendPolyData> append;
-      double sums[4] = { 0, 0, 0, 0 };
-      const char* const summed[4] = { "NumberOfSeeds", "TBPViolations", "DuplicateTriangles", "SeedsAdded" };
+      double sums[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
+      const char* const summed[] = { "NumberOfSeeds", "TBPViolations", "DuplicateTriangles",
+        "SeedsAdded", "ShortLoops", "LoopSeeds", "RetriedPieces", "RetrySeeds",
+        "PieceTopologyMismatches" };
+      constexpr int nSummed = static_cast<int>(sizeof(summed) / sizeof(summed[0]));
       for (auto& p : parts)
       {
         auto* pd = vtkPolyData::SafeDownCast(p);
         if (pd && pd->GetNumberOfCells() > 0)
         {
           append->AddInputData(pd);
-          for (int k = 0; k < 4; ++k)
+          for (int k = 0; k < nSummed; ++k)
           {
             if (vtkDataArray* a = pd->GetFieldData()->GetArray(summed[k]))
             {
@@ -332,7 +337,7 @@ int vtkKappaCVTRemesher::RequestData(
       vtkNew<vtkPolyData> pieces;
       pieces->ShallowCopy(append->GetOutput());
       vtkNew<vtkFieldData> pfd;
-      for (int k = 0; k < 4; ++k)
+      for (int k = 0; k < nSummed; ++k)
       {
         kappacvt::SetFieldValue(pfd, summed[k], sums[k]);
       }
@@ -402,6 +407,7 @@ void vtkKappaCVTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LloydIterations: " << this->LloydIterations << "\n";
   os << indent << "LBFGSIterations: " << this->LBFGSIterations << "\n";
   os << indent << "ProjectToSurface: " << this->ProjectToSurface << "\n";
+  os << indent << "EnforcePieceTopology: " << this->EnforcePieceTopology << "\n";
   os << indent << "FitToSurface: " << this->FitToSurface << "\n";
   os << indent << "RepairTopology: " << this->RepairTopology << "\n";
   os << indent << "AddSurfaceSamples: " << this->AddSurfaceSamples << "\n";

@@ -98,6 +98,17 @@ public:
   ///@}
 
   ///@{
+  /// κCVT: make each segment's remesh keep the segment's topology before stitching: refine
+  /// around short boundary loops and retry pinched segments with more seeds
+  /// (vtkRestrictedCVT::RefineShortLoops and TopologyRetries 3). The result then has more
+  /// vertices than NumberOfSamples where the segments need them. Off = the paper's fixed
+  /// seed count. Default on.
+  vtkSetMacro(EnforcePieceTopology, bool);
+  vtkGetMacro(EnforcePieceTopology, bool);
+  vtkBooleanMacro(EnforcePieceTopology, bool);
+  ///@}
+
+  ///@{
   /// Densify coarse triangles before computing lfs (vtkLFSEstimate::AddSurfaceSamples).
   /// Default off.
   vtkSetMacro(AddSurfaceSamples, bool);
@@ -168,6 +179,7 @@ protected:
   bool ProjectToSurface = true;
   bool FitToSurface = true;
   bool RepairTopology = false;
+  bool EnforcePieceTopology = true;
   bool AddSurfaceSamples = false;
   double RadiusFactor = 1.1;
   bool CapRadius = true;

@@ -104,6 +104,8 @@ int vtkRestrictedCVT::RequestData(vtkInformation*,
   cvt.progress = kappacvt::ForwardProgress(this);
   params.partition_index = this->PartitionIndex;
   params.partition_count = this->PartitionCount;
+  params.refine_short_loops = this->RefineShortLoops;
+  params.topology_retries = this->TopologyRetries;
   params.allocation = this->SeedAllocation == AllocateBySqrtDensity
     ? kcvt::SeedAllocation::SqrtDensity
     : kcvt::SeedAllocation::Density;
@@ -167,6 +169,12 @@ int vtkRestrictedCVT::RequestData(vtkInformation*,
         kappacvt::SetFieldValue(
           fd, "DuplicateTriangles", static_cast<double>(r.n_duplicate_triangles));
         kappacvt::SetFieldValue(fd, "SeedsAdded", static_cast<double>(r.n_seeds_added));
+        kappacvt::SetFieldValue(fd, "ShortLoops", static_cast<double>(r.n_short_loops));
+        kappacvt::SetFieldValue(fd, "LoopSeeds", static_cast<double>(r.n_loop_seeds));
+        kappacvt::SetFieldValue(fd, "RetriedPieces", static_cast<double>(r.n_retried_pieces));
+        kappacvt::SetFieldValue(fd, "RetrySeeds", static_cast<double>(r.n_retry_seeds));
+        kappacvt::SetFieldValue(
+          fd, "PieceTopologyMismatches", static_cast<double>(r.n_topology_mismatches));
         kappacvt::SetFieldValue(fd, "SamplingSeconds", tSampling);
         kappacvt::SetFieldValue(fd, "LloydSeconds", tLloyd);
         kappacvt::SetFieldValue(fd, "LBFGSSeconds", tLBFGS);
@@ -233,6 +241,8 @@ void vtkRestrictedCVT::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RepairTopology: " << this->RepairTopology << "\n";
   os << indent << "MaximumRepairRounds: " << this->MaximumRepairRounds << "\n";
   os << indent << "PerSegment: " << this->PerSegment << "\n";
+  os << indent << "RefineShortLoops: " << this->RefineShortLoops << "\n";
+  os << indent << "TopologyRetries: " << this->TopologyRetries << "\n";
   os << indent << "SeedAllocation: " << this->SeedAllocation << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "PartitionIndex: " << this->PartitionIndex << "\n";

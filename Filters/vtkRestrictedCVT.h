@@ -124,6 +124,26 @@ public:
   ///@}
 
   ///@{
+  /// PerSegment: refine around the short boundary loops of each segment (the walls of small
+  /// holes cut by the segmentation): where a loop is shorter than six seed spacings, the
+  /// density is raised around it so that the cells do not swallow the hole, and the segment
+  /// gets the extra seeds this takes (at most 3x its share). Field data `ShortLoops`,
+  /// `LoopSeeds`. Default on.
+  vtkSetMacro(RefineShortLoops, bool);
+  vtkGetMacro(RefineShortLoops, bool);
+  vtkBooleanMacro(RefineShortLoops, bool);
+  ///@}
+
+  ///@{
+  /// PerSegment: a segment whose remesh is not homeomorphic to it (a band narrower than a
+  /// cell pinched it) is remeshed again with 1.5x more seeds, up to this many times; when
+  /// no try matches, the first is kept. Field data `RetriedPieces`, `RetrySeeds`,
+  /// `PieceTopologyMismatches` (segments still wrong). 0 = off (the paper). Default 3.
+  vtkSetClampMacro(TopologyRetries, int, 0, 20);
+  vtkGetMacro(TopologyRetries, int);
+  ///@}
+
+  ///@{
   /// How seeds are shared among segments. Default AllocateByDensity.
   vtkSetClampMacro(SeedAllocation, int, AllocateByDensity, AllocateBySqrtDensity);
   vtkGetMacro(SeedAllocation, int);
@@ -168,6 +188,8 @@ protected:
   bool RepairTopology = false;
   int MaximumRepairRounds = 3;
   bool PerSegment = true;
+  bool RefineShortLoops = true;
+  int TopologyRetries = 3;
   int SeedAllocation = AllocateByDensity;
   int RandomSeed = 1;
   int PartitionIndex = 0;

@@ -84,6 +84,14 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="EnforcePieceTopology" command="SetEnforcePieceTopology" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>KappaCVT: make each segment's remesh keep the segment's topology before stitching (refine around short boundary loops, retry pinched segments with more seeds). Adds vertices where the segments need them; off: the paper's fixed seed count.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
+        </Hints>
+      </IntVectorProperty>
       <IntVectorProperty name="AddSurfaceSamples" command="SetAddSurfaceSamples" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

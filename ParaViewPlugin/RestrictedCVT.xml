@@ -95,6 +95,22 @@
         <BooleanDomain name="bool"/>
         <Documentation>With a SegmentId cell array, remesh each segment on its own (the pieces are not stitched).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RefineShortLoops" command="SetRefineShortLoops" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Per segment: raise the density around boundary loops shorter than six seed spacings (walls of small holes) so that the cells do not swallow them; the segment gets the extra seeds (at most 3x its share).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="PerSegment" value="1"/>
+        </Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="TopologyRetries" command="SetTopologyRetries" number_of_elements="1"
+                         default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="20"/>
+        <Documentation>Per segment: remesh a segment whose remesh is not homeomorphic to it again with 1.5x more seeds, up to this many times (the first try is kept when none matches). 0: the paper.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="PerSegment" value="1"/>
+        </Hints>
+      </IntVectorProperty>
       <IntVectorProperty name="SeedAllocation" command="SetSeedAllocation" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">

@@ -34,6 +34,8 @@ manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
   --no-fit            keep the vertices where the CVT (and the stitcher) put them, instead
                       of offsetting them along their normals so that the triangles
                       straddle IN (about half the distance to IN on smooth parts)
+  --fixed-count       kcvt: keep exactly N seeds (the paper) instead of adding seeds to
+                      segments whose remesh would lose a hole or pinch a narrow band
   --no-relax          kcvt: keep the paper's stitches (no relaxation of the stitch vertices)
   --png FILE          render the result to FILE (faces touching a non-manifold edge or
                       vertex in red, kcvt segments in colours); needs an X display (e.g.
@@ -54,7 +56,7 @@ int RunRemesh(const std::vector<std::string>& args)
   std::vector<std::string> files;
   std::string output, method = "kcvt", png;
   int samples = 0, lloyd = 5, lbfgs = 30, seed = 1, threads = 0;
-  bool project = true, fit = true, relax = true, json = false, quiet = false;
+  bool project = true, fit = true, enforce = true, relax = true, json = false, quiet = false;
   Options o(args, "remesh");
   while (o.Next())
   {
@@ -102,6 +104,10 @@ int RunRemesh(const std::vector<std::string>& args)
     else if (o.Is("--no-fit"))
     {
       fit = false;
+    }
+    else if (o.Is("--fixed-count"))
+    {
+      enforce = false;
     }
     else if (o.Is("--no-relax"))
     {
@@ -156,6 +162,7 @@ int RunRemesh(const std::vector<std::string>& args)
   remesher->SetLBFGSIterations(lbfgs);
   remesher->SetProjectToSurface(project);
   remesher->SetFitToSurface(fit);
+  remesher->SetEnforcePieceTopology(enforce);
   remesher->SetStitchRelaxIterations(relax ? 3 : 0);
   remesher->SetRandomSeed(seed);
   remesher->SetNumberOfThreads(threads);

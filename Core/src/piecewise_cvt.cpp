@@ -4,6 +4,7 @@
 #include "kcvt/errors.h"
 #include "kcvt/parallel.h"
 #include "kcvt/topology.h"
+#include "loop_refinement.h"
 
 #include <algorithm>
 #include <chrono>
@@ -76,6 +77,19 @@ std::vector<int> assign_pieces(const std::vector<std::size_t>& seeds_per_piece, 
   return worker;
 }
 
+bool piece_topology_matches(const TriangleMesh& m, const TriangleMesh& w)
+{
+  if (w.triangles.empty())
+  {
+    return m.triangles.empty();
+  }
+  const TopologyReport tm = analyse_topology(m);
+  const TopologyReport tw = analyse_topology(w);
+  return tw.is_manifold() && tw.n_components == tm.n_components &&
+    tw.n_boundary_loops == tm.n_boundary_loops &&
+    tw.euler_characteristic == tm.euler_characteristic;
+}
+
 PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
   const std::vector<int>& face_label,
   const std::vector<double>& density,
@@ -91,6 +105,16 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
   std::vector<double> rho =
     density.empty() ? std::vector<double>(surface.n_vertices(), 1.0) : density;
   require_valid_density(surface, rho);
+  if (params.topology_retries < 0 || (params.topology_retries > 0 && !(params.retry_growth > 1.0)))
+  {
+    throw InvalidInput("piecewise CVT: topology_retries must be >= 0 and retry_growth > 1");
+  }
+  if (params.refine_short_loops &&
+    !(params.cells_per_loop > 0 && params.loop_gradation > 0 && params.max_loop_seed_factor >= 1))
+  {
+    throw InvalidInput("piecewise CVT: cells_per_loop and loop_gradation must be > 0 and "
+                       "max_loop_seed_factor >= 1");
+  }
   const int n_labels =
     face_label.empty() ? 0 : *std::max_element(face_label.begin(), face_label.end()) + 1;
 
@@ -156,6 +180,15 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
     cvt.n_samples = seeds[li];
     cvt.density = restrict_to(pieces[li], rho);
     cvt.initial_seeds.clear();
+    if (params.refine_short_loops)
+    {
+      detail::LoopRefinement lr = detail::refine_short_loops(pieces[li].mesh, cvt.density,
+        cvt.n_samples, params.cells_per_loop, params.loop_gradation, params.max_loop_seed_factor);
+      piece.n_short_loops = lr.n_short_loops;
+      piece.n_loop_seeds = lr.n_seeds - cvt.n_samples;
+      cvt.density = std::move(lr.density);
+      cvt.n_samples = lr.n_seeds;
+    }
     cvt.random_seed = params.cvt.random_seed + static_cast<std::uint64_t>(l);
     if (params.cvt.progress)
     {
@@ -173,6 +206,19 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
       };
     }
     piece.cvt = run_cvt(pieces[li].mesh, cvt);
+    piece.topology_matches = piece_topology_matches(pieces[li].mesh, piece.cvt.mesh);
+    for (int k = 0; k < params.topology_retries && !piece.topology_matches; ++k)
+    {
+      cvt.n_samples = static_cast<std::size_t>(
+        std::ceil(static_cast<double>(cvt.n_samples) * params.retry_growth));
+      CVTResult retry = run_cvt(pieces[li].mesh, cvt);
+      if (piece_topology_matches(pieces[li].mesh, retry.mesh))
+      {
+        piece.cvt = std::move(retry);
+        piece.topology_matches = true;
+        piece.n_topology_retries = k + 1;
+      }
+    }
     piece.piece = std::move(pieces[li]);
   };
   if (params.concurrent_pieces && order.size() > 1)
@@ -197,6 +243,15 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
     result.n_tbp_violations += piece.cvt.n_tbp_violations;
     result.n_duplicate_triangles += piece.cvt.n_duplicate_triangles;
     result.n_seeds_added += piece.cvt.n_seeds_added;
+    if (piece.n_topology_retries > 0)
+    {
+      ++result.n_retried_pieces;
+      result.n_retry_seeds +=
+        piece.cvt.seeds.size() - piece.cvt.n_seeds_added - piece.n_seeds - piece.n_loop_seeds;
+    }
+    result.n_topology_mismatches += piece.topology_matches ? 0 : 1;
+    result.n_short_loops += piece.n_short_loops;
+    result.n_loop_seeds += piece.n_loop_seeds;
     result.pieces.push_back(std::move(piece));
   }
 

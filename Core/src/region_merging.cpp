@@ -4,6 +4,7 @@
 #include "kcvt/errors.h"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -128,6 +129,98 @@ struct PairEntry
     return std::tie(length, o.a, o.b) < std::tie(o.length, a, b);
   }
 };
+
+} // namespace
+
+namespace {
+
+// Segments smaller than min_segment_seeds predicted cells cannot be remeshed: no Voronoi
+// vertex falls in them, and the stitcher would drop them and bridge over them anyway.
+// Each one (smallest first) joins the edge-adjacent segment with the longest shared
+// border, compatibility aside; then the segments are renumbered by increasing smallest
+// face index. segment_area is updated.
+void absorb_sub_cell_segments(const TriangleMesh& mesh, const FaceAdjacency& adjacency,
+  const MergeParams& params, std::vector<std::uint32_t>& segment, std::vector<double>& segment_area)
+{
+  if (params.n_samples == 0 || !(params.min_segment_seeds > 0) || segment_area.size() < 2)
+  {
+    return;
+  }
+  const double cell = params.min_segment_seeds * surface_area(mesh) / double(params.n_samples);
+  const std::size_t n = segment_area.size();
+  std::vector<std::uint32_t> target(n);
+  std::iota(target.begin(), target.end(), 0u);
+  const auto root = [&](std::uint32_t x) {
+    while (target[x] != x)
+    {
+      x = target[x];
+    }
+    return x;
+  };
+  std::vector<double> area = segment_area;
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return area[a] < area[b]; });
+  bool merged = false;
+  for (std::uint32_t s : order)
+  {
+    if (root(s) != s || area[s] >= cell)
+    {
+      continue;
+    }
+    std::map<std::uint32_t, double> border; // neighbour segment -> shared length
+    for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+    {
+      if (root(segment[f]) != s)
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::uint32_t g = adjacency.adjacent[3 * f + k];
+        if (g != kNone && root(segment[g]) != s)
+        {
+          border[root(segment[g])] += distance(mesh.corner(f, k), mesh.corner(f, (k + 1) % 3));
+        }
+      }
+    }
+    std::uint32_t best = kNone;
+    double best_len = -1;
+    for (const auto& [q, len] : border)
+    {
+      if (len > best_len)
+      {
+        best = q;
+        best_len = len;
+      }
+    }
+    if (best == kNone)
+    {
+      continue; // a whole component of S: it stays
+    }
+    target[s] = best;
+    area[best] += area[s];
+    merged = true;
+  }
+  if (!merged)
+  {
+    return;
+  }
+  std::vector<std::uint32_t> renumber(n, kNone);
+  std::uint32_t next = 0;
+  segment_area.clear();
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+  {
+    const std::uint32_t r = root(segment[f]);
+    if (renumber[r] == kNone)
+    {
+      renumber[r] = next++;
+      segment_area.push_back(0.0);
+    }
+    segment[f] = renumber[r];
+    segment_area[segment[f]] += face_area(mesh, f);
+  }
+}
 
 } // namespace
 
@@ -485,6 +578,8 @@ RegionMerging merge_compatible_regions(const TriangleMesh& mesh, const FaceAdjac
     }
     segment_area.push_back(area);
   }
+  absorb_sub_cell_segments(mesh, adjacency, params, result.segment, segment_area);
+  result.n_segments = segment_area.size();
   for (std::uint32_t s = 0; s < result.n_segments; ++s)
   {
     if (segment_area[s] < threshold)

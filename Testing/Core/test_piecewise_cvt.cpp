@@ -219,3 +219,117 @@ TEST(PiecewiseCVT, PartitionsTogetherGiveTheSerialResult)
   params.partition_index = 3;
   EXPECT_THROW(run_piecewise_cvt(slab, label, {}, params), InvalidInput);
 }
+
+namespace {
+//! The unit grid with the faces inside a centred square of half-side r removed: one small
+//! hole of perimeter about 8 r.
+TriangleMesh grid_with_hole(int n, double r)
+{
+  const TriangleMesh g = make_grid(n);
+  TriangleMesh m;
+  m.points = g.points;
+  for (std::size_t f = 0; f < g.n_faces(); ++f)
+  {
+    // Whole quads go (the centre of the quad holding the centroid): no pinched corners.
+    const Vec3 c = (g.corner(f, 0) + g.corner(f, 1) + g.corner(f, 2)) / 3.0;
+    const double qx = (std::floor(c.x * n) + 0.5) / n, qy = (std::floor(c.y * n) + 0.5) / n;
+    if (std::fabs(qx - 0.5) > r || std::fabs(qy - 0.5) > r)
+    {
+      m.triangles.push_back(g.triangles[f]);
+    }
+  }
+  return m;
+}
+} // namespace
+
+TEST(PiecewiseCVT, PieceTopologyCheck)
+{
+  const TriangleMesh grid = make_grid(10), holed = grid_with_hole(10, 0.1);
+  EXPECT_TRUE(piece_topology_matches(grid, grid));
+  EXPECT_FALSE(piece_topology_matches(holed, grid)); // 2 loops vs 1
+  EXPECT_FALSE(piece_topology_matches(grid, TriangleMesh{}));
+  EXPECT_TRUE(piece_topology_matches(TriangleMesh{}, TriangleMesh{}));
+}
+
+// A hole of perimeter about one seed spacing: the cells swallow it (or keep it by the luck
+// of a Voronoi vertex falling in it) unless the density is raised around it; with the
+// refinement the remesh keeps both boundary loops and only the hole's neighbourhood gets
+// the extra seeds.
+TEST(PiecewiseCVT, ShortLoopRefinementKeepsASmallHole)
+{
+  const TriangleMesh s = grid_with_hole(80, 0.01);
+  ASSERT_EQ(analyse_topology(s).n_boundary_loops, 2u);
+  ASSERT_EQ(analyse_topology(s).euler_characteristic, 0) << analyse_topology(s).n_nonmanifold_vertices;
+  const std::vector<int> label(s.n_faces(), 0);
+  PiecewiseCVTParams p;
+  p.cvt.n_samples = 100; // spacing about 0.11, hole perimeter 0.1
+  p.cvt.threads = 2;
+  const PiecewiseCVTResult plain = run_piecewise_cvt(s, label, {}, p);
+  EXPECT_EQ(plain.n_short_loops, 0u);
+  p.refine_short_loops = true;
+  const PiecewiseCVTResult refined = run_piecewise_cvt(s, label, {}, p);
+  EXPECT_EQ(refined.n_short_loops, 1u);
+  {
+    const TopologyReport t = analyse_topology(refined.mesh);
+    EXPECT_TRUE(refined.pieces[0].topology_matches)
+      << "chi " << t.euler_characteristic << ", " << t.n_nonmanifold_vertices
+      << " non-manifold vertices, " << refined.n_seeds << " seeds";
+  }
+  EXPECT_EQ(analyse_topology(refined.mesh).n_boundary_loops, 2u);
+  EXPECT_GT(refined.n_loop_seeds, 0u);
+  EXPECT_LE(refined.n_seeds, 3u * 100u);
+  EXPECT_EQ(refined.n_seeds, 100u + refined.n_loop_seeds);
+  // Around the hole the cells shrink to about perimeter / 6: the ring of radius 0.05
+  // around it holds a handful of seeds instead of about one.
+  const auto near_hole = [](const PiecewiseCVTResult& r) {
+    std::size_t k = 0;
+    for (const Vec3& x : r.pieces[0].cvt.seeds)
+    {
+      k += std::hypot(x.x - 0.5, x.y - 0.5) < 0.05;
+    }
+    return k;
+  };
+  EXPECT_LE(near_hole(plain), 2u);
+  EXPECT_GE(near_hole(refined), 6u);
+  // Far from the hole the spacing stays: as many seeds outside the central third as
+  // without refinement, within 15%.
+  const auto outside = [](const PiecewiseCVTResult& r) {
+    std::size_t k = 0;
+    for (const Vec3& x : r.pieces[0].cvt.seeds)
+    {
+      k += std::fabs(x.x - 0.5) > 1.0 / 3 || std::fabs(x.y - 0.5) > 1.0 / 3;
+    }
+    return static_cast<double>(k);
+  };
+  EXPECT_NEAR(outside(refined), outside(plain), 0.15 * outside(plain));
+}
+
+// A band narrower than a cell (an open cylinder 0.1 high, 6.3 around) pinches with 100
+// seeds; the retries remesh it with 1.5x more seeds until it is an annulus again.
+TEST(PiecewiseCVT, TopologyRetriesFixAPinchedBand)
+{
+  const TriangleMesh band = make_open_cylinder(1.0, 0.1, 400, 6);
+  const std::vector<int> label(band.n_faces(), 0);
+  PiecewiseCVTParams p;
+  p.cvt.n_samples = 100;
+  p.cvt.threads = 2;
+  const PiecewiseCVTResult plain = run_piecewise_cvt(band, label, {}, p);
+  EXPECT_FALSE(plain.pieces[0].topology_matches);
+  p.topology_retries = 4;
+  const PiecewiseCVTResult retried = run_piecewise_cvt(band, label, {}, p);
+  ASSERT_TRUE(retried.pieces[0].topology_matches);
+  EXPECT_GT(retried.pieces[0].n_topology_retries, 0);
+  EXPECT_EQ(retried.n_retried_pieces, 1u);
+  EXPECT_EQ(retried.n_seeds, 100u + retried.n_retry_seeds);
+  const TopologyReport t = analyse_topology(retried.mesh);
+  EXPECT_EQ(t.n_boundary_loops, 2u);
+  EXPECT_EQ(t.euler_characteristic, 0);
+  // Hopeless retries keep the first try: 1 retry of 1.5x is not enough here.
+  p.topology_retries = 1;
+  p.retry_growth = 1.01;
+  const PiecewiseCVTResult kept = run_piecewise_cvt(band, label, {}, p);
+  EXPECT_EQ(kept.n_seeds, 100u);
+  EXPECT_EQ(kept.mesh.triangles, plain.mesh.triangles);
+  p.retry_growth = 1.0;
+  EXPECT_THROW(run_piecewise_cvt(band, label, {}, p), InvalidInput);
+}

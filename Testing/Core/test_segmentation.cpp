@@ -2,9 +2,11 @@
 // against an independent brute-force test of the paper's condition: for points p of a
 // segment M_i, B(p, r_A) ∩ M_i is one connected component.
 #include "kcvt/errors.h"
+#include "kcvt/lfs.h"
 #include "kcvt/primitives.h"
 #include "kcvt/segmentation.h"
 #include "kcvt/topology.h"
+#include "test_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -909,4 +911,39 @@ TEST(Segmentation, CoarseFacesAreSubdividedIntoSources)
   const SegmentationResult r = segment_curvature_dominant(slab, lfs, p);
   expect_valid_segmentation(slab, r);
   EXPECT_GE(r.n_segments, 2u);
+}
+
+// The fish at N = 4000 (capped radii, as the remesher runs it): without the final
+// absorption the merging leaves segments of one or two faces, smaller than a seed's cell;
+// with it (the default, min_segment_seeds = 1) every segment holds at least one cell and
+// the segmentation keeps several segments.
+TEST(Segmentation, NoSegmentSmallerThanACell)
+{
+  KCVT_READ_SHARED_MESH_OR_SKIP(fish, "fish_vhacd.off");
+  const LFSResult lfs = estimate_lfs(fish);
+  const std::size_t n = 4000;
+  SegmentationParams p;
+  p.compatibility.cap_radius = true;
+  p.compatibility.n_samples = n;
+  p.merging.n_samples = n;
+  p.merging.min_segment_seeds = 0;
+  const double cell = surface_area(fish) / static_cast<double>(n);
+  const auto smallest = [&](const SegmentationResult& r) {
+    std::vector<double> area(r.n_segments, 0.0);
+    for (std::uint32_t f = 0; f < fish.n_faces(); ++f)
+    {
+      area[r.segment[f]] += face_area(fish, f);
+    }
+    return *std::min_element(area.begin(), area.end());
+  };
+  const SegmentationResult before = segment_curvature_dominant(fish, lfs.lfs, p);
+  EXPECT_LT(smallest(before), cell);
+  p.merging.min_segment_seeds = 1;
+  const SegmentationResult after = segment_curvature_dominant(fish, lfs.lfs, p);
+  // (Not expect_valid_segmentation: an absorbed sub-cell segment may hold incompatible
+  // pairs, by design; no remesh could separate them anyway.)
+  ASSERT_EQ(after.segment.size(), fish.n_faces());
+  EXPECT_GE(smallest(after), cell);
+  EXPECT_LT(after.n_segments, before.n_segments);
+  EXPECT_GE(after.n_segments, 2u);
 }

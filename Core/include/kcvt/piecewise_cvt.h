@@ -46,6 +46,25 @@ struct PiecewiseCVTParams
   //! workers' pieces is exactly the serial result. Defaults 1 and 0 (everything here).
   int partition_count = 1;
   int partition_index = 0;
+  //! A piece whose raw RDT W_i is not homeomorphic to M_i (non-manifold, or another number
+  //! of components, boundary loops or Euler characteristic: a band of M_i narrower than a
+  //! cell pinched it, or a cell swallowed a hole) is remeshed again from scratch with
+  //! retry_growth times more seeds, up to this many times, until a try matches; when none
+  //! does, the first try is kept (the output does not grow for nothing). Every retry is local to its piece, so the result stays deterministic and the same
+  //! for any partition. The output then has more vertices than n_samples. 0 = off (the
+  //! paper). Default 0.
+  int topology_retries = 0;
+  //! Refine around the short boundary loops of each piece: a loop (typically the wall of a
+  //! small hole, cut by the segmentation) shorter than cells_per_loop seed spacings is
+  //! swallowed by the cells around it. Around such a loop the density is raised so that
+  //! the spacing there is length / cells_per_loop, growing away from the loop by
+  //! loop_gradation times the distance; the piece gets the extra seeds this takes (at most
+  //! max_loop_seed_factor times its share), the spacing elsewhere stays. Default false.
+  bool refine_short_loops = false;
+  double cells_per_loop = 6.0;       //!< \pre > 0
+  double loop_gradation = 0.5;       //!< \pre > 0
+  double max_loop_seed_factor = 3.0; //!< \pre >= 1
+  double retry_growth = 1.5; //!< seed factor per retry. \pre > 1 when topology_retries > 0.
 };
 
 //! The worker (0..n_workers-1) each piece goes to: pieces sorted by decreasing seed count
@@ -60,6 +79,10 @@ struct PieceResult
   SubMesh piece;           //!< M_i with its links to S
   CVTResult cvt;           //!< its CVT and raw RDT
   std::size_t n_seeds = 0; //!< seeds allocated
+  int n_topology_retries = 0; //!< retries of the try that was kept (0 = the first one)
+  std::size_t n_short_loops = 0; //!< boundary loops refined (refine_short_loops)
+  std::size_t n_loop_seeds = 0;  //!< seeds the refinement added
+  bool topology_matches = true; //!< W_i homeomorphic to M_i (always checked)
   double weight = 0;       //!< the allocation integral over M_i
 };
 
@@ -71,8 +94,16 @@ struct PiecewiseCVTResult
   TriangleMesh mesh;
   std::vector<int> face_label; //!< label of each face of mesh
   std::size_t n_seeds = 0, n_tbp_violations = 0, n_duplicate_triangles = 0, n_seeds_added = 0;
+  //! Seeds beyond the allocation added by topology retries; pieces retried; pieces whose
+  //! W_i is still not homeomorphic to M_i.
+  std::size_t n_retry_seeds = 0, n_retried_pieces = 0, n_topology_mismatches = 0;
+  std::size_t n_short_loops = 0, n_loop_seeds = 0; //!< refine_short_loops, all pieces
   double seconds = 0;
 };
+
+//! W (a piece's raw RDT) has the topology of M (the piece): manifold, and the same numbers
+//! of components and boundary loops and the same Euler characteristic.
+bool piece_topology_matches(const TriangleMesh& m, const TriangleMesh& w);
 
 //! Remeshes every labelled piece of \p surface on its own. Labels are 0..n_labels-1 with
 //! n_labels = max label + 1; faces labelled < 0 are left out. Each piece gets its share of

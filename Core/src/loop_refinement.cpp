@@ -1,0 +1,141 @@
+#include "loop_refinement.h"
+
+#include "union_find.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <utility>
+
+namespace kcvt {
+namespace detail {
+namespace {
+
+using Edge = std::pair<std::uint32_t, std::uint32_t>;
+
+// The boundary edges of the piece grouped by loop (connected components of the
+// boundary-edge graph), in a deterministic order.
+std::vector<std::vector<Edge>> boundary_loops(const TriangleMesh& m)
+{
+  std::map<Edge, int> count;
+  for (const Triangle& t : m.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+      ++count[{ std::min(a, b), std::max(a, b) }];
+    }
+  }
+  UnionFind uf(m.n_vertices());
+  std::vector<Edge> border;
+  for (const auto& [e, c] : count)
+  {
+    if (c == 1)
+    {
+      border.push_back(e);
+      uf.unite(e.first, e.second);
+    }
+  }
+  std::map<std::uint32_t, std::vector<Edge>> by_root;
+  for (const Edge& e : border)
+  {
+    by_root[uf.find(e.first)].push_back(e);
+  }
+  std::vector<std::vector<Edge>> loops;
+  for (auto& [root, edges] : by_root)
+  {
+    loops.push_back(std::move(edges));
+  }
+  return loops;
+}
+
+double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+  const Vec3 ab = b - a;
+  const double l2 = dot(ab, ab);
+  const double t = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+  return norm(p - (a + ab * t));
+}
+
+// Integral of sqrt(rho) over the piece (per face: area times the mean at its corners).
+double integral_sqrt(const TriangleMesh& m, const std::vector<double>& rho)
+{
+  double sum = 0;
+  for (std::size_t f = 0; f < m.n_faces(); ++f)
+  {
+    const Triangle& t = m.triangles[f];
+    sum += face_area(m, f) * (std::sqrt(rho[t[0]]) + std::sqrt(rho[t[1]]) + std::sqrt(rho[t[2]])) / 3.0;
+  }
+  return sum;
+}
+
+} // namespace
+
+LoopRefinement refine_short_loops(const TriangleMesh& piece, const std::vector<double>& rho,
+  std::size_t n_seeds, double cells_per_loop, double gradation, double max_seed_factor)
+{
+  LoopRefinement R;
+  R.density = rho;
+  R.n_seeds = n_seeds;
+  const double I = integral_sqrt(piece, rho);
+  if (n_seeds == 0 || !(I > 0))
+  {
+    return R;
+  }
+  // Spacing of the CVT at vertex v for density rho and n seeds.
+  const auto spacing = [&](double r) {
+    return std::sqrt(2.0 * I / (std::sqrt(3.0) * static_cast<double>(n_seeds) * std::sqrt(r)));
+  };
+  std::vector<double> boost(piece.n_vertices(), 1.0);
+  for (const std::vector<Edge>& loop : boundary_loops(piece))
+  {
+    double length = 0, rho_loop = 0;
+    for (const Edge& e : loop)
+    {
+      const double l = distance(piece.points[e.first], piece.points[e.second]);
+      length += l;
+      rho_loop += l * 0.5 * (rho[e.first] + rho[e.second]);
+    }
+    rho_loop /= length > 0 ? length : 1.0;
+    if (!(length > 0) || length >= cells_per_loop * spacing(rho_loop))
+    {
+      continue;
+    }
+    ++R.n_short_loops;
+    const double wanted = length / cells_per_loop;
+    for (std::size_t v = 0; v < piece.n_vertices(); ++v)
+    {
+      const double h = spacing(rho[v]);
+      // Beyond (h - wanted) / gradation the graded spacing reaches h: no boost there.
+      const double reach = (h - wanted) / gradation;
+      double d = std::numeric_limits<double>::max();
+      for (const Edge& e : loop)
+      {
+        d = std::min(d, point_segment_distance(piece.points[v], piece.points[e.first], piece.points[e.second]));
+        if (d == 0)
+        {
+          break;
+        }
+      }
+      if (d < reach)
+      {
+        boost[v] = std::max(boost[v], std::pow(h / (wanted + gradation * d), 4.0));
+      }
+    }
+  }
+  if (R.n_short_loops == 0)
+  {
+    return R;
+  }
+  for (std::size_t v = 0; v < piece.n_vertices(); ++v)
+  {
+    R.density[v] = rho[v] * boost[v];
+  }
+  const double factor = std::min(max_seed_factor, integral_sqrt(piece, R.density) / I);
+  R.n_seeds = static_cast<std::size_t>(std::ceil(static_cast<double>(n_seeds) * factor));
+  return R;
+}
+
+} // namespace detail
+} // namespace kcvt

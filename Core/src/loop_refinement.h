@@ -1,0 +1,34 @@
+#ifndef KCVT_SRC_LOOP_REFINEMENT_H
+#define KCVT_SRC_LOOP_REFINEMENT_H
+// Private to Core: the density boost of run_piecewise_cvt() around the short boundary
+// loops of a piece (PiecewiseCVTParams::refine_short_loops).
+
+#include "kcvt/mesh.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace kcvt {
+namespace detail {
+
+struct LoopRefinement
+{
+  std::vector<double> density; // the boosted per-vertex density of the piece
+  std::size_t n_seeds = 0;     // seeds that keep the spacing away from the short loops
+  std::size_t n_short_loops = 0;
+};
+
+// A CVT with density rho and n seeds spaces them by h(x) = sqrt(2 I / (sqrt(3) n
+// sqrt(rho(x)))), I = integral of sqrt(rho) (seeds per area go as sqrt(rho) in 2D). A
+// boundary loop of length P shorter than cells_per_loop * h cannot keep its hole: the
+// cells around it swallow it. Around every such loop the spacing is made P / cells_per_loop
+// and grows away from the loop by `gradation` times the distance, by scaling rho by
+// (h / h_wanted)^4; n grows by the ratio of the integrals of sqrt(rho) so that the spacing
+// elsewhere stays. The seed factor is capped at max_seed_factor.
+LoopRefinement refine_short_loops(const TriangleMesh& piece, const std::vector<double>& rho,
+  std::size_t n_seeds, double cells_per_loop, double gradation, double max_seed_factor);
+
+} // namespace detail
+} // namespace kcvt
+
+#endif
