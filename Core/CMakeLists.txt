@@ -26,6 +26,7 @@ set(kcvt_core_sources
   src/segmentation.cpp
   src/stitch_boundary.cpp
   src/stitch_fill.cpp
+  src/stitch_improve.cpp
   src/stitch_relax.cpp
   src/stitch_zipper.cpp
   src/stitching.cpp

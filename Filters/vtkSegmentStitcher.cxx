@@ -91,6 +91,7 @@ int vtkSegmentStitcher::RequestData(
   params.split_bowties = this->SplitBowties;
   params.fill_remaining_holes = this->FillRemainingHoles;
   params.relax_iterations = this->RelaxIterations;
+  params.flip_edges = this->RelaxIterations > 0; // 0 = the paper's stitches, untouched
   params.fit_to_surface = this->FitToSurface;
   params.threads = this->NumberOfThreads;
   params.progress = kappacvt::ForwardProgress(this);
@@ -149,6 +150,8 @@ int vtkSegmentStitcher::RequestData(
     SetFieldValue(fd, "StitchQ_minBeforeRelax", r.stitch_q_min_before_relax);
     SetFieldValue(fd, "StitchTheta_minBeforeRelax", r.stitch_theta_min_before_relax_deg);
     SetFieldValue(fd, "StitchSeconds", r.seconds);
+    SetFieldValue(fd, "StitchFlips", static_cast<double>(r.n_flips));
+    SetFieldValue(fd, "StitchCollapses", static_cast<double>(r.n_collapses));
     SetFieldValue(fd, "FitSeconds", r.seconds_fit);
     SetFieldValue(fd, "FitMaxDisplacement", r.fit.max_displacement);
     SetFieldValue(fd, "FitRevertedVertices", static_cast<double>(r.fit.n_reverted));

@@ -85,7 +85,10 @@ public:
   ///@}
 
   ///@{
-  /// Relaxation sweeps over the stitch vertices (0 = off). Default 3.
+  /// Relaxation sweeps over the stitch vertices (0 = off). After them, needle triangles
+  /// lose their shortest edge and edges are flipped where that raises the worse quality of
+  /// the two triangles (topology unchanged; field data `StitchCollapses`, `StitchFlips`),
+  /// then the sweeps run again. 0 = the paper's stitches, untouched. Default 3.
   vtkSetClampMacro(RelaxIterations, int, 0, 1000);
   vtkGetMacro(RelaxIterations, int);
   ///@}

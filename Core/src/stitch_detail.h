@@ -73,6 +73,15 @@ std::vector<JunctionWedges> junction_wedges(const TriangleMesh& surface,
 //! a move is kept only if it raises the smallest angle of the vertex's fan.
 void relax_stitch_vertices(Assembly& out, const TriangleMesh& surface, int iterations);
 
+//! Flips interior edges of stitch triangles where that raises the worse Q of the pair
+//! (stitch_flip.cpp); returns the number of flips. Topology unchanged.
+std::size_t flip_stitch_edges(Assembly& out, int max_sweeps);
+
+//! Collapses the shortest edge of needle triangles where that keeps the topology (link
+//! condition) and raises the worst Q around (stitch_improve.cpp); removes the vertices it
+//! frees. Returns the number of collapses.
+std::size_t collapse_needles(Assembly& out, int max_sweeps);
+
 // stitch_fill.cpp
 //! Zips mutually nearest leftover loops (gap < 1.5 mean edge) and fills the other gaps
 //! that carry no edge of \p border_edges (undirected keys) with the polygon DP.

@@ -743,6 +743,15 @@ StitchResult stitch_pieces(const TriangleMesh& surface,
     report_progress(P.progress, 0.8, "stitch: relaxation");
     relax_stitch_vertices(A, surface, P.relax_iterations);
   }
+  if (P.flip_edges)
+  {
+    R.n_collapses = collapse_needles(A, 5);
+    R.n_flips = flip_stitch_edges(A, 10);
+    if (R.n_flips + R.n_collapses > 0 && P.relax_iterations > 0)
+    {
+      relax_stitch_vertices(A, surface, P.relax_iterations);
+    }
+  }
   R.seconds_relax = since(t_relax);
   const auto t_fit = Clock::now();
   if (P.fit_to_surface && !A.triangles.empty())

@@ -243,6 +243,7 @@ TEST(Stitching, GreedyZipAlsoCloses)
   StitchParams sp;
   sp.zip = ZipMethod::Greedy;
   sp.relax_iterations = 0;
+  sp.flip_edges = false;
   sp.fit_to_surface = false; // nothing may move the stitch vertices
   const StitchResult r = remesh_and_stitch(s, label, 400, sp);
   expect_closed_like(r, s, 2, 400);
@@ -290,8 +291,11 @@ TEST(Stitching, RelaxationKeepsConnectivityAndRaisesTheWorstTriangle)
   const PiecewiseCVTResult rem = run_piecewise_cvt(s, label, {}, params);
   StitchParams off;
   off.relax_iterations = 0;
+  off.flip_edges = false; // flips change the connectivity on purpose: tested below
+  StitchParams relax;
+  relax.flip_edges = false;
   const StitchResult a = stitch_pieces(s, rem, off);
-  const StitchResult b = stitch_pieces(s, rem);
+  const StitchResult b = stitch_pieces(s, rem, relax);
   ASSERT_EQ(a.mesh.triangles, b.mesh.triangles);
   auto worst = [](const TriangleMesh& m) {
     double q = 1, th = 60;
@@ -321,4 +325,29 @@ TEST(Stitching, RejectsBadInput)
   const StitchResult r = stitch_pieces(s, label, { PieceInput{ 0, s } });
   EXPECT_EQ(r.mesh.n_faces(), s.n_faces());
   EXPECT_TRUE(r.validation.homeomorphic);
+}
+
+// Flips and needle collapses after the relaxation: the same topology, a worst stitch
+// quality at least as good, a few of them done, the vertex count down by the collapses.
+TEST(Stitching, FlipsAndCollapsesKeepTopologyAndImproveQuality)
+{
+  const TriangleMesh s = make_icosphere(4);
+  const auto label = label_faces(s, [](const Vec3& c) {
+    return c.z > 0.3 ? 0 : (std::atan2(c.y, c.x) > 0 ? 1 : 2);
+  });
+  StitchParams off; // the paper's stitches, then with flips and collapses only
+  off.flip_edges = false;
+  off.relax_iterations = 0;
+  StitchParams on = off;
+  on.flip_edges = true;
+  const StitchResult a = remesh_and_stitch(s, label, 150, off);
+  const StitchResult b = remesh_and_stitch(s, label, 150, on);
+  expect_closed_like(b, s, 2, 150);
+  EXPECT_EQ(a.n_flips + a.n_collapses, 0u);
+  EXPECT_GT(b.n_flips + b.n_collapses, 0u);
+  EXPECT_GE(b.stitch_q_min, a.stitch_q_min);
+  EXPECT_EQ(analyse_topology(b.mesh).n_vertices + b.n_collapses, analyse_topology(a.mesh).n_vertices);
+  EXPECT_EQ(b.mesh.n_vertices(), analyse_topology(b.mesh).n_vertices); // no orphan left
+  std::printf("  %zu flips, %zu collapses, stitch Q_min %.3f -> %.3f\n", b.n_flips, b.n_collapses,
+    a.stitch_q_min, b.stitch_q_min);
 }

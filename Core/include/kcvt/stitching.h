@@ -58,6 +58,12 @@ struct StitchParams
   //! back onto S, a move kept only if it raises the worst angle of its fan without lowering
   //! its worst Q or flipping a face). 0 = off. Default 3.
   int relax_iterations = 3;
+  //! After the relaxation: collapse the short edge of needle triangles (link condition, no
+  //! face turned over, the worst Q around gets better) and flip interior edges of stitch
+  //! triangles where that raises the worse Q of the two (no edge that exists already, no
+  //! fold), then relax again (when relax_iterations > 0). The topology does not change.
+  //! Default true.
+  bool flip_edges = true;
   //! Finally fit the whole result to S by offsetting its vertices along their normals
   //! (fit_to_surface(), surface_fit.h; border vertices stay). Default true.
   bool fit_to_surface = true;
@@ -114,6 +120,8 @@ struct StitchResult
   std::size_t n_fallback_holes = 0;      //!< gaps filled by the fallback polygon fill
   std::size_t n_prefilled_holes = 0;     //!< small extra loops of a W_i filled before matching (W_i has more loops than M_i)
   std::size_t n_fallback_zips = 0;       //!< pairs of leftover loops zipped cyclically by the fallback
+  std::size_t n_flips = 0;               //!< stitch edges flipped (flip_edges)
+  std::size_t n_collapses = 0;           //!< needle edges collapsed (flip_edges; one vertex fewer each)
   std::size_t n_bowties_split = 0;       //!< W vertices duplicated
   std::size_t n_nonmanifold_piece_edges = 0; //!< W edges with > 2 faces (left as they are)
   std::size_t n_reoriented_piece_faces = 0;  //!< W faces flipped to orient their component consistently
