@@ -125,7 +125,7 @@ public:
 
   ///@{
   /// PerSegment: refine around the short boundary loops of each segment (the walls of small
-  /// holes cut by the segmentation): where a loop is shorter than six seed spacings, the
+  /// holes cut by the segmentation): where a loop is shorter than four seed spacings, the
   /// density is raised around it so that the cells do not swallow the hole, and the segment
   /// gets the extra seeds this takes (at most 3x its share). Field data `ShortLoops`,
   /// `LoopSeeds`. Default on.

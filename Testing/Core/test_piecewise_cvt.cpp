@@ -279,7 +279,7 @@ TEST(PiecewiseCVT, ShortLoopRefinementKeepsASmallHole)
   EXPECT_GT(refined.n_loop_seeds, 0u);
   EXPECT_LE(refined.n_seeds, 3u * 100u);
   EXPECT_EQ(refined.n_seeds, 100u + refined.n_loop_seeds);
-  // Around the hole the cells shrink to about perimeter / 6: the ring of radius 0.05
+  // Around the hole the cells shrink to about perimeter / 4: the ring of radius 0.05
   // around it holds a handful of seeds instead of about one.
   const auto near_hole = [](const PiecewiseCVTResult& r) {
     std::size_t k = 0;

@@ -61,8 +61,8 @@ struct PiecewiseCVTParams
   //! loop_gradation times the distance; the piece gets the extra seeds this takes (at most
   //! max_loop_seed_factor times its share), the spacing elsewhere stays. Default false.
   bool refine_short_loops = false;
-  double cells_per_loop = 6.0;       //!< \pre > 0
-  double loop_gradation = 0.5;       //!< \pre > 0
+  double cells_per_loop = 4.0;       //!< \pre > 0
+  double loop_gradation = 0.3;       //!< \pre > 0
   double max_loop_seed_factor = 3.0; //!< \pre >= 1
   double retry_growth = 1.5; //!< seed factor per retry. \pre > 1 when topology_retries > 0.
 };
