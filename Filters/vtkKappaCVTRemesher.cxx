@@ -313,9 +313,9 @@ int vtkKappaCVTRemesher::RequestData(
         return 1;
       }
       vtkNew<vtkAppendPolyData> append;
-      double sums[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
+      double sums[10] = { 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 };
       const char* const summed[] = { "NumberOfSeeds", "TBPViolations", "DuplicateTriangles",
-        "SeedsAdded", "ShortLoops", "LoopSeeds", "RetriedPieces", "RetrySeeds",
+        "SeedsAdded", "ShortLoops", "NarrowBandPoints", "LoopSeeds", "RetriedPieces", "RetrySeeds",
         "PieceTopologyMismatches" };
       constexpr int nSummed = static_cast<int>(sizeof(summed) / sizeof(summed[0]));
       for (auto& p : parts)

@@ -170,6 +170,7 @@ int vtkRestrictedCVT::RequestData(vtkInformation*,
           fd, "DuplicateTriangles", static_cast<double>(r.n_duplicate_triangles));
         kappacvt::SetFieldValue(fd, "SeedsAdded", static_cast<double>(r.n_seeds_added));
         kappacvt::SetFieldValue(fd, "ShortLoops", static_cast<double>(r.n_short_loops));
+        kappacvt::SetFieldValue(fd, "NarrowBandPoints", static_cast<double>(r.n_narrow_points));
         kappacvt::SetFieldValue(fd, "LoopSeeds", static_cast<double>(r.n_loop_seeds));
         kappacvt::SetFieldValue(fd, "RetriedPieces", static_cast<double>(r.n_retried_pieces));
         kappacvt::SetFieldValue(fd, "RetrySeeds", static_cast<double>(r.n_retry_seeds));

@@ -73,7 +73,8 @@ double integral_sqrt(const TriangleMesh& m, const std::vector<double>& rho)
 } // namespace
 
 LoopRefinement refine_short_loops(const TriangleMesh& piece, const std::vector<double>& rho,
-  std::size_t n_seeds, double cells_per_loop, double gradation, double max_seed_factor)
+  std::size_t n_seeds, double cells_per_loop, double cells_across_band, double gradation,
+  double max_seed_factor)
 {
   LoopRefinement R;
   R.density = rho;
@@ -88,7 +89,20 @@ LoopRefinement refine_short_loops(const TriangleMesh& piece, const std::vector<d
     return std::sqrt(2.0 * I / (std::sqrt(3.0) * static_cast<double>(n_seeds) * std::sqrt(r)));
   };
   std::vector<double> boost(piece.n_vertices(), 1.0);
-  for (const std::vector<Edge>& loop : boundary_loops(piece))
+  // Raises the boost around a point that wants the spacing `wanted` there.
+  const auto refine_around = [&](const Vec3& at, double wanted) {
+    for (std::size_t v = 0; v < piece.n_vertices(); ++v)
+    {
+      const double h = spacing(rho[v]);
+      const double d = distance(piece.points[v], at);
+      if (d < (h - wanted) / gradation)
+      {
+        boost[v] = std::max(boost[v], std::pow(h / (wanted + gradation * d), 4.0));
+      }
+    }
+  };
+  const std::vector<std::vector<Edge>> loops = boundary_loops(piece);
+  for (const std::vector<Edge>& loop : loops)
   {
     double length = 0, rho_loop = 0;
     for (const Edge& e : loop)
@@ -124,7 +138,44 @@ LoopRefinement refine_short_loops(const TriangleMesh& piece, const std::vector<d
       }
     }
   }
-  if (R.n_short_loops == 0)
+  // Narrow bands: a border vertex closer than cells_across_band spacings to another loop
+  // of the piece sits where the piece is a band its cells would span from side to side.
+  if (cells_across_band > 0 && loops.size() > 1)
+  {
+    std::vector<std::vector<std::uint32_t>> loop_vertices;
+    for (const std::vector<Edge>& loop : loops)
+    {
+      std::vector<std::uint32_t> vs;
+      for (const Edge& e : loop)
+      {
+        vs.push_back(e.first);
+        vs.push_back(e.second);
+      }
+      std::sort(vs.begin(), vs.end());
+      vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+      loop_vertices.push_back(std::move(vs));
+    }
+    for (std::size_t a = 0; a < loop_vertices.size(); ++a)
+    {
+      for (std::uint32_t v : loop_vertices[a])
+      {
+        double gap = std::numeric_limits<double>::max();
+        for (std::size_t b = 0; b < loop_vertices.size(); ++b)
+        {
+          for (std::uint32_t w : b == a ? std::vector<std::uint32_t>{} : loop_vertices[b])
+          {
+            gap = std::min(gap, distance(piece.points[v], piece.points[w]));
+          }
+        }
+        if (gap < cells_across_band * spacing(rho[v]))
+        {
+          ++R.n_narrow_points;
+          refine_around(piece.points[v], gap / cells_across_band);
+        }
+      }
+    }
+  }
+  if (R.n_short_loops == 0 && R.n_narrow_points == 0)
   {
     return R;
   }

@@ -16,6 +16,7 @@ struct LoopRefinement
   std::vector<double> density; // the boosted per-vertex density of the piece
   std::size_t n_seeds = 0;     // seeds that keep the spacing away from the short loops
   std::size_t n_short_loops = 0;
+  std::size_t n_narrow_points = 0; // border vertices of narrow bands refined around
 };
 
 // A CVT with density rho and n seeds spaces them by h(x) = sqrt(2 I / (sqrt(3) n
@@ -24,9 +25,13 @@ struct LoopRefinement
 // cells around it swallow it. Around every such loop the spacing is made P / cells_per_loop
 // and grows away from the loop by `gradation` times the distance, by scaling rho by
 // (h / h_wanted)^4; n grows by the ratio of the integrals of sqrt(rho) so that the spacing
-// elsewhere stays. The seed factor is capped at max_seed_factor.
+// elsewhere stays. Likewise around every border vertex closer than cells_across_band
+// spacings to another loop (a narrow band between two loops, e.g. a hole near the piece's
+// outer border): there the spacing is made gap / cells_across_band (0 = off). The seed
+// factor is capped at max_seed_factor.
 LoopRefinement refine_short_loops(const TriangleMesh& piece, const std::vector<double>& rho,
-  std::size_t n_seeds, double cells_per_loop, double gradation, double max_seed_factor);
+  std::size_t n_seeds, double cells_per_loop, double cells_across_band, double gradation,
+  double max_seed_factor);
 
 } // namespace detail
 } // namespace kcvt

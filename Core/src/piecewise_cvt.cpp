@@ -110,7 +110,8 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
     throw InvalidInput("piecewise CVT: topology_retries must be >= 0 and retry_growth > 1");
   }
   if (params.refine_short_loops &&
-    !(params.cells_per_loop > 0 && params.loop_gradation > 0 && params.max_loop_seed_factor >= 1))
+    !(params.cells_per_loop > 0 && params.cells_across_band >= 0 && params.loop_gradation > 0 &&
+      params.max_loop_seed_factor >= 1))
   {
     throw InvalidInput("piecewise CVT: cells_per_loop and loop_gradation must be > 0 and "
                        "max_loop_seed_factor >= 1");
@@ -183,8 +184,10 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
     if (params.refine_short_loops)
     {
       detail::LoopRefinement lr = detail::refine_short_loops(pieces[li].mesh, cvt.density,
-        cvt.n_samples, params.cells_per_loop, params.loop_gradation, params.max_loop_seed_factor);
+        cvt.n_samples, params.cells_per_loop, params.cells_across_band, params.loop_gradation,
+        params.max_loop_seed_factor);
       piece.n_short_loops = lr.n_short_loops;
+      piece.n_narrow_points = lr.n_narrow_points;
       piece.n_loop_seeds = lr.n_seeds - cvt.n_samples;
       cvt.density = std::move(lr.density);
       cvt.n_samples = lr.n_seeds;
@@ -251,6 +254,7 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
     }
     result.n_topology_mismatches += piece.topology_matches ? 0 : 1;
     result.n_short_loops += piece.n_short_loops;
+    result.n_narrow_points += piece.n_narrow_points;
     result.n_loop_seeds += piece.n_loop_seeds;
     result.pieces.push_back(std::move(piece));
   }

@@ -221,9 +221,9 @@ TEST(PiecewiseCVT, PartitionsTogetherGiveTheSerialResult)
 }
 
 namespace {
-//! The unit grid with the faces inside a centred square of half-side r removed: one small
-//! hole of perimeter about 8 r.
-TriangleMesh grid_with_hole(int n, double r)
+//! The unit grid with the faces inside the square of half-side r around (cx, cy) removed:
+//! one hole of perimeter about 8 r.
+TriangleMesh grid_with_hole(int n, double r, double cx = 0.5, double cy = 0.5)
 {
   const TriangleMesh g = make_grid(n);
   TriangleMesh m;
@@ -233,7 +233,7 @@ TriangleMesh grid_with_hole(int n, double r)
     // Whole quads go (the centre of the quad holding the centroid): no pinched corners.
     const Vec3 c = (g.corner(f, 0) + g.corner(f, 1) + g.corner(f, 2)) / 3.0;
     const double qx = (std::floor(c.x * n) + 0.5) / n, qy = (std::floor(c.y * n) + 0.5) / n;
-    if (std::fabs(qx - 0.5) > r || std::fabs(qy - 0.5) > r)
+    if (std::fabs(qx - cx) > r || std::fabs(qy - cy) > r)
     {
       m.triangles.push_back(g.triangles[f]);
     }
@@ -332,4 +332,40 @@ TEST(PiecewiseCVT, TopologyRetriesFixAPinchedBand)
   EXPECT_EQ(kept.mesh.triangles, plain.mesh.triangles);
   p.retry_growth = 1.0;
   EXPECT_THROW(run_piecewise_cvt(band, label, {}, p), InvalidInput);
+}
+
+// A hole of six spacings' perimeter 0.06 from the outer border (about half a spacing): the
+// band between them is refined (its border vertices on both loops), and the remesh keeps
+// the band, hence both loops.
+TEST(PiecewiseCVT, NarrowBandBetweenTwoLoopsIsRefined)
+{
+  const TriangleMesh s = grid_with_hole(80, 0.08, 0.15, 0.5);
+  ASSERT_EQ(analyse_topology(s).n_boundary_loops, 2u);
+  const std::vector<int> label(s.n_faces(), 0);
+  PiecewiseCVTParams p;
+  p.cvt.n_samples = 100;
+  p.cvt.threads = 2;
+  p.refine_short_loops = true;
+  p.cells_across_band = 0; // short loops only: this hole is not short
+  const PiecewiseCVTResult loops_only = run_piecewise_cvt(s, label, {}, p);
+  EXPECT_EQ(loops_only.n_short_loops, 0u);
+  EXPECT_EQ(loops_only.n_narrow_points, 0u);
+  EXPECT_EQ(loops_only.n_seeds, 100u);
+  p.cells_across_band = 2;
+  const PiecewiseCVTResult r = run_piecewise_cvt(s, label, {}, p);
+  EXPECT_GT(r.n_narrow_points, 0u);
+  EXPECT_GT(r.n_loop_seeds, 0u);
+  EXPECT_TRUE(r.pieces[0].topology_matches);
+  EXPECT_EQ(analyse_topology(r.mesh).n_boundary_loops, 2u);
+  // The band (x < 0.07 beside the hole) holds more seeds, several of them.
+  const auto in_band = [](const PiecewiseCVTResult& res) {
+    std::size_t k = 0;
+    for (const Vec3& x : res.pieces[0].cvt.seeds)
+    {
+      k += x.x < 0.07 && std::fabs(x.y - 0.5) < 0.08;
+    }
+    return k;
+  };
+  EXPECT_GE(in_band(r), 3u);
+  EXPECT_GT(in_band(r), in_band(loops_only));
 }

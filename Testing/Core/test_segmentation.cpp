@@ -915,7 +915,7 @@ TEST(Segmentation, CoarseFacesAreSubdividedIntoSources)
 
 // The fish at N = 4000 (capped radii, as the remesher runs it): without the final
 // absorption the merging leaves segments of one or two faces, smaller than a seed's cell;
-// with it (the default, min_segment_seeds = 1) every segment holds at least one cell and
+// with min_segment_seeds = 1 (the default is 3) every segment holds at least one cell and
 // the segmentation keeps several segments.
 TEST(Segmentation, NoSegmentSmallerThanACell)
 {

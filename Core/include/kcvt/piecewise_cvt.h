@@ -62,6 +62,10 @@ struct PiecewiseCVTParams
   //! max_loop_seed_factor times its share), the spacing elsewhere stays. Default false.
   bool refine_short_loops = false;
   double cells_per_loop = 4.0;       //!< \pre > 0
+  //! Also where two boundary loops of a piece come closer than this many spacings (a
+  //! narrow band, e.g. a hole next to the piece's outer border), the spacing around the
+  //! narrow spot is made gap / cells_across_band. 0 = off. Default 2. \pre >= 0
+  double cells_across_band = 2.0;
   double loop_gradation = 0.3;       //!< \pre > 0
   double max_loop_seed_factor = 3.0; //!< \pre >= 1
   double retry_growth = 1.5; //!< seed factor per retry. \pre > 1 when topology_retries > 0.
@@ -81,6 +85,7 @@ struct PieceResult
   std::size_t n_seeds = 0; //!< seeds allocated
   int n_topology_retries = 0; //!< retries of the try that was kept (0 = the first one)
   std::size_t n_short_loops = 0; //!< boundary loops refined (refine_short_loops)
+  std::size_t n_narrow_points = 0; //!< narrow-band border vertices refined around
   std::size_t n_loop_seeds = 0;  //!< seeds the refinement added
   bool topology_matches = true; //!< W_i homeomorphic to M_i (always checked)
   double weight = 0;       //!< the allocation integral over M_i
@@ -97,7 +102,7 @@ struct PiecewiseCVTResult
   //! Seeds beyond the allocation added by topology retries; pieces retried; pieces whose
   //! W_i is still not homeomorphic to M_i.
   std::size_t n_retry_seeds = 0, n_retried_pieces = 0, n_topology_mismatches = 0;
-  std::size_t n_short_loops = 0, n_loop_seeds = 0; //!< refine_short_loops, all pieces
+  std::size_t n_short_loops = 0, n_narrow_points = 0, n_loop_seeds = 0; //!< refine_short_loops, all pieces
   double seconds = 0;
 };
 

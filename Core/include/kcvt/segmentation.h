@@ -133,8 +133,9 @@ struct MergeParams
   double min_region_seeds = 8.0;
   //! With n_samples > 0: final segments smaller than this many predicted cells (no remesh
   //! can hold them; the stitcher would drop them) join the edge-adjacent segment with the
-  //! longest shared border even when incompatible. 0 = off (paper). Default 1.
-  double min_segment_seeds = 1.0;
+  //! longest shared border even when incompatible. 0 = off (paper). Default 3 (a segment
+  //! of one or two cells cannot be stitched well either).
+  double min_segment_seeds = 3.0;
   //! Boundary smoothing passes after merging: a face with at most one edge neighbour in its
   //! own region and at least two in another region Q moves to Q when it is compatible with
   //! every face of Q (a leaf face never disconnects its region). Removes the saw-tooth and
