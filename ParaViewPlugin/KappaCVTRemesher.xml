@@ -44,7 +44,7 @@
       <IntVectorProperty name="StitchRelaxIterations" command="SetStitchRelaxIterations" number_of_elements="1"
                          default_values="3" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
-        <Documentation>Relaxation sweeps over the stitches (0: the paper's stitches).</Documentation>
+        <Documentation>Relaxation sweeps over the stitches, then needle collapses and edge flips that raise the worst quality, then the sweeps again (0: the paper's stitches, untouched).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
         </Hints>
@@ -95,7 +95,11 @@
       <IntVectorProperty name="AddSurfaceSamples" command="SetAddSurfaceSamples" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Densify coarse triangles before estimating lfs (for coarse meshes of thin parts).</Documentation>
+        <Documentation>KappaCVT and LFS CVT: densify coarse triangles before estimating lfs (for coarse meshes of thin parts). Uniform CVT does not use lfs.</Documentation>
+        <Hints>
+          <!-- lfs is computed for KappaCVT (0) and LFS CVT (2) only. -->
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="0 2"/>
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="LloydIterations" command="SetLloydIterations" number_of_elements="1"
                          default_values="5" panel_visibility="advanced">

@@ -7,9 +7,10 @@
         surface, with no repair: its non-manifold faces (see Remesh Quality) are the
         triangulation's own. The density decides where seeds go: Uniform; 1/LFS^2 (needs
         the LFS array of LFS Estimate); sqrt(KappaMax) clamped (needs Jet Fitting
-        Curvature: the kappa-CVT density); or any point array. With Per Segment and a
-        SegmentId cell array (Curvature Dominant Segmentation), each segment is remeshed
-        on its own with its share of the seeds, and the pieces are left for the stitcher.
+        Curvature: the kappa-CVT density); or a float or double point array. With Per
+        Segment and a SegmentId cell array (Curvature Dominant Segmentation), each segment
+        is remeshed on its own with its share of the seeds, and the pieces are left for
+        the stitcher.
         Field data: CVTEnergy and CVTGradientNorm per iteration, NumberOfSeeds,
         TBPViolations, DuplicateTriangles, SeedsAdded and the time of each stage.
       </Documentation>
@@ -38,17 +39,30 @@
         </EnumerationDomain>
         <Documentation>
           Where the density comes from: 1, 1/LFS^2 (point array LFS), sqrt of the clamped
-          KappaMax (point array KappaMax), or the point array chosen below.
+          KappaMax (point array KappaMax), or the point array chosen as Density Array.
         </Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="DensityArray" label="Density Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0"
+                            default_values_delimiter=";" default_values=";0;0;0;LFS">
+        <!-- Floating-point arrays only: the integer arrays of the pipeline (JunctionValence)
+             are labels, not densities. The default is LFS, at points, when the input has it
+             (as the VTK class's own default); else the active scalars, else the first array
+             listed. The first element (the index 0) is left empty on purpose: ParaView 5.11
+             tries it as an array name first and, when the list is empty, would take it,
+             naming the array "0". -->
+        <ArrayListDomain name="array_list" attribute_type="Scalars" data_type="VTK_DOUBLE VTK_FLOAT"
+                         input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>The point array used as density in Point Array mode (values must be &gt; 0).</Documentation>
+        <Documentation>
+          The point array used as density in Point Array mode (values must be finite and
+          &gt; 0). The list holds the one-component float and double point arrays of the
+          input; the default is LFS (LFS Estimate) when the input has it, else the active
+          scalars, else the first array of the list.
+        </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DensityMode" value="3"/>
         </Hints>
@@ -98,7 +112,7 @@
       <IntVectorProperty name="RefineShortLoops" command="SetRefineShortLoops" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Per segment: raise the density around boundary loops shorter than six seed spacings (walls of small holes) so that the cells do not swallow them; the segment gets the extra seeds (at most 3x its share).</Documentation>
+        <Documentation>Per segment: raise the density around boundary loops shorter than four seed spacings (walls of small holes) and around the narrow spots where two loops come closer than two spacings, so that the cells do not swallow them; the segment gets the extra seeds (at most 3x its share).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="PerSegment" value="1"/>
         </Hints>

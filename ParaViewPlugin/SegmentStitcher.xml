@@ -18,7 +18,13 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
-        <Documentation>The remeshed pieces (Restricted CVT with Per Segment on).</Documentation>
+        <!-- ParaView cannot require an array by name: this asks for a one-component cell
+             array, which SegmentId is. -->
+        <InputArrayDomain name="segment_ids" attribute_type="cell" number_of_components="1"/>
+        <Documentation>
+          The remeshed pieces (Restricted CVT with Per Segment on), with the cell array
+          SegmentId. The GUI offers only polydata with a one-component cell array.
+        </Documentation>
       </InputProperty>
       <InputProperty name="Surface" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -28,11 +34,23 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
-        <Documentation>The segmented original surface (cell array SegmentId).</Documentation>
+        <!-- ParaView cannot require an array by name. The segmented surface has the
+             one-component cell array SegmentId and the point array JunctionValence; the
+             segmentation's Boundaries output (port 1, polylines) and the remeshed pieces
+             have no point array, so requiring both keeps them out of the input dialog. -->
+        <InputArrayDomain name="segment_ids" attribute_type="cell" number_of_components="1"/>
+        <InputArrayDomain name="junction_valence" attribute_type="point" number_of_components="1"/>
+        <Documentation>
+          The segmented original surface: output 0 (Segments) of Curvature Dominant
+          Segmentation, with the cell array SegmentId and the point array JunctionValence.
+          The GUI offers only polydata with a one-component cell array and a one-component
+          point array, which leaves out the segmentation's Boundaries output (port 1) and
+          the remeshed pieces.
+        </Documentation>
       </InputProperty>
       <IntVectorProperty name="RelaxIterations" command="SetRelaxIterations" number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="0" max="1000"/>
-        <Documentation>Relaxation sweeps of the stitch vertices on the surface, raising their worst angles (0: the paper's stitches).</Documentation>
+        <Documentation>Relaxation sweeps of the stitch vertices on the surface, raising their worst angles; after them, needle triangles lose their shortest edge and edges are flipped where that raises the worse quality of the two triangles (the topology does not change), then the sweeps run again. 0: the paper's stitches, untouched.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FitToSurface" command="SetFitToSurface" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

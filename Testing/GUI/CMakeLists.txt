@@ -60,6 +60,23 @@ if(KAPPACVT_PARAVIEW AND KAPPACVT_XVFB_RUN AND KAPPACVT_PYTHON3)
       -P "${CMAKE_CURRENT_SOURCE_DIR}/RunGUITest.cmake")
   set_tests_properties(GUI.LoadState PROPERTIES LABELS gui TIMEOUT 600 RUN_SERIAL ON
     FIXTURES_REQUIRED kcvt_gui_mesh)
+  # The Properties panel of the plugin's filters, created from the Filters menu on the
+  # segmented test mesh: Restricted CVT's Density Array (shown in Point Array mode only,
+  # LFS by default, no integer array listed) and KappaCVT Remesh's per-Method properties
+  # (QtTesting checks in gui_properties.xml); Segment Stitcher's Surface input domain.
+  add_test(NAME GUI.PropertyPanels
+    COMMAND "${CMAKE_COMMAND}"
+      "-DXVFB_RUN=${KAPPACVT_XVFB_RUN}" "-DPARAVIEW=${KAPPACVT_PARAVIEW}"
+      "-DPYTHON=${KAPPACVT_PYTHON3}"
+      "-DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/gui_properties.py"
+      "-DTEST_SCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/gui_properties.xml"
+      "-DCHECKER=${CMAKE_CURRENT_SOURCE_DIR}/check_gui_result.py"
+      "-DPLUGIN=${KAPPACVT_PLUGIN_FILE}" "-DMESH=${kcvt_gui_mesh}"
+      "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/property_panels" -DMODE=properties
+      "-DSAMPLES=${kcvt_gui_samples}" -DTIMEOUT=400
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunGUITest.cmake")
+  set_tests_properties(GUI.PropertyPanels PROPERTIES LABELS gui TIMEOUT 600 RUN_SERIAL ON
+    FIXTURES_REQUIRED kcvt_gui_mesh)
 else()
   message(STATUS "KappaCVT: GUI test skipped (needs paraview, xvfb-run and python3)")
 endif()

@@ -1,7 +1,10 @@
-# GUI test driver (cmake -P): the real `paraview` under Xvfb runs SCRIPT (gui_remesh.py or
-# gui_load_state.py), then check_gui_result.py checks the screenshot and the field data.
+# GUI test driver (cmake -P): the real `paraview` under Xvfb runs SCRIPT (gui_remesh.py,
+# gui_load_state.py or gui_properties.py), then plays TEST_SCRIPT (a QtTesting .xml whose
+# failed checks make paraview exit with 1; default: none), then check_gui_result.py checks
+# the screenshot and the field data (or, for MODE=properties, result.json).
 #   -DXVFB_RUN= -DPARAVIEW= -DPYTHON= -DSCRIPT= -DCHECKER= -DPLUGIN= -DMESH= -DWORK_DIR=
-#   -DSAMPLES= [-DMODE=remesh|state] [-DSTATE=file.pvsm] [-DRESOLUTION="W H"] [-DTIMEOUT=s]
+#   -DSAMPLES= [-DMODE=remesh|state|properties] [-DSTATE=file.pvsm] [-DTEST_SCRIPT=file.xml]
+#   [-DRESOLUTION="W H"] [-DTIMEOUT=s]
 foreach(var XVFB_RUN PARAVIEW PYTHON SCRIPT CHECKER PLUGIN MESH WORK_DIR SAMPLES)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "RunGUITest.cmake: -D${var}= is required")
@@ -32,16 +35,22 @@ set(ENV{KCVT_MESH} "${MESH}")
 set(ENV{KCVT_OUTPUT} "${WORK_DIR}")
 set(ENV{KCVT_SAMPLES} "${SAMPLES}")
 set(ENV{KCVT_RESOLUTION} "${RESOLUTION}")
+# The scripts import gui_result.py from their own folder.
+get_filename_component(script_dir "${SCRIPT}" DIRECTORY)
+set(ENV{PYTHONPATH} "${script_dir}:$ENV{PYTHONPATH}")
 if(DEFINED STATE)
   set(ENV{KCVT_STATE} "${STATE}")
 endif()
 # An empty QtTesting script: with --exit, ParaView quits once it (and --script) ran.
-file(WRITE "${WORK_DIR}/exit.xml" "<?xml version=\"1.0\" ?>\n<pqevents>\n</pqevents>\n")
+if(NOT DEFINED TEST_SCRIPT)
+  set(TEST_SCRIPT "${WORK_DIR}/exit.xml")
+  file(WRITE "${TEST_SCRIPT}" "<?xml version=\"1.0\" ?>\n<pqevents>\n</pqevents>\n")
+endif()
 
 string(TIMESTAMP start "%s")
 execute_process(
   COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
-          "${PARAVIEW}" --dr "--script=${SCRIPT}" "--test-script=${WORK_DIR}/exit.xml" --exit
+          "${PARAVIEW}" --dr "--script=${SCRIPT}" "--test-script=${TEST_SCRIPT}" --exit
   WORKING_DIRECTORY "${WORK_DIR}"
   RESULT_VARIABLE rc
   OUTPUT_VARIABLE out

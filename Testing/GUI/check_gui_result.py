@@ -1,6 +1,7 @@
-"""Checks what gui_remesh.py left behind (plain Python 3, standard library only).
+"""Checks what gui_remesh.py, gui_load_state.py or gui_properties.py left behind (plain Python 3,
+standard library only).
 
-    python3 check_gui_result.py OUTPUT_DIR SAMPLES [remesh|state]
+    python3 check_gui_result.py OUTPUT_DIR SAMPLES [remesh|state|properties]
 
 remesh (gui_remesh.py, the default):
 - result.json: the script finished ("status": "ok"), the file was opened by the plugin's
@@ -10,10 +11,14 @@ state (gui_load_state.py):
 - result.json: the reader reads the replacement mesh, one layout of three render views,
   each showing one KappaCVT Remesh with its own method; the kappa-CVT one is homeomorphic
   with no error;
-both:
+remesh and state:
 - screenshot.png: has the requested size and is not blank: the luminance varies (standard
   deviation), a good part of the pixels differ from the background, and there are many
-  colours (segments, shading, edges).
+  colours (segments, shading, edges);
+properties (gui_properties.py; the widget checks are gui_properties.xml's, played by paraview):
+- result.json: the mesh was opened by the OFF Reader and segmented (LFS and JunctionValence
+  point arrays), and Segment Stitcher's Surface input accepts the Segments output only,
+  not the Boundaries, the mesh or the LFS Estimate output.
 """
 import json
 import os
@@ -131,6 +136,15 @@ def main():
     if result.get("status") != "ok":
         print(f"FAIL  the script inside ParaView failed:\n{result.get('traceback', result)}")
         return 1
+    if mode == "properties":
+        check(result["reader"] == "OFFReader", f"File > Open picked the plugin's OFF Reader ({result['reader']})")
+        check({"LFS", "JunctionValence"} <= set(result["point_arrays"]),
+              f"the segmented mesh has LFS and JunctionValence ({result['point_arrays']})")
+        want = {"mesh": False, "LFS Estimate": False, "Segments": True, "Boundaries": False}
+        check(result["surface_accepts"] == want,
+              f"Segment Stitcher's Surface accepts the Segments output only ({result['surface_accepts']})")
+        print(f"{len(failures)} failed")
+        return 1 if failures else 0
     if mode == "state":
         views = result["views"]
         check(result["layouts"] == 1 and len(views) == 3 and all(v["type"] == "RenderView" for v in views),

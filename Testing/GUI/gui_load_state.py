@@ -9,12 +9,11 @@ As gui_remesh.py, the script never raises: check_gui_result.py reads result.json
 """
 import json
 import os
-import traceback
 import xml.etree.ElementTree as ET
 
-out_dir = os.environ["KCVT_OUTPUT"]
-result = {"status": "started"}
-try:
+from gui_result import recorded  # this folder is on PYTHONPATH (RunGUITest.cmake)
+
+with recorded() as (result, out_dir):
     from paraview import servermanager, simple
 
     simple.LoadPlugin(os.environ["KCVT_PLUGIN"], remote=False, ns=None)
@@ -46,10 +45,3 @@ try:
     shot = os.path.join(out_dir, "screenshot.png")
     simple.SaveScreenshot(shot, layouts[0], SaveAllViews=1, ImageResolution=[width, height])
     result["resolution"] = [width, height]
-    result["status"] = "ok"
-except Exception:  # noqa: BLE001 (everything goes to the checker)
-    result["status"] = "error"
-    result["traceback"] = traceback.format_exc()
-finally:
-    with open(os.path.join(out_dir, "result.json"), "w") as f:
-        json.dump(result, f, indent=1, sort_keys=True)

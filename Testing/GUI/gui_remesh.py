@@ -16,12 +16,10 @@ The script never raises: a failure is recorded in result.json ("status": "error"
 traceback), which the checker (check_gui_result.py) reports. The GUI's exit status says
 nothing about the script.
 """
-import json
 import os
-import traceback
 
-out_dir = os.environ["KCVT_OUTPUT"]
-result = {"status": "started"}
+from gui_result import recorded  # this folder is on PYTHONPATH (RunGUITest.cmake)
+
 
 
 def field_data(dataset):
@@ -37,7 +35,7 @@ def field_data(dataset):
     return values
 
 
-try:
+with recorded() as (result, out_dir):
     from paraview import simple, servermanager
 
     simple.LoadPlugin(os.environ["KCVT_PLUGIN"], remote=False, ns=globals())
@@ -85,10 +83,3 @@ try:
     cd = data.GetCellData()
     result["cell_arrays"] = [cd.GetArrayName(i) for i in range(cd.GetNumberOfArrays())]
     result["field_data"] = field_data(data)
-    result["status"] = "ok"
-except Exception:  # noqa: BLE001 (everything goes to the checker)
-    result["status"] = "error"
-    result["traceback"] = traceback.format_exc()
-finally:
-    with open(os.path.join(out_dir, "result.json"), "w") as f:
-        json.dump(result, f, indent=1, sort_keys=True)

@@ -12,6 +12,9 @@ kcvt_add_pvpython_test(PluginRemeshQuality test_plugin_remesh_quality.py "${KAPP
 kcvt_add_pvpython_test(ImportKappaCVT test_import_kappacvt.py)
 kcvt_add_pvpython_test(PluginPipeline test_plugin_pipeline.py "${KAPPACVT_PLUGIN_FILE}"
   "${CMAKE_SOURCE_DIR}/Testing/Data")
+# The XML's defaults, input domains, visibility hints, and README's enumeration table.
+kcvt_add_pvpython_test(PluginXML test_plugin_xml.py "${KAPPACVT_PLUGIN_FILE}"
+  "${CMAKE_SOURCE_DIR}/Testing/Data" "${CMAKE_SOURCE_DIR}/README.md")
 
 # KappaCVT Remesh distributed over 2 and 4 MPI ranks under pvbatch equals the serial result.
 find_program(KAPPACVT_PVBATCH pvbatch)
