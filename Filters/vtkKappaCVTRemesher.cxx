@@ -211,7 +211,7 @@ int vtkKappaCVTRemesher::RequestData(
   cvt->SetSeedAllocation(this->SeedAllocation);
   cvt->SetRepairTopology(this->RepairTopology && this->Method == KappaCVT);
   cvt->SetRefineShortLoops(this->EnforcePieceTopology);
-  cvt->SetTopologyRetries(this->EnforcePieceTopology ? 3 : 0);
+  cvt->SetTopologyRetries(this->EnforcePieceTopology ? 5 : 0);
   stitcher->SetRelaxIterations(this->StitchRelaxIterations);
   quality->SetNumberOfThreads(this->NumberOfThreads);
 

@@ -100,7 +100,7 @@ public:
   ///@{
   /// κCVT: make each segment's remesh keep the segment's topology before stitching: refine
   /// around short boundary loops and retry pinched segments with more seeds
-  /// (vtkRestrictedCVT::RefineShortLoops and TopologyRetries 3). The result then has more
+  /// (vtkRestrictedCVT::RefineShortLoops and TopologyRetries 5). The result then has more
   /// vertices than NumberOfSamples where the segments need them. Off = the paper's fixed
   /// seed count. Default on.
   vtkSetMacro(EnforcePieceTopology, bool);

@@ -138,9 +138,11 @@ public:
 
   ///@{
   /// PerSegment: a segment whose remesh is not homeomorphic to it (a band narrower than a
-  /// cell pinched it) is remeshed again with 1.5x more seeds, up to this many times; when
-  /// no try matches, the first is kept. Field data `RetriedPieces`, `RetrySeeds`,
-  /// `PieceTopologyMismatches` (segments still wrong). 0 = off (the paper). Default 3.
+  /// cell pinched it) is remeshed again, up to this many times: with the spacing halved
+  /// around the failed try's defects (non-manifold spots, cells that are not disks), or
+  /// with 1.5x more seeds where it shows none; when no try matches, the first is kept.
+  /// Field data `RetriedPieces`, `RetrySeeds`, `PieceTopologyMismatches` (segments still
+  /// wrong). 0 = off (the paper). Default 5.
   vtkSetClampMacro(TopologyRetries, int, 0, 20);
   vtkGetMacro(TopologyRetries, int);
   ///@}
@@ -191,7 +193,7 @@ protected:
   int MaximumRepairRounds = 3;
   bool PerSegment = true;
   bool RefineShortLoops = true;
-  int TopologyRetries = 3;
+  int TopologyRetries = 5;
   int SeedAllocation = AllocateByDensity;
   int RandomSeed = 1;
   int PartitionIndex = 0;

@@ -118,9 +118,9 @@
         </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="TopologyRetries" command="SetTopologyRetries" number_of_elements="1"
-                         default_values="3" panel_visibility="advanced">
+                         default_values="5" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="20"/>
-        <Documentation>Per segment: remesh a segment whose remesh is not homeomorphic to it again with 1.5x more seeds, up to this many times (the first try is kept when none matches). 0: the paper.</Documentation>
+        <Documentation>Per segment: remesh a segment whose remesh is not homeomorphic to it again, up to this many times: with the spacing halved around the failed try's defects (non-manifold spots, cells that are not disks), or with 1.5x more seeds where it shows none (the first try is kept when none matches). 0: the paper.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="PerSegment" value="1"/>
         </Hints>

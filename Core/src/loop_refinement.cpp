@@ -188,5 +188,55 @@ LoopRefinement refine_short_loops(const TriangleMesh& piece, const std::vector<d
   return R;
 }
 
+LoopRefinement refine_around_points(const TriangleMesh& piece, const std::vector<double>& rho,
+  std::size_t n_seeds, const std::vector<Vec3>& points, double factor, double gradation,
+  double max_seed_factor)
+{
+  LoopRefinement R;
+  R.density = rho;
+  R.n_seeds = n_seeds;
+  const double I = integral_sqrt(piece, rho);
+  if (n_seeds == 0 || !(I > 0) || points.empty() || piece.n_vertices() == 0)
+  {
+    return R;
+  }
+  const auto spacing = [&](double r) {
+    return std::sqrt(2.0 * I / (std::sqrt(3.0) * static_cast<double>(n_seeds) * std::sqrt(r)));
+  };
+  std::vector<double> boost(piece.n_vertices(), 1.0);
+  for (const Vec3& p : points)
+  {
+    // The wanted spacing: the one at the nearest vertex, divided by factor.
+    std::size_t nearest = 0;
+    double best = std::numeric_limits<double>::max();
+    for (std::size_t v = 0; v < piece.n_vertices(); ++v)
+    {
+      const double d = distance(piece.points[v], p);
+      if (d < best)
+      {
+        best = d;
+        nearest = v;
+      }
+    }
+    const double wanted = spacing(rho[nearest]) / factor;
+    for (std::size_t v = 0; v < piece.n_vertices(); ++v)
+    {
+      const double h = spacing(rho[v]);
+      const double d = distance(piece.points[v], p);
+      if (d < (h - wanted) / gradation)
+      {
+        boost[v] = std::max(boost[v], std::pow(h / (wanted + gradation * d), 4.0));
+      }
+    }
+  }
+  for (std::size_t v = 0; v < piece.n_vertices(); ++v)
+  {
+    R.density[v] = rho[v] * boost[v];
+  }
+  const double grow = std::min(max_seed_factor, integral_sqrt(piece, R.density) / I);
+  R.n_seeds = static_cast<std::size_t>(std::ceil(static_cast<double>(n_seeds) * grow));
+  return R;
+}
+
 } // namespace detail
 } // namespace kcvt

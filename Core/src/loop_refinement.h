@@ -33,6 +33,13 @@ LoopRefinement refine_short_loops(const TriangleMesh& piece, const std::vector<d
   std::size_t n_seeds, double cells_per_loop, double cells_across_band, double gradation,
   double max_seed_factor);
 
+// The spacing halved (divided by `factor`) around each of `points` (defects of a failed
+// remesh: faces at non-manifold spots, cells that are not disks), graded away from them
+// by `gradation`; n grows as in refine_short_loops, capped at max_seed_factor.
+LoopRefinement refine_around_points(const TriangleMesh& piece, const std::vector<double>& rho,
+  std::size_t n_seeds, const std::vector<Vec3>& points, double factor, double gradation,
+  double max_seed_factor);
+
 } // namespace detail
 } // namespace kcvt
 

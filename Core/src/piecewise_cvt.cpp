@@ -77,6 +77,36 @@ std::vector<int> assign_pieces(const std::vector<std::size_t>& seeds_per_piece, 
   return worker;
 }
 
+namespace {
+
+// Where a piece's remesh is visibly wrong: the centroids of its faces at non-manifold
+// edges or vertices and the seeds of its non-disk cells.
+std::vector<Vec3> remesh_defects(const CVTResult& r)
+{
+  std::vector<Vec3> at;
+  if (!r.mesh.triangles.empty())
+  {
+    const TopologyReport t = analyse_topology(r.mesh);
+    for (std::size_t f = 0; f < r.mesh.n_faces(); ++f)
+    {
+      if (t.error_face[f])
+      {
+        at.push_back((r.mesh.corner(f, 0) + r.mesh.corner(f, 1) + r.mesh.corner(f, 2)) / 3.0);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < r.cells.size() && i < r.seeds.size(); ++i)
+  {
+    if (r.cells[i].area > 0 && !r.cells[i].is_disk())
+    {
+      at.push_back(r.seeds[i]);
+    }
+  }
+  return at;
+}
+
+} // namespace
+
 bool piece_topology_matches(const TriangleMesh& m, const TriangleMesh& w)
 {
   if (w.triangles.empty())
@@ -210,11 +240,36 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
     }
     piece.cvt = run_cvt(pieces[li].mesh, cvt);
     piece.topology_matches = piece_topology_matches(pieces[li].mesh, piece.cvt.mesh);
+    CVTResult last = piece.cvt; // the try the next retry learns from
+    const TopologyReport piece_topology =
+      params.topology_retries > 0 ? analyse_topology(pieces[li].mesh) : TopologyReport{};
     for (int k = 0; k < params.topology_retries && !piece.topology_matches; ++k)
     {
-      cvt.n_samples = static_cast<std::size_t>(
-        std::ceil(static_cast<double>(cvt.n_samples) * params.retry_growth));
+      // Where the failed try shows a few defects (faces at non-manifold spots, cells that
+      // are not disks), refine there; otherwise (a boundary loop lost without a trace, or
+      // defects everywhere) take retry_growth times more seeds everywhere.
+      // Local refinement is for a few spots in a remesh that has the piece's components
+      // and loops (at most a tenth of the cells): a band pinched into several components,
+      // or defects all over, call for more seeds everywhere.
+      const std::vector<Vec3> defects = remesh_defects(last);
+      const TopologyReport tw =
+        last.mesh.triangles.empty() ? TopologyReport{} : analyse_topology(last.mesh);
+      if (!defects.empty() && 10 * defects.size() <= last.seeds.size() &&
+        tw.n_components == piece_topology.n_components &&
+        tw.n_boundary_loops == piece_topology.n_boundary_loops)
+      {
+        detail::LoopRefinement lr = detail::refine_around_points(pieces[li].mesh, cvt.density,
+          cvt.n_samples, defects, 2.0, params.loop_gradation, params.retry_growth);
+        cvt.density = std::move(lr.density);
+        cvt.n_samples = std::max(lr.n_seeds, cvt.n_samples + 1);
+      }
+      else
+      {
+        cvt.n_samples = static_cast<std::size_t>(
+          std::ceil(static_cast<double>(cvt.n_samples) * params.retry_growth));
+      }
       CVTResult retry = run_cvt(pieces[li].mesh, cvt);
+      last = retry;
       if (piece_topology_matches(pieces[li].mesh, retry.mesh))
       {
         piece.cvt = std::move(retry);

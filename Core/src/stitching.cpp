@@ -762,6 +762,10 @@ StitchResult stitch_pieces(const TriangleMesh& surface,
     fp.threads = P.threads;
     R.fit = fit_to_surface(fitted, surface, fp);
     A.points = std::move(fitted.points);
+    if (P.flip_edges)
+    {
+      R.n_flips += flip_stitch_edges(A, 10); // the fit can turn a triangle at a crease into a cap
+    }
   }
   R.seconds_fit = since(t_fit);
   stitch_quality(R.stitch_q_min, R.stitch_theta_min_deg);

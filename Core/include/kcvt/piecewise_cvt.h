@@ -48,11 +48,16 @@ struct PiecewiseCVTParams
   int partition_index = 0;
   //! A piece whose raw RDT W_i is not homeomorphic to M_i (non-manifold, or another number
   //! of components, boundary loops or Euler characteristic: a band of M_i narrower than a
-  //! cell pinched it, or a cell swallowed a hole) is remeshed again from scratch with
-  //! retry_growth times more seeds, up to this many times, until a try matches; when none
-  //! does, the first try is kept (the output does not grow for nothing). Every retry is local to its piece, so the result stays deterministic and the same
-  //! for any partition. The output then has more vertices than n_samples. 0 = off (the
-  //! paper). Default 0.
+  //! cell pinched it, or a cell swallowed a hole) is remeshed again from scratch, up to
+  //! this many times, until a try matches: where the failed try has the piece's components
+  //! and loops but shows a few defects (faces at a non-manifold spot, cells that are not
+  //! disks; at most a tenth of its cells) the spacing is halved around them (the piece gets the seeds this takes, at most
+  //! retry_growth times more per retry), otherwise the piece takes retry_growth times more
+  //! seeds everywhere. When no
+  //! try matches, the first is kept (the output does not grow for nothing). Every retry
+  //! is local to its piece, so the result stays deterministic and the same for any
+  //! partition. The output then has more vertices than n_samples. 0 = off (the paper).
+  //! Default 0.
   int topology_retries = 0;
   //! Refine around the short boundary loops of each piece: a loop (typically the wall of a
   //! small hole, cut by the segmentation) shorter than cells_per_loop seed spacings is
@@ -68,7 +73,7 @@ struct PiecewiseCVTParams
   double cells_across_band = 2.0;
   double loop_gradation = 0.3;       //!< \pre > 0
   double max_loop_seed_factor = 3.0; //!< \pre >= 1
-  double retry_growth = 1.5; //!< seed factor per retry. \pre > 1 when topology_retries > 0.
+  double retry_growth = 1.5; //!< largest seed factor per retry. \pre > 1 when topology_retries > 0.
 };
 
 //! The worker (0..n_workers-1) each piece goes to: pieces sorted by decreasing seed count
