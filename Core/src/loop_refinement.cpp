@@ -8,9 +8,12 @@
 #include <map>
 #include <utility>
 
-namespace kcvt {
-namespace detail {
-namespace {
+namespace kcvt
+{
+namespace detail
+{
+namespace
+{
 
 using Edge = std::pair<std::uint32_t, std::uint32_t>;
 
@@ -65,42 +68,97 @@ double integral_sqrt(const TriangleMesh& m, const std::vector<double>& rho)
   for (std::size_t f = 0; f < m.n_faces(); ++f)
   {
     const Triangle& t = m.triangles[f];
-    sum += face_area(m, f) * (std::sqrt(rho[t[0]]) + std::sqrt(rho[t[1]]) + std::sqrt(rho[t[2]])) / 3.0;
+    sum +=
+      face_area(m, f) * (std::sqrt(rho[t[0]]) + std::sqrt(rho[t[1]]) + std::sqrt(rho[t[2]])) / 3.0;
   }
   return sum;
 }
 
-} // namespace
-
-LoopRefinement refine_short_loops(const TriangleMesh& piece, const std::vector<double>& rho,
-  std::size_t n_seeds, double cells_per_loop, double cells_across_band, double gradation,
-  double max_seed_factor)
+// The spacing model of a CVT with density rho and n seeds on the piece, and the boost
+// field that the refinements raise.
+class Booster
 {
-  LoopRefinement R;
-  R.density = rho;
-  R.n_seeds = n_seeds;
-  const double I = integral_sqrt(piece, rho);
-  if (n_seeds == 0 || !(I > 0))
+public:
+  Booster(const TriangleMesh& piece, const std::vector<double>& rho, std::size_t n_seeds)
+    : piece_(piece)
+    , rho_(rho)
+    , n_(n_seeds)
+    , integral_(integral_sqrt(piece, rho))
+    , boost_(piece.n_vertices(), 1.0)
   {
-    return R;
   }
-  // Spacing of the CVT at vertex v for density rho and n seeds.
-  const auto spacing = [&](double r) {
-    return std::sqrt(2.0 * I / (std::sqrt(3.0) * static_cast<double>(n_seeds) * std::sqrt(r)));
-  };
-  std::vector<double> boost(piece.n_vertices(), 1.0);
-  // Raises the boost around a point that wants the spacing `wanted` there.
-  const auto refine_around = [&](const Vec3& at, double wanted) {
-    for (std::size_t v = 0; v < piece.n_vertices(); ++v)
+  bool usable() const { return n_ > 0 && integral_ > 0 && piece_.n_vertices() > 0; }
+  //! CVT spacing where the density is r.
+  double spacing(double r) const
+  {
+    return std::sqrt(2.0 * integral_ / (std::sqrt(3.0) * static_cast<double>(n_) * std::sqrt(r)));
+  }
+  double spacing_at(std::size_t v) const { return spacing(rho_[v]); }
+  //! Spacing `wanted` at distance 0 from something, growing by `gradation` per unit of
+  //! distance d(v) (given per vertex by distance_to): the boost that makes it so.
+  template <typename Distance>
+  void raise(double wanted, double gradation, const Distance& distance_to)
+  {
+    for (std::size_t v = 0; v < piece_.n_vertices(); ++v)
     {
-      const double h = spacing(rho[v]);
-      const double d = distance(piece.points[v], at);
-      if (d < (h - wanted) / gradation)
+      const double h = spacing_at(v);
+      // Beyond (h - wanted) / gradation the graded spacing reaches h: no boost there.
+      const double reach = (h - wanted) / gradation;
+      if (reach > 0)
       {
-        boost[v] = std::max(boost[v], std::pow(h / (wanted + gradation * d), 4.0));
+        const double d = distance_to(v, reach);
+        if (d < reach)
+        {
+          boost_[v] = std::max(boost_[v], std::pow(h / (wanted + gradation * d), 4.0));
+        }
       }
     }
-  };
+  }
+  void raise_around(const Vec3& at, double wanted, double gradation)
+  {
+    raise(wanted, gradation, [&](std::size_t v, double) { return distance(piece_.points[v], at); });
+  }
+  //! The boosted density, and n grown by the ratio of the integrals of sqrt(rho) (capped).
+  LoopRefinement result(double max_seed_factor) const
+  {
+    LoopRefinement R;
+    R.density = rho_;
+    for (std::size_t v = 0; v < R.density.size(); ++v)
+    {
+      R.density[v] *= boost_[v];
+    }
+    const double grow = std::min(max_seed_factor, integral_sqrt(piece_, R.density) / integral_);
+    R.n_seeds = static_cast<std::size_t>(std::ceil(static_cast<double>(n_) * grow));
+    return R;
+  }
+
+private:
+  const TriangleMesh& piece_;
+  const std::vector<double>& rho_;
+  std::size_t n_;
+  double integral_;
+  std::vector<double> boost_;
+};
+
+} // namespace
+
+LoopRefinement refine_short_loops(const TriangleMesh& piece,
+  const std::vector<double>& rho,
+  std::size_t n_seeds,
+  double cells_per_loop,
+  double cells_across_band,
+  double gradation,
+  double max_seed_factor)
+{
+  Booster B(piece, rho, n_seeds);
+  LoopRefinement unchanged;
+  unchanged.density = rho;
+  unchanged.n_seeds = n_seeds;
+  if (!B.usable())
+  {
+    return unchanged;
+  }
+  std::size_t n_short = 0, n_narrow = 0;
   const std::vector<std::vector<Edge>> loops = boundary_loops(piece);
   for (const std::vector<Edge>& loop : loops)
   {
@@ -112,31 +170,27 @@ LoopRefinement refine_short_loops(const TriangleMesh& piece, const std::vector<d
       rho_loop += l * 0.5 * (rho[e.first] + rho[e.second]);
     }
     rho_loop /= length > 0 ? length : 1.0;
-    if (!(length > 0) || length >= cells_per_loop * spacing(rho_loop))
+    if (!(length > 0) || length >= cells_per_loop * B.spacing(rho_loop))
     {
       continue;
     }
-    ++R.n_short_loops;
-    const double wanted = length / cells_per_loop;
-    for (std::size_t v = 0; v < piece.n_vertices(); ++v)
-    {
-      const double h = spacing(rho[v]);
-      // Beyond (h - wanted) / gradation the graded spacing reaches h: no boost there.
-      const double reach = (h - wanted) / gradation;
-      double d = std::numeric_limits<double>::max();
-      for (const Edge& e : loop)
+    ++n_short;
+    B.raise(length / cells_per_loop,
+      gradation,
+      [&](std::size_t v, double)
       {
-        d = std::min(d, point_segment_distance(piece.points[v], piece.points[e.first], piece.points[e.second]));
-        if (d == 0)
+        double d = std::numeric_limits<double>::max();
+        for (const Edge& e : loop)
         {
-          break;
+          d = std::min(d,
+            point_segment_distance(piece.points[v], piece.points[e.first], piece.points[e.second]));
+          if (d == 0)
+          {
+            break;
+          }
         }
-      }
-      if (d < reach)
-      {
-        boost[v] = std::max(boost[v], std::pow(h / (wanted + gradation * d), 4.0));
-      }
-    }
+        return d;
+      });
   }
   // Narrow bands: a border vertex closer than cells_across_band spacings to another loop
   // of the piece sits where the piece is a band its cells would span from side to side.
@@ -162,48 +216,49 @@ LoopRefinement refine_short_loops(const TriangleMesh& piece, const std::vector<d
         double gap = std::numeric_limits<double>::max();
         for (std::size_t b = 0; b < loop_vertices.size(); ++b)
         {
-          for (std::uint32_t w : b == a ? std::vector<std::uint32_t>{} : loop_vertices[b])
+          if (b == a)
+          {
+            continue;
+          }
+          for (std::uint32_t w : loop_vertices[b])
           {
             gap = std::min(gap, distance(piece.points[v], piece.points[w]));
           }
         }
-        if (gap < cells_across_band * spacing(rho[v]))
+        if (gap < cells_across_band * B.spacing_at(v))
         {
-          ++R.n_narrow_points;
-          refine_around(piece.points[v], gap / cells_across_band);
+          ++n_narrow;
+          B.raise_around(piece.points[v], gap / cells_across_band, gradation);
         }
       }
     }
   }
-  if (R.n_short_loops == 0 && R.n_narrow_points == 0)
+  if (n_short == 0 && n_narrow == 0)
   {
-    return R;
+    return unchanged;
   }
-  for (std::size_t v = 0; v < piece.n_vertices(); ++v)
-  {
-    R.density[v] = rho[v] * boost[v];
-  }
-  const double factor = std::min(max_seed_factor, integral_sqrt(piece, R.density) / I);
-  R.n_seeds = static_cast<std::size_t>(std::ceil(static_cast<double>(n_seeds) * factor));
+  LoopRefinement R = B.result(max_seed_factor);
+  R.n_short_loops = n_short;
+  R.n_narrow_points = n_narrow;
   return R;
 }
 
-LoopRefinement refine_around_points(const TriangleMesh& piece, const std::vector<double>& rho,
-  std::size_t n_seeds, const std::vector<Vec3>& points, double factor, double gradation,
+LoopRefinement refine_around_points(const TriangleMesh& piece,
+  const std::vector<double>& rho,
+  std::size_t n_seeds,
+  const std::vector<Vec3>& points,
+  double factor,
+  double gradation,
   double max_seed_factor)
 {
-  LoopRefinement R;
-  R.density = rho;
-  R.n_seeds = n_seeds;
-  const double I = integral_sqrt(piece, rho);
-  if (n_seeds == 0 || !(I > 0) || points.empty() || piece.n_vertices() == 0)
+  Booster B(piece, rho, n_seeds);
+  if (!B.usable() || points.empty())
   {
-    return R;
+    LoopRefinement unchanged;
+    unchanged.density = rho;
+    unchanged.n_seeds = n_seeds;
+    return unchanged;
   }
-  const auto spacing = [&](double r) {
-    return std::sqrt(2.0 * I / (std::sqrt(3.0) * static_cast<double>(n_seeds) * std::sqrt(r)));
-  };
-  std::vector<double> boost(piece.n_vertices(), 1.0);
   for (const Vec3& p : points)
   {
     // The wanted spacing: the one at the nearest vertex, divided by factor.
@@ -218,24 +273,9 @@ LoopRefinement refine_around_points(const TriangleMesh& piece, const std::vector
         nearest = v;
       }
     }
-    const double wanted = spacing(rho[nearest]) / factor;
-    for (std::size_t v = 0; v < piece.n_vertices(); ++v)
-    {
-      const double h = spacing(rho[v]);
-      const double d = distance(piece.points[v], p);
-      if (d < (h - wanted) / gradation)
-      {
-        boost[v] = std::max(boost[v], std::pow(h / (wanted + gradation * d), 4.0));
-      }
-    }
+    B.raise_around(p, B.spacing_at(nearest) / factor, gradation);
   }
-  for (std::size_t v = 0; v < piece.n_vertices(); ++v)
-  {
-    R.density[v] = rho[v] * boost[v];
-  }
-  const double grow = std::min(max_seed_factor, integral_sqrt(piece, R.density) / I);
-  R.n_seeds = static_cast<std::size_t>(std::ceil(static_cast<double>(n_seeds) * grow));
-  return R;
+  return B.result(max_seed_factor);
 }
 
 } // namespace detail

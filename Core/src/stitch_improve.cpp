@@ -1,13 +1,12 @@
 // Stitcher, part 5 (beyond the paper): edge flips and needle collapses over the stitched
 // surface, after the relaxation.
 //
-// Flips: an interior edge (of a stitch triangle or not) is flipped when the two new triangles have a better worst quality Q than
-// the two old ones, the new edge does not exist yet (the mesh stays manifold; V, E and F,
-// hence the topology, do not change), the new triangles keep the orientation and they fold
-// no more than 25 degrees or than the old pair did. Strips are triangulated chain by chain
-// (optimal for their own cost, eq. 6), so the best diagonal of a quad that straddles a
-// strip and its neighbour is often the other one. Sequential sweeps in edge order:
-// deterministic.
+// Flips: an interior edge (of a stitch triangle or not) is flipped when the two new triangles have
+// a better worst quality Q than the two old ones, the new edge does not exist yet (the mesh stays
+// manifold; V, E and F, hence the topology, do not change), the new triangles keep the orientation
+// and they fold no more than 25 degrees or than the old pair did. Strips are triangulated chain by
+// chain (optimal for their own cost, eq. 6), so the best diagonal of a quad that straddles a strip
+// and its neighbour is often the other one. Sequential sweeps in edge order: deterministic.
 //
 // Collapses: a needle (a triangle with an angle below 20 degrees whose shortest edge is
 // under 0.6 times its next one) loses its shortest edge when the link condition holds (the
@@ -23,10 +22,16 @@
 #include <map>
 #include <set>
 
-namespace kcvt::stitch_detail {
-namespace {
+namespace kcvt::stitch_detail
+{
+namespace
+{
 
-double worst_quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e,
+double worst_quality(const Vec3& a,
+  const Vec3& b,
+  const Vec3& c,
+  const Vec3& d,
+  const Vec3& e,
   const Vec3& f)
 {
   return std::min(triangle_quality(a, b, c), triangle_quality(d, e, f));
@@ -81,7 +86,8 @@ std::size_t flip_stitch_edges(Assembly& out, int max_sweeps)
       }
       // f0 = (a, b, c), f1 = (b, a, d) up to rotation.
       const std::uint32_t a = e.first, b = e.second;
-      const auto opposite = [&](std::uint32_t f) {
+      const auto opposite = [&](std::uint32_t f)
+      {
         for (std::uint32_t v : out.triangles[f])
         {
           if (v != a && v != b)
@@ -134,7 +140,8 @@ std::size_t flip_stitch_edges(Assembly& out, int max_sweeps)
 
 } // namespace kcvt::stitch_detail
 
-namespace kcvt::stitch_detail {
+namespace kcvt::stitch_detail
+{
 
 std::size_t collapse_needles(Assembly& out, int max_sweeps)
 {
@@ -162,7 +169,8 @@ std::size_t collapse_needles(Assembly& out, int max_sweeps)
         border[e.first] = border[e.second] = 1; // border or non-manifold: never collapsed
       }
     }
-    const auto neighbours = [&](std::uint32_t v) {
+    const auto neighbours = [&](std::uint32_t v)
+    {
       std::set<std::uint32_t> n;
       for (std::uint32_t f : vfaces[v])
       {
@@ -243,14 +251,16 @@ std::size_t collapse_needles(Assembly& out, int max_sweeps)
       {
         busy = busy || touched[g];
         const Triangle& u = out.triangles[g];
-        old_worst = std::min(old_worst,
-          triangle_quality(out.points[u[0]], out.points[u[1]], out.points[u[2]]));
+        old_worst = std::min(
+          old_worst, triangle_quality(out.points[u[0]], out.points[u[1]], out.points[u[2]]));
       }
       if (busy)
       {
         continue;
       }
-      const Vec3 candidates[3] = { out.points[a], out.points[b], (out.points[a] + out.points[b]) * 0.5 };
+      const Vec3 candidates[3] = {
+        out.points[a], out.points[b], (out.points[a] + out.points[b]) * 0.5
+      };
       double best_worst = old_worst;
       int best = -1;
       for (int c = 0; c < 3; ++c)

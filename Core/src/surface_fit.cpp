@@ -14,8 +14,10 @@
 #include <optional>
 #include <vector>
 
-namespace kcvt {
-namespace {
+namespace kcvt
+{
+namespace
+{
 
 using detail::CgalPoint;
 using detail::K;
@@ -28,14 +30,17 @@ CgalPoint to_cgal(const Vec3& p)
 // Signed distance s with |s| <= reach from p along the unit direction d to the nearest
 // crossing of the reference surface, or nothing. The query is the segment
 // [p - reach d, p + reach d], so only the boxes near p are visited.
-std::optional<double> offset_to_surface(
-  const detail::Tree& tree, const Vec3& p, const Vec3& d, double reach)
+std::optional<double> offset_to_surface(const detail::Tree& tree,
+  const Vec3& p,
+  const Vec3& d,
+  double reach)
 {
   const K::Segment_3 query(to_cgal(p - d * reach), to_cgal(p + d * reach));
   std::vector<detail::Tree::Intersection_and_primitive_id<K::Segment_3>::Type> hits;
   tree.all_intersections(query, std::back_inserter(hits));
   std::optional<double> best;
-  const auto consider = [&](const CgalPoint& q) {
+  const auto consider = [&](const CgalPoint& q)
+  {
     const double s = (q.x() - p.x) * d.x + (q.y() - p.y) * d.y + (q.z() - p.z) * d.z;
     if (std::abs(s) <= reach && (!best || std::abs(s) < std::abs(*best)))
     {
@@ -108,39 +113,50 @@ struct Targets
   std::vector<Vec3> face_direction;          // D_f
 };
 
-Targets find_targets(const TriangleMesh& m, const std::vector<Vec3>& normal,
-  const std::vector<double>& reach, const detail::Tree& tree, int threads)
+Targets find_targets(const TriangleMesh& m,
+  const std::vector<Vec3>& normal,
+  const std::vector<double>& reach,
+  const detail::Tree& tree,
+  int threads)
 {
   Targets T;
   T.vertex.resize(m.n_vertices());
   T.face.resize(m.n_faces());
   T.face_direction.resize(m.n_faces());
-  parallel_for(m.n_vertices(), threads, [&](std::size_t v) {
-    if (reach[v] > 0 && dot(normal[v], normal[v]) > 0.5)
+  parallel_for(m.n_vertices(),
+    threads,
+    [&](std::size_t v)
     {
-      T.vertex[v] = offset_to_surface(tree, m.points[v], normal[v], reach[v]);
-    }
-  });
-  parallel_for(m.n_faces(), threads, [&](std::size_t f) {
-    const Triangle& t = m.triangles[f];
-    const Vec3 d = normal[t[0]] + normal[t[1]] + normal[t[2]];
-    const double len = norm(d);
-    const double r = (reach[t[0]] + reach[t[1]] + reach[t[2]]) / 3.0;
-    if (len > 1e-12 && r > 0)
+      if (reach[v] > 0 && dot(normal[v], normal[v]) > 0.5)
+      {
+        T.vertex[v] = offset_to_surface(tree, m.points[v], normal[v], reach[v]);
+      }
+    });
+  parallel_for(m.n_faces(),
+    threads,
+    [&](std::size_t f)
     {
-      T.face_direction[f] = d / len;
-      const Vec3 c = (m.points[t[0]] + m.points[t[1]] + m.points[t[2]]) / 3.0;
-      T.face[f] = offset_to_surface(tree, c, T.face_direction[f], r);
-    }
-  });
+      const Triangle& t = m.triangles[f];
+      const Vec3 d = normal[t[0]] + normal[t[1]] + normal[t[2]];
+      const double len = norm(d);
+      const double r = (reach[t[0]] + reach[t[1]] + reach[t[2]]) / 3.0;
+      if (len > 1e-12 && r > 0)
+      {
+        T.face_direction[f] = d / len;
+        const Vec3 c = (m.points[t[0]] + m.points[t[1]] + m.points[t[2]]) / 3.0;
+        T.face[f] = offset_to_surface(tree, c, T.face_direction[f], r);
+      }
+    });
   return T;
 }
 
 // Solves the normal equations of the least-squares problem in the header for the free
 // vertices (the fixed ones keep lambda = 0). Eigen's sparse Cholesky: the matrix is SPD
 // (a unit or 1e-6 diagonal term per free vertex) with the sparsity of the one-ring.
-std::vector<double> solve_offsets(const TriangleMesh& m, const std::vector<Vec3>& normal,
-  const Targets& T, const std::vector<char>& fixed)
+std::vector<double> solve_offsets(const TriangleMesh& m,
+  const std::vector<Vec3>& normal,
+  const Targets& T,
+  const std::vector<char>& fixed)
 {
   const std::size_t n = m.n_vertices();
   std::vector<int> index(n, -1);
@@ -219,8 +235,9 @@ std::vector<double> solve_offsets(const TriangleMesh& m, const std::vector<Vec3>
 
 // Puts back every vertex of a face whose normal turned by more than 90 degrees, until no
 // face is turned over (at most a few rounds: reverted vertices only undo moves).
-std::size_t revert_flips(
-  TriangleMesh& m, const std::vector<Vec3>& before, const std::vector<Vec3>& old_normal)
+std::size_t revert_flips(TriangleMesh& m,
+  const std::vector<Vec3>& before,
+  const std::vector<Vec3>& old_normal)
 {
   std::vector<char> reverted(m.n_vertices(), 0);
   std::size_t n_reverted = 0;
@@ -251,8 +268,9 @@ std::size_t revert_flips(
 
 } // namespace
 
-SurfaceFitReport fit_to_surface(
-  TriangleMesh& remesh, const TriangleMesh& reference, const SurfaceFitParams& params)
+SurfaceFitReport fit_to_surface(TriangleMesh& remesh,
+  const TriangleMesh& reference,
+  const SurfaceFitParams& params)
 {
   require_valid_input(remesh, "surface fit (remesh)");
   require_valid_input(reference, "surface fit (reference)");
@@ -264,13 +282,14 @@ SurfaceFitReport fit_to_surface(
   tris.reserve(reference.n_faces());
   for (std::size_t f = 0; f < reference.n_faces(); ++f)
   {
-    tris.emplace_back(to_cgal(reference.corner(f, 0)), to_cgal(reference.corner(f, 1)),
+    tris.emplace_back(to_cgal(reference.corner(f, 0)),
+      to_cgal(reference.corner(f, 1)),
       to_cgal(reference.corner(f, 2)));
   }
   const detail::Tree tree(tris.begin(), tris.end());
 
-  std::vector<char> fixed = params.fix_border ? border_vertices(remesh)
-                                              : std::vector<char>(remesh.n_vertices(), 0);
+  std::vector<char> fixed =
+    params.fix_border ? border_vertices(remesh) : std::vector<char>(remesh.n_vertices(), 0);
   const std::vector<Vec3> start = remesh.points;
   std::vector<Vec3> old_normal(remesh.n_faces());
   for (std::size_t f = 0; f < remesh.n_faces(); ++f)

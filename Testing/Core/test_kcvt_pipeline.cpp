@@ -16,7 +16,8 @@
 
 using namespace kcvt;
 
-namespace {
+namespace
+{
 
 struct PipelineRun
 {
@@ -64,7 +65,11 @@ void expect_homeomorphic_and_well_shaped(const PipelineRun& r, const TriangleMes
   EXPECT_GE(m.q_min, 0.30);
   EXPECT_GE(m.theta_min_deg, 15.0);
   std::printf("  %zu vertices for N = %zu, H_mean %.3fe-3, Q_min %.3f, theta_min %.1f deg\n",
-    t.n_vertices, n, 1e3 * m.reference_to_result.mean, m.q_min, m.theta_min_deg);
+    t.n_vertices,
+    n,
+    1e3 * m.reference_to_result.mean,
+    m.q_min,
+    m.theta_min_deg);
 }
 
 } // namespace

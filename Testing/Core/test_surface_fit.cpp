@@ -10,7 +10,8 @@
 
 using namespace kcvt;
 
-namespace {
+namespace
+{
 
 double mean_distance(const TriangleMesh& from, const TriangleMesh& to)
 {

@@ -17,7 +17,8 @@
 
 #include <cstddef>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! Options of fit_to_surface().
 struct SurfaceFitParams
@@ -50,8 +51,9 @@ struct SurfaceFitReport
 //! offset is clamped to max_offset times the local edge length, and a vertex whose move
 //! turns a triangle around it over (normal rotated by more than 90 degrees) is put back.
 //! \pre both meshes valid (InvalidInput otherwise), params as documented.
-SurfaceFitReport fit_to_surface(
-  TriangleMesh& remesh, const TriangleMesh& reference, const SurfaceFitParams& params = {});
+SurfaceFitReport fit_to_surface(TriangleMesh& remesh,
+  const TriangleMesh& reference,
+  const SurfaceFitParams& params = {});
 
 } // namespace kcvt
 
