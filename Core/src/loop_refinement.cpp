@@ -145,11 +145,11 @@ private:
 LoopRefinement refine_short_loops(const TriangleMesh& piece,
   const std::vector<double>& rho,
   std::size_t n_seeds,
-  double cells_per_loop,
-  double cells_across_band,
-  double gradation,
-  double max_seed_factor)
+  const LoopRefinementParams& params)
 {
+  const double cells_per_loop = params.cells_per_loop;
+  const double cells_across_band = params.cells_across_band;
+  const double gradation = params.gradation;
   Booster B(piece, rho, n_seeds);
   LoopRefinement unchanged;
   unchanged.density = rho;
@@ -237,7 +237,7 @@ LoopRefinement refine_short_loops(const TriangleMesh& piece,
   {
     return unchanged;
   }
-  LoopRefinement R = B.result(max_seed_factor);
+  LoopRefinement R = B.result(params.max_seed_factor);
   R.n_short_loops = n_short;
   R.n_narrow_points = n_narrow;
   return R;
@@ -248,8 +248,7 @@ LoopRefinement refine_around_points(const TriangleMesh& piece,
   std::size_t n_seeds,
   const std::vector<Vec3>& points,
   double factor,
-  double gradation,
-  double max_seed_factor)
+  const LoopRefinementParams& params)
 {
   Booster B(piece, rho, n_seeds);
   if (!B.usable() || points.empty())
@@ -273,9 +272,9 @@ LoopRefinement refine_around_points(const TriangleMesh& piece,
         nearest = v;
       }
     }
-    B.raise_around(p, B.spacing_at(nearest) / factor, gradation);
+    B.raise_around(p, B.spacing_at(nearest) / factor, params.gradation);
   }
-  return B.result(max_seed_factor);
+  return B.result(params.max_seed_factor);
 }
 
 } // namespace detail

@@ -31,24 +31,25 @@ struct LoopRefinement
 // spacings to another loop (a narrow band between two loops, e.g. a hole near the piece's
 // outer border): there the spacing is made gap / cells_across_band (0 = off). The seed
 // factor is capped at max_seed_factor.
+struct LoopRefinementParams
+{
+  double cells_per_loop = 4, cells_across_band = 2, gradation = 0.3, max_seed_factor = 3;
+};
 LoopRefinement refine_short_loops(const TriangleMesh& piece,
   const std::vector<double>& rho,
   std::size_t n_seeds,
-  double cells_per_loop,
-  double cells_across_band,
-  double gradation,
-  double max_seed_factor);
+  const LoopRefinementParams& params);
 
 // The spacing halved (divided by `factor`) around each of `points` (defects of a failed
 // remesh: faces at non-manifold spots, cells that are not disks), graded away from them
 // by `gradation`; n grows as in refine_short_loops, capped at max_seed_factor.
+// (params.cells_per_loop and cells_across_band are not used.)
 LoopRefinement refine_around_points(const TriangleMesh& piece,
   const std::vector<double>& rho,
   std::size_t n_seeds,
   const std::vector<Vec3>& points,
   double factor,
-  double gradation,
-  double max_seed_factor);
+  const LoopRefinementParams& params);
 
 } // namespace detail
 } // namespace kcvt

@@ -201,6 +201,11 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
   std::vector<PieceResult> slots(static_cast<std::size_t>(std::max(n_labels, 0)));
   std::vector<double> piece_progress(slots.size(), 0.0);
   std::mutex progress_mutex;
+  detail::LoopRefinementParams refinement;
+  refinement.cells_per_loop = params.cells_per_loop;
+  refinement.cells_across_band = params.cells_across_band;
+  refinement.gradation = params.loop_gradation;
+  refinement.max_seed_factor = params.max_loop_seed_factor;
   auto run_piece = [&](int l) {
     const auto li = static_cast<std::size_t>(l);
     PieceResult& piece = slots[li];
@@ -213,9 +218,8 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
     cvt.initial_seeds.clear();
     if (params.refine_short_loops)
     {
-      detail::LoopRefinement lr = detail::refine_short_loops(pieces[li].mesh, cvt.density,
-        cvt.n_samples, params.cells_per_loop, params.cells_across_band, params.loop_gradation,
-        params.max_loop_seed_factor);
+      detail::LoopRefinement lr =
+        detail::refine_short_loops(pieces[li].mesh, cvt.density, cvt.n_samples, refinement);
       piece.n_short_loops = lr.n_short_loops;
       piece.n_narrow_points = lr.n_narrow_points;
       piece.n_loop_seeds = lr.n_seeds - cvt.n_samples;
@@ -258,8 +262,10 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
         tw.n_components == piece_topology.n_components &&
         tw.n_boundary_loops == piece_topology.n_boundary_loops)
       {
-        detail::LoopRefinement lr = detail::refine_around_points(pieces[li].mesh, cvt.density,
-          cvt.n_samples, defects, 2.0, params.loop_gradation, params.retry_growth);
+        detail::LoopRefinementParams around = refinement;
+        around.max_seed_factor = params.retry_growth;
+        detail::LoopRefinement lr = detail::refine_around_points(
+          pieces[li].mesh, cvt.density, cvt.n_samples, defects, 2.0, around);
         cvt.density = std::move(lr.density);
         cvt.n_samples = std::max(lr.n_seeds, cvt.n_samples + 1);
       }
