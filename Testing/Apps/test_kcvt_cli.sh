@@ -119,6 +119,7 @@ check "bad number" run 2 "$KCVT" eval octa.off octa.off --threads many
 # homeomorphic.
 python3 "$DATA/make_slab.py" slab.off 0.05 0.025
 check "uniform CVT on the slab" run 0 "$KCVT" remesh slab.off -n 300 -o slab_uniform.off --method uniform --json
+tail -n 1 out.txt > fit.json
 check "uniform CVT breaks the slab's topology" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Homeomorphic"] == 0, d'
 for n in 300 1000; do
   # At 1000 the rim is its own segment and a corner of the other sheet rides along with a
@@ -126,6 +127,16 @@ for n in 300 1000; do
   check "kcvt on the slab, $n samples" run 0 "$KCVT" remesh slab.off -n $n -o slab_kcvt.off --json
   check "kcvt keeps the slab's topology at $n" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Homeomorphic"] == 1 and d["errors"] == 0 and d["EulerCharacteristic"] == 2 and d["Q_min"] > 0.3, d'
 done
+# The surface fit (the default) gives a lower H_mean than --no-fit with the same number of
+# faces; --fixed-count keeps the paper's seed count (no loop or retry seeds).
+check "uniform CVT without the surface fit" run 0 "$KCVT" remesh slab.off -n 300 -o slab_nofit.off --method uniform --json --no-fit
+check "--no-fit: no fit, larger H_mean" python3 -c 'import json
+d = json.loads(open("out.txt").read().splitlines()[-1])
+assert "FitSeconds" not in d, d
+fit = json.loads(open("fit.json").read())
+assert fit["FitSeconds"] > 0 and fit["Faces"] == d["Faces"] and fit["H_mean"] < d["H_mean"], (fit["H_mean"], d["H_mean"])'
+check "kcvt with the paper's fixed seed count" run 0 "$KCVT" remesh slab.off -n 300 -o slab_fixed.off --json --fixed-count
+check "--fixed-count adds no seeds" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["NumberOfSeeds"] == 300 and d["LoopSeeds"] == 0 and d["RetrySeeds"] == 0, d'
 
 # Remeshing and the size fields, on Debian's libcgal-demo elk (3290 triangles, genus 1).
 if tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz data/meshes/elk.off 2>/dev/null; then
