@@ -127,10 +127,10 @@ public:
   /// PerSegment: refine around the short boundary loops of each segment (the walls of small
   /// holes cut by the segmentation): where a loop is shorter than four seed spacings, the
   /// density is raised around it so that the cells do not swallow the hole, and the segment
-  /// gets the extra seeds this takes (at most 3x its share). The same around the narrow
-  /// spots where two boundary loops come closer than two spacings (a hole next to the
-  /// segment's border). Field data `ShortLoops`, `NarrowBandPoints`, `LoopSeeds`. Default
-  /// on.
+  /// gets the extra seeds this takes, up to 1.5x its share (beyond that, the rest of the
+  /// segment gets sparser). The same around the narrow spots where two boundary loops come
+  /// closer than two spacings (a hole next to the segment's border). Field data
+  /// `ShortLoops`, `NarrowBandPoints`, `LoopSeeds`. Default on.
   vtkSetMacro(RefineShortLoops, bool);
   vtkGetMacro(RefineShortLoops, bool);
   vtkBooleanMacro(RefineShortLoops, bool);

@@ -112,7 +112,7 @@
       <IntVectorProperty name="RefineShortLoops" command="SetRefineShortLoops" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Per segment: raise the density around boundary loops shorter than four seed spacings (walls of small holes) and around the narrow spots where two loops come closer than two spacings, so that the cells do not swallow them; the segment gets the extra seeds (at most 3x its share).</Documentation>
+        <Documentation>Per segment: raise the density around boundary loops shorter than four seed spacings (walls of small holes) and around the narrow spots where two loops come closer than two spacings, so that the cells do not swallow them; the segment gets the extra seeds (at most 1.5x its share; beyond that the rest of the segment gets sparser).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="PerSegment" value="1"/>
         </Hints>

@@ -33,7 +33,7 @@ struct LoopRefinement
 // factor is capped at max_seed_factor.
 struct LoopRefinementParams
 {
-  double cells_per_loop = 4, cells_across_band = 2, gradation = 0.3, max_seed_factor = 3;
+  double cells_per_loop = 4, cells_across_band = 2, gradation = 0.3, max_seed_factor = 1.5;
 };
 LoopRefinement refine_short_loops(const TriangleMesh& piece,
   const std::vector<double>& rho,

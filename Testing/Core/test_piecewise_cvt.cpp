@@ -277,7 +277,7 @@ TEST(PiecewiseCVT, ShortLoopRefinementKeepsASmallHole)
   }
   EXPECT_EQ(analyse_topology(refined.mesh).n_boundary_loops, 2u);
   EXPECT_GT(refined.n_loop_seeds, 0u);
-  EXPECT_LE(refined.n_seeds, 3u * 100u);
+  EXPECT_LE(refined.n_seeds, 150u); // max_loop_seed_factor 1.5
   EXPECT_EQ(refined.n_seeds, 100u + refined.n_loop_seeds);
   // Around the hole the cells shrink to about perimeter / 4: the ring of radius 0.05
   // around it holds a handful of seeds instead of about one.

@@ -64,7 +64,8 @@ struct PiecewiseCVTParams
   //! swallowed by the cells around it. Around such a loop the density is raised so that
   //! the spacing there is length / cells_per_loop, growing away from the loop by
   //! loop_gradation times the distance; the piece gets the extra seeds this takes (at most
-  //! max_loop_seed_factor times its share), the spacing elsewhere stays. Default false.
+  //! max_loop_seed_factor times its share: beyond that the rest of the piece gets sparser),
+  //! the spacing elsewhere stays. Default false.
   bool refine_short_loops = false;
   double cells_per_loop = 4.0;       //!< \pre > 0
   //! Also where two boundary loops of a piece come closer than this many spacings (a
@@ -72,7 +73,7 @@ struct PiecewiseCVTParams
   //! narrow spot is made gap / cells_across_band. 0 = off. Default 2. \pre >= 0
   double cells_across_band = 2.0;
   double loop_gradation = 0.3;       //!< \pre > 0
-  double max_loop_seed_factor = 3.0; //!< \pre >= 1
+  double max_loop_seed_factor = 1.5; //!< \pre >= 1
   double retry_growth = 1.5; //!< largest seed factor per retry. \pre > 1 when topology_retries > 0.
 };
 
