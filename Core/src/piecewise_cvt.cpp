@@ -249,12 +249,10 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
       params.topology_retries > 0 ? analyse_topology(pieces[li].mesh) : TopologyReport{};
     for (int k = 0; k < params.topology_retries && !piece.topology_matches; ++k)
     {
-      // Where the failed try shows a few defects (faces at non-manifold spots, cells that
-      // are not disks), refine there; otherwise (a boundary loop lost without a trace, or
-      // defects everywhere) take retry_growth times more seeds everywhere.
-      // Local refinement is for a few spots in a remesh that has the piece's components
-      // and loops (at most a tenth of the cells): a band pinched into several components,
-      // or defects all over, call for more seeds everywhere.
+      // When the failed try has the piece's components and loops and shows a few defects
+      // (faces at non-manifold spots, cells that are not disks; at most a tenth of the
+      // cells), refine around them. Otherwise (a loop lost without a trace, a band pinched
+      // into several components, defects all over) take retry_growth times more seeds.
       const std::vector<Vec3> defects = remesh_defects(last);
       const TopologyReport tw =
         last.mesh.triangles.empty() ? TopologyReport{} : analyse_topology(last.mesh);
