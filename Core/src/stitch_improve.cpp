@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 namespace kcvt::stitch_detail
 {
@@ -48,44 +49,67 @@ std::size_t flip_stitch_edges(Assembly& out, int max_sweeps)
 {
   // The new pair may fold by this much (or as much as the old pair did).
   const double cos_limit = std::cos(25.0 * 3.14159265358979323846 / 180.0);
-  std::size_t n_flips = 0;
-  for (int sweep = 0; sweep < max_sweeps; ++sweep)
+  // Only edges of a triangle worse than this are tried: better pairs gain little.
+  constexpr double kCandidateQ = 0.7;
+  const auto key = [](std::uint32_t a, std::uint32_t b)
+  { return (static_cast<std::uint64_t>(a) << 32) | b; };
+  // Directed edge -> its face; kNone when two faces run the same way (a non-manifold or
+  // inconsistently oriented edge: never flipped).
+  std::unordered_map<std::uint64_t, std::uint32_t> directed;
+  directed.reserve(4 * out.triangles.size());
+  for (std::uint32_t f = 0; f < out.triangles.size(); ++f)
   {
-    // Directed edge (a, b) -> face; an undirected edge is flippable when each direction
-    // has exactly one face.
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> directed;
-    std::map<std::pair<std::uint32_t, std::uint32_t>, int> count;
-    for (std::uint32_t f = 0; f < out.triangles.size(); ++f)
+    const Triangle& t = out.triangles[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto [it, fresh] = directed.emplace(key(t[k], t[(k + 1) % 3]), f);
+      if (!fresh)
+      {
+        it->second = kNone;
+      }
+    }
+  }
+  const auto quality = [&](std::uint32_t f)
+  {
+    const Triangle& t = out.triangles[f];
+    return triangle_quality(out.points[t[0]], out.points[t[1]], out.points[t[2]]);
+  };
+  std::vector<std::uint64_t> candidates;
+  const auto add_edges = [&](std::uint32_t f)
+  {
+    if (quality(f) < kCandidateQ)
     {
       const Triangle& t = out.triangles[f];
       for (int k = 0; k < 3; ++k)
       {
         const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-        directed[{ a, b }] = f;
-        ++count[{ std::min(a, b), std::max(a, b) }];
+        candidates.push_back(key(std::min(a, b), std::max(a, b)));
       }
     }
-    std::vector<std::uint8_t> touched(out.triangles.size(), 0);
+  };
+  for (std::uint32_t f = 0; f < out.triangles.size(); ++f)
+  {
+    add_edges(f);
+  }
+  std::size_t n_flips = 0;
+  for (int sweep = 0; sweep < max_sweeps && !candidates.empty(); ++sweep)
+  {
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    const std::vector<std::uint64_t> todo = std::move(candidates);
+    candidates.clear();
     std::size_t flips = 0;
-    for (const auto& [e, c] : count)
+    for (const std::uint64_t e : todo)
     {
-      if (c != 2)
+      const auto a = static_cast<std::uint32_t>(e >> 32), b = static_cast<std::uint32_t>(e);
+      const auto i0 = directed.find(key(a, b)), i1 = directed.find(key(b, a));
+      if (i0 == directed.end() || i1 == directed.end() || i0->second == kNone ||
+        i1->second == kNone)
       {
-        continue;
-      }
-      const auto i0 = directed.find({ e.first, e.second });
-      const auto i1 = directed.find({ e.second, e.first });
-      if (i0 == directed.end() || i1 == directed.end())
-      {
-        continue; // inconsistently oriented pair: leave it
+        continue; // a border edge, or one that is not a clean two-face edge
       }
       const std::uint32_t f0 = i0->second, f1 = i1->second;
-      if (touched[f0] || touched[f1])
-      {
-        continue;
-      }
       // f0 = (a, b, c), f1 = (b, a, d) up to rotation.
-      const std::uint32_t a = e.first, b = e.second;
       const auto opposite = [&](std::uint32_t f)
       {
         for (std::uint32_t v : out.triangles[f])
@@ -98,8 +122,8 @@ std::size_t flip_stitch_edges(Assembly& out, int max_sweeps)
         return kNone;
       };
       const std::uint32_t cv = opposite(f0), dv = opposite(f1);
-      if (cv == kNone || dv == kNone || cv == dv ||
-        count.count({ std::min(cv, dv), std::max(cv, dv) }))
+      if (cv == kNone || dv == kNone || cv == dv || directed.count(key(cv, dv)) ||
+        directed.count(key(dv, cv)))
       {
         continue;
       }
@@ -125,8 +149,15 @@ std::size_t flip_stitch_edges(Assembly& out, int max_sweeps)
       out.triangles[f0] = { a, dv, cv };
       out.triangles[f1] = { dv, b, cv };
       out.face_kind[f0] = out.face_kind[f1] = kind;
-      touched[f0] = touched[f1] = 1;
-      count[{ std::min(cv, dv), std::max(cv, dv) }] = 2; // the new edge exists now
+      // f0 now runs a->d, d->c, c->a; f1 runs d->b, b->c, c->d.
+      directed.erase(key(a, b));
+      directed.erase(key(b, a));
+      directed[key(a, dv)] = f0;
+      directed[key(dv, cv)] = f0;
+      directed[key(b, cv)] = f1;
+      directed[key(cv, dv)] = f1;
+      add_edges(f0);
+      add_edges(f1);
       ++flips;
     }
     n_flips += flips;

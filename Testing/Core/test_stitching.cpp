@@ -329,20 +329,31 @@ TEST(Stitching, RejectsBadInput)
 
 // Flips and needle collapses after the relaxation: the same topology, a worst stitch
 // quality at least as good, a few of them done, the vertex count down by the collapses.
+// The cube's greedy strips fold over its edges.
 TEST(Stitching, FlipsAndCollapsesKeepTopologyAndImproveQuality)
 {
-  const TriangleMesh s = make_icosphere(4);
-  const auto label = label_faces(s, [](const Vec3& c) {
-    return c.z > 0.3 ? 0 : (std::atan2(c.y, c.x) > 0 ? 1 : 2);
-  });
-  StitchParams off; // the paper's stitches, then with flips and collapses only
+  const TriangleMesh s = make_box(1, 1, 1, 0.05);
+  std::vector<int> label(s.n_faces());
+  for (std::size_t f = 0; f < s.n_faces(); ++f)
+  {
+    const Vec3 n = face_normal(s, f);
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+    {
+      axis = std::fabs(n[a]) > std::fabs(n[axis]) ? a : axis;
+    }
+    label[f] = 2 * axis + (n[axis] > 0 ? 1 : 0);
+  }
+  StitchParams off; // the paper's greedy stitches, then with flips and collapses only
+  off.zip = ZipMethod::Greedy;
   off.flip_edges = false;
   off.relax_iterations = 0;
   StitchParams on = off;
   on.flip_edges = true;
-  const StitchResult a = remesh_and_stitch(s, label, 150, off);
-  const StitchResult b = remesh_and_stitch(s, label, 150, on);
-  expect_closed_like(b, s, 2, 150);
+  const StitchResult a = remesh_and_stitch(s, label, 300, off);
+  const StitchResult b = remesh_and_stitch(s, label, 300, on);
+  EXPECT_TRUE(b.validation.homeomorphic);
+  EXPECT_EQ(analyse_topology(b.mesh).euler_characteristic, 2);
   EXPECT_EQ(a.n_flips + a.n_collapses, 0u);
   EXPECT_GT(b.n_flips + b.n_collapses, 0u);
   EXPECT_GE(b.stitch_q_min, a.stitch_q_min);
