@@ -6,8 +6,10 @@
 #include "kcvt/mesh.h"
 #include "kcvt/mesh_io.h"
 
+#include <cmath>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace kcvt_test {
 
@@ -30,6 +32,23 @@ inline kcvt::TriangleMesh scaled(kcvt::TriangleMesh m, double s)
     p *= s;
   }
   return m;
+}
+
+//! Labels a box's faces by the axis of their normal and its sign: 0..5 (-x, +x, -y, ...).
+inline std::vector<int> label_by_normal(const kcvt::TriangleMesh& m)
+{
+  std::vector<int> label(m.n_faces());
+  for (std::size_t f = 0; f < m.n_faces(); ++f)
+  {
+    const kcvt::Vec3 n = kcvt::face_normal(m, f);
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+    {
+      axis = std::fabs(n[a]) > std::fabs(n[axis]) ? a : axis;
+    }
+    label[f] = 2 * axis + (n[axis] > 0 ? 1 : 0);
+  }
+  return label;
 }
 
 } // namespace kcvt_test

@@ -5,6 +5,7 @@
 #include "kcvt/primitives.h"
 #include "kcvt/submesh.h"
 #include "kcvt/topology.h"
+#include "test_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -13,28 +14,6 @@
 #include <numeric>
 
 using namespace kcvt;
-
-namespace {
-//! Labels a box's faces by the axis of their normal and its sign: 0..5.
-std::vector<int> label_by_normal(const TriangleMesh& m)
-{
-  std::vector<int> label(m.n_faces());
-  for (std::size_t f = 0; f < m.n_faces(); ++f)
-  {
-    const Vec3 n = face_normal(m, f);
-    int axis = 0;
-    for (int a = 1; a < 3; ++a)
-    {
-      if (std::fabs(n[a]) > std::fabs(n[axis]))
-      {
-        axis = a;
-      }
-    }
-    label[f] = 2 * axis + (n[axis] > 0 ? 1 : 0);
-  }
-  return label;
-}
-} // namespace
 
 TEST(SeedAllocation, SumsExactlyAndFollowsWeights)
 {
@@ -90,7 +69,7 @@ TEST(Density, InverseLFSSquaredAndIntegrals)
 TEST(SubMesh, SplitBoxIntoSidesKeepsLinksAndOpensBorders)
 {
   const TriangleMesh box = make_box(1, 1, 1, 0.25);
-  const auto pieces = split_by_label(box, label_by_normal(box), 6);
+  const auto pieces = split_by_label(box, kcvt_test::label_by_normal(box), 6);
   ASSERT_EQ(pieces.size(), 6u);
   std::size_t faces = 0;
   for (const SubMesh& p : pieces)
@@ -116,7 +95,7 @@ TEST(PiecewiseCVT, ThinSlabPiecesAreDisksWithTheirShareOfSeeds)
 {
   // Top, bottom and the four rim sides of a thin slab, each remeshed alone.
   const TriangleMesh slab = make_box(1, 1, 0.05, 0.025);
-  const std::vector<int> label = label_by_normal(slab);
+  const std::vector<int> label = kcvt_test::label_by_normal(slab);
   PiecewiseCVTParams params;
   params.cvt.n_samples = 400;
   params.cvt.threads = 2;
@@ -146,7 +125,7 @@ TEST(PiecewiseCVT, ThinSlabPiecesAreDisksWithTheirShareOfSeeds)
 TEST(PiecewiseCVT, ConcurrentPiecesGiveTheSameResult)
 {
   const TriangleMesh slab = make_box(1, 1, 0.05, 0.025);
-  const std::vector<int> label = label_by_normal(slab);
+  const std::vector<int> label = kcvt_test::label_by_normal(slab);
   PiecewiseCVTParams params;
   params.cvt.n_samples = 300;
   params.cvt.threads = 1;
@@ -187,7 +166,7 @@ TEST(PiecewiseCVT, PartitionsTogetherGiveTheSerialResult)
   EXPECT_THROW(assign_pieces({ 1 }, 0), InvalidInput);
 
   const TriangleMesh slab = make_box(1, 1, 0.05, 0.025);
-  const std::vector<int> label = label_by_normal(slab);
+  const std::vector<int> label = kcvt_test::label_by_normal(slab);
   PiecewiseCVTParams params;
   params.cvt.n_samples = 300;
   const PiecewiseCVTResult serial = run_piecewise_cvt(slab, label, {}, params);

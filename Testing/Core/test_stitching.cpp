@@ -7,6 +7,7 @@
 #include "kcvt/primitives.h"
 #include "kcvt/stitching.h"
 #include "kcvt/topology.h"
+#include "test_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -183,20 +184,7 @@ TEST(Stitching, CubeFacesEightThreeWayConnectors)
 {
   // Six faces of a cube: 8 corner junctions (3-way), 12 arcs.
   const TriangleMesh s = make_box(1, 1, 1, 0.05);
-  std::vector<int> label(s.n_faces());
-  for (std::size_t f = 0; f < s.n_faces(); ++f)
-  {
-    const Vec3 n = face_normal(s, f);
-    int axis = 0;
-    for (int a = 1; a < 3; ++a)
-    {
-      if (std::fabs(n[a]) > std::fabs(n[axis]))
-      {
-        axis = a;
-      }
-    }
-    label[f] = 2 * axis + (n[axis] > 0 ? 1 : 0);
-  }
+  const std::vector<int> label = kcvt_test::label_by_normal(s);
   const StitchResult r = remesh_and_stitch(s, label, 600);
   expect_closed_like(r, s, 2, 600);
   EXPECT_EQ(r.n_connectors, 8u);
@@ -333,17 +321,7 @@ TEST(Stitching, RejectsBadInput)
 TEST(Stitching, FlipsAndCollapsesKeepTopologyAndImproveQuality)
 {
   const TriangleMesh s = make_box(1, 1, 1, 0.05);
-  std::vector<int> label(s.n_faces());
-  for (std::size_t f = 0; f < s.n_faces(); ++f)
-  {
-    const Vec3 n = face_normal(s, f);
-    int axis = 0;
-    for (int a = 1; a < 3; ++a)
-    {
-      axis = std::fabs(n[a]) > std::fabs(n[axis]) ? a : axis;
-    }
-    label[f] = 2 * axis + (n[axis] > 0 ? 1 : 0);
-  }
+  const std::vector<int> label = kcvt_test::label_by_normal(s);
   StitchParams off; // the paper's greedy stitches, then with flips and collapses only
   off.zip = ZipMethod::Greedy;
   off.flip_edges = false;
