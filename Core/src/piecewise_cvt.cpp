@@ -79,20 +79,33 @@ std::vector<int> assign_pieces(const std::vector<std::size_t>& seeds_per_piece, 
 
 namespace {
 
+TopologyReport topology_of(const TriangleMesh& m)
+{
+  return m.triangles.empty() ? TopologyReport{} : analyse_topology(m);
+}
+
+// piece_topology_matches() on the two reports.
+bool same_topology(const TopologyReport& tm, const TopologyReport& tw)
+{
+  if (tw.n_faces == 0)
+  {
+    return tm.n_faces == 0;
+  }
+  return tw.is_manifold() && tw.n_components == tm.n_components &&
+    tw.n_boundary_loops == tm.n_boundary_loops &&
+    tw.euler_characteristic == tm.euler_characteristic;
+}
+
 // Where a piece's remesh is visibly wrong: the centroids of its faces at non-manifold
-// edges or vertices and the seeds of its non-disk cells.
-std::vector<Vec3> remesh_defects(const CVTResult& r)
+// edges or vertices (from its topology report t) and the seeds of its non-disk cells.
+std::vector<Vec3> remesh_defects(const CVTResult& r, const TopologyReport& t)
 {
   std::vector<Vec3> at;
-  if (!r.mesh.triangles.empty())
+  for (std::size_t f = 0; f < t.error_face.size() && f < r.mesh.n_faces(); ++f)
   {
-    const TopologyReport t = analyse_topology(r.mesh);
-    for (std::size_t f = 0; f < r.mesh.n_faces(); ++f)
+    if (t.error_face[f])
     {
-      if (t.error_face[f])
-      {
-        at.push_back((r.mesh.corner(f, 0) + r.mesh.corner(f, 1) + r.mesh.corner(f, 2)) / 3.0);
-      }
+      at.push_back((r.mesh.corner(f, 0) + r.mesh.corner(f, 1) + r.mesh.corner(f, 2)) / 3.0);
     }
   }
   for (std::size_t i = 0; i < r.cells.size() && i < r.seeds.size(); ++i)
@@ -109,15 +122,7 @@ std::vector<Vec3> remesh_defects(const CVTResult& r)
 
 bool piece_topology_matches(const TriangleMesh& m, const TriangleMesh& w)
 {
-  if (w.triangles.empty())
-  {
-    return m.triangles.empty();
-  }
-  const TopologyReport tm = analyse_topology(m);
-  const TopologyReport tw = analyse_topology(w);
-  return tw.is_manifold() && tw.n_components == tm.n_components &&
-    tw.n_boundary_loops == tm.n_boundary_loops &&
-    tw.euler_characteristic == tm.euler_characteristic;
+  return same_topology(topology_of(m), topology_of(w));
 }
 
 PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
@@ -242,21 +247,24 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
         return params.cvt.progress(total_seeds ? sum / static_cast<double>(total_seeds) : f, stage);
       };
     }
+    const TopologyReport piece_topology = topology_of(pieces[li].mesh);
     piece.cvt = run_cvt(pieces[li].mesh, cvt);
-    piece.topology_matches = piece_topology_matches(pieces[li].mesh, piece.cvt.mesh);
-    CVTResult last = piece.cvt; // the try the next retry learns from
-    const TopologyReport piece_topology =
-      params.topology_retries > 0 ? analyse_topology(pieces[li].mesh) : TopologyReport{};
+    // What the next retry learns from: the last try's topology, defects and seed count.
+    TopologyReport tw = topology_of(piece.cvt.mesh);
+    piece.topology_matches = same_topology(piece_topology, tw);
+    std::vector<Vec3> defects;
+    std::size_t last_seeds = piece.cvt.seeds.size();
+    if (!piece.topology_matches && params.topology_retries > 0)
+    {
+      defects = remesh_defects(piece.cvt, tw);
+    }
     for (int k = 0; k < params.topology_retries && !piece.topology_matches; ++k)
     {
       // When the failed try has the piece's components and loops and shows a few defects
       // (faces at non-manifold spots, cells that are not disks; at most a tenth of the
       // cells), refine around them. Otherwise (a loop lost without a trace, a band pinched
       // into several components, defects all over) take retry_growth times more seeds.
-      const std::vector<Vec3> defects = remesh_defects(last);
-      const TopologyReport tw =
-        last.mesh.triangles.empty() ? TopologyReport{} : analyse_topology(last.mesh);
-      if (!defects.empty() && 10 * defects.size() <= last.seeds.size() &&
+      if (!defects.empty() && 10 * defects.size() <= last_seeds &&
         tw.n_components == piece_topology.n_components &&
         tw.n_boundary_loops == piece_topology.n_boundary_loops)
       {
@@ -273,12 +281,17 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
           std::ceil(static_cast<double>(cvt.n_samples) * params.retry_growth));
       }
       CVTResult retry = run_cvt(pieces[li].mesh, cvt);
-      last = retry;
-      if (piece_topology_matches(pieces[li].mesh, retry.mesh))
+      tw = topology_of(retry.mesh);
+      if (same_topology(piece_topology, tw))
       {
         piece.cvt = std::move(retry);
         piece.topology_matches = true;
         piece.n_topology_retries = k + 1;
+      }
+      else
+      {
+        defects = remesh_defects(retry, tw);
+        last_seeds = retry.seeds.size();
       }
     }
     piece.piece = std::move(pieces[li]);
