@@ -22,6 +22,7 @@
 
 #include <cctype>
 #include <chrono>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -313,11 +314,12 @@ int vtkKappaCVTRemesher::RequestData(
         return 1;
       }
       vtkNew<vtkAppendPolyData> append;
-      double sums[10] = { 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 };
+      // The per-piece counters of vtkRestrictedCVT's field data add up over the ranks.
       const char* const summed[] = { "NumberOfSeeds", "TBPViolations", "DuplicateTriangles",
         "SeedsAdded", "ShortLoops", "NarrowBandPoints", "LoopSeeds", "RetriedPieces", "RetrySeeds",
         "PieceTopologyMismatches" };
-      constexpr int nSummed = static_cast<int>(sizeof(summed) / sizeof(summed[0]));
+      constexpr int nSummed = static_cast<int>(std::size(summed));
+      double sums[nSummed] = {};
       for (auto& p : parts)
       {
         auto* pd = vtkPolyData::SafeDownCast(p);
