@@ -4,6 +4,8 @@
 #include "kcvt/parallel.h"
 #include "kcvt/topology.h"
 
+#include "triangle_distance_tree.h"
+
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
@@ -420,15 +422,7 @@ std::vector<Vec3> project_to_surface(
   using Iter = std::vector<Tri3>::const_iterator;
   using Primitive = CGAL::AABB_triangle_primitive<K, Iter>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
-  std::vector<Tri3> tris;
-  tris.reserve(surface.n_faces());
-  for (std::size_t f = 0; f < surface.n_faces(); ++f)
-  {
-    const Vec3& a = surface.corner(f, 0);
-    const Vec3& b = surface.corner(f, 1);
-    const Vec3& c = surface.corner(f, 2);
-    tris.emplace_back(K::Point_3(a.x, a.y, a.z), K::Point_3(b.x, b.y, b.z), K::Point_3(c.x, c.y, c.z));
-  }
+  const std::vector<Tri3> tris = detail::cgal_triangles(surface);
   Tree tree(tris.begin(), tris.end());
   tree.accelerate_distance_queries();
   std::vector<Vec3> out(points.size());

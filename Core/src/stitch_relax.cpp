@@ -7,6 +7,8 @@
 
 #include "kcvt/metrics.h"
 
+#include "triangle_distance_tree.h"
+
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
@@ -68,12 +70,7 @@ void relax_stitch_vertices(Assembly& out, const TriangleMesh& surface, int itera
       i = j;
     }
   }
-  std::vector<Tri> tris;
-  tris.reserve(surface.n_faces());
-  for (std::size_t f = 0; f < surface.n_faces(); ++f)
-  {
-    tris.emplace_back(pt(surface.corner(f, 0)), pt(surface.corner(f, 1)), pt(surface.corner(f, 2)));
-  }
+  const std::vector<Tri> tris = detail::cgal_triangles(surface);
   Tree tree(tris.cbegin(), tris.cend());
   tree.accelerate_distance_queries();
 

@@ -20,6 +20,7 @@ namespace {
 using detail::CgalPoint;
 using detail::CgalTriangle;
 using detail::closest_on_triangle;
+using detail::to_cgal;
 using detail::Tree;
 
 // Keeps k^2 (samples per face) and samples per edge bounded whatever the request.
@@ -29,11 +30,6 @@ constexpr double kMaxSubdivision = 4096;
 constexpr std::size_t kGrain = 64;
 // Progress is reported between this many batches of chunks.
 constexpr std::size_t kBatches = 16;
-
-CgalPoint to_cgal(const Vec3& p)
-{
-  return { p.x, p.y, p.z };
-}
 
 // Which samples a mesh gets (metrics.h): a function of the mesh and the target only.
 struct SamplingPlan
@@ -235,13 +231,7 @@ DistanceStats sampled_distance(const TriangleMesh& from, const TriangleMesh& to,
   double f1, const std::string& stage, std::vector<double>* vertex_distance)
 {
   report_progress(progress, f0, stage);
-  std::vector<CgalTriangle> triangles;
-  triangles.reserve(to.n_faces());
-  for (std::size_t f = 0; f < to.n_faces(); ++f)
-  {
-    triangles.emplace_back(to_cgal(to.corner(f, 0)), to_cgal(to.corner(f, 1)),
-      to_cgal(to.corner(f, 2)));
-  }
+  const std::vector<CgalTriangle> triangles = detail::cgal_triangles(to);
   // Built completely here (tree and its kd-tree of hints): the queries only read it.
   Tree tree(triangles.begin(), triangles.end());
   tree.build();

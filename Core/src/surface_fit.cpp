@@ -21,11 +21,7 @@ namespace
 
 using detail::CgalPoint;
 using detail::K;
-
-CgalPoint to_cgal(const Vec3& p)
-{
-  return CgalPoint(p.x, p.y, p.z);
-}
+using detail::to_cgal;
 
 // Signed distance s with |s| <= reach from p along the unit direction d to the nearest
 // crossing of the reference surface, or nothing. The query is the segment
@@ -278,14 +274,7 @@ SurfaceFitReport fit_to_surface(TriangleMesh& remesh,
   {
     throw InvalidInput("surface fit: max_offset must be > 0 and iterations >= 1");
   }
-  std::vector<detail::CgalTriangle> tris;
-  tris.reserve(reference.n_faces());
-  for (std::size_t f = 0; f < reference.n_faces(); ++f)
-  {
-    tris.emplace_back(to_cgal(reference.corner(f, 0)),
-      to_cgal(reference.corner(f, 1)),
-      to_cgal(reference.corner(f, 2)));
-  }
+  const std::vector<detail::CgalTriangle> tris = detail::cgal_triangles(reference);
   const detail::Tree tree(tris.begin(), tris.end());
 
   std::vector<char> fixed =

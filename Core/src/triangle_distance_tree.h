@@ -8,6 +8,8 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include "kcvt/mesh.h"
+
 #include <algorithm>
 #include <vector>
 
@@ -20,6 +22,24 @@ using CgalTriangle = K::Triangle_3;
 using TriangleIterator = std::vector<CgalTriangle>::const_iterator;
 using Primitive = CGAL::AABB_triangle_primitive<K, TriangleIterator>;
 using BaseTraits = CGAL::AABB_traits<K, Primitive>;
+
+inline CgalPoint to_cgal(const Vec3& p)
+{
+  return { p.x, p.y, p.z };
+}
+
+// The faces of m as CGAL triangles, for an AABB tree over them (the tree refers to the
+// vector: keep it alive as long as the tree).
+inline std::vector<CgalTriangle> cgal_triangles(const TriangleMesh& m)
+{
+  std::vector<CgalTriangle> tris;
+  tris.reserve(m.n_faces());
+  for (std::size_t f = 0; f < m.n_faces(); ++f)
+  {
+    tris.emplace_back(to_cgal(m.corner(f, 0)), to_cgal(m.corner(f, 1)), to_cgal(m.corner(f, 2)));
+  }
+  return tris;
+}
 
 inline double sq(double x)
 {
