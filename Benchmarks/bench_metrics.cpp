@@ -13,7 +13,8 @@
 #include <fstream>
 #include <string>
 
-namespace {
+namespace
+{
 
 const std::string kMeshes = KCVT_SHARED_MESHES;
 
@@ -30,7 +31,8 @@ struct ElkPair
 
 const ElkPair& elk_pair()
 {
-  static const ElkPair pair = [] {
+  static const ElkPair pair = []
+  {
     ElkPair p;
     const std::string s = kMeshes + "/toy_elk_vmas.off", w = kMeshes + "/toy_elk_vhacd.off";
     if (!exists(s) || !exists(w))
@@ -73,8 +75,13 @@ void BM_EvaluateRemeshElk(benchmark::State& state)
   state.counters["H_max_SW"] = m.reference_to_result.max;
   state.counters["Q_ave"] = m.q_ave;
 }
-BENCHMARK(BM_EvaluateRemeshElk)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)
-  ->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_EvaluateRemeshElk)
+  ->Arg(1)
+  ->Arg(2)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(1)
+  ->MeasureProcessCPUTime()
+  ->UseRealTime();
 
 // One direction only (S -> W), absolute units: the cost of the sampled distance alone.
 void BM_OneWayDistanceElk(benchmark::State& state)
@@ -96,8 +103,13 @@ void BM_OneWayDistanceElk(benchmark::State& state)
   state.counters["time_per_sample"] = benchmark::Counter(static_cast<double>(d.n_samples),
     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_OneWayDistanceElk)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)
-  ->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_OneWayDistanceElk)
+  ->Arg(1)
+  ->Arg(2)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(1)
+  ->MeasureProcessCPUTime()
+  ->UseRealTime();
 
 } // namespace
 

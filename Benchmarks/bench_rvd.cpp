@@ -19,7 +19,8 @@
 
 using namespace kcvt;
 
-namespace {
+namespace
+{
 
 const TriangleMesh& torus100k()
 {
@@ -43,7 +44,8 @@ void quality(const TriangleMesh& m, benchmark::State& state)
     const Vec3 p[3] = { m.corner(f, 0), m.corner(f, 1), m.corner(f, 2) };
     const double l[3] = { distance(p[1], p[2]), distance(p[0], p[2]), distance(p[0], p[1]) };
     const double area = 0.5 * norm(cross(p[1] - p[0], p[2] - p[0]));
-    q_sum += 6.0 / std::sqrt(3.0) * (2 * area / (l[0] + l[1] + l[2])) / std::max({ l[0], l[1], l[2] });
+    q_sum +=
+      6.0 / std::sqrt(3.0) * (2 * area / (l[0] + l[1] + l[2])) / std::max({ l[0], l[1], l[2] });
     double amin = 180;
     for (int k = 0; k < 3; ++k)
     {
@@ -140,6 +142,11 @@ static void BM_CVTTorus10k(benchmark::State& state)
   state.counters["lloyd_s"] = r.time_lloyd;
   state.counters["lbfgs_s"] = r.time_lbfgs;
 }
-BENCHMARK(BM_CVTTorus10k)->ArgNames({ "threads" })->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_CVTTorus10k)
+  ->ArgNames({ "threads" })
+  ->Arg(1)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->Iterations(1);
 
 BENCHMARK_MAIN();

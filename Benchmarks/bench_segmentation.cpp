@@ -34,7 +34,8 @@
 
 using namespace kcvt;
 
-namespace {
+namespace
+{
 
 const char* const kMeshes[] = { "toy_elk_vmas", "fish_vhacd", "casting_vhacd", "turbine_cgal" };
 constexpr double kSlabT = 0.02;
@@ -50,8 +51,8 @@ struct Cloud
     return false;
   }
 };
-using KdTree =
-  nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3, std::uint32_t>;
+using KdTree = nanoflann::
+  KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3, std::uint32_t>;
 
 // Crude stand-in for the lfs (see the file comment).
 std::vector<double> standin_lfs(const TriangleMesh& m)

@@ -12,11 +12,13 @@
 #include <fstream>
 #include <string>
 
-namespace {
+namespace
+{
 
 const kcvt::TriangleMesh* bunny()
 {
-  static const kcvt::TriangleMesh* mesh = [] {
+  static const kcvt::TriangleMesh* mesh = []
+  {
     const std::string path = std::string(KCVT_SHARED_MESHES) + "/bunny_cgal.off";
     if (!std::ifstream(path))
     {

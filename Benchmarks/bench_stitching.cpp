@@ -29,7 +29,8 @@
 
 using namespace kcvt;
 
-namespace {
+namespace
+{
 
 const char* const kMeshes[] = { "toy_elk_vmas", "fish_vhacd", "casting_vhacd" };
 
@@ -67,7 +68,8 @@ const Prepared& prepare(int mesh, std::size_t n, int threads)
   const SegmentationResult seg = segment_curvature_dominant(p.mesh, lfs, sp);
   p.n_segments = seg.n_segments;
   CurvatureParams cp;
-  const std::vector<double> rho = sqrt_curvature_density(p.mesh, estimate_curvature(p.mesh, cp).kappa_max);
+  const std::vector<double> rho =
+    sqrt_curvature_density(p.mesh, estimate_curvature(p.mesh, cp).kappa_max);
   PiecewiseCVTParams pp;
   pp.cvt.n_samples = n;
   pp.cvt.threads = threads;

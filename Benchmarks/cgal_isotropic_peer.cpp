@@ -28,12 +28,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
-#include <stdexcept>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace {
+namespace
+{
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
@@ -50,12 +51,13 @@ Mesh to_surface_mesh(const kcvt::TriangleMesh& in)
   v.reserve(in.n_vertices());
   for (const kcvt::Vec3& p : in.points)
     v.push_back(m.add_vertex(Kernel::Point_3(p.x, p.y, p.z)));
-  for (std::size_t f = 0; f < in.n_faces(); ++f) {
+  for (std::size_t f = 0; f < in.n_faces(); ++f)
+  {
     const kcvt::Triangle& t = in.triangles[f];
     if (m.add_face(v[t[0]], v[t[1]], v[t[2]]) == Mesh::null_face())
       throw std::runtime_error("face " + std::to_string(f) +
-                               " cannot be added to a Surface_mesh (the input is not an "
-                               "oriented manifold)");
+        " cannot be added to a Surface_mesh (the input is not an "
+        "oriented manifold)");
   }
   return m;
 }
@@ -65,15 +67,18 @@ kcvt::TriangleMesh to_triangle_mesh(Mesh m)
   m.collect_garbage();
   kcvt::TriangleMesh out;
   out.points.reserve(m.number_of_vertices());
-  for (Mesh::Vertex_index v : m.vertices()) {
+  for (Mesh::Vertex_index v : m.vertices())
+  {
     const Kernel::Point_3& p = m.point(v);
     out.points.push_back(kcvt::Vec3{ p.x(), p.y(), p.z() });
   }
   out.triangles.reserve(m.number_of_faces());
-  for (Mesh::Face_index f : m.faces()) {
+  for (Mesh::Face_index f : m.faces())
+  {
     kcvt::Triangle t{};
     int k = 0;
-    for (Mesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(f), m)) {
+    for (Mesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(f), m))
+    {
       if (k < 3)
         t[k] = static_cast<std::uint32_t>(v.idx());
       ++k;
@@ -99,8 +104,8 @@ Run remesh(const Mesh& input, double length)
   r.length = length;
   r.mesh = input;
   const auto t0 = std::chrono::steady_clock::now();
-  PMP::isotropic_remeshing(faces(r.mesh), length, r.mesh,
-                           CGAL::parameters::number_of_iterations(kIterations));
+  PMP::isotropic_remeshing(
+    faces(r.mesh), length, r.mesh, CGAL::parameters::number_of_iterations(kIterations));
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.vertices = r.mesh.number_of_vertices();
   return r;
@@ -115,17 +120,20 @@ double relative_miss(const Run& r, double n)
 
 int main(int argc, char** argv)
 {
-  if (argc != 4) {
+  if (argc != 4)
+  {
     std::cerr << "usage: cgal_isotropic_peer IN.off N OUT.off\n"
                  "CGAL isotropic_remeshing (5 iterations, nothing protected) with the target\n"
                  "edge length tuned so that OUT has about N vertices (within 2%).\n";
     return 2;
   }
-  try {
+  try
+  {
     const std::string in_path = argv[1], out_path = argv[3];
     char* end = nullptr;
     const long n_long = std::strtol(argv[2], &end, 10);
-    if (!end || *end != '\0' || n_long < 4) {
+    if (!end || *end != '\0' || n_long < 4)
+    {
       std::cerr << "N must be an integer >= 4, not '" << argv[2] << "'\n";
       return 2;
     }
@@ -142,37 +150,47 @@ int main(int argc, char** argv)
     // Bracket in log L: lo gives too many vertices, hi too few.
     double lo = 0, hi = 0;
     bool have_lo = false, have_hi = false;
-    for (int k = 0; k < kMaxRuns; ++k) {
+    for (int k = 0; k < kMaxRuns; ++k)
+    {
       runs.push_back(remesh(input, length));
       const Run& r = runs.back();
-      std::printf("run %d: target edge length %.6g -> %zu vertices (%.3f s)\n", k + 1,
-                  r.length, r.vertices, r.seconds);
+      std::printf("run %d: target edge length %.6g -> %zu vertices (%.3f s)\n",
+        k + 1,
+        r.length,
+        r.vertices,
+        r.seconds);
       if (relative_miss(r, n) < relative_miss(runs[best], n))
         best = runs.size() - 1;
       if (relative_miss(r, n) <= kTolerance)
         break;
       const double ll = std::log(r.length);
-      if (static_cast<double>(r.vertices) > n) {
+      if (static_cast<double>(r.vertices) > n)
+      {
         if (!have_lo || ll > lo)
           lo = ll;
         have_lo = true;
-      } else {
+      }
+      else
+      {
         if (!have_hi || ll < hi)
           hi = ll;
         have_hi = true;
       }
       double next;
-      if (runs.size() == 1) {
+      if (runs.size() == 1)
+      {
         next = ll + 0.5 * std::log(static_cast<double>(r.vertices) / n);
-      } else {
+      }
+      else
+      {
         // Secant on log V = a + b log L through the last two runs.
         const Run& p = runs[runs.size() - 2];
         const double dl = ll - std::log(p.length);
-        const double dv = std::log(static_cast<double>(r.vertices)) -
-                          std::log(static_cast<double>(p.vertices));
+        const double dv =
+          std::log(static_cast<double>(r.vertices)) - std::log(static_cast<double>(p.vertices));
         const double slope = (dl != 0 && dv != 0) ? dv / dl : -2.0;
-        next = ll + (std::log(n) - std::log(static_cast<double>(r.vertices))) /
-                      (slope < -0.2 ? slope : -2.0);
+        next = ll +
+          (std::log(n) - std::log(static_cast<double>(r.vertices))) / (slope < -0.2 ? slope : -2.0);
       }
       if (have_lo && have_hi && !(next > lo && next < hi))
         next = 0.5 * (lo + hi);
@@ -184,14 +202,24 @@ int main(int argc, char** argv)
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
     std::printf("target edge length %.6g: %zu vertices (N = %ld, %+.2f%%), %zu runs, "
                 "%.3f s for the chosen run, %.3f s in all\n",
-                chosen.length, chosen.vertices, n_long,
-                100.0 * (static_cast<double>(chosen.vertices) - n) / n, runs.size(),
-                chosen.seconds, total);
+      chosen.length,
+      chosen.vertices,
+      n_long,
+      100.0 * (static_cast<double>(chosen.vertices) - n) / n,
+      runs.size(),
+      chosen.seconds,
+      total);
     std::printf("{\"TargetEdgeLength\": %.17g, \"Vertices\": %zu, \"Runs\": %zu, "
                 "\"RemeshSeconds\": %.6f, \"TotalSeconds\": %.6f}\n",
-                chosen.length, chosen.vertices, runs.size(), chosen.seconds, total);
+      chosen.length,
+      chosen.vertices,
+      runs.size(),
+      chosen.seconds,
+      total);
     return 0;
-  } catch (const std::exception& e) {
+  }
+  catch (const std::exception& e)
+  {
     std::cerr << argv[1] << ": " << e.what() << "\n";
     return 1;
   }

@@ -5,37 +5,45 @@ find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
 
 set(kcvt_core_sources
-  src/compatibility.cpp
-  src/curvature.cpp
-  src/cvt.cpp
-  src/density.cpp
-  src/lfs.cpp
-  src/loop_refinement.cpp
-  src/junctions.cpp
-  src/mesh.cpp
-  src/mesh_io.cpp
-  src/metrics.cpp
-  src/parallel.cpp
-  src/piecewise_cvt.cpp
-  src/primitives.cpp
-  src/region_merging.cpp
-  src/rdt.cpp
-  src/rvd.cpp
-  src/rvd_setup.cpp
-  src/sampling.cpp
-  src/segmentation.cpp
-  src/stitch_boundary.cpp
-  src/stitch_fill.cpp
-  src/stitch_improve.cpp
-  src/stitch_relax.cpp
-  src/stitch_zipper.cpp
-  src/stitching.cpp
-  src/submesh.cpp
-  src/surface_distance.cpp
-  src/surface_fit.cpp
-  src/topology.cpp
+  # util/: parallel loops and the small helpers every stage shares
+  src/util/parallel.cpp
+  # mesh/: the triangle mesh, its I/O, pieces, topology and test shapes
+  src/mesh/mesh.cpp
+  src/mesh/mesh_io.cpp
+  src/mesh/primitives.cpp
+  src/mesh/submesh.cpp
+  src/mesh/topology.cpp
+  # fields/: local feature size, principal curvatures, density
+  src/fields/curvature.cpp
+  src/fields/density.cpp
+  src/fields/lfs.cpp
+  # segmentation/: compatibility, region merging, junctions and arcs
+  src/segmentation/compatibility.cpp
+  src/segmentation/junctions.cpp
+  src/segmentation/region_merging.cpp
+  src/segmentation/segmentation.cpp
+  # cvt/: restricted Voronoi diagram, CVT, restricted Delaunay, per-piece CVT
+  src/cvt/cvt.cpp
+  src/cvt/loop_refinement.cpp
+  src/cvt/piecewise_cvt.cpp
+  src/cvt/rdt.cpp
+  src/cvt/rvd.cpp
+  src/cvt/rvd_setup.cpp
+  src/cvt/sampling.cpp
+  # stitching/: boundaries, connectors, zippers, holes, relaxation and clean-up
+  src/stitching/stitch_boundary.cpp
+  src/stitching/stitch_fill.cpp
+  src/stitching/stitch_improve.cpp
+  src/stitching/stitch_relax.cpp
+  src/stitching/stitch_zipper.cpp
+  src/stitching/stitching.cpp
+  # fitting/: the surface fit after the remesh
+  src/fitting/surface_fit.cpp
+  # metrics/: Table 1 metrics and surface distances
+  src/metrics/metrics.cpp
+  src/metrics/surface_distance.cpp
 )
-# Stages: one algorithm per .h/.cpp pair, listed here.
+# One folder per stage under src/; one algorithm per .h/.cpp pair.
 
 add_library(KappaCVTCore ${kcvt_core_sources})
 add_library(KappaCVT::Core ALIAS KappaCVTCore)
@@ -49,6 +57,8 @@ set_target_properties(KappaCVTCore PROPERTIES
 target_include_directories(KappaCVTCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kappacvt>")
+# Private headers are included by folder: "stitching/stitch_detail.h".
+target_include_directories(KappaCVTCore PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 # Third-party libraries stay private: Core's headers include none of them.
 target_link_libraries(KappaCVTCore PRIVATE Eigen3::Eigen TBB::tbb CGAL::CGAL Threads::Threads)
 target_compile_definitions(KappaCVTCore PRIVATE CGAL_EIGEN3_ENABLED)

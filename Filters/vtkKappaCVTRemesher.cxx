@@ -83,7 +83,10 @@ void OnStageEvent(vtkObject* caller, unsigned long event, void* clientData, void
 /// Runs one stage with its progress mapped to [begin, end] of the owner's; records its wall
 /// time. Returns 1 when done, 0 when it failed (the error is reported on the owner), -1
 /// when the user aborted.
-int RunStage(vtkKappaCVTRemesher* owner, const Stage& s, double begin, double end,
+int RunStage(vtkKappaCVTRemesher* owner,
+  const Stage& s,
+  double begin,
+  double end,
   std::vector<std::pair<const char*, double>>& seconds)
 {
   ProgressRelay relay{ owner, begin, end, s.Name, {} };
@@ -162,8 +165,9 @@ vtkKappaCVTRemesher::~vtkKappaCVTRemesher()
 }
 
 //------------------------------------------------------------------------------
-int vtkKappaCVTRemesher::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkKappaCVTRemesher::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -228,9 +232,11 @@ int vtkKappaCVTRemesher::RequestData(
     cvt->SetPerSegment(true);
     stitcher->SetInputConnection(0, cvt->GetOutputPort());
     stitcher->SetInputConnection(1, segmentation->GetOutputPort(0));
-    stages = { { lfs, "lfs", "LFSSeconds", 0.1 }, { curvature, "curvature", "CurvatureSeconds", 0.1 },
+    stages = { { lfs, "lfs", "LFSSeconds", 0.1 },
+      { curvature, "curvature", "CurvatureSeconds", 0.1 },
       { segmentation, "segmentation", "SegmentationSeconds", 0.25 },
-      { cvt, "cvt", "CVTSeconds", 0.4 }, { stitcher, "stitching", "StitchSeconds", 0.1 } };
+      { cvt, "cvt", "CVTSeconds", 0.4 },
+      { stitcher, "stitching", "StitchSeconds", 0.1 } };
     last = stitcher;
   }
   else if (this->Method == LFSCVT)
@@ -315,8 +321,15 @@ int vtkKappaCVTRemesher::RequestData(
       }
       vtkNew<vtkAppendPolyData> append;
       // The per-piece counters of vtkRestrictedCVT's field data add up over the ranks.
-      const char* const summed[] = { "NumberOfSeeds", "TBPViolations", "DuplicateTriangles",
-        "SeedsAdded", "ShortLoops", "NarrowBandPoints", "LoopSeeds", "RetriedPieces", "RetrySeeds",
+      const char* const summed[] = { "NumberOfSeeds",
+        "TBPViolations",
+        "DuplicateTriangles",
+        "SeedsAdded",
+        "ShortLoops",
+        "NarrowBandPoints",
+        "LoopSeeds",
+        "RetriedPieces",
+        "RetrySeeds",
         "PieceTopologyMismatches" };
       constexpr int nSummed = static_cast<int>(std::size(summed));
       double sums[nSummed] = {};
@@ -393,7 +406,8 @@ int vtkKappaCVTRemesher::RequestData(
   {
     kappacvt::SetFieldValue(fd, name, value);
   }
-  kappacvt::SetFieldValue(fd, "PipelineSeconds",
+  kappacvt::SetFieldValue(fd,
+    "PipelineSeconds",
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   kappacvt::SetFieldValue(fd, "Method", this->Method);
   output->SetFieldData(fd);

@@ -206,11 +206,11 @@ int vtkRestrictedCVT::RequestData(vtkInformation*,
         kcvt::SurfaceFitParams fit;
         fit.threads = this->NumberOfThreads;
         const kcvt::SurfaceFitReport report = kcvt::fit_to_surface(result, mesh, fit);
-        kappacvt::SetFieldValue(fd, "FitSeconds",
+        kappacvt::SetFieldValue(fd,
+          "FitSeconds",
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         kappacvt::SetFieldValue(fd, "FitMaxDisplacement", report.max_displacement);
-        kappacvt::SetFieldValue(
-          fd, "FitRevertedVertices", static_cast<double>(report.n_reverted));
+        kappacvt::SetFieldValue(fd, "FitRevertedVertices", static_cast<double>(report.n_reverted));
       }
       vtkKappaCVTMeshAdapter::ToPolyData(result, output);
       if (perSegment)

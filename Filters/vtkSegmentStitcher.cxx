@@ -55,15 +55,17 @@ int vtkSegmentStitcher::FillInputPortInformation(int, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
-int vtkSegmentStitcher::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkSegmentStitcher::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* pieces = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* surface = vtkPolyData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   if (!pieces || !surface)
   {
-    vtkErrorMacro("Both inputs are required: port 0 the remeshed pieces, port 1 the segmented surface.");
+    vtkErrorMacro(
+      "Both inputs are required: port 0 the remeshed pieces, port 1 the segmented surface.");
     return 0;
   }
   kcvt::TriangleMesh piecesMesh, surfaceMesh;
@@ -96,74 +98,80 @@ int vtkSegmentStitcher::RequestData(
   params.threads = this->NumberOfThreads;
   params.progress = kappacvt::ForwardProgress(this);
 
-  return kappacvt::RunCore(this, { output }, "Cannot stitch", [&] {
-    // One piece per label of port 0, with its own compact vertices.
-    const int nLabels =
-      pieceLabels.empty() ? 0 : *std::max_element(pieceLabels.begin(), pieceLabels.end()) + 1;
-    std::vector<kcvt::SubMesh> split = kcvt::split_by_label(piecesMesh, pieceLabels, nLabels);
-    std::vector<kcvt::PieceInput> inputs;
-    for (int label = 0; label < nLabels; ++label)
+  return kappacvt::RunCore(this,
+    { output },
+    "Cannot stitch",
+    [&]
     {
-      if (!split[label].mesh.triangles.empty())
+      // One piece per label of port 0, with its own compact vertices.
+      const int nLabels =
+        pieceLabels.empty() ? 0 : *std::max_element(pieceLabels.begin(), pieceLabels.end()) + 1;
+      std::vector<kcvt::SubMesh> split = kcvt::split_by_label(piecesMesh, pieceLabels, nLabels);
+      std::vector<kcvt::PieceInput> inputs;
+      for (int label = 0; label < nLabels; ++label)
       {
-        inputs.push_back({ label, std::move(split[label].mesh) });
+        if (!split[label].mesh.triangles.empty())
+        {
+          inputs.push_back({ label, std::move(split[label].mesh) });
+        }
       }
-    }
-    const kcvt::StitchResult r = kcvt::stitch_pieces(surfaceMesh, surfaceLabels, inputs, params);
+      const kcvt::StitchResult r = kcvt::stitch_pieces(surfaceMesh, surfaceLabels, inputs, params);
 
-    vtkKappaCVTMeshAdapter::ToPolyData(r.mesh, output);
-    vtkNew<vtkIntArray> seg;
-    seg->SetName(kappacvt::arrays::SegmentId);
-    seg->SetNumberOfTuples(static_cast<vtkIdType>(r.face_label.size()));
-    vtkNew<vtkUnsignedCharArray> kind;
-    kind->SetName("StitchFace");
-    kind->SetNumberOfTuples(static_cast<vtkIdType>(r.face_kind.size()));
-    for (std::size_t f = 0; f < r.face_label.size(); ++f)
-    {
-      seg->SetValue(static_cast<vtkIdType>(f), r.face_label[f]);
-      kind->SetValue(static_cast<vtkIdType>(f), static_cast<unsigned char>(r.face_kind[f]));
-    }
-    output->GetCellData()->AddArray(seg);
-    output->GetCellData()->AddArray(kind);
+      vtkKappaCVTMeshAdapter::ToPolyData(r.mesh, output);
+      vtkNew<vtkIntArray> seg;
+      seg->SetName(kappacvt::arrays::SegmentId);
+      seg->SetNumberOfTuples(static_cast<vtkIdType>(r.face_label.size()));
+      vtkNew<vtkUnsignedCharArray> kind;
+      kind->SetName("StitchFace");
+      kind->SetNumberOfTuples(static_cast<vtkIdType>(r.face_kind.size()));
+      for (std::size_t f = 0; f < r.face_label.size(); ++f)
+      {
+        seg->SetValue(static_cast<vtkIdType>(f), r.face_label[f]);
+        kind->SetValue(static_cast<vtkIdType>(f), static_cast<unsigned char>(r.face_kind[f]));
+      }
+      output->GetCellData()->AddArray(seg);
+      output->GetCellData()->AddArray(kind);
 
-    const kcvt::StitchValidation& v = r.validation;
-    vtkNew<vtkFieldData> fd;
-    fd->ShallowCopy(pieces->GetFieldData());
-    using kappacvt::SetFieldValue;
-    SetFieldValue(fd, "Homeomorphic", v.homeomorphic ? 1 : 0);
-    SetFieldValue(fd, "EulerCharacteristic", static_cast<double>(v.euler_characteristic));
-    SetFieldValue(fd, "ReferenceEulerCharacteristic", static_cast<double>(v.surface_euler_characteristic));
-    SetFieldValue(fd, "NonManifoldEdges", static_cast<double>(v.topology.n_nonmanifold_edges));
-    SetFieldValue(fd, "NonManifoldVertices", static_cast<double>(v.topology.n_nonmanifold_vertices));
-    SetFieldValue(fd, "BoundaryEdges", static_cast<double>(v.topology.n_boundary_edges));
-    SetFieldValue(fd, "Orientable", v.topology.orientable ? 1 : 0);
-    SetFieldValue(fd, "ConsistentlyOriented", v.topology.consistently_oriented ? 1 : 0);
-    SetFieldValue(fd, "Connectors", static_cast<double>(r.n_connectors));
-    SetFieldValue(fd, "Strips", static_cast<double>(r.n_strips));
-    SetFieldValue(fd, "CyclicStrips", static_cast<double>(r.n_cyclic_strips));
-    SetFieldValue(fd, "FallbackHoles", static_cast<double>(r.n_fallback_holes));
-    SetFieldValue(fd, "OpenHoles", static_cast<double>(r.n_open_holes));
-    SetFieldValue(fd, "BowtiesSplit", static_cast<double>(r.n_bowties_split));
-    SetFieldValue(fd, "EmptyPieces", static_cast<double>(r.n_empty_pieces));
-    SetFieldValue(fd, "StitchQ_min", r.stitch_q_min);
-    SetFieldValue(fd, "StitchTheta_min", r.stitch_theta_min_deg);
-    SetFieldValue(fd, "StitchQ_minBeforeRelax", r.stitch_q_min_before_relax);
-    SetFieldValue(fd, "StitchTheta_minBeforeRelax", r.stitch_theta_min_before_relax_deg);
-    SetFieldValue(fd, "StitchSeconds", r.seconds);
-    SetFieldValue(fd, "StitchFlips", static_cast<double>(r.n_flips));
-    SetFieldValue(fd, "StitchCollapses", static_cast<double>(r.n_collapses));
-    SetFieldValue(fd, "FitSeconds", r.seconds_fit);
-    SetFieldValue(fd, "FitMaxDisplacement", r.fit.max_displacement);
-    SetFieldValue(fd, "FitRevertedVertices", static_cast<double>(r.fit.n_reverted));
-    vtkNew<vtkStringArray> messages;
-    messages->SetName("StitchMessages");
-    for (const std::string& m : v.messages)
-    {
-      messages->InsertNextValue(m);
-    }
-    fd->AddArray(messages);
-    output->SetFieldData(fd);
-  });
+      const kcvt::StitchValidation& v = r.validation;
+      vtkNew<vtkFieldData> fd;
+      fd->ShallowCopy(pieces->GetFieldData());
+      using kappacvt::SetFieldValue;
+      SetFieldValue(fd, "Homeomorphic", v.homeomorphic ? 1 : 0);
+      SetFieldValue(fd, "EulerCharacteristic", static_cast<double>(v.euler_characteristic));
+      SetFieldValue(
+        fd, "ReferenceEulerCharacteristic", static_cast<double>(v.surface_euler_characteristic));
+      SetFieldValue(fd, "NonManifoldEdges", static_cast<double>(v.topology.n_nonmanifold_edges));
+      SetFieldValue(
+        fd, "NonManifoldVertices", static_cast<double>(v.topology.n_nonmanifold_vertices));
+      SetFieldValue(fd, "BoundaryEdges", static_cast<double>(v.topology.n_boundary_edges));
+      SetFieldValue(fd, "Orientable", v.topology.orientable ? 1 : 0);
+      SetFieldValue(fd, "ConsistentlyOriented", v.topology.consistently_oriented ? 1 : 0);
+      SetFieldValue(fd, "Connectors", static_cast<double>(r.n_connectors));
+      SetFieldValue(fd, "Strips", static_cast<double>(r.n_strips));
+      SetFieldValue(fd, "CyclicStrips", static_cast<double>(r.n_cyclic_strips));
+      SetFieldValue(fd, "FallbackHoles", static_cast<double>(r.n_fallback_holes));
+      SetFieldValue(fd, "OpenHoles", static_cast<double>(r.n_open_holes));
+      SetFieldValue(fd, "BowtiesSplit", static_cast<double>(r.n_bowties_split));
+      SetFieldValue(fd, "EmptyPieces", static_cast<double>(r.n_empty_pieces));
+      SetFieldValue(fd, "StitchQ_min", r.stitch_q_min);
+      SetFieldValue(fd, "StitchTheta_min", r.stitch_theta_min_deg);
+      SetFieldValue(fd, "StitchQ_minBeforeRelax", r.stitch_q_min_before_relax);
+      SetFieldValue(fd, "StitchTheta_minBeforeRelax", r.stitch_theta_min_before_relax_deg);
+      SetFieldValue(fd, "StitchSeconds", r.seconds);
+      SetFieldValue(fd, "StitchFlips", static_cast<double>(r.n_flips));
+      SetFieldValue(fd, "StitchCollapses", static_cast<double>(r.n_collapses));
+      SetFieldValue(fd, "FitSeconds", r.seconds_fit);
+      SetFieldValue(fd, "FitMaxDisplacement", r.fit.max_displacement);
+      SetFieldValue(fd, "FitRevertedVertices", static_cast<double>(r.fit.n_reverted));
+      vtkNew<vtkStringArray> messages;
+      messages->SetName("StitchMessages");
+      for (const std::string& m : v.messages)
+      {
+        messages->InsertNextValue(m);
+      }
+      fd->AddArray(messages);
+      output->SetFieldData(fd);
+    });
 }
 
 //------------------------------------------------------------------------------

@@ -41,7 +41,8 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
       }
       else
       {
-        std::cout << "usage: kcvt segment IN -o OUT.vtp [-n N] [--paper] [--png FILE] [--json] [--threads T]\n\n"
+        std::cout << "usage: kcvt segment IN -o OUT.vtp [-n N] [--paper] [--png FILE] [--json] "
+                     "[--threads T]\n\n"
                      "Writes IN with the cell array SegmentId (curvature-dominant segments) and\n"
                      "the point array JunctionValence. -n N is the number of seeds the remesh\n"
                      "will use (default 2000): it caps the ball radius and sets the smallest\n"
@@ -138,8 +139,10 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
     vtkFieldData* fd = filter->GetOutput()->GetFieldData();
     if (!png.empty())
     {
-      RenderToPNG(filter->GetOutput(), png,
-        std::to_string(static_cast<int>(fd->GetArray("NumberOfSegments")->GetTuple1(0))) + " segments");
+      RenderToPNG(filter->GetOutput(),
+        png,
+        std::to_string(static_cast<int>(fd->GetArray("NumberOfSegments")->GetTuple1(0))) +
+          " segments");
     }
     if (json)
     {

@@ -155,8 +155,8 @@ int RunRemesh(const std::vector<std::string>& args)
   vtkNew<vtkKappaCVTRemesher> remesher;
   remesher->SetInputData(input);
   remesher->SetMethod(method == "kcvt" ? vtkKappaCVTRemesher::KappaCVT
-      : method == "lfs"               ? vtkKappaCVTRemesher::LFSCVT
-                                      : vtkKappaCVTRemesher::UniformCVT);
+      : method == "lfs"                ? vtkKappaCVTRemesher::LFSCVT
+                                       : vtkKappaCVTRemesher::UniformCVT);
   remesher->SetNumberOfSamples(samples);
   remesher->SetLloydIterations(lloyd);
   remesher->SetLBFGSIterations(lbfgs);
@@ -181,7 +181,8 @@ int RunRemesh(const std::vector<std::string>& args)
   WriteSurface(result, output);
   if (!png.empty())
   {
-    RenderToPNG(result, png, method + ", " + std::to_string(result->GetNumberOfPoints()) + " vertices");
+    RenderToPNG(
+      result, png, method + ", " + std::to_string(result->GetNumberOfPoints()) + " vertices");
   }
   if (!quiet)
   {

@@ -17,8 +17,8 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace kcvtcli
@@ -28,8 +28,9 @@ void CheckCanRender(const std::string& png)
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
   {
-    throw CliError(png + ": rendering needs an X display; run kcvt under xvfb-run (package xvfb), "
-                         "e.g. xvfb-run -a kcvt remesh ... --png " +
+    throw CliError(png +
+      ": rendering needs an X display; run kcvt under xvfb-run (package xvfb), "
+      "e.g. xvfb-run -a kcvt remesh ... --png " +
       png);
   }
 }
@@ -59,9 +60,14 @@ void RenderToPNG(vtkPolyData* surface, const std::string& png, const std::string
       // Pastel colours by segment, a fixed golden-ratio walk around the hue circle.
       const double h = std::fmod(0.13 + 0.618034 * seg->GetTuple1(c), 1.0) * 6.0;
       const int i = static_cast<int>(h);
-      const double f = h - i, lo = 0.55, hi = 0.92, up = lo + (hi - lo) * f, dn = hi - (hi - lo) * f;
-      const double table[6][3] = { { hi, up, lo }, { dn, hi, lo }, { lo, hi, up }, { lo, dn, hi },
-        { up, lo, hi }, { hi, lo, dn } };
+      const double f = h - i, lo = 0.55, hi = 0.92, up = lo + (hi - lo) * f,
+                   dn = hi - (hi - lo) * f;
+      const double table[6][3] = { { hi, up, lo },
+        { dn, hi, lo },
+        { lo, hi, up },
+        { lo, dn, hi },
+        { up, lo, hi },
+        { hi, lo, dn } };
       for (int k = 0; k < 3; ++k)
       {
         rgb[k] = static_cast<unsigned char>(255 * table[i % 6][k]);

@@ -23,10 +23,16 @@ int main()
 
   vtkPolyData* mesh = remesher->GetOutput();
   vtkFieldData* fd = mesh->GetFieldData();
-  std::cout << "vertices " << mesh->GetNumberOfPoints() << ", triangles " << mesh->GetNumberOfPolys()
-            << "\n";
-  for (const char* name : { "errors", "Homeomorphic", "H_mean", "Q_min", "Q_ave", "theta_min",
-         "NumberOfSegments", "PipelineSeconds" })
+  std::cout << "vertices " << mesh->GetNumberOfPoints() << ", triangles "
+            << mesh->GetNumberOfPolys() << "\n";
+  for (const char* name : { "errors",
+         "Homeomorphic",
+         "H_mean",
+         "Q_min",
+         "Q_ave",
+         "theta_min",
+         "NumberOfSegments",
+         "PipelineSeconds" })
   {
     std::cout << name << " " << fd->GetArray(name)->GetTuple1(0) << "\n";
   }

@@ -19,7 +19,8 @@
 
 using namespace kcvt;
 
-namespace {
+namespace
+{
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -54,7 +55,8 @@ TriangleMesh make_closed_cylinder(double r, double height, int nu, int nh, int n
     }
     const auto centre = static_cast<std::uint32_t>(m.points.size());
     m.points.push_back({ 0, 0, z });
-    auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c)
+    {
       // Bottom cap faces -z, top cap +z (outward).
       if (side == 0)
       {
@@ -156,7 +158,9 @@ TEST(Curvature, OpenCylinderAwayFromTheEnds)
   EXPECT_LT(worst_dir, 0.05);
   std::printf("[ measured ] open cylinder: max |kmax r - 1| = %.3g, max |kmin r| = %.3g, "
               "max |d1.z| = %.3g\n",
-    worst_max, worst_min, worst_dir);
+    worst_max,
+    worst_min,
+    worst_dir);
   // Border vertices are fitted too, with whatever their rings hold.
   for (std::size_t v = 0; v < m.n_vertices(); ++v)
   {
@@ -190,7 +194,8 @@ TEST(Curvature, ClosedCylinderSideAndCaps)
   EXPECT_LT(worst_side, 0.03);
   EXPECT_LT(worst_cap, 1e-6);
   std::printf("[ measured ] closed cylinder: side max error (x r) = %.3g, cap |k| r = %.3g\n",
-    worst_side, worst_cap);
+    worst_side,
+    worst_cap);
 }
 
 TEST(Curvature, TorusAnalytic)
@@ -220,7 +225,8 @@ TEST(Curvature, TorusAnalytic)
   // 1/(R - r).
   EXPECT_LT(worst_ring, 0.05);
   std::printf("[ measured ] torus: max |k1 r - 1| = %.3g, max |k2 - k_ring| (R - r) = %.3g\n",
-    worst_tube, worst_ring);
+    worst_tube,
+    worst_ring);
 }
 
 TEST(Curvature, FlatGridIsZeroIncludingTheBorder)

@@ -15,7 +15,8 @@
 
 using namespace kcvt;
 
-namespace {
+namespace
+{
 
 // Q = 6/sqrt(3) * inradius / longest edge (1 for an equilateral triangle), averaged.
 double mean_quality(const TriangleMesh& m)
@@ -163,7 +164,8 @@ TEST(CVT, DensityAttractsSeeds)
   p.density = rho;
   p.lbfgs_iterations = 10;
   const CVTResult r = run_cvt(square, p);
-  const auto right = std::count_if(r.seeds.begin(), r.seeds.end(), [](const Vec3& s) { return s.x > 0.5; });
+  const auto right =
+    std::count_if(r.seeds.begin(), r.seeds.end(), [](const Vec3& s) { return s.x > 0.5; });
   EXPECT_GT(right, 200); // about 4/5 of 300
 }
 
@@ -229,8 +231,9 @@ TEST(CVT, CellTopologyOfASingleCellIsTheSurfaceTopology)
     int chi;
     unsigned loops;
   };
-  const Case cases[] = { { make_icosphere(2), 2, 0 }, { make_grid(6), 1, 1 },
-    { make_open_cylinder(1, 2, 16, 6), 0, 2 } };
+  const Case cases[] = {
+    { make_icosphere(2), 2, 0 }, { make_grid(6), 1, 1 }, { make_open_cylinder(1, 2, 16, 6), 0, 2 }
+  };
   for (const Case& c : cases)
   {
     RestrictedVoronoiDiagram rvd(c.mesh);

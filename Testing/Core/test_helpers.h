@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-namespace kcvt_test {
+namespace kcvt_test
+{
 
 //! Path of a shared mesh (KCVT_SHARED_MESHES comes from Testing/Core/CMakeLists.txt).
 inline std::string shared_mesh_path(const std::string& name)
@@ -54,12 +55,12 @@ inline std::vector<int> label_by_normal(const kcvt::TriangleMesh& m)
 } // namespace kcvt_test
 
 //! Reads the shared mesh \p name into \p var, or skips the test when it is not there.
-#define KCVT_READ_SHARED_MESH_OR_SKIP(var, name)                                                  \
-  const std::string var##_path = kcvt_test::shared_mesh_path(name);                             \
-  if (!kcvt_test::file_exists(var##_path))                                                      \
-  {                                                                                              \
-    GTEST_SKIP() << var##_path << " not found";                                                 \
-  }                                                                                              \
+#define KCVT_READ_SHARED_MESH_OR_SKIP(var, name)                                                   \
+  const std::string var##_path = kcvt_test::shared_mesh_path(name);                                \
+  if (!kcvt_test::file_exists(var##_path))                                                         \
+  {                                                                                                \
+    GTEST_SKIP() << var##_path << " not found";                                                    \
+  }                                                                                                \
   const kcvt::TriangleMesh var = kcvt::read_off(var##_path)
 
 #endif

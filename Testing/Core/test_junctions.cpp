@@ -15,7 +15,8 @@
 
 using namespace kcvt;
 
-namespace {
+namespace
+{
 
 const double kPi = 3.14159265358979323846;
 
@@ -39,7 +40,8 @@ UVSphere make_uv_sphere(int nlat, int nlon)
     for (int j = 0; j < nlon; ++j)
     {
       const double ph = 2 * kPi * j / nlon;
-      m.points.push_back({ std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th) });
+      m.points.push_back(
+        { std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th) });
     }
   }
   m.points.push_back({ 0, 0, -1 });
@@ -74,7 +76,8 @@ std::vector<std::int32_t> canonical(std::vector<std::int32_t> c)
 // Invariants of any boundary set: every region-boundary edge is in exactly one arc, once;
 // halfedges belong to region_a and face region_b; polylines follow the halfedges in their
 // corner order (consistently oriented input); open arcs end at their junctions.
-void expect_consistent(const TriangleMesh& mesh, const std::vector<std::uint32_t>& labels,
+void expect_consistent(const TriangleMesh& mesh,
+  const std::vector<std::uint32_t>& labels,
   const SegmentBoundaries& b)
 {
   const FaceAdjacency adj = compute_face_adjacency(mesh);
@@ -147,7 +150,8 @@ TEST(Junctions, ThreeLunesMeetAtThePoles)
   const UVSphere s = make_uv_sphere(nlat, nlon);
   ASSERT_TRUE(analyse_topology(s.mesh).consistently_oriented);
   const std::vector<std::uint32_t> labels = lunes(s, nlon, 3);
-  const SegmentBoundaries b = compute_segment_boundaries(s.mesh, compute_face_adjacency(s.mesh), labels);
+  const SegmentBoundaries b =
+    compute_segment_boundaries(s.mesh, compute_face_adjacency(s.mesh), labels);
   ASSERT_EQ(b.junctions.size(), 2u);
   EXPECT_EQ(b.n_clusters, 2u);
   // Sorted by vertex: north (0) first, then south.
@@ -177,7 +181,8 @@ TEST(Junctions, FourLunesGiveTwoFourWayJunctions)
   const int nlat = 6, nlon = 16;
   const UVSphere s = make_uv_sphere(nlat, nlon);
   const std::vector<std::uint32_t> labels = lunes(s, nlon, 4);
-  const SegmentBoundaries b = compute_segment_boundaries(s.mesh, compute_face_adjacency(s.mesh), labels);
+  const SegmentBoundaries b =
+    compute_segment_boundaries(s.mesh, compute_face_adjacency(s.mesh), labels);
   ASSERT_EQ(b.junctions.size(), 2u);
   EXPECT_EQ(canonical(b.junctions[0].labels), (std::vector<std::int32_t>{ 0, 1, 2, 3 }));
   EXPECT_EQ(canonical(b.junctions[1].labels), (std::vector<std::int32_t>{ 0, 3, 2, 1 }));
@@ -194,7 +199,8 @@ TEST(Junctions, HemispheresShareOneClosedArc)
   {
     labels[f] = s.row[f] < nlat / 2 ? 0u : 1u;
   }
-  const SegmentBoundaries b = compute_segment_boundaries(s.mesh, compute_face_adjacency(s.mesh), labels);
+  const SegmentBoundaries b =
+    compute_segment_boundaries(s.mesh, compute_face_adjacency(s.mesh), labels);
   EXPECT_TRUE(b.junctions.empty());
   ASSERT_EQ(b.arcs.size(), 1u);
   EXPECT_TRUE(b.arcs[0].closed);
@@ -217,7 +223,8 @@ TEST(Junctions, OffsetLunesGiveFourThreeWayJunctionsOnTheEquator)
     const int q = s.column[f] * 4 / nlon; // quarter 0..3
     labels[f] = s.row[f] < nlat / 2 ? (q < 2 ? 0u : 1u) : ((q == 1 || q == 2) ? 2u : 3u);
   }
-  const SegmentBoundaries b = compute_segment_boundaries(s.mesh, compute_face_adjacency(s.mesh), labels);
+  const SegmentBoundaries b =
+    compute_segment_boundaries(s.mesh, compute_face_adjacency(s.mesh), labels);
   ASSERT_EQ(b.junctions.size(), 4u);
   std::map<int, std::vector<std::int32_t>> by_quarter;
   for (const Junction& j : b.junctions)
@@ -299,7 +306,8 @@ TEST(Junctions, JunctionsOnOneEdgeFormOneCluster)
     const int i = int(c.x * n), j = int(c.y * n);
     labels[f] = (i == 2 && j == 2) ? 2u : (j < 3 ? 0u : 1u);
   }
-  const SegmentBoundaries b = compute_segment_boundaries(grid, compute_face_adjacency(grid), labels);
+  const SegmentBoundaries b =
+    compute_segment_boundaries(grid, compute_face_adjacency(grid), labels);
   std::size_t interior = 0;
   std::set<std::uint32_t> clusters;
   for (const Junction& j : b.junctions)
@@ -321,6 +329,7 @@ TEST(Junctions, RejectsMismatchedLabels)
   const TriangleMesh s = make_icosphere(1);
   const FaceAdjacency adj = compute_face_adjacency(s);
   EXPECT_THROW(compute_segment_boundaries(s, adj, std::vector<std::uint32_t>(3, 0)), InvalidInput);
-  EXPECT_THROW(compute_segment_boundaries(s, adj, std::vector<std::uint32_t>(s.n_faces(), 0x80000000u)),
+  EXPECT_THROW(
+    compute_segment_boundaries(s, adj, std::vector<std::uint32_t>(s.n_faces(), 0x80000000u)),
     InvalidInput);
 }

@@ -19,7 +19,8 @@
 
 using namespace kcvt;
 
-namespace {
+namespace
+{
 
 //! Uniform in [-1, 1) from the raw mt19937 stream (fixed by the standard).
 double unit_noise(std::mt19937& g)
@@ -28,8 +29,11 @@ double unit_noise(std::mt19937& g)
 }
 
 //! Largest |lfs/expected - 1| over the vertices selected by pick(point).
-template<class Pick>
-double worst_relative(const TriangleMesh& m, const LFSResult& r, double expected, Pick pick,
+template <class Pick>
+double worst_relative(const TriangleMesh& m,
+  const LFSResult& r,
+  double expected,
+  Pick pick,
   std::size_t* n_picked = nullptr)
 {
   double worst = 0;
@@ -59,7 +63,10 @@ TEST(LFS, SphereIsTheRadius)
   ASSERT_EQ(r.lfs.size(), m.n_vertices());
   const double worst = worst_relative(m, r, R, [](const Vec3&) { return true; });
   std::printf("[ measured ] sphere L4: max |lfs/R - 1| = %.3g, poles %zu, cells %zu, slivers %zu\n",
-    worst, r.poles.size(), r.n_cells, r.n_slivers);
+    worst,
+    r.poles.size(),
+    r.n_cells,
+    r.n_slivers);
   EXPECT_LT(worst, 0.05);
   EXPECT_EQ(r.n_samples, m.n_vertices());
   EXPECT_EQ(r.n_merged_vertices, 0u);
@@ -94,8 +101,10 @@ TEST(LFS, ThinSlabBothSheetsGetHalfTheThickness)
     m, r, t / 2, [&](const Vec3& p) { return interior(p) && p.z == t; }, &n_top);
   const double w_bottom = worst_relative(
     m, r, t / 2, [&](const Vec3& p) { return interior(p) && p.z == 0; }, &n_bottom);
-  std::printf("[ measured ] slab t=%.3g h=t/4: max |lfs/(t/2) - 1| top %.3g, bottom %.3g\n", t,
-    w_top, w_bottom);
+  std::printf("[ measured ] slab t=%.3g h=t/4: max |lfs/(t/2) - 1| top %.3g, bottom %.3g\n",
+    t,
+    w_top,
+    w_bottom);
   EXPECT_GT(n_top, 1000u);
   EXPECT_GT(n_bottom, 1000u);
   EXPECT_LT(w_top, 0.15);
@@ -114,9 +123,8 @@ TEST(LFS, SurfaceSamplesFixACoarseSlab)
   // sqrt(h^2/2 + t^2/4) away, 73% more than t/2. Extra samples bring it back.
   const double t = 0.04;
   const TriangleMesh m = make_box(1, 1, t, t);
-  auto interior = [&](const Vec3& p) {
-    return p.x > 0.2 && p.x < 0.8 && p.y > 0.2 && p.y < 0.8 && (p.z == 0 || p.z == t);
-  };
+  auto interior = [&](const Vec3& p)
+  { return p.x > 0.2 && p.x < 0.8 && p.y > 0.2 && p.y < 0.8 && (p.z == 0 || p.z == t); };
   const LFSResult plain = estimate_lfs(m);
   LFSParams p;
   p.add_surface_samples = true;
@@ -125,7 +133,9 @@ TEST(LFS, SurfaceSamplesFixACoarseSlab)
   const double w_dense = worst_relative(m, dense, t / 2, interior);
   std::printf("[ measured ] coarse slab h=t: max |lfs/(t/2) - 1| vertices only %.3g, with %zu "
               "surface samples %.3g\n",
-    w_plain, dense.n_surface_samples, w_dense);
+    w_plain,
+    dense.n_surface_samples,
+    w_dense);
   EXPECT_GT(w_plain, 0.3);
   EXPECT_GT(dense.n_surface_samples, 0u);
   EXPECT_EQ(dense.n_samples, m.n_vertices() + dense.n_surface_samples);
@@ -205,7 +215,8 @@ TEST(LFS, NoisySphereNeedsTheAngleFilter)
   {
     p += Vec3{ unit_noise(g), unit_noise(g), unit_noise(g) } * a;
   }
-  auto errors = [&](const LFSResult& r) {
+  auto errors = [&](const LFSResult& r)
+  {
     std::vector<double> err;
     for (double l : r.lfs)
     {
@@ -222,7 +233,10 @@ TEST(LFS, NoisySphereNeedsTheAngleFilter)
   const auto [med, worst] = errors(r);
   std::printf("[ measured ] sphere L4 + 1%% h jitter: |lfs/R - 1| median %.3g max %.3g "
               "(plain poles: %.3g, %.3g)\n",
-    med, worst, med0, max0);
+    med,
+    worst,
+    med0,
+    max0);
   EXPECT_EQ(r0.n_narrow_poles, 0u);
   EXPECT_GT(r.n_narrow_poles, 0u);
   EXPECT_LT(worst, 0.03);
@@ -235,9 +249,8 @@ TEST(LFS, MoreDensificationPassesForAVeryCoarseSlab)
   // of it is still too coarse, a second pass from the better estimate converges.
   const double t = 0.04;
   const TriangleMesh m = make_box(1, 1, t, 2 * t);
-  auto interior = [&](const Vec3& p) {
-    return p.x > 0.2 && p.x < 0.8 && p.y > 0.2 && p.y < 0.8 && (p.z == 0 || p.z == t);
-  };
+  auto interior = [&](const Vec3& p)
+  { return p.x > 0.2 && p.x < 0.8 && p.y > 0.2 && p.y < 0.8 && (p.z == 0 || p.z == t); };
   LFSParams p;
   p.add_surface_samples = true;
   const LFSResult one = estimate_lfs(m, p);
@@ -247,7 +260,10 @@ TEST(LFS, MoreDensificationPassesForAVeryCoarseSlab)
   const double w2 = worst_relative(m, two, t / 2, interior);
   std::printf("[ measured ] slab h=2t: max |lfs/(t/2) - 1| one pass %.3g (%zu samples), two "
               "passes %.3g (%zu samples)\n",
-    w1, one.n_surface_samples, w2, two.n_surface_samples);
+    w1,
+    one.n_surface_samples,
+    w2,
+    two.n_surface_samples);
   EXPECT_LT(w2, 0.15);
   EXPECT_LT(w2, w1);
 }
@@ -259,9 +275,8 @@ TEST(LFS, NoiseFilterFactorDecidesWhichBallsCount)
   // two sheets then no longer see each other (which is why the factor must stay small).
   const double t = 0.05;
   const TriangleMesh m = make_box(1, 1, t, t / 4);
-  auto interior = [&](const Vec3& p) {
-    return p.x > 0.2 && p.x < 0.8 && p.y > 0.2 && p.y < 0.8 && (p.z == 0 || p.z == t);
-  };
+  auto interior = [&](const Vec3& p)
+  { return p.x > 0.2 && p.x < 0.8 && p.y > 0.2 && p.y < 0.8 && (p.z == 0 || p.z == t); };
   LFSParams off, big;
   off.noise_filter_factor = 0;
   big.noise_filter_factor = 3;

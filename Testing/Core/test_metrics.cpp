@@ -13,7 +13,8 @@
 
 using namespace kcvt;
 
-namespace {
+namespace
+{
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -62,16 +63,18 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
 // Exact distance from p to the surface `coarse`, brute force over its faces. Only faces whose
 // centroid lies within `prune` of p are tried; prune >= d(p) + (largest corner-to-centroid
 // distance) keeps every face that can hold the closest point.
-double brute_force_distance(const Vec3& p, const TriangleMesh& coarse,
-  const std::vector<Vec3>& centroids, double prune)
+double brute_force_distance(const Vec3& p,
+  const TriangleMesh& coarse,
+  const std::vector<Vec3>& centroids,
+  double prune)
 {
   double best = std::numeric_limits<double>::max();
   for (std::size_t f = 0; f < coarse.n_faces(); ++f)
   {
     if (squared_distance(p, centroids[f]) > prune * prune)
       continue;
-    const Vec3 q = closest_point_on_triangle(
-      p, coarse.corner(f, 0), coarse.corner(f, 1), coarse.corner(f, 2));
+    const Vec3 q =
+      closest_point_on_triangle(p, coarse.corner(f, 0), coarse.corner(f, 1), coarse.corner(f, 2));
     best = std::min(best, distance(p, q));
   }
   return best;
@@ -104,8 +107,8 @@ TEST(TriangleQuality, EquilateralRightIsoscelesDegenerate)
   // Invariant under scaling, rotation, translation and corner order.
   EXPECT_NEAR(triangle_quality({ 5, 5, 5 }, { 5, 5, 8 }, { 5, 8, 5 }), q_right, 1e-14);
   EXPECT_NEAR(triangle_quality(y, o, x), q_right, 1e-14);
-  EXPECT_EQ(triangle_quality(o, x, { 2, 0, 0 }), 0.0);  // collinear
-  EXPECT_EQ(triangle_quality(o, x, x), 0.0);            // repeated corner
+  EXPECT_EQ(triangle_quality(o, x, { 2, 0, 0 }), 0.0); // collinear
+  EXPECT_EQ(triangle_quality(o, x, x), 0.0);           // repeated corner
   EXPECT_EQ(triangle_quality(o, o, o), 0.0);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(triangle_quality(o, x, { nan, 0, 0 }), 0.0);
@@ -117,8 +120,8 @@ TEST(TriangleQuality, MinAngle)
   EXPECT_NEAR(triangle_min_angle_deg(o, x, { 0.5, std::sqrt(3.0) / 2, 0 }), 60.0, 1e-12);
   EXPECT_NEAR(triangle_min_angle_deg(o, x, y), 45.0, 1e-12);
   EXPECT_NEAR(triangle_min_angle_deg(o, { std::sqrt(3.0), 0, 0 }, y), 30.0, 1e-12);
-  EXPECT_NEAR(triangle_min_angle_deg(o, { 1e3, 0, 0 }, { 0, 1, 0 }),
-    std::atan(1e-3) * 180 / kPi, 1e-9);
+  EXPECT_NEAR(
+    triangle_min_angle_deg(o, { 1e3, 0, 0 }, { 0, 1, 0 }), std::atan(1e-3) * 180 / kPi, 1e-9);
   EXPECT_EQ(triangle_min_angle_deg(o, x, { 2, 0, 0 }), 0.0);
   EXPECT_EQ(triangle_min_angle_deg(o, x, x), 0.0);
 }
@@ -403,7 +406,9 @@ TEST(RemeshMetrics, BadInputThrows)
   EXPECT_THROW(evaluate_remesh(good, nan_point), InvalidInput);
   EXPECT_THROW(one_way_distance(good, TriangleMesh{}, 100), InvalidInput);
   EXPECT_THROW(one_way_distance(nan_point, good, 100), InvalidInput);
-  for (double spf : { 0.0, -1.0, std::numeric_limits<double>::quiet_NaN(),
+  for (double spf : { 0.0,
+         -1.0,
+         std::numeric_limits<double>::quiet_NaN(),
          std::numeric_limits<double>::infinity() })
   {
     MetricsParams p;
@@ -418,7 +423,8 @@ TEST(RemeshMetrics, ProgressIsMonotoneAndAborts)
   const TriangleMesh w = make_icosphere(2);
   MetricsParams p;
   std::vector<double> fractions;
-  p.progress = [&](double f, const std::string&) {
+  p.progress = [&](double f, const std::string&)
+  {
     fractions.push_back(f);
     return true;
   };

@@ -60,7 +60,8 @@ TEST(Density, InverseLFSSquaredAndIntegrals)
   EXPECT_DOUBLE_EQ(rho[0], 4.0);
   const auto fi = face_integrals(m, rho);
   EXPECT_NEAR(std::accumulate(fi.begin(), fi.end(), 0.0), 4.0 * 4.0, 1e-12); // area 4, rho 4
-  EXPECT_THROW(inverse_lfs_squared_density(m, std::vector<double>(m.n_vertices(), 0.0)), InvalidInput);
+  EXPECT_THROW(
+    inverse_lfs_squared_density(m, std::vector<double>(m.n_vertices(), 0.0)), InvalidInput);
   std::vector<double> r(m.n_vertices(), 9.0);
   apply_density_exponent(r, 0.5);
   EXPECT_DOUBLE_EQ(r[5], 3.0);
@@ -135,7 +136,8 @@ TEST(PiecewiseCVT, ConcurrentPiecesGiveTheSameResult)
   params.concurrent_pieces = true;
   double last = 0;
   bool monotone = true;
-  params.cvt.progress = [&](double f, const std::string&) {
+  params.cvt.progress = [&](double f, const std::string&)
+  {
     monotone = monotone && f >= last - 1e-12;
     last = f;
     return true;
@@ -199,7 +201,8 @@ TEST(PiecewiseCVT, PartitionsTogetherGiveTheSerialResult)
   EXPECT_THROW(run_piecewise_cvt(slab, label, {}, params), InvalidInput);
 }
 
-namespace {
+namespace
+{
 //! The unit grid with the faces inside the square of half-side r around (cx, cy) removed:
 //! one hole of perimeter about 8 r.
 TriangleMesh grid_with_hole(int n, double r, double cx = 0.5, double cy = 0.5)
@@ -238,7 +241,8 @@ TEST(PiecewiseCVT, ShortLoopRefinementKeepsASmallHole)
 {
   const TriangleMesh s = grid_with_hole(80, 0.01);
   ASSERT_EQ(analyse_topology(s).n_boundary_loops, 2u);
-  ASSERT_EQ(analyse_topology(s).euler_characteristic, 0) << analyse_topology(s).n_nonmanifold_vertices;
+  ASSERT_EQ(analyse_topology(s).euler_characteristic, 0)
+    << analyse_topology(s).n_nonmanifold_vertices;
   const std::vector<int> label(s.n_faces(), 0);
   PiecewiseCVTParams p;
   p.cvt.n_samples = 100; // spacing about 0.11, hole perimeter 0.1
@@ -260,7 +264,8 @@ TEST(PiecewiseCVT, ShortLoopRefinementKeepsASmallHole)
   EXPECT_EQ(refined.n_seeds, 100u + refined.n_loop_seeds);
   // Around the hole the cells shrink to about perimeter / 4: the ring of radius 0.05
   // around it holds a handful of seeds instead of about one.
-  const auto near_hole = [](const PiecewiseCVTResult& r) {
+  const auto near_hole = [](const PiecewiseCVTResult& r)
+  {
     std::size_t k = 0;
     for (const Vec3& x : r.pieces[0].cvt.seeds)
     {
@@ -272,7 +277,8 @@ TEST(PiecewiseCVT, ShortLoopRefinementKeepsASmallHole)
   EXPECT_GE(near_hole(refined), 6u);
   // Far from the hole the spacing stays: as many seeds outside the central third as
   // without refinement, within 15%.
-  const auto outside = [](const PiecewiseCVTResult& r) {
+  const auto outside = [](const PiecewiseCVTResult& r)
+  {
     std::size_t k = 0;
     for (const Vec3& x : r.pieces[0].cvt.seeds)
     {
@@ -337,7 +343,8 @@ TEST(PiecewiseCVT, NarrowBandBetweenTwoLoopsIsRefined)
   EXPECT_TRUE(r.pieces[0].topology_matches);
   EXPECT_EQ(analyse_topology(r.mesh).n_boundary_loops, 2u);
   // The band (x < 0.07 beside the hole) holds more seeds, several of them.
-  const auto in_band = [](const PiecewiseCVTResult& res) {
+  const auto in_band = [](const PiecewiseCVTResult& res)
+  {
     std::size_t k = 0;
     for (const Vec3& x : res.pieces[0].cvt.seeds)
     {

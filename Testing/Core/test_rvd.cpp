@@ -14,14 +14,16 @@
 
 using namespace kcvt;
 
-namespace {
+namespace
+{
 
 double polygon_area(const RVDPolygon& p)
 {
   Vec3 s;
   for (int k = 1; k + 1 < p.size; ++k)
   {
-    s += cross(p.vertices[k].point - p.vertices[0].point, p.vertices[k + 1].point - p.vertices[0].point);
+    s += cross(
+      p.vertices[k].point - p.vertices[0].point, p.vertices[k + 1].point - p.vertices[0].point);
   }
   return 0.5 * norm(s);
 }
@@ -31,8 +33,8 @@ std::vector<double> facet_cell_areas(const RestrictedVoronoiDiagram& rvd, int th
 {
   const std::size_t nf = rvd.mesh().n_faces();
   std::vector<std::vector<std::pair<std::uint32_t, double>>> per(rvd.n_chunks());
-  rvd.for_each_polygon(
-    [&](std::size_t c, const RVDPolygon& p) { per[c].emplace_back(p.facet, polygon_area(p)); },
+  rvd.for_each_polygon([&](std::size_t c, const RVDPolygon& p)
+    { per[c].emplace_back(p.facet, polygon_area(p)); },
     threads);
   std::vector<double> a(nf, 0.0);
   for (const auto& v : per)
@@ -83,7 +85,8 @@ TEST(RVD, SeedsOffTheSurfaceStillPartitionIt)
   const TriangleMesh m = make_icosphere(3);
   std::vector<Vec3> seeds;
   std::uint64_t r = 12345;
-  auto next = [&r]() {
+  auto next = [&r]()
+  {
     r = r * 6364136223846793005ULL + 1442695040888963407ULL;
     return static_cast<double>(r >> 11) / 9007199254740992.0 * 3.0 - 1.5;
   };
@@ -135,7 +138,8 @@ TEST(RVD, FewSeedsNeedTheSecurityRadiusEnlargement)
 TEST(RVD, SingleSeedIntegralsAreExactOnASquare)
 {
   // One seed at the origin over [0,1]^2, density rho = 1 + x (linear, exact on facets):
-  // m = 3/2, M = (int x(1+x), int y(1+x)) = (5/6, 3/4), F = int (x^2+y^2)(1+x) = 3/2 + 1/12 ... computed below.
+  // m = 3/2, M = (int x(1+x), int y(1+x)) = (5/6, 3/4), F = int (x^2+y^2)(1+x) = 3/2 + 1/12 ...
+  // computed below.
   const TriangleMesh m = make_grid(3);
   std::vector<double> rho(m.n_vertices());
   for (std::size_t v = 0; v < rho.size(); ++v)
@@ -191,9 +195,11 @@ TEST(RVD, DegenerateSeedsStillPartitionExactly)
   EXPECT_NEAR(I.mass[0], 1.0 / 64.0, 1e-14); // corner cell
 }
 
-namespace {
+namespace
+{
 
-void expect_gradient_matches_finite_differences(const TriangleMesh& m, const std::vector<double>& rho)
+void expect_gradient_matches_finite_differences(const TriangleMesh& m,
+  const std::vector<double>& rho)
 {
   RestrictedVoronoiDiagram rvd(m, rho);
   std::vector<Vec3> x = sample_surface(m, 120, rho, 11);
@@ -268,7 +274,8 @@ TEST(RVD, BadInputThrows)
   RestrictedVoronoiDiagram rvd(m);
   EXPECT_THROW(rvd.integrate(), InvalidInput);
   EXPECT_THROW(rvd.set_seeds({}), InvalidInput);
-  EXPECT_THROW(rvd.set_seeds({ Vec3{ 0, std::numeric_limits<double>::infinity(), 0 } }), InvalidInput);
+  EXPECT_THROW(
+    rvd.set_seeds({ Vec3{ 0, std::numeric_limits<double>::infinity(), 0 } }), InvalidInput);
   EXPECT_THROW(sample_surface(m, 10, std::vector<double>(2, 1.0)), InvalidInput);
 }
 

@@ -11,8 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -22,7 +22,8 @@
 
 using namespace kcvt;
 
-namespace {
+namespace
+{
 
 const double kPi = 3.14159265358979323846;
 
@@ -116,8 +117,9 @@ TriangleMesh make_folded_slab(double t, double gap, double L, double W, double h
 TriangleMesh make_cup(double Ro, double t, double H, double h)
 {
   const double Ri = Ro - t;
-  const std::vector<std::pair<double, double>> corners = { { 0, 0 }, { Ro, 0 }, { Ro, H },
-    { Ri, H }, { Ri, t }, { 0, t } };
+  const std::vector<std::pair<double, double>> corners = {
+    { 0, 0 }, { Ro, 0 }, { Ro, H }, { Ri, H }, { Ri, t }, { 0, t }
+  };
   std::vector<std::pair<double, double>> prof;
   for (std::size_t s = 0; s + 1 < corners.size(); ++s)
   {
@@ -140,8 +142,8 @@ TriangleMesh make_cup(double Ro, double t, double H, double h)
     for (int j = 0; j < nu; ++j)
     {
       const double a = 2 * kPi * j / nu;
-      mesh.points.push_back({ prof[i].first * std::cos(a), prof[i].first * std::sin(a),
-        prof[i].second });
+      mesh.points.push_back(
+        { prof[i].first * std::cos(a), prof[i].first * std::sin(a), prof[i].second });
     }
   }
   mesh.points.push_back({ 0, 0, prof[m - 1].second });
@@ -317,7 +319,8 @@ public:
         }
       }
       nbr_.resize(pts_.size());
-      auto edge = [&](std::uint32_t u, std::uint32_t v) {
+      auto edge = [&](std::uint32_t u, std::uint32_t v)
+      {
         nbr_[u].push_back({ v, f });
         nbr_[v].push_back({ u, f });
       };
@@ -336,7 +339,9 @@ public:
   }
 
   //! Largest counts over test points of the faces of \p segment (every stride-th face).
-  BallCounts check(std::uint32_t segment, const std::vector<double>& face_radius, int stride,
+  BallCounts check(std::uint32_t segment,
+    const std::vector<double>& face_radius,
+    int stride,
     double margin = 0.05)
   {
     double rmax = 0;
@@ -365,8 +370,9 @@ public:
         continue;
       }
       const double r = face_radius[f];
-      const Vec3 test_points[4] = { centroid(mesh_, f), mesh_.corner(f, 0), mesh_.corner(f, 1),
-        mesh_.corner(f, 2) };
+      const Vec3 test_points[4] = {
+        centroid(mesh_, f), mesh_.corner(f, 0), mesh_.corner(f, 1), mesh_.corner(f, 2)
+      };
       for (const Vec3& p : test_points)
       {
         const BallCounts c = count_at(p, r, segment, margin);
@@ -380,8 +386,8 @@ public:
 private:
   std::tuple<long, long, long> cell_of(const Vec3& p) const
   {
-    return std::make_tuple(long(std::floor(p.x / cell_)), long(std::floor(p.y / cell_)),
-      long(std::floor(p.z / cell_)));
+    return std::make_tuple(
+      long(std::floor(p.x / cell_)), long(std::floor(p.y / cell_)), long(std::floor(p.z / cell_)));
   }
   static std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t x)
   {
@@ -461,7 +467,10 @@ private:
   std::uint32_t stamp_ = 0;
 };
 
-BallCounts worst_over_segments(const TriangleMesh& mesh, const SegmentationResult& r, int k, int stride)
+BallCounts worst_over_segments(const TriangleMesh& mesh,
+  const SegmentationResult& r,
+  int k,
+  int stride)
 {
   BallChecker checker(mesh, r.segment, k);
   BallCounts worst;
@@ -505,7 +514,8 @@ TEST(Segmentation, ThinSlabSeparatesTopAndBottomSheets)
   const double t = kSlabT;
   const TriangleMesh slab = make_box(1, 1, t, kSlabH);
   ASSERT_LT(slab.n_faces(), 5000u);
-  const SegmentationResult r = segment_curvature_dominant(slab, constant(slab, t / 2), paper_params());
+  const SegmentationResult r =
+    segment_curvature_dominant(slab, constant(slab, t / 2), paper_params());
   expect_valid_segmentation(slab, r);
   EXPECT_EQ(r.n_segments, 2u);
   EXPECT_GT(r.n_incompatible_pairs, 0u);
@@ -577,7 +587,8 @@ TEST(Segmentation, ThinSlabSeparatesTopAndBottomSheets)
   EXPECT_EQ(counts.through_surface, 1);
   // The property kappa-CVT rests on: a ball meets its own segment in one piece.
   EXPECT_EQ(counts.within_segment, 1);
-  std::printf("slab: %zu segments, ball components within a segment: up to %d\n", r.n_segments,
+  std::printf("slab: %zu segments, ball components within a segment: up to %d\n",
+    r.n_segments,
     counts.within_segment);
   // ...and fails for the unsegmented slab, so the checker can detect a violation.
   std::vector<std::uint32_t> one(slab.n_faces(), 0);
@@ -602,7 +613,8 @@ TEST(Segmentation, DeterministicAcrossThreadCounts)
 TEST(Segmentation, SphereAndThickTorusAreOneSegment)
 {
   const TriangleMesh sphere = make_icosphere(3, 1.0);
-  const SegmentationResult s = segment_curvature_dominant(sphere, constant(sphere, 1.0), paper_params());
+  const SegmentationResult s =
+    segment_curvature_dominant(sphere, constant(sphere, 1.0), paper_params());
   EXPECT_EQ(s.n_segments, 1u);
   EXPECT_EQ(s.n_incompatible_pairs, 0u);
   EXPECT_TRUE(s.boundaries.arcs.empty());
@@ -610,7 +622,8 @@ TEST(Segmentation, SphereAndThickTorusAreOneSegment)
 
   // Tube radius 0.4, hole radius R - r = 0.6: lfs = 0.4 everywhere.
   const TriangleMesh torus = make_torus(1.0, 0.4, 48, 20);
-  const SegmentationResult t = segment_curvature_dominant(torus, constant(torus, 0.4), paper_params());
+  const SegmentationResult t =
+    segment_curvature_dominant(torus, constant(torus, 0.4), paper_params());
   EXPECT_EQ(t.n_segments, 1u);
   EXPECT_EQ(t.n_incompatible_pairs, 0u);
   EXPECT_EQ(worst_over_segments(torus, t, 3, 11).within_segment, 1);
@@ -671,7 +684,8 @@ TEST(Segmentation, FoldedSlabSeparatesTheCloseSheets)
   }
   // Faces facing each other across the gap (1-2) or across a plate (0-1, 2-3) are at
   // distance t < r_A = 1.1 t: incompatible, hence in different segments.
-  auto facing_pairs_separated = [&](const SegmentationResult& r, int la, int lb) {
+  auto facing_pairs_separated = [&](const SegmentationResult& r, int la, int lb)
+  {
     std::size_t bad = 0, n = 0;
     for (std::uint32_t fa : level_faces[la])
     {
@@ -694,7 +708,8 @@ TEST(Segmentation, FoldedSlabSeparatesTheCloseSheets)
     }
     return n > 0 && bad == 0;
   };
-  for (MergeOrder order : { MergeOrder::BoundaryLength, MergeOrder::Sweep, MergeOrder::SeededGrowth })
+  for (MergeOrder order :
+    { MergeOrder::BoundaryLength, MergeOrder::Sweep, MergeOrder::SeededGrowth })
   {
     SegmentationParams p = paper_params();
     p.merging.order = order;
@@ -711,7 +726,9 @@ TEST(Segmentation, FoldedSlabSeparatesTheCloseSheets)
       EXPECT_EQ(counts.within_segment, 1) << "order " << int(order);
     }
     std::printf("fold, order %d: %zu segments, ball components within a segment: up to %d\n",
-      int(order), r.n_segments, counts.within_segment);
+      int(order),
+      r.n_segments,
+      counts.within_segment);
     if (order == MergeOrder::Sweep)
     {
       // The paper's sweep finds the natural split: the outer skin (both outer plate faces
@@ -739,7 +756,8 @@ TEST(Segmentation, CupSeparatesInnerAndOuterWalls)
   ASSERT_TRUE(topo.is_closed_manifold());
   ASSERT_EQ(topo.euler_characteristic, 2);
   ASSERT_LT(cup.n_faces(), 6000u);
-  const SegmentationResult r = segment_curvature_dominant(cup, constant(cup, t / 2), paper_params());
+  const SegmentationResult r =
+    segment_curvature_dominant(cup, constant(cup, t / 2), paper_params());
   expect_valid_segmentation(cup, r);
   std::map<std::uint32_t, int> outer, inner;
   for (std::uint32_t f = 0; f < cup.n_faces(); ++f)
@@ -758,7 +776,8 @@ TEST(Segmentation, CupSeparatesInnerAndOuterWalls)
   const BallCounts counts = worst_over_segments(cup, r, 4, 3);
   EXPECT_EQ(counts.through_surface, 1);
   EXPECT_EQ(counts.within_segment, 1);
-  std::printf("cup: %zu segments, ball components within a segment: up to %d\n", r.n_segments,
+  std::printf("cup: %zu segments, ball components within a segment: up to %d\n",
+    r.n_segments,
     counts.within_segment);
 }
 
@@ -774,7 +793,9 @@ TEST(Segmentation, FlagModeIsConservativeAndSweepOrderIsValid)
   EXPECT_GE(flags.n_incompatible_pairs, exact.n_incompatible_pairs);
   for (std::uint32_t a = 0; a < fold.n_faces(); ++a)
   {
-    for (std::uint32_t i = exact.incompatibility.offsets[a]; i < exact.incompatibility.offsets[a + 1]; ++i)
+    for (std::uint32_t i = exact.incompatibility.offsets[a];
+         i < exact.incompatibility.offsets[a + 1];
+         ++i)
     {
       ASSERT_TRUE(flags.incompatibility.incompatible(a, exact.incompatibility.neighbors[i]));
     }
@@ -827,7 +848,8 @@ TEST(Segmentation, TimingsAndProgress)
   SegmentationParams p;
   double last = -1;
   bool monotone = true;
-  p.progress = [&](double f, const std::string&) {
+  p.progress = [&](double f, const std::string&)
+  {
     monotone = monotone && f >= last - 1e-12;
     last = f;
     return true;
@@ -836,8 +858,8 @@ TEST(Segmentation, TimingsAndProgress)
   EXPECT_TRUE(monotone);
   EXPECT_DOUBLE_EQ(last, 1.0);
   EXPECT_GT(r.timings.total, 0.0);
-  EXPECT_GE(r.timings.total + 1e-9, r.timings.candidates + r.timings.raster_bfs +
-      r.timings.merging + r.timings.junctions);
+  EXPECT_GE(r.timings.total + 1e-9,
+    r.timings.candidates + r.timings.raster_bfs + r.timings.merging + r.timings.junctions);
   EXPECT_TRUE(r.incompatibility.offsets.empty()); // not kept by default
   p.progress = [](double f, const std::string&) { return f < 0.5; };
   EXPECT_THROW(segment_curvature_dominant(slab, constant(slab, kSlabT / 2), p), Aborted);
@@ -928,7 +950,8 @@ TEST(Segmentation, NoSegmentSmallerThanACell)
   p.merging.n_samples = n;
   p.merging.min_segment_seeds = 0;
   const double cell = surface_area(fish) / static_cast<double>(n);
-  const auto smallest = [&](const SegmentationResult& r) {
+  const auto smallest = [&](const SegmentationResult& r)
+  {
     std::vector<double> area(r.n_segments, 0.0);
     for (std::uint32_t f = 0; f < fish.n_faces(); ++f)
     {

@@ -17,7 +17,8 @@
 
 using namespace kcvt;
 
-namespace {
+namespace
+{
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -32,7 +33,9 @@ std::vector<int> label_faces(const TriangleMesh& m, const std::function<int(cons
   return label;
 }
 
-StitchResult remesh_and_stitch(const TriangleMesh& s, const std::vector<int>& label, std::size_t n,
+StitchResult remesh_and_stitch(const TriangleMesh& s,
+  const std::vector<int>& label,
+  std::size_t n,
   const StitchParams& sp = {})
 {
   PiecewiseCVTParams params;
@@ -43,7 +46,10 @@ StitchResult remesh_and_stitch(const TriangleMesh& s, const std::vector<int>& la
 }
 
 //! The invariants every successful stitch must have.
-void expect_closed_like(const StitchResult& r, const TriangleMesh& s, long long chi, std::size_t n_seeds,
+void expect_closed_like(const StitchResult& r,
+  const TriangleMesh& s,
+  long long chi,
+  std::size_t n_seeds,
   double max_from_s = 1.0)
 {
   const TopologyReport& t = r.validation.topology;
@@ -52,12 +58,18 @@ void expect_closed_like(const StitchResult& r, const TriangleMesh& s, long long 
   const double h = std::sqrt(surface_area(s) / double(n_seeds));
   const DistanceStats to_s = one_way_distance(r.mesh, s, 20000, 2);
   const DistanceStats from_s = one_way_distance(s, r.mesh, 20000, 2);
-  std::printf("  H(W->S) = %.3f h, H(S->W) = %.3f h, Q_min stitch %.3f (before relax %.3f), theta_min %.1f (%.1f) deg\n",
-    to_s.max / h, from_s.max / h, r.stitch_q_min, r.stitch_q_min_before_relax, r.stitch_theta_min_deg,
+  std::printf("  H(W->S) = %.3f h, H(S->W) = %.3f h, Q_min stitch %.3f (before relax %.3f), "
+              "theta_min %.1f (%.1f) deg\n",
+    to_s.max / h,
+    from_s.max / h,
+    r.stitch_q_min,
+    r.stitch_q_min_before_relax,
+    r.stitch_theta_min_deg,
     r.stitch_theta_min_before_relax_deg);
   EXPECT_LT(to_s.max, 0.5 * h);
   EXPECT_LT(from_s.max, max_from_s * h);
-  EXPECT_TRUE(t.is_manifold()) << t.n_nonmanifold_edges << " nm edges, " << t.n_nonmanifold_vertices << " nm vertices";
+  EXPECT_TRUE(t.is_manifold()) << t.n_nonmanifold_edges << " nm edges, " << t.n_nonmanifold_vertices
+                               << " nm vertices";
   EXPECT_EQ(t.n_boundary_edges, 0u);
   EXPECT_TRUE(t.consistently_oriented);
   EXPECT_EQ(t.euler_characteristic, chi);
@@ -121,7 +133,8 @@ TEST(Stitching, HemispheresOneClosedLoop)
   expect_closed_like(r, s, 2, 500);
   EXPECT_EQ(r.n_cyclic_strips, 1u);
   EXPECT_EQ(r.n_connectors, 0u);
-  EXPECT_EQ(count_kind(r, StitchFaceKind::Piece) + count_kind(r, StitchFaceKind::Strip), r.mesh.n_faces());
+  EXPECT_EQ(
+    count_kind(r, StitchFaceKind::Piece) + count_kind(r, StitchFaceKind::Strip), r.mesh.n_faces());
   EXPECT_EQ(r.n_fallback_holes, 0u);
   EXPECT_GT(count_kind(r, StitchFaceKind::Strip), 20u);
   EXPECT_GT(r.stitch_q_min, 0.05);
@@ -132,10 +145,12 @@ TEST(Stitching, SphereLunesJunctionsAtThePoles)
   const TriangleMesh s = make_icosphere(4);
   for (int k : { 3, 4 })
   {
-    const auto label = label_faces(s, [k](const Vec3& c) {
-      const double a = std::atan2(c.y, c.x) + kPi; // 0..2pi
-      return std::min(k - 1, static_cast<int>(a / (2 * kPi / k)));
-    });
+    const auto label = label_faces(s,
+      [k](const Vec3& c)
+      {
+        const double a = std::atan2(c.y, c.x) + kPi; // 0..2pi
+        return std::min(k - 1, static_cast<int>(a / (2 * kPi / k)));
+      });
     const StitchResult r = remesh_and_stitch(s, label, 600);
     SCOPED_TRACE(k);
     expect_closed_like(r, s, 2, 600);
@@ -170,9 +185,13 @@ TEST(Stitching, ThinSlabTopBottomRim)
   // The slab's corners are cut by about one cell (no feature preservation): 1.5 h.
   expect_closed_like(r, s, 2, 300, 1.5);
   EXPECT_DOUBLE_EQ(r.validation.topology.genus(), 0.0);
-  std::printf("slab: Q_min stitch %.3f -> %.3f, theta_min %.1f -> %.1f deg, degenerate pieces %zu\n",
-    r.stitch_q_min_before_relax, r.stitch_q_min, r.stitch_theta_min_before_relax_deg,
-    r.stitch_theta_min_deg, r.n_empty_pieces);
+  std::printf(
+    "slab: Q_min stitch %.3f -> %.3f, theta_min %.1f -> %.1f deg, degenerate pieces %zu\n",
+    r.stitch_q_min_before_relax,
+    r.stitch_q_min,
+    r.stitch_theta_min_before_relax_deg,
+    r.stitch_theta_min_deg,
+    r.n_empty_pieces);
   // The same budget without segmentation is not homeomorphic (the motivating example).
   CVTParams u;
   u.n_samples = 300;
@@ -243,7 +262,8 @@ TEST(Stitching, MissingPieceIsReportedAndBridged)
   // Three bands of a sphere; the middle band comes without a remesh: it is reported,
   // merged into a neighbour, and the two caps are zipped across the gap.
   const TriangleMesh s = make_icosphere(4);
-  const auto label = label_faces(s, [](const Vec3& c) { return c.z > 0.15 ? 0 : (c.z < -0.15 ? 2 : 1); });
+  const auto label =
+    label_faces(s, [](const Vec3& c) { return c.z > 0.15 ? 0 : (c.z < -0.15 ? 2 : 1); });
   PiecewiseCVTParams params;
   params.cvt.n_samples = 500;
   params.cvt.threads = 2;
@@ -285,7 +305,8 @@ TEST(Stitching, RelaxationKeepsConnectivityAndRaisesTheWorstTriangle)
   const StitchResult a = stitch_pieces(s, rem, off);
   const StitchResult b = stitch_pieces(s, rem, relax);
   ASSERT_EQ(a.mesh.triangles, b.mesh.triangles);
-  auto worst = [](const TriangleMesh& m) {
+  auto worst = [](const TriangleMesh& m)
+  {
     double q = 1, th = 60;
     for (std::size_t f = 0; f < m.n_faces(); ++f)
     {
@@ -335,8 +356,12 @@ TEST(Stitching, FlipsAndCollapsesKeepTopologyAndImproveQuality)
   EXPECT_EQ(a.n_flips + a.n_collapses, 0u);
   EXPECT_GT(b.n_flips + b.n_collapses, 0u);
   EXPECT_GE(b.stitch_q_min, a.stitch_q_min);
-  EXPECT_EQ(analyse_topology(b.mesh).n_vertices + b.n_collapses, analyse_topology(a.mesh).n_vertices);
+  EXPECT_EQ(
+    analyse_topology(b.mesh).n_vertices + b.n_collapses, analyse_topology(a.mesh).n_vertices);
   EXPECT_EQ(b.mesh.n_vertices(), analyse_topology(b.mesh).n_vertices); // no orphan left
-  std::printf("  %zu flips, %zu collapses, stitch Q_min %.3f -> %.3f\n", b.n_flips, b.n_collapses,
-    a.stitch_q_min, b.stitch_q_min);
+  std::printf("  %zu flips, %zu collapses, stitch Q_min %.3f -> %.3f\n",
+    b.n_flips,
+    b.n_collapses,
+    a.stitch_q_min,
+    b.stitch_q_min);
 }

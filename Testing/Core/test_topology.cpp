@@ -79,8 +79,14 @@ TEST(Topology, ThreeFaceEdgeGivesExactErrorCount)
 {
   // A fin: three triangles on edge (0,1), plus one unrelated triangle away from it.
   TriangleMesh m;
-  m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0.5, 1, 0 }, { 0.5, -1, 0 }, { 0.5, 0, 1 },
-    { 5, 5, 5 }, { 6, 5, 5 }, { 5, 6, 5 } };
+  m.points = { { 0, 0, 0 },
+    { 1, 0, 0 },
+    { 0.5, 1, 0 },
+    { 0.5, -1, 0 },
+    { 0.5, 0, 1 },
+    { 5, 5, 5 },
+    { 6, 5, 5 },
+    { 5, 6, 5 } };
   m.triangles = { { 0, 1, 2 }, { 1, 0, 3 }, { 0, 1, 4 }, { 5, 6, 7 } };
   const TopologyReport r = analyse_topology(m);
   EXPECT_EQ(r.n_nonmanifold_edges, 1u);
@@ -100,7 +106,8 @@ TEST(Topology, MobiusStripIsNotOrientable)
     for (int s = -1; s <= 1; s += 2)
     {
       const double w = 0.3 * s;
-      m.points.push_back({ (1 + w * std::cos(u / 2)) * std::cos(u), (1 + w * std::cos(u / 2)) * std::sin(u),
+      m.points.push_back({ (1 + w * std::cos(u / 2)) * std::cos(u),
+        (1 + w * std::cos(u / 2)) * std::sin(u),
         w * std::sin(u / 2) });
     }
   }
@@ -134,8 +141,8 @@ TEST(Topology, FlippedFaceIsOrientableButNotConsistent)
 TEST(Topology, DegenerateDuplicateAndNonFinite)
 {
   TriangleMesh m = make_icosphere(0);
-  m.triangles.push_back(m.triangles[0]);           // duplicate
-  m.triangles.push_back({ 0, 0, 1 });              // repeated corner
+  m.triangles.push_back(m.triangles[0]); // duplicate
+  m.triangles.push_back({ 0, 0, 1 });    // repeated corner
   m.points.push_back({ std::numeric_limits<double>::quiet_NaN(), 0, 0 });
   const TopologyReport r = analyse_topology(m);
   EXPECT_EQ(r.n_duplicate_faces, 1u);
@@ -153,23 +160,33 @@ TEST(Parallel, ChunksCoverRangeOnceForAnyThreadCount)
   for (int threads : { 1, 2, 0 })
   {
     std::vector<std::atomic<int>> hit(1000);
-    parallel_chunks(1000, 37, threads, [&](std::size_t c, std::size_t b, std::size_t e) {
-      EXPECT_EQ(b, c * 37);
-      for (std::size_t i = b; i < e; ++i)
+    parallel_chunks(1000,
+      37,
+      threads,
+      [&](std::size_t c, std::size_t b, std::size_t e)
       {
-        hit[i]++;
-      }
-    });
+        EXPECT_EQ(b, c * 37);
+        for (std::size_t i = b; i < e; ++i)
+        {
+          hit[i]++;
+        }
+      });
     for (auto& h : hit)
     {
       EXPECT_EQ(h.load(), 1);
     }
   }
   EXPECT_EQ(chunk_count(1000, 37), 28u);
-  EXPECT_THROW(parallel_for(10, 2, [](std::size_t i) {
-    if (i == 7)
-    {
-      throw InvalidInput("x");
-    }
-  }, 1), InvalidInput);
+  EXPECT_THROW(parallel_for(
+                 10,
+                 2,
+                 [](std::size_t i)
+                 {
+                   if (i == 7)
+                   {
+                     throw InvalidInput("x");
+                   }
+                 },
+                 1),
+    InvalidInput);
 }

@@ -20,7 +20,8 @@
 #include <cstdint>
 #include <vector>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! Parameters of estimate_curvature().
 struct CurvatureParams

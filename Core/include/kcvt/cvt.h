@@ -12,7 +12,8 @@
 #include <cstdint>
 #include <vector>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! Parameters of run_cvt(). Defaults are geogram's vorpalite schedule.
 struct CVTParams
@@ -52,25 +53,25 @@ struct CVTHistory
 {
   std::vector<double> energy;
   std::vector<double> gradient_norm;
-  std::vector<int> stage; //!< 0 = Lloyd, 1 = L-BFGS, 2 = final evaluation
+  std::vector<int> stage;        //!< 0 = Lloyd, 1 = L-BFGS, 2 = final evaluation
   std::size_t n_evaluations = 0; //!< RVD energy evaluations (line-search trials included)
 };
 
 //! Result of run_cvt().
 struct CVTResult
 {
-  std::vector<Vec3> seeds;        //!< optimized seeds (not projected)
-  TriangleMesh mesh;              //!< raw RDT (vertices = seeds, or their projections)
-  CVTHistory history;             //!< of the last optimization round
-  std::size_t n_tbp_violations = 0;      //!< non-disk restricted cells of the final seeds
+  std::vector<Vec3> seeds;          //!< optimized seeds (not projected)
+  TriangleMesh mesh;                //!< raw RDT (vertices = seeds, or their projections)
+  CVTHistory history;               //!< of the last optimization round
+  std::size_t n_tbp_violations = 0; //!< non-disk restricted cells of the final seeds
   std::size_t n_multi_component_cells = 0;
   std::size_t n_empty_cells = 0;
-  std::size_t n_duplicate_triangles = 0; //!< triples seen at more than one Voronoi vertex
-  std::size_t n_nonmanifold_edges = 0;   //!< RDT edges with more than two triangles
-  std::size_t n_seeds_added = 0;         //!< by repair_topology
-  int n_repair_rounds = 0;               //!< rounds that added seeds
+  std::size_t n_duplicate_triangles = 0;        //!< triples seen at more than one Voronoi vertex
+  std::size_t n_nonmanifold_edges = 0;          //!< RDT edges with more than two triangles
+  std::size_t n_seeds_added = 0;                //!< by repair_topology
+  int n_repair_rounds = 0;                      //!< rounds that added seeds
   std::size_t n_lbfgs_line_search_failures = 0; //!< line searches that stopped early (best x kept)
-  std::vector<CellTopology> cells;       //!< per final seed
+  std::vector<CellTopology> cells;              //!< per final seed
   // Wall-clock seconds per stage.
   double time_sampling = 0, time_lloyd = 0, time_lbfgs = 0, time_rdt = 0, time_total = 0;
 };
@@ -83,14 +84,22 @@ CVTResult run_cvt(const TriangleMesh& surface, const CVTParams& params);
 
 //! \p iterations Lloyd steps on \p seeds (cells clipped with the cached neighbours only, as
 //! geogram does); appends to \p history when given.
-void lloyd_iterations(RestrictedVoronoiDiagram& rvd, std::vector<Vec3>& seeds, int iterations,
-  int threads = 0, CVTHistory* history = nullptr, const ProgressCallback& progress = {});
+void lloyd_iterations(RestrictedVoronoiDiagram& rvd,
+  std::vector<Vec3>& seeds,
+  int iterations,
+  int threads = 0,
+  CVTHistory* history = nullptr,
+  const ProgressCallback& progress = {});
 
 //! \p iterations L-BFGS iterations (LBFGS++ backtracking line search with the Wolfe
 //! condition, memory \p memory) on the exact energy. The best point seen is kept when a line
 //! search fails. Returns the number of failed line searches.
-std::size_t lbfgs_iterations(RestrictedVoronoiDiagram& rvd, std::vector<Vec3>& seeds,
-  int iterations, int memory = 7, int threads = 0, CVTHistory* history = nullptr,
+std::size_t lbfgs_iterations(RestrictedVoronoiDiagram& rvd,
+  std::vector<Vec3>& seeds,
+  int iterations,
+  int memory = 7,
+  int threads = 0,
+  CVTHistory* history = nullptr,
   const ProgressCallback& progress = {});
 
 } // namespace kcvt

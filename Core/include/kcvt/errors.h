@@ -9,7 +9,8 @@
 #include <stdexcept>
 #include <string>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! Base class of every error Core reports.
 class Error : public std::runtime_error

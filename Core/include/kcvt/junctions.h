@@ -23,7 +23,8 @@
 #include <cstdint>
 #include <vector>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! The label of the outside of the mesh, beyond its border edges.
 constexpr std::int32_t kOutside = -1;
@@ -78,7 +79,8 @@ struct SegmentBoundaries
 //! non-manifold edge (non-manifold vertices are handled fan by fan as separate wedges only
 //! through their edges) (InvalidInput on size mismatch).
 SegmentBoundaries compute_segment_boundaries(const TriangleMesh& mesh,
-  const FaceAdjacency& adjacency, const std::vector<std::uint32_t>& labels);
+  const FaceAdjacency& adjacency,
+  const std::vector<std::uint32_t>& labels);
 
 } // namespace kcvt
 

@@ -18,7 +18,8 @@
 #include <cstddef>
 #include <vector>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! Parameters of estimate_lfs().
 struct LFSParams

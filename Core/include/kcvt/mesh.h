@@ -10,7 +10,8 @@
 #include <limits>
 #include <vector>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! "No element": a border edge's missing neighbour, an unset index.
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
@@ -33,9 +34,11 @@ struct TriangleMesh
 //! Axis-aligned bounding box.
 struct BoundingBox
 {
-  Vec3 min{ std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+  Vec3 min{ std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max(),
     std::numeric_limits<double>::max() };
-  Vec3 max{ std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest(),
+  Vec3 max{ std::numeric_limits<double>::lowest(),
+    std::numeric_limits<double>::lowest(),
     std::numeric_limits<double>::lowest() };
   void extend(const Vec3& p);
   bool empty() const { return min.x > max.x; }

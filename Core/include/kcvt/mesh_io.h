@@ -10,7 +10,8 @@
 
 #include <string>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! Reads an OFF file. Polygons with more than three corners are fan-triangulated and
 //! counted in \p n_polygons_split (if non-null). Throws IOError naming the file and the

@@ -30,7 +30,8 @@
 #include <cstddef>
 #include <vector>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! Q = 6/sqrt(3) * inradius / longest edge (1 for equilateral, 0 for degenerate).
 double triangle_quality(const Vec3& a, const Vec3& b, const Vec3& c);
@@ -40,12 +41,12 @@ double triangle_min_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c);
 //! Statistics of a sampled one-way distance (see the file comment for the weights).
 struct DistanceStats
 {
-  double mean = 0;           //!< area-weighted mean over face samples
-  double rms = 0;            //!< sqrt(area-weighted mean of d^2) over face samples
-  double max = 0;            //!< over all samples (one-sided Hausdorff distance)
-  std::size_t n_samples = 0; //!< all samples: vertices + edges + faces
+  double mean = 0;                //!< area-weighted mean over face samples
+  double rms = 0;                 //!< sqrt(area-weighted mean of d^2) over face samples
+  double max = 0;                 //!< over all samples (one-sided Hausdorff distance)
+  std::size_t n_samples = 0;      //!< all samples: vertices + edges + faces
   std::size_t n_face_samples = 0; //!< the weighted ones
-  double sampled_area = 0;   //!< sum of the weights (= area of the sampled mesh, absolute units)
+  double sampled_area = 0; //!< sum of the weights (= area of the sampled mesh, absolute units)
 };
 
 //! Parameters of evaluate_remesh().
@@ -53,19 +54,19 @@ struct MetricsParams
 {
   //! ~ this many face samples per face of the larger mesh (Metro's default is 10).
   double samples_per_face = 10;
-  int threads = 0;               //!< 0 = all
-  bool both_directions = true;   //!< also W -> S
-  ProgressCallback progress;     //!< called from the calling thread only
+  int threads = 0;             //!< 0 = all
+  bool both_directions = true; //!< also W -> S
+  ProgressCallback progress;   //!< called from the calling thread only
 };
 
 //! What evaluate_remesh() measures: Table 1's columns and per-element arrays.
 struct RemeshMetrics
 {
-  TopologyReport result_topology;     //!< of W
-  TopologyReport reference_topology;  //!< of S
+  TopologyReport result_topology;    //!< of W
+  TopologyReport reference_topology; //!< of S
   bool homeomorphic = false;
-  DistanceStats reference_to_result;  //!< S -> W, divided by diag(bbox(S)) (Table 1's H)
-  DistanceStats result_to_reference;  //!< W -> S, same normalisation (zero unless both_directions)
+  DistanceStats reference_to_result; //!< S -> W, divided by diag(bbox(S)) (Table 1's H)
+  DistanceStats result_to_reference; //!< W -> S, same normalisation (zero unless both_directions)
   double q_min = 0, q_ave = 0, theta_min_deg = 0, theta_min_ave_deg = 0;
   std::vector<double> face_quality;       //!< per face of W
   std::vector<double> face_min_angle_deg; //!< per face of W
@@ -85,15 +86,18 @@ struct RemeshMetrics
 //! (only the sample counts and sampled_area stay absolute).
 //! \pre both meshes valid (require_valid_input), else InvalidInput.
 //! \pre params.samples_per_face > 0 and finite, else InvalidInput.
-RemeshMetrics evaluate_remesh(const TriangleMesh& result, const TriangleMesh& reference,
+RemeshMetrics evaluate_remesh(const TriangleMesh& result,
+  const TriangleMesh& reference,
   const MetricsParams& params = {});
 
 //! One-way distance from samples of `from` to the surface `to`, in absolute units.
 //! About \p target_samples face samples (at least one per face), plus the vertex and edge
 //! samples.
 //! \pre both meshes valid (require_valid_input), else InvalidInput.
-DistanceStats one_way_distance(const TriangleMesh& from, const TriangleMesh& to,
-  std::size_t target_samples, int threads = 0);
+DistanceStats one_way_distance(const TriangleMesh& from,
+  const TriangleMesh& to,
+  std::size_t target_samples,
+  int threads = 0);
 
 //! Bounding box of the vertices referenced by faces (unreferenced points are ignored).
 BoundingBox referenced_bounding_box(const TriangleMesh& mesh);

@@ -11,7 +11,8 @@
 #include <cstddef>
 #include <functional>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! Number of worker threads to use for a request of \p requested (0 = all hardware threads).
 int resolve_thread_count(int requested);
@@ -22,11 +23,15 @@ std::size_t chunk_count(std::size_t n, std::size_t grain);
 //! Calls body(chunk, begin, end) for every chunk of [0, n) of size \p grain (the last one
 //! shorter), on up to \p threads threads (0 = all). Chunk boundaries do not depend on
 //! \p threads. Exceptions thrown by body are rethrown in the caller (the first one).
-void parallel_chunks(std::size_t n, std::size_t grain, int threads,
+void parallel_chunks(std::size_t n,
+  std::size_t grain,
+  int threads,
   const std::function<void(std::size_t chunk, std::size_t begin, std::size_t end)>& body);
 
 //! Calls body(i) for every i in [0, n); per-item work must write only to item i's slot.
-void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t i)>& body,
+void parallel_for(std::size_t n,
+  int threads,
+  const std::function<void(std::size_t i)>& body,
   std::size_t grain = 256);
 
 } // namespace kcvt

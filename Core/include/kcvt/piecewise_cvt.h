@@ -51,13 +51,12 @@ struct PiecewiseCVTParams
   //! cell pinched it, or a cell swallowed a hole) is remeshed again from scratch, up to
   //! this many times, until a try matches: where the failed try has the piece's components
   //! and loops but shows a few defects (faces at a non-manifold spot, cells that are not
-  //! disks; at most a tenth of its cells) the spacing is halved around them (the piece gets the seeds this takes, at most
-  //! retry_growth times more per retry), otherwise the piece takes retry_growth times more
-  //! seeds everywhere. When no
-  //! try matches, the first is kept (the output does not grow for nothing). Every retry
-  //! is local to its piece, so the result stays deterministic and the same for any
-  //! partition. The output then has more vertices than n_samples. 0 = off (the paper).
-  //! Default 0.
+  //! disks; at most a tenth of its cells) the spacing is halved around them (the piece gets the
+  //! seeds this takes, at most retry_growth times more per retry), otherwise the piece takes
+  //! retry_growth times more seeds everywhere. When no try matches, the first is kept (the output
+  //! does not grow for nothing). Every retry is local to its piece, so the result stays
+  //! deterministic and the same for any partition. The output then has more vertices than
+  //! n_samples. 0 = off (the paper). Default 0.
   int topology_retries = 0;
   //! Refine around the short boundary loops of each piece: a loop (typically the wall of a
   //! small hole, cut by the segmentation) shorter than cells_per_loop seed spacings is
@@ -67,7 +66,7 @@ struct PiecewiseCVTParams
   //! max_loop_seed_factor times its share: beyond that the rest of the piece gets sparser),
   //! the spacing elsewhere stays. Default false.
   bool refine_short_loops = false;
-  double cells_per_loop = 4.0;       //!< \pre > 0
+  double cells_per_loop = 4.0; //!< \pre > 0
   //! Also where two boundary loops of a piece come closer than this many spacings (a
   //! narrow band, e.g. a hole next to the piece's outer border), the spacing around the
   //! narrow spot is made gap / cells_across_band. 0 = off. Default 2. \pre >= 0
@@ -85,16 +84,16 @@ std::vector<int> assign_pieces(const std::vector<std::size_t>& seeds_per_piece, 
 //! One remeshed piece.
 struct PieceResult
 {
-  int label = 0;           //!< the piece's label in the segmentation
-  SubMesh piece;           //!< M_i with its links to S
-  CVTResult cvt;           //!< its CVT and raw RDT
-  std::size_t n_seeds = 0; //!< seeds allocated
-  int n_topology_retries = 0; //!< retries of the try that was kept (0 = the first one)
-  std::size_t n_short_loops = 0; //!< boundary loops refined (refine_short_loops)
+  int label = 0;                   //!< the piece's label in the segmentation
+  SubMesh piece;                   //!< M_i with its links to S
+  CVTResult cvt;                   //!< its CVT and raw RDT
+  std::size_t n_seeds = 0;         //!< seeds allocated
+  int n_topology_retries = 0;      //!< retries of the try that was kept (0 = the first one)
+  std::size_t n_short_loops = 0;   //!< boundary loops refined (refine_short_loops)
   std::size_t n_narrow_points = 0; //!< narrow-band border vertices refined around
-  std::size_t n_loop_seeds = 0;  //!< seeds the refinement added
-  bool topology_matches = true; //!< W_i homeomorphic to M_i (always checked)
-  double weight = 0;       //!< the allocation integral over M_i
+  std::size_t n_loop_seeds = 0;    //!< seeds the refinement added
+  bool topology_matches = true;    //!< W_i homeomorphic to M_i (always checked)
+  double weight = 0;               //!< the allocation integral over M_i
 };
 
 //! Result of run_piecewise_cvt().
@@ -108,7 +107,8 @@ struct PiecewiseCVTResult
   //! Seeds beyond the allocation added by topology retries; pieces retried; pieces whose
   //! W_i is still not homeomorphic to M_i.
   std::size_t n_retry_seeds = 0, n_retried_pieces = 0, n_topology_mismatches = 0;
-  std::size_t n_short_loops = 0, n_narrow_points = 0, n_loop_seeds = 0; //!< refine_short_loops, all pieces
+  std::size_t n_short_loops = 0, n_narrow_points = 0,
+              n_loop_seeds = 0; //!< refine_short_loops, all pieces
   double seconds = 0;
 };
 

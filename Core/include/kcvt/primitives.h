@@ -5,7 +5,8 @@
 
 #include "kcvt/mesh.h"
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! Icosahedron subdivided \p levels times, projected on the sphere (closed, genus 0,
 //! 20*4^levels faces).

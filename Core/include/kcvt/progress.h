@@ -8,7 +8,8 @@
 #include <functional>
 #include <string>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! Called with a fraction in [0,1] of the current stage and a short stage name.
 //! Return false to ask the algorithm to stop: it then throws kcvt::Aborted.

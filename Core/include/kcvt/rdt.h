@@ -10,7 +10,8 @@
 #include <cstdint>
 #include <vector>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! Options of compute_rdt().
 struct RDTParams
@@ -26,8 +27,8 @@ struct RDTParams
 //! connected with Euler characteristic 1 (the topological ball property, TBP, on a surface).
 struct CellTopology
 {
-  std::uint32_t components = 0;  //!< connected components (facet pieces linked across edges)
-  int euler_characteristic = 0;  //!< V - E + F of the cell (its pieces glued along facet edges)
+  std::uint32_t components = 0; //!< connected components (facet pieces linked across edges)
+  int euler_characteristic = 0; //!< V - E + F of the cell (its pieces glued along facet edges)
   //! Boundary loops (cycles of bisector and mesh-border edges), counted as 2 - chi per
   //! component: exact when every component has genus 0; a handle inside a cell counts as
   //! two more loops (the cell is reported as a violation either way).
@@ -45,15 +46,16 @@ struct RDTResult
   //! repair at all, so its errors are the RDT's own (DESIGN §0.7). On an open surface the
   //! Voronoi vertices on the mesh border yield no triangle, so the output is open too.
   TriangleMesh mesh;
-  std::size_t n_voronoi_vertices = 0;    //!< Voronoi vertices inside facets (triangles found)
-  std::size_t n_duplicate_triangles = 0; //!< triples found at more than one Voronoi vertex (extra copies)
-  std::size_t n_violating_cells = 0;     //!< non-empty cells that are not disks
+  std::size_t n_voronoi_vertices = 0; //!< Voronoi vertices inside facets (triangles found)
+  std::size_t n_duplicate_triangles =
+    0; //!< triples found at more than one Voronoi vertex (extra copies)
+  std::size_t n_violating_cells = 0;       //!< non-empty cells that are not disks
   std::size_t n_multi_component_cells = 0; //!< cells with more than one component
-  std::size_t n_empty_cells = 0;         //!< seeds whose cell misses the surface
+  std::size_t n_empty_cells = 0;           //!< seeds whose cell misses the surface
   //! RDT edges with more than two triangles (a Voronoi edge crossing the surface in
   //! several arcs, the third TBP condition).
   std::size_t n_nonmanifold_edges = 0;
-  std::vector<CellTopology> cells;       //!< per seed
+  std::vector<CellTopology> cells; //!< per seed
   //! Area centroid of every component of every cell except that cell's largest component:
   //! where Yan et al. (2009) insert new seeds to restore the TBP.
   std::vector<Vec3> extra_component_centroids;
@@ -73,8 +75,9 @@ struct RDTResult
 RDTResult compute_rdt(const RestrictedVoronoiDiagram& rvd, const RDTParams& params = {});
 
 //! Closest point of \p surface to every point (CGAL AABB tree). \pre surface valid.
-std::vector<Vec3> project_to_surface(
-  const TriangleMesh& surface, const std::vector<Vec3>& points, int threads = 0);
+std::vector<Vec3> project_to_surface(const TriangleMesh& surface,
+  const std::vector<Vec3>& points,
+  int threads = 0);
 
 } // namespace kcvt
 

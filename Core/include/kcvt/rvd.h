@@ -16,19 +16,20 @@
 #include <memory>
 #include <vector>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! A vertex of a restricted Voronoi polygon (the part of one cell on one facet). The tags
 //! describe the polygon edge that *starts* at this vertex (DESIGN §5.2).
 struct RVDVertex
 {
-  Vec3 point;                 //!< position
-  double rho = 1.0;           //!< density, linearly interpolated over the facet
+  Vec3 point;                      //!< position
+  double rho = 1.0;                //!< density, linearly interpolated over the facet
   std::uint32_t adj_seed = kNone;  //!< the outgoing edge lies on bisector(cell, adj_seed)
   std::uint32_t adj_facet = kNone; //!< outgoing edge on a facet edge: the facet across it
                                    //!< (kNone on a mesh border edge or a bisector edge)
-  std::int32_t facet_edge = -1; //!< local facet edge (0..2) of the outgoing edge, -1 if bisector
-  std::int32_t on_edge = -1;    //!< local facet edge this vertex lies on (-1: corner or interior)
+  std::int32_t facet_edge = -1;    //!< local facet edge (0..2) of the outgoing edge, -1 if bisector
+  std::int32_t on_edge = -1; //!< local facet edge this vertex lies on (-1: corner or interior)
   //! Bisectors through this vertex: none for a facet corner, one for a point on a facet
   //! edge, two for a Voronoi vertex inside the facet (then the cell and the two seeds form
   //! a restricted Delaunay triangle).
@@ -52,12 +53,12 @@ using RVDPolygonVisitor = std::function<void(std::size_t chunk, const RVDPolygon
 //! Integrals of the CVT energy over each restricted cell (DESIGN §5.4).
 struct RVDIntegrals
 {
-  std::vector<double> mass;     //!< m_i = integral of rho over cell i
-  std::vector<Vec3> moment;     //!< M_i = integral of rho*y over cell i
-  std::vector<Vec3> gradient;   //!< dF/dx_i = 2 (m_i x_i - M_i)
+  std::vector<double> mass;        //!< m_i = integral of rho over cell i
+  std::vector<Vec3> moment;        //!< M_i = integral of rho*y over cell i
+  std::vector<Vec3> gradient;      //!< dF/dx_i = 2 (m_i x_i - M_i)
   std::vector<double> cell_energy; //!< F_i = integral of rho |y - x_i|^2 over cell i
-  double energy = 0.0;          //!< F = sum of F_i
-  double total_mass = 0.0;      //!< sum of m_i
+  double energy = 0.0;             //!< F = sum of F_i
+  double total_mass = 0.0;         //!< sum of m_i
   //! |grad F| (Euclidean norm over all 3n coordinates).
   double gradient_norm() const;
 };

@@ -8,7 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! \p n stratified random points on \p mesh, facet f drawn with probability proportional to
 //! area(f) * mean over its corners of sqrt(rho) (geogram's triangle_mass; a 2D CVT has seed
@@ -17,8 +18,10 @@ namespace kcvt {
 //! depends on nothing else (no threads involved).
 //! \pre mesh valid, total weight > 0, density empty (uniform) or one finite value > 0 per
 //! vertex. Throws InvalidInput otherwise.
-std::vector<Vec3> sample_surface(const TriangleMesh& mesh, std::size_t n,
-  const std::vector<double>& density = {}, std::uint64_t random_seed = 1);
+std::vector<Vec3> sample_surface(const TriangleMesh& mesh,
+  std::size_t n,
+  const std::vector<double>& density = {},
+  std::uint64_t random_seed = 1);
 
 } // namespace kcvt
 

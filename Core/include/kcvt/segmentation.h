@@ -19,7 +19,8 @@
 #include <cstdint>
 #include <vector>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! How incompatibility is decided from the sampled sets P_{A,Δ}.
 enum class CompatibilityMode
@@ -109,14 +110,16 @@ struct IncompatibilityTable
 
 //! r_A for every face: min over A's corners of 2*radius_factor*lfs(v), then the optional cap.
 //! \pre lfs.size() == mesh.n_vertices(), every value finite and > 0 (InvalidInput).
-std::vector<double> compute_face_radii(
-  const TriangleMesh& mesh, const std::vector<double>& lfs, const CompatibilityParams& params);
+std::vector<double> compute_face_radii(const TriangleMesh& mesh,
+  const std::vector<double>& lfs,
+  const CompatibilityParams& params);
 
 //! The incompatibility table for given face radii (DESIGN §4.1-§4.3).
 //! \pre face_radius.size() == mesh.n_faces(), values finite and > 0; \p adjacency computed
 //! from \p mesh; the mesh has no non-manifold edge (InvalidInput).
 IncompatibilityTable compute_incompatibility(const TriangleMesh& mesh,
-  const FaceAdjacency& adjacency, const std::vector<double>& face_radius,
+  const FaceAdjacency& adjacency,
+  const std::vector<double>& face_radius,
   const CompatibilityParams& params);
 
 //! Parameters of region merging (Algorithm 1 and the small-region post-pass).
@@ -162,8 +165,10 @@ struct RegionMerging
 //! their faces is incompatible; then boundary smoothing and the small-region pass. Output
 //! regions are edge-connected and contain no incompatible pair. Sequential (deterministic).
 //! \pre adjacency from \p mesh; table empty (no constraints) or with n_faces + 1 offsets.
-RegionMerging merge_compatible_regions(const TriangleMesh& mesh, const FaceAdjacency& adjacency,
-  const IncompatibilityTable& table, const MergeParams& params);
+RegionMerging merge_compatible_regions(const TriangleMesh& mesh,
+  const FaceAdjacency& adjacency,
+  const IncompatibilityTable& table,
+  const MergeParams& params);
 
 //! Parameters of the whole segmentation.
 struct SegmentationParams
@@ -215,8 +220,9 @@ struct SegmentationResult
 //! mesh.n_vertices() with finite values > 0; optional predicted_spacing has n_faces finite
 //! values > 0; cap_radius needs n_samples > 0 or predicted_spacing. Violations throw
 //! InvalidInput; a progress callback returning false throws Aborted.
-SegmentationResult segment_curvature_dominant(
-  const TriangleMesh& mesh, const std::vector<double>& lfs, const SegmentationParams& params);
+SegmentationResult segment_curvature_dominant(const TriangleMesh& mesh,
+  const std::vector<double>& lfs,
+  const SegmentationParams& params);
 
 } // namespace kcvt
 

@@ -9,22 +9,23 @@
 #include <string>
 #include <vector>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! What analyse_topology() finds. Counts refer to the vertices referenced by faces unless
 //! the name says otherwise.
 struct TopologyReport
 {
-  std::size_t n_vertices = 0;          //!< referenced vertices
+  std::size_t n_vertices = 0; //!< referenced vertices
   std::size_t n_unreferenced_vertices = 0;
   std::size_t n_faces = 0;
-  std::size_t n_edges = 0;             //!< distinct undirected edges
-  std::size_t n_boundary_edges = 0;    //!< edges with exactly one face
-  std::size_t n_boundary_loops = 0;    //!< connected components of the boundary-edge graph
-  std::size_t n_nonmanifold_edges = 0; //!< edges with more than two faces
+  std::size_t n_edges = 0;                //!< distinct undirected edges
+  std::size_t n_boundary_edges = 0;       //!< edges with exactly one face
+  std::size_t n_boundary_loops = 0;       //!< connected components of the boundary-edge graph
+  std::size_t n_nonmanifold_edges = 0;    //!< edges with more than two faces
   std::size_t n_nonmanifold_vertices = 0; //!< vertices whose faces form more than one fan
-  std::size_t n_error_faces = 0; //!< faces touching a non-manifold edge or vertex ("errors")
-  std::size_t n_components = 0;  //!< vertex-connected components of the faces
+  std::size_t n_error_faces = 0;      //!< faces touching a non-manifold edge or vertex ("errors")
+  std::size_t n_components = 0;       //!< vertex-connected components of the faces
   long long euler_characteristic = 0; //!< V - E + F
   bool consistently_oriented = true;  //!< every two-face edge is traversed both ways
   bool orientable = true;             //!< some flip of faces makes it consistently oriented

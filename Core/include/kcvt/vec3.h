@@ -8,7 +8,8 @@
 
 #include <cmath>
 
-namespace kcvt {
+namespace kcvt
+{
 
 //! A point or vector in R^3.
 struct Vec3
@@ -17,7 +18,9 @@ struct Vec3
 
   constexpr Vec3() = default;
   constexpr Vec3(double a, double b, double c)
-    : x(a), y(b), z(c)
+    : x(a)
+    , y(b)
+    , z(c)
   {
   }
   constexpr double operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }

@@ -1,0 +1,663 @@
+#include "kcvt/lfs.h"
+
+#include "kcvt/errors.h"
+#include "kcvt/parallel.h"
+#include "kcvt/topology.h"
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+
+namespace kcvt
+{
+
+namespace
+{
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K>;
+using Tds = CGAL::Triangulation_data_structure_3<Vb>;
+using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
+
+constexpr double kPi = 3.14159265358979323846;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t)
+{
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+//! nanoflann dataset adaptor over a vector of Vec3 (Vec3 is layout-compatible with double[3]).
+struct PointCloud
+{
+  const std::vector<Vec3>& pts;
+  std::size_t kdtree_get_point_count() const { return pts.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
+  template <class B>
+  bool kdtree_get_bbox(B&) const
+  {
+    return false;
+  }
+};
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>,
+  PointCloud,
+  3,
+  std::uint32_t>;
+
+//! The surface samples put in the triangulation, each with the length scale its noise
+//! filter uses (mean incident edge length, or the spacing of an extra sample).
+struct Samples
+{
+  std::vector<Vec3> points;
+  std::vector<double> scale;
+};
+
+//! Statistics of one pole computation.
+struct PoleStats
+{
+  std::size_t n_cells = 0, n_slivers = 0, n_narrow = 0, n_filtered = 0, n_narrow_poles = 0;
+  double seconds_delaunay = 0;
+};
+
+void check_params(const LFSParams& p)
+{
+  if (!(p.min_pole_angle_deg >= 0 && p.min_pole_angle_deg < 180))
+  {
+    throw InvalidInput("estimate_lfs: min_pole_angle_deg must be in [0, 180)");
+  }
+  if (!(p.sliver_angle_deg >= 0 && p.sliver_angle_deg < 45))
+  {
+    throw InvalidInput("estimate_lfs: sliver_angle_deg must be in [0, 45)");
+  }
+  if (!(p.noise_filter_factor >= 0) || !(p.min_lfs_factor >= 0) || !(p.merge_tolerance >= 0))
+  {
+    throw InvalidInput(
+      "estimate_lfs: noise_filter_factor, min_lfs_factor and merge_tolerance must be >= 0");
+  }
+  if (!(p.surface_sample_spacing > 0) || p.surface_sample_passes < 1)
+  {
+    throw InvalidInput(
+      "estimate_lfs: need surface_sample_spacing > 0 and surface_sample_passes >= 1");
+  }
+}
+
+//! Merges referenced vertices closer than tol (greedy in index order, so deterministic):
+//! vertex_sample[v] = sample of v (kNone when unreferenced).
+Samples merge_vertices(const TriangleMesh& mesh,
+  const std::vector<std::uint8_t>& referenced,
+  double tol,
+  std::vector<std::uint32_t>& vertex_sample,
+  std::size_t& n_merged)
+{
+  const std::size_t nv = mesh.n_vertices();
+  std::vector<Vec3> ref_points;
+  std::vector<std::uint32_t> ref_ids;
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    if (referenced[v])
+    {
+      ref_points.push_back(mesh.points[v]);
+      ref_ids.push_back(static_cast<std::uint32_t>(v));
+    }
+  }
+  PointCloud cloud{ ref_points };
+  KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  vertex_sample.assign(nv, kNone);
+  Samples s;
+  std::vector<std::pair<std::uint32_t, double>> hits;
+  // Radius search is on squared distances; tol 0 still finds exact duplicates (d2 = 0
+  // is reported because nanoflann tests d2 < r2 with r2 bumped to the smallest positive).
+  const double r2 = std::max(tol * tol, std::numeric_limits<double>::min());
+  n_merged = 0;
+  for (std::size_t i = 0; i < ref_points.size(); ++i)
+  {
+    const std::uint32_t v = ref_ids[i];
+    if (vertex_sample[v] != kNone)
+    {
+      continue;
+    }
+    const auto id = static_cast<std::uint32_t>(s.points.size());
+    s.points.push_back(ref_points[i]);
+    hits.clear();
+    tree.radiusSearch(&ref_points[i].x, r2, hits, nanoflann::SearchParams(32, 0, false));
+    for (const auto& h : hits)
+    {
+      const std::uint32_t w = ref_ids[h.first];
+      if (vertex_sample[w] == kNone)
+      {
+        vertex_sample[w] = id;
+        n_merged += w != v ? 1 : 0;
+      }
+    }
+    vertex_sample[v] = id;
+  }
+  // Noise-filter scale: mean length of the edges at the sample.
+  std::vector<double> sum(s.points.size(), 0.0);
+  std::vector<std::uint32_t> count(s.points.size(), 0);
+  for (const Triangle& t : mesh.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const double l = distance(mesh.points[t[k]], mesh.points[t[(k + 1) % 3]]);
+      for (std::uint32_t e : { t[k], t[(k + 1) % 3] })
+      {
+        sum[vertex_sample[e]] += l;
+        ++count[vertex_sample[e]];
+      }
+    }
+  }
+  s.scale.resize(s.points.size());
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+  {
+    s.scale[i] = count[i] > 0 ? sum[i] / count[i] : 0.0;
+  }
+  return s;
+}
+
+//! True when some dihedral angle of the tetrahedron is below the threshold or above 180
+//! minus it. For the edge e with opposite corners u, w (all from one corner):
+//! sin(dihedral_e) = |det(e,u,w)| |e| / (|e x u| |e x w|), and dihedral in [0, pi], so
+//! "dihedral < a or > pi - a" is "sin(dihedral) < sin(a)".
+bool is_sliver(const Vec3 p[4], double sin_threshold)
+{
+  const double det6 = std::fabs(dot(p[1] - p[0], cross(p[2] - p[0], p[3] - p[0])));
+  if (!(det6 > 0))
+  {
+    return true;
+  }
+  static const int edges[6][4] = {
+    { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 }, { 1, 2, 0, 3 }, { 1, 3, 0, 2 }, { 2, 3, 0, 1 }
+  };
+  for (const auto& e : edges)
+  {
+    const Vec3 ev = p[e[1]] - p[e[0]];
+    const double n1 = norm(cross(ev, p[e[2]] - p[e[0]]));
+    const double n2 = norm(cross(ev, p[e[3]] - p[e[0]]));
+    if (det6 * norm(ev) < sin_threshold * n1 * n2)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+//! Builds the Delaunay triangulation of the samples plus the 8 dummy corners and returns
+//! the distinct poles of the samples (DESIGN §3 steps 2-6).
+std::vector<Vec3> compute_poles(const Samples& s,
+  const BoundingBox& box,
+  const LFSParams& params,
+  PoleStats& stats)
+{
+  const std::size_t ns = s.points.size();
+  // Step 1: dummy corners, bbox scaled 3x about its centre; a flat axis is thickened to
+  // half the diagonal so that the triangulation is 3D even for a planar mesh.
+  const Vec3 c = box.center();
+  const double diag = box.diagonal();
+  std::vector<std::pair<K::Point_3, std::uint32_t>> input;
+  input.reserve(ns + 8);
+  for (std::size_t i = 0; i < ns; ++i)
+  {
+    const Vec3& p = s.points[i];
+    input.emplace_back(K::Point_3(p.x, p.y, p.z), static_cast<std::uint32_t>(i));
+  }
+  double half[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    half[a] = 3.0 * std::max(0.5 * (box.max[a] - box.min[a]), 0.25 * diag);
+  }
+  for (std::uint32_t k = 0; k < 8; ++k)
+  {
+    input.emplace_back(K::Point_3(c.x + ((k & 1) ? half[0] : -half[0]),
+                         c.y + ((k & 2) ? half[1] : -half[1]),
+                         c.z + ((k & 4) ? half[2] : -half[2])),
+      static_cast<std::uint32_t>(ns + k));
+  }
+
+  // Step 2: the triangulation (spatially sorted insertion inside CGAL).
+  const auto t0 = Clock::now();
+  Delaunay dt(input.begin(), input.end());
+  stats.seconds_delaunay += seconds_since(t0);
+  if (dt.dimension() != 3 || dt.number_of_vertices() != ns + 8)
+  {
+    throw InvalidInput("estimate_lfs: the Delaunay triangulation of the samples is degenerate");
+  }
+  report_progress(params.progress, 0.4, "lfs");
+
+  // Step 3: circumcentres and sliver flags of the finite cells.
+  std::vector<Delaunay::Cell_handle> cells;
+  cells.reserve(dt.number_of_finite_cells());
+  for (auto ch : dt.finite_cell_handles())
+  {
+    cells.push_back(ch);
+  }
+  const std::size_t nc = cells.size();
+  std::vector<Vec3> cc(nc);
+  std::vector<std::uint8_t> usable(nc, 0);
+  const double sin_thr = std::sin(params.sliver_angle_deg * kPi / 180.0);
+  const double cos_angle = std::cos(params.min_pole_angle_deg * kPi / 180.0);
+  parallel_for(
+    nc,
+    params.threads,
+    [&](std::size_t i)
+    {
+      Vec3 p[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        const K::Point_3& q = cells[i]->vertex(k)->point();
+        p[k] = { q.x(), q.y(), q.z() };
+      }
+      if (is_sliver(p, sin_thr))
+      {
+        return;
+      }
+      const K::Point_3 o = CGAL::circumcenter(cells[i]->vertex(0)->point(),
+        cells[i]->vertex(1)->point(),
+        cells[i]->vertex(2)->point(),
+        cells[i]->vertex(3)->point());
+      cc[i] = { o.x(), o.y(), o.z() };
+      if (!is_finite(cc[i]))
+      {
+        return;
+      }
+      // Angle filter: the widest angle at the centre between two corners of the cell.
+      double min_cos = 1;
+      for (int a = 0; a < 4; ++a)
+      {
+        for (int b = a + 1; b < 4; ++b)
+        {
+          const Vec3 u = p[a] - cc[i], w = p[b] - cc[i];
+          const double den = norm(u) * norm(w);
+          min_cos = std::min(min_cos, den > 0 ? dot(u, w) / den : 1.0);
+        }
+      }
+      usable[i] = min_cos <= cos_angle ? 1 : 2; // 2: not a sliver, but too narrow a ball
+    },
+    1024);
+  stats.n_cells += nc;
+  for (std::size_t i = 0; i < nc; ++i)
+  {
+    stats.n_slivers += usable[i] == 0 ? 1 : 0;
+    stats.n_narrow += usable[i] == 2 ? 1 : 0;
+  }
+
+  // Sample -> incident finite cells, compressed rows in cell order. Built by us rather than
+  // with dt.incident_cells(), which marks cells and so cannot run on several threads.
+  std::vector<std::uint32_t> offsets(ns + 1, 0), incident;
+  for (std::size_t i = 0; i < nc; ++i)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::uint32_t id = cells[i]->vertex(k)->info();
+      if (id < ns) // dummy corners (ns..ns+7) get no poles
+      {
+        ++offsets[id + 1];
+      }
+    }
+  }
+  for (std::size_t i = 0; i < ns; ++i)
+  {
+    offsets[i + 1] += offsets[i];
+  }
+  incident.resize(offsets[ns]);
+  {
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t i = 0; i < nc; ++i)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        const std::uint32_t id = cells[i]->vertex(k)->info();
+        if (id < ns)
+        {
+          incident[fill[id]++] = static_cast<std::uint32_t>(i);
+        }
+      }
+    }
+  }
+
+  // Steps 4-5 and the noise filter: per sample, the positive and negative pole cells.
+  std::vector<std::uint32_t> pole_plus(ns, kNone), pole_minus(ns, kNone);
+  std::vector<std::uint8_t> filtered(ns, 0);
+  parallel_for(
+    ns,
+    params.threads,
+    [&](std::size_t i)
+    {
+      const Vec3& v = s.points[i];
+      std::uint32_t best = kNone;
+      double best_d2 = -1;
+      for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
+      {
+        const std::uint32_t ci = incident[k];
+        if (usable[ci] != 0 && squared_distance(cc[ci], v) > best_d2) // 2 (narrow) included
+        {
+          best_d2 = squared_distance(cc[ci], v);
+          best = ci;
+        }
+      }
+      if (best == kNone)
+      {
+        return;
+      }
+      const Vec3 dir = cc[best] - v;
+      std::uint32_t neg = kNone;
+      double neg_d2 = -1;
+      for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
+      {
+        const std::uint32_t ci = incident[k];
+        if (usable[ci] != 0 && dot(cc[ci] - v, dir) < 0 && squared_distance(cc[ci], v) > neg_d2)
+        {
+          neg_d2 = squared_distance(cc[ci], v);
+          neg = ci;
+        }
+      }
+      // Filters (DESIGN §3.7 small balls, and the angle filter of LFSParams): a dropped pole
+      // is not replaced by a nearer candidate. filtered[i]: bit 0/1 small +/-, bit 2/3 narrow.
+      const double min_r = params.noise_filter_factor * s.scale[i];
+      std::uint8_t flags = 0;
+      auto accept = [&](std::uint32_t ci, double d2, int sign_bit)
+      {
+        if (std::sqrt(d2) < min_r)
+        {
+          flags |= static_cast<std::uint8_t>(1u << sign_bit);
+          return false;
+        }
+        if (usable[ci] != 1)
+        {
+          flags |= static_cast<std::uint8_t>(4u << sign_bit);
+          return false;
+        }
+        return true;
+      };
+      if (accept(best, best_d2, 0))
+      {
+        pole_plus[i] = best;
+      }
+      if (neg != kNone && accept(neg, neg_d2, 1))
+      {
+        pole_minus[i] = neg;
+      }
+      filtered[i] = flags;
+    },
+    1024);
+  for (std::size_t i = 0; i < ns; ++i)
+  {
+    stats.n_filtered += ((filtered[i] & 1) ? 1 : 0) + ((filtered[i] & 2) ? 1 : 0);
+    stats.n_narrow_poles += ((filtered[i] & 4) ? 1 : 0) + ((filtered[i] & 8) ? 1 : 0);
+  }
+
+  // Step 6: distinct poles, in cell order.
+  std::vector<std::uint8_t> is_pole(nc, 0);
+  for (std::size_t i = 0; i < ns; ++i)
+  {
+    for (std::uint32_t ci : { pole_plus[i], pole_minus[i] })
+    {
+      if (ci != kNone)
+      {
+        is_pole[ci] = 1;
+      }
+    }
+  }
+  std::vector<Vec3> poles;
+  for (std::size_t i = 0; i < nc; ++i)
+  {
+    if (is_pole[i])
+    {
+      poles.push_back(cc[i]);
+    }
+  }
+  return poles;
+}
+
+//! Distance from each query point to the nearest pole (+inf when there is none).
+std::vector<double> nearest_pole_distance(const std::vector<Vec3>& poles,
+  const std::vector<Vec3>& queries,
+  int threads)
+{
+  std::vector<double> d(queries.size(), std::numeric_limits<double>::infinity());
+  if (poles.empty())
+  {
+    return d;
+  }
+  PointCloud cloud{ poles };
+  KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  parallel_for(
+    queries.size(),
+    threads,
+    [&](std::size_t i)
+    {
+      std::uint32_t idx = 0;
+      double d2 = 0;
+      if (tree.knnSearch(&queries[i].x, 1, &idx, &d2) == 1)
+      {
+        d[i] = std::sqrt(d2);
+      }
+    },
+    1024);
+  return d;
+}
+
+//! Extra samples on edges and faces whose spacing exceeds surface_sample_spacing times the
+//! lfs estimate at their corners (DESIGN §3 step 1). Deterministic (face order).
+Samples surface_samples(const TriangleMesh& mesh,
+  const std::vector<double>& lfs_est,
+  const LFSParams& params)
+{
+  // Spacing widens by 'stretch' until the count fits max_surface_samples.
+  auto generate = [&](double stretch, bool emit, Samples& out)
+  {
+    std::size_t count = 0;
+    std::unordered_map<std::uint64_t, char> done_edges;
+    for (const Triangle& t : mesh.triangles)
+    {
+      const double l0 = std::min({ lfs_est[t[0]], lfs_est[t[1]], lfs_est[t[2]] });
+      const double sp = stretch * params.surface_sample_spacing * l0;
+      if (!(sp > 0))
+      {
+        continue;
+      }
+      const Vec3 &a = mesh.points[t[0]], &b = mesh.points[t[1]], &c = mesh.points[t[2]];
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::uint32_t u = std::min(t[k], t[(k + 1) % 3]), w = std::max(t[k], t[(k + 1) % 3]);
+        if (!done_edges.emplace((static_cast<std::uint64_t>(u) << 32) | w, 1).second)
+        {
+          continue;
+        }
+        const double se =
+          stretch * params.surface_sample_spacing * std::min(lfs_est[u], lfs_est[w]);
+        const double len = distance(mesh.points[u], mesh.points[w]);
+        const int n = se > 0 ? static_cast<int>(std::ceil(len / se)) : 1;
+        for (int i = 1; i < n; ++i)
+        {
+          ++count;
+          if (emit)
+          {
+            out.points.push_back(
+              mesh.points[u] + (mesh.points[w] - mesh.points[u]) * (double(i) / n));
+            out.scale.push_back(len / n);
+          }
+        }
+      }
+      const double max_edge = std::max({ distance(a, b), distance(b, c), distance(c, a) });
+      const int n = static_cast<int>(std::ceil(max_edge / sp));
+      for (int i = 1; i < n; ++i)
+      {
+        for (int j = 1; i + j < n; ++j)
+        {
+          ++count;
+          if (emit)
+          {
+            out.points.push_back(a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n));
+            out.scale.push_back(max_edge / n);
+          }
+        }
+      }
+    }
+    return count;
+  };
+  Samples out;
+  double stretch = 1.0;
+  const std::size_t cap = params.max_surface_samples;
+  for (int iter = 0; iter < 20 && cap > 0; ++iter)
+  {
+    const std::size_t n = generate(stretch, false, out);
+    if (n <= cap)
+    {
+      break;
+    }
+    // In 2D the count scales as 1/stretch^2; overshoot a little to converge quickly.
+    stretch *= 1.05 * std::sqrt(static_cast<double>(n) / static_cast<double>(cap));
+  }
+  generate(stretch, true, out);
+  return out;
+}
+
+//! The vertex samples followed by the extra ones, without exact duplicates (an extra point
+//! could coincide with a vertex or another extra point on coincident triangles, and the
+//! triangulation would drop it). Vertex samples are all kept, in front.
+Samples with_unique_extra(const Samples& base, const Samples& extra)
+{
+  Samples all = base;
+  all.points.insert(all.points.end(), extra.points.begin(), extra.points.end());
+  all.scale.insert(all.scale.end(), extra.scale.begin(), extra.scale.end());
+  std::vector<std::size_t> order(all.points.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    order[i] = i;
+  }
+  std::sort(order.begin(),
+    order.end(),
+    [&](std::size_t a, std::size_t b)
+    {
+      const Vec3 &p = all.points[a], &q = all.points[b];
+      return std::tie(p.x, p.y, p.z, a) < std::tie(q.x, q.y, q.z, b);
+    });
+  std::vector<std::uint8_t> keep(order.size(), 1);
+  for (std::size_t i = 1; i < order.size(); ++i)
+  {
+    if (all.points[order[i]] == all.points[order[i - 1]])
+    {
+      keep[order[i]] = 0; // order[i] > order[i-1] among equal points
+    }
+  }
+  Samples unique;
+  for (std::size_t i = 0; i < keep.size(); ++i)
+  {
+    if (keep[i])
+    {
+      unique.points.push_back(all.points[i]);
+      unique.scale.push_back(all.scale[i]);
+    }
+  }
+  return unique;
+}
+
+} // namespace
+
+LFSResult estimate_lfs(const TriangleMesh& mesh, const LFSParams& params)
+{
+  const auto t0 = Clock::now();
+  require_valid_input(mesh, "estimate_lfs");
+  check_params(params);
+  report_progress(params.progress, 0.0, "lfs");
+  const std::size_t nv = mesh.n_vertices();
+  std::vector<std::uint8_t> referenced(nv, 0);
+  BoundingBox box;
+  for (const Triangle& t : mesh.triangles)
+  {
+    for (std::uint32_t v : t)
+    {
+      if (!referenced[v])
+      {
+        referenced[v] = 1;
+        box.extend(mesh.points[v]);
+      }
+    }
+  }
+  LFSResult res;
+  const double diag = box.diagonal();
+  std::vector<std::uint32_t> vertex_sample;
+  Samples samples = merge_vertices(
+    mesh, referenced, params.merge_tolerance * diag, vertex_sample, res.n_merged_vertices);
+  if (samples.points.size() < 4)
+  {
+    throw InvalidInput("estimate_lfs: the mesh has " + std::to_string(samples.points.size()) +
+      " distinct referenced points; at least 4 are needed");
+  }
+  res.lower_clamp = params.min_lfs_factor * mean_edge_length(mesh);
+  res.upper_clamp = diag;
+  auto clamp = [&](double l) { return std::min(std::max(l, res.lower_clamp), res.upper_clamp); };
+  const std::size_t n_vertex_samples = samples.points.size();
+
+  PoleStats stats;
+  res.poles = compute_poles(samples, box, params, stats);
+  std::vector<double> sample_lfs = nearest_pole_distance(res.poles, samples.points, params.threads);
+
+  // Densification passes: each one resamples from the latest lfs estimate (an undersampled
+  // thin plate overestimates lfs, so one pass may not be enough there).
+  const Samples vertex_samples = samples;
+  for (int pass = 0; params.add_surface_samples && pass < params.surface_sample_passes; ++pass)
+  {
+    report_progress(params.progress, 0.5 + 0.4 * pass / params.surface_sample_passes, "lfs");
+    std::vector<double> est(nv, 0.0);
+    for (std::size_t v = 0; v < nv; ++v)
+    {
+      est[v] = vertex_sample[v] != kNone ? clamp(sample_lfs[vertex_sample[v]]) : 0.0;
+    }
+    const Samples extra = surface_samples(mesh, est, params);
+    if (extra.points.empty())
+    {
+      break;
+    }
+    samples = with_unique_extra(vertex_samples, extra);
+    res.n_surface_samples = samples.points.size() - n_vertex_samples;
+    stats = PoleStats{ 0, 0, 0, 0, 0, stats.seconds_delaunay };
+    res.poles = compute_poles(samples, box, params, stats);
+    sample_lfs = nearest_pole_distance(res.poles, vertex_samples.points, params.threads);
+  }
+  report_progress(params.progress, 0.9, "lfs");
+
+  res.n_samples = samples.points.size();
+  res.n_cells = stats.n_cells;
+  res.n_slivers = stats.n_slivers;
+  res.n_narrow_cells = stats.n_narrow;
+  res.n_filtered_poles = stats.n_filtered;
+  res.n_narrow_poles = stats.n_narrow_poles;
+  res.seconds_delaunay = stats.seconds_delaunay;
+
+  // Step 7: clamps, per mesh vertex.
+  res.lfs.assign(nv, 0.0);
+  std::vector<double> values;
+  values.reserve(nv);
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    if (vertex_sample[v] == kNone)
+    {
+      continue;
+    }
+    const double raw = sample_lfs[vertex_sample[v]];
+    res.n_clamped_low += raw < res.lower_clamp ? 1 : 0;
+    res.n_clamped_high += raw > res.upper_clamp ? 1 : 0;
+    res.lfs[v] = clamp(raw);
+    values.push_back(res.lfs[v]);
+  }
+  const auto [mn, mx] = std::minmax_element(values.begin(), values.end());
+  res.min = *mn;
+  res.max = *mx;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  res.median = values[values.size() / 2];
+  res.seconds = seconds_since(t0);
+  report_progress(params.progress, 1.0, "lfs");
+  return res;
+}
+
+} // namespace kcvt

@@ -1,0 +1,303 @@
+#include "kcvt/topology.h"
+
+#include "kcvt/errors.h"
+#include "util/union_find.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace kcvt
+{
+
+double TopologyReport::genus() const
+{
+  return (2.0 * static_cast<double>(n_components) - static_cast<double>(n_boundary_loops) -
+           static_cast<double>(euler_characteristic)) /
+    2.0;
+}
+
+namespace
+{
+
+struct HalfEdge
+{
+  std::uint32_t lo, hi; // undirected key
+  std::uint32_t face;
+  bool forward; // traversed lo -> hi
+  bool operator<(const HalfEdge& o) const
+  {
+    return lo != o.lo ? lo < o.lo : (hi != o.hi ? hi < o.hi : face < o.face);
+  }
+};
+
+bool same_edge(const HalfEdge& a, const HalfEdge& b)
+{
+  return a.lo == b.lo && a.hi == b.hi;
+}
+
+} // namespace
+
+TopologyReport analyse_topology(const TriangleMesh& mesh)
+{
+  TopologyReport r;
+  const std::size_t nv = mesh.n_vertices(), nf = mesh.n_faces();
+  r.n_faces = nf;
+  r.error_face.assign(nf, 0);
+  for (const Vec3& p : mesh.points)
+  {
+    r.n_nonfinite_points += is_finite(p) ? 0 : 1;
+  }
+  for (const Triangle& t : mesh.triangles)
+  {
+    for (std::uint32_t v : t)
+    {
+      if (v >= nv)
+      {
+        // Out-of-range indices make every other count meaningless.
+        r.n_degenerate_faces = nf;
+        return r;
+      }
+    }
+  }
+
+  std::vector<std::uint8_t> used(nv, 0);
+  for (const Triangle& t : mesh.triangles)
+  {
+    used[t[0]] = used[t[1]] = used[t[2]] = 1;
+  }
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    r.n_vertices += used[v];
+  }
+  r.n_unreferenced_vertices = nv - r.n_vertices;
+
+  // Degenerate and duplicate faces.
+  std::vector<std::array<std::uint32_t, 4>> sorted_faces(nf);
+  for (std::size_t f = 0; f < nf; ++f)
+  {
+    const Triangle& t = mesh.triangles[f];
+    bool degenerate = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+    if (!degenerate)
+    {
+      double longest = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        longest =
+          std::max(longest, squared_distance(mesh.corner(f, k), mesh.corner(f, (k + 1) % 3)));
+      }
+      degenerate = !(face_area(mesh, f) > 1e-12 * longest);
+    }
+    r.n_degenerate_faces += degenerate ? 1 : 0;
+    std::array<std::uint32_t, 3> s = t;
+    std::sort(s.begin(), s.end());
+    sorted_faces[f] = { s[0], s[1], s[2], static_cast<std::uint32_t>(f) };
+  }
+  std::sort(sorted_faces.begin(), sorted_faces.end());
+  for (std::size_t i = 1; i < nf; ++i)
+  {
+    const auto& a = sorted_faces[i - 1];
+    const auto& b = sorted_faces[i];
+    r.n_duplicate_faces += (a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) ? 1 : 0;
+  }
+
+  // Edges: sorted half-edges grouped by undirected key.
+  std::vector<HalfEdge> half;
+  half.reserve(3 * nf);
+  for (std::size_t f = 0; f < nf; ++f)
+  {
+    const Triangle& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+      if (a == b)
+      {
+        continue;
+      }
+      half.push_back({ std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(f), a < b });
+    }
+  }
+  std::sort(half.begin(), half.end());
+
+  detail::UnionFind vertex_sets(nv), boundary_sets(nv), orient(2 * nf);
+  std::vector<std::uint8_t> on_boundary(nv, 0);
+  for (const Triangle& t : mesh.triangles)
+  {
+    vertex_sets.unite(t[0], t[1]);
+    vertex_sets.unite(t[1], t[2]);
+  }
+  for (std::size_t i = 0; i < half.size();)
+  {
+    std::size_t j = i + 1;
+    while (j < half.size() && same_edge(half[j], half[i]))
+    {
+      ++j;
+    }
+    const std::size_t valence = j - i;
+    ++r.n_edges;
+    if (valence == 1)
+    {
+      ++r.n_boundary_edges;
+      boundary_sets.unite(half[i].lo, half[i].hi);
+      on_boundary[half[i].lo] = on_boundary[half[i].hi] = 1;
+    }
+    else if (valence == 2)
+    {
+      // Orientation as a 2-colouring: node 2f = f as is, 2f+1 = f flipped.
+      const std::uint32_t f = half[i].face, g = half[i + 1].face;
+      const bool opposite = half[i].forward != half[i + 1].forward;
+      if (!opposite)
+      {
+        r.consistently_oriented = false;
+      }
+      if (opposite)
+      {
+        orient.unite(2 * f, 2 * g);
+        orient.unite(2 * f + 1, 2 * g + 1);
+      }
+      else
+      {
+        orient.unite(2 * f, 2 * g + 1);
+        orient.unite(2 * f + 1, 2 * g);
+      }
+    }
+    else
+    {
+      ++r.n_nonmanifold_edges;
+      for (std::size_t h = i; h < j; ++h)
+      {
+        r.error_face[half[h].face] = 1;
+      }
+    }
+    i = j;
+  }
+  for (std::size_t f = 0; f < nf; ++f)
+  {
+    if (orient.find(2 * f) == orient.find(2 * f + 1))
+    {
+      r.orientable = false;
+      break;
+    }
+  }
+  if (!r.orientable)
+  {
+    r.consistently_oriented = false;
+  }
+
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    if (used[v] && vertex_sets.find(v) == v)
+    {
+      ++r.n_components;
+    }
+    if (on_boundary[v] && boundary_sets.find(v) == v)
+    {
+      ++r.n_boundary_loops;
+    }
+  }
+  r.euler_characteristic = static_cast<long long>(r.n_vertices) -
+    static_cast<long long>(r.n_edges) + static_cast<long long>(nf);
+
+  // Vertex fans: faces around v joined when they share an edge incident to v.
+  const VertexFaces vf = compute_vertex_faces(mesh);
+  std::vector<std::uint32_t> local;
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    const std::uint32_t b = vf.offsets[v], e = vf.offsets[v + 1];
+    if (e - b < 2)
+    {
+      continue;
+    }
+    detail::UnionFind fans(e - b);
+    // Each incident face contributes its two other vertices; faces sharing one are joined.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> spokes; // (other vertex, local face)
+    for (std::uint32_t i = b; i < e; ++i)
+    {
+      const Triangle& t = mesh.triangles[vf.faces[i]];
+      for (std::uint32_t w : t)
+      {
+        if (w != v)
+        {
+          spokes.push_back({ w, i - b });
+        }
+      }
+    }
+    std::sort(spokes.begin(), spokes.end());
+    for (std::size_t s = 1; s < spokes.size(); ++s)
+    {
+      if (spokes[s].first == spokes[s - 1].first)
+      {
+        fans.unite(spokes[s].second, spokes[s - 1].second);
+      }
+    }
+    std::size_t nfans = 0;
+    for (std::uint32_t i = 0; i < e - b; ++i)
+    {
+      nfans += fans.find(i) == i ? 1 : 0;
+    }
+    if (nfans > 1)
+    {
+      ++r.n_nonmanifold_vertices;
+      for (std::uint32_t i = b; i < e; ++i)
+      {
+        r.error_face[vf.faces[i]] = 1;
+      }
+    }
+  }
+  for (std::uint8_t e : r.error_face)
+  {
+    r.n_error_faces += e;
+  }
+  return r;
+}
+
+bool homeomorphic(const TopologyReport& w, const TopologyReport& s)
+{
+  return w.is_manifold() && w.orientable && w.n_components == s.n_components &&
+    w.n_boundary_loops == s.n_boundary_loops && w.euler_characteristic == s.euler_characteristic;
+}
+
+std::vector<std::string> input_problems(const TriangleMesh& mesh)
+{
+  std::vector<std::string> problems;
+  if (mesh.triangles.empty())
+  {
+    problems.push_back("the mesh has no triangles");
+  }
+  std::size_t nonfinite = 0;
+  for (const Vec3& p : mesh.points)
+  {
+    nonfinite += is_finite(p) ? 0 : 1;
+  }
+  if (nonfinite > 0)
+  {
+    std::ostringstream s;
+    s << nonfinite << " point(s) have NaN or infinite coordinates";
+    problems.push_back(s.str());
+  }
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+  {
+    for (std::uint32_t v : mesh.triangles[f])
+    {
+      if (v >= mesh.n_vertices())
+      {
+        std::ostringstream s;
+        s << "triangle " << f << " refers to point " << v << " but there are only "
+          << mesh.n_vertices() << " points";
+        problems.push_back(s.str());
+        return problems;
+      }
+    }
+  }
+  return problems;
+}
+
+void require_valid_input(const TriangleMesh& mesh, const std::string& what)
+{
+  const auto problems = input_problems(mesh);
+  if (!problems.empty())
+  {
+    throw InvalidInput(what + ": " + problems.front());
+  }
+}
+
+} // namespace kcvt

@@ -1,0 +1,164 @@
+// Evaluation of a remesh as in the paper's Table 1 (DESIGN §9.1): topology, triangle quality,
+// and the sampled distances of surface_distance.cpp.
+#include "kcvt/metrics.h"
+
+#include "kcvt/errors.h"
+#include "kcvt/parallel.h"
+#include "metrics/surface_distance.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace kcvt
+{
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+// Angle between u and v in radians; atan2 stays accurate for angles near 0 and pi.
+double angle_between(const Vec3& u, const Vec3& v)
+{
+  return std::atan2(norm(cross(u, v)), dot(u, v));
+}
+} // namespace
+
+double triangle_quality(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const double la = distance(b, c), lb = distance(c, a), lc = distance(a, b);
+  const double longest = std::max({ la, lb, lc });
+  const double area = 0.5 * norm(cross(b - a, c - a));
+  if (!(longest > 0) || !(area > 0) || !std::isfinite(area))
+  {
+    return 0;
+  }
+  // Inradius = area / semi-perimeter.
+  const double inradius = area / (0.5 * (la + lb + lc));
+  return std::min(1.0, 6.0 / std::sqrt(3.0) * inradius / longest);
+}
+
+double triangle_min_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const Vec3 ab = b - a, bc = c - b, ca = a - c;
+  if (!(squared_norm(ab) > 0) || !(squared_norm(bc) > 0) || !(squared_norm(ca) > 0))
+  {
+    return 0;
+  }
+  const double alpha = angle_between(ab, -ca), beta = angle_between(bc, -ab),
+               gamma = angle_between(ca, -bc);
+  const double m = std::min({ alpha, beta, gamma });
+  return std::isfinite(m) ? m * (180.0 / kPi) : 0.0;
+}
+
+BoundingBox referenced_bounding_box(const TriangleMesh& mesh)
+{
+  BoundingBox box;
+  for (const Triangle& t : mesh.triangles)
+  {
+    for (std::uint32_t v : t)
+    {
+      if (v < mesh.n_vertices())
+      {
+        box.extend(mesh.points[v]);
+      }
+    }
+  }
+  return box;
+}
+
+RemeshMetrics evaluate_remesh(const TriangleMesh& result,
+  const TriangleMesh& reference,
+  const MetricsParams& params)
+{
+  const auto start = std::chrono::steady_clock::now();
+  require_valid_input(result, "evaluate_remesh: result mesh");
+  require_valid_input(reference, "evaluate_remesh: reference mesh");
+  if (!(params.samples_per_face > 0) || !std::isfinite(params.samples_per_face))
+  {
+    throw InvalidInput("evaluate_remesh: samples_per_face must be positive and finite");
+  }
+  const ProgressCallback& progress = params.progress;
+  RemeshMetrics m;
+
+  report_progress(progress, 0.0, "topology");
+  m.result_topology = analyse_topology(result);
+  m.reference_topology = analyse_topology(reference);
+  m.homeomorphic = homeomorphic(m.result_topology, m.reference_topology);
+
+  // Quality of W: each face writes its own slot, then an ordered serial reduction.
+  report_progress(progress, 0.05, "quality");
+  const std::size_t nf = result.n_faces();
+  m.face_quality.resize(nf);
+  m.face_min_angle_deg.resize(nf);
+  parallel_for(
+    nf,
+    params.threads,
+    [&](std::size_t f)
+    {
+      const Vec3 &a = result.corner(f, 0), &b = result.corner(f, 1), &c = result.corner(f, 2);
+      m.face_quality[f] = triangle_quality(a, b, c);
+      m.face_min_angle_deg[f] = triangle_min_angle_deg(a, b, c);
+    },
+    4096);
+  double q_sum = 0, theta_sum = 0;
+  m.q_min = std::numeric_limits<double>::max();
+  m.theta_min_deg = std::numeric_limits<double>::max();
+  for (std::size_t f = 0; f < nf; ++f)
+  {
+    m.q_min = std::min(m.q_min, m.face_quality[f]);
+    m.theta_min_deg = std::min(m.theta_min_deg, m.face_min_angle_deg[f]);
+    q_sum += m.face_quality[f];
+    theta_sum += m.face_min_angle_deg[f];
+  }
+  m.q_ave = q_sum / static_cast<double>(nf);
+  m.theta_min_ave_deg = theta_sum / static_cast<double>(nf);
+
+  // Distances, with the same budget in both directions.
+  m.reference_diagonal = referenced_bounding_box(reference).diagonal();
+  const double target =
+    params.samples_per_face * static_cast<double>(std::max(reference.n_faces(), nf));
+  const double split = params.both_directions ? 0.55 : 1.0;
+  m.reference_to_result = detail::sampled_distance(reference,
+    result,
+    target,
+    params.threads,
+    progress,
+    0.1,
+    split,
+    "distance S->W",
+    &m.reference_vertex_distance);
+  if (params.both_directions)
+  {
+    m.result_to_reference = detail::sampled_distance(result,
+      reference,
+      target,
+      params.threads,
+      progress,
+      split,
+      1.0,
+      "distance W->S",
+      &m.result_vertex_distance);
+  }
+  if (m.reference_diagonal > 0)
+  {
+    for (DistanceStats* s : { &m.reference_to_result, &m.result_to_reference })
+    {
+      s->mean /= m.reference_diagonal;
+      s->rms /= m.reference_diagonal;
+      s->max /= m.reference_diagonal;
+    }
+    for (std::vector<double>* v : { &m.reference_vertex_distance, &m.result_vertex_distance })
+    {
+      for (double& d : *v)
+      {
+        d /= m.reference_diagonal;
+      }
+    }
+  }
+  m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return m;
+}
+
+} // namespace kcvt

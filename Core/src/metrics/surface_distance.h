@@ -1,0 +1,33 @@
+#ifndef KCVT_SURFACE_DISTANCE_H
+#define KCVT_SURFACE_DISTANCE_H
+// Private to Core: the sampled one-way distance behind one_way_distance() and
+// evaluate_remesh(), with progress reporting (metrics.h documents the sampling).
+
+#include "kcvt/metrics.h"
+
+#include <string>
+#include <vector>
+
+namespace kcvt
+{
+namespace detail
+{
+
+// One-way distance from samples of `from` to the surface `to`, absolute units. The
+// callback is called from the calling thread only, with fractions in [f0, f1]. If
+// vertex_distance is non-null it receives the distance of every vertex of `from` (NaN for
+// unreferenced vertices).
+DistanceStats sampled_distance(const TriangleMesh& from,
+  const TriangleMesh& to,
+  double target_face_samples,
+  int threads,
+  const ProgressCallback& progress,
+  double f0,
+  double f1,
+  const std::string& stage,
+  std::vector<double>* vertex_distance = nullptr);
+
+} // namespace detail
+} // namespace kcvt
+
+#endif
