@@ -42,6 +42,9 @@ set(kcvt_core_sources
   # metrics/: Table 1 metrics and surface distances
   src/metrics/metrics.cpp
   src/metrics/surface_distance.cpp
+  # pipeline/: the whole remesh (remesh.h) and the stages' reports (report.h)
+  src/pipeline/remesh.cpp
+  src/pipeline/report.cpp
 )
 # One folder per stage under src/; one algorithm per .h/.cpp pair.
 

@@ -3,8 +3,8 @@ set(classes
   vtkJetFittingCurvature
   vtkKappaCVTRemesher
   vtkLFSEstimate
-  vtkOFFReader
-  vtkOFFWriter
+  vtkKappaCVTOFFReader
+  vtkKappaCVTOFFWriter
   vtkRemeshQuality
   vtkRestrictedCVT
   vtkSegmentStitcher)
@@ -17,5 +17,6 @@ vtk_module_add_module(KappaCVT::Filters
   NOWRAP_HEADERS vtkKappaCVTArrayNames.h
   PRIVATE_HEADERS vtkKappaCVTFilterHelpers.h
   PRIVATE_CLASSES ${private_classes})
-# Core stays a private dependency: no installed header of this module includes kcvt/.
-vtk_module_link(KappaCVT::Filters PRIVATE KappaCVT::Core)
+# Core is public: vtkKappaCVTArrayNames.h takes the names from kcvt/names.h (one list for
+# Core, the filters and the CLI). Core's own dependencies (CGAL, Eigen, TBB) stay private.
+vtk_module_link(KappaCVT::Filters PUBLIC KappaCVT::Core)

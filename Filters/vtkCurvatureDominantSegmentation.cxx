@@ -129,26 +129,20 @@ int vtkCurvatureDominantSegmentation::RequestData(vtkInformation*,
 
       vtkNew<vtkFieldData> fd;
       fd->ShallowCopy(input->GetFieldData());
-      kappacvt::SetFieldValue(fd, "NumberOfSegments", static_cast<double>(s.n_segments));
-      kappacvt::SetFieldValue(fd, "IncompatiblePairs", static_cast<double>(s.n_incompatible_pairs));
-      kappacvt::SetFieldValue(fd, "FlaggedSegments", static_cast<double>(s.flagged.size()));
-      kappacvt::SetFieldValue(
-        fd, "NumberOfJunctions", static_cast<double>(s.boundaries.junctions.size()));
-      kappacvt::SetFieldValue(fd, "NumberOfArcs", static_cast<double>(s.boundaries.arcs.size()));
-      kappacvt::SetFieldValue(fd, "LFSSeconds", lfsSeconds);
-      kappacvt::SetFieldValue(fd, "CandidatesSeconds", s.timings.candidates);
-      kappacvt::SetFieldValue(fd, "IncompatibilitySeconds", s.timings.raster_bfs);
-      kappacvt::SetFieldValue(fd, "MergingSeconds", s.timings.merging);
-      kappacvt::SetFieldValue(fd, "JunctionsSeconds", s.timings.junctions);
-      kappacvt::SetFieldValue(fd, "SegmentationSeconds", s.timings.total + lfsSeconds);
+      kcvt::Report report;
+      kcvt::add_to_report(report, s);
+      // The segmentation's time includes the lfs it computed when the input had none.
+      report.set(kappacvt::arrays::LFSSeconds, lfsSeconds);
+      report.set(kappacvt::arrays::SegmentationSeconds, s.timings.total + lfsSeconds);
+      kappacvt::AddReport(fd, report);
       output->SetFieldData(fd);
 
       // The arcs, as polylines over the input's points.
       const auto& arcs = s.boundaries.arcs;
       vtkNew<vtkCellArray> lines;
-      auto regionA = IntArray("RegionA", static_cast<vtkIdType>(arcs.size()));
-      auto regionB = IntArray("RegionB", static_cast<vtkIdType>(arcs.size()));
-      auto closed = IntArray("Closed", static_cast<vtkIdType>(arcs.size()));
+      auto regionA = IntArray(kappacvt::arrays::RegionA, static_cast<vtkIdType>(arcs.size()));
+      auto regionB = IntArray(kappacvt::arrays::RegionB, static_cast<vtkIdType>(arcs.size()));
+      auto closed = IntArray(kappacvt::arrays::Closed, static_cast<vtkIdType>(arcs.size()));
       for (std::size_t a = 0; a < arcs.size(); ++a)
       {
         std::vector<vtkIdType> ids(arcs[a].polyline.begin(), arcs[a].polyline.end());

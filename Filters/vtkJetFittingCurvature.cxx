@@ -68,10 +68,9 @@ int vtkJetFittingCurvature::RequestData(vtkInformation*,
       pd->AddArray(VectorArray(kappacvt::arrays::PrincipalDirection2, c.d2));
       vtkNew<vtkFieldData> fd;
       fd->ShallowCopy(input->GetFieldData());
-      kappacvt::SetFieldValue(fd, "CurvatureFailedFits", static_cast<double>(c.n_failed));
-      kappacvt::SetFieldValue(
-        fd, "CurvatureLowerDegreeFits", static_cast<double>(c.n_lower_degree));
-      kappacvt::SetFieldValue(fd, "CurvatureSeconds", c.seconds);
+      kcvt::Report report;
+      kcvt::add_to_report(report, c);
+      kappacvt::AddReport(fd, report);
       output->SetFieldData(fd);
     });
 }

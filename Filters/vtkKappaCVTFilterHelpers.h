@@ -18,9 +18,11 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 
 #include "kcvt/errors.h"
 #include "kcvt/progress.h"
+#include "kcvt/report.h"
 
 #include <exception>
 #include <string>
@@ -122,6 +124,32 @@ inline void SetFieldValue(vtkFieldData* fd, const std::string& name, double valu
   a->SetNumberOfTuples(1);
   a->SetValue(0, value);
   fd->AddArray(a);
+}
+
+/// A Core report as field data: a one-value array per value, a double array per array, and
+/// the messages as the string array \p messagesName when given.
+inline void AddReport(vtkFieldData* fd,
+  const kcvt::Report& report,
+  const char* messagesName = nullptr)
+{
+  for (const auto& [name, value] : report.values)
+  {
+    SetFieldValue(fd, name, value);
+  }
+  for (const auto& [name, values] : report.arrays)
+  {
+    fd->AddArray(MakeDoubleArray(name.c_str(), values));
+  }
+  if (messagesName)
+  {
+    vtkNew<vtkStringArray> messages;
+    messages->SetName(messagesName);
+    for (const std::string& m : report.messages)
+    {
+      messages->InsertNextValue(m);
+    }
+    fd->AddArray(messages);
+  }
 }
 }
 

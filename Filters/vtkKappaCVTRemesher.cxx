@@ -1,28 +1,29 @@
 #include "vtkKappaCVTRemesher.h"
 
-#include "vtkCurvatureDominantSegmentation.h"
-#include "vtkJetFittingCurvature.h"
 #include "vtkKappaCVTArrayNames.h"
 #include "vtkKappaCVTFilterHelpers.h"
-#include "vtkLFSEstimate.h"
 #include "vtkRemeshQuality.h"
-#include "vtkRestrictedCVT.h"
-#include "vtkSegmentStitcher.h"
 
 #include "vtkAppendPolyData.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkCommunicator.h"
+#include "vtkDoubleArray.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkStaticCleanPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "kcvt/names.h"
+#include "kcvt/remesh.h"
 
 #include <cctype>
 #include <chrono>
-#include <iterator>
 #include <string>
 #include <vector>
 
@@ -31,22 +32,20 @@ vtkCxxSetObjectMacro(vtkKappaCVTRemesher, Controller, vtkMultiProcessController)
 
 namespace
 {
-/// One stage of the internal pipeline.
-struct Stage
-{
-  vtkAlgorithm* Filter;
-  const char* Name;    ///< progress text
-  const char* Seconds; ///< field-data name of its wall time
-  double Weight;       ///< share of the progress bar
-};
+namespace names = kcvt::names;
+using Clock = std::chrono::steady_clock;
 
-/// Forwards a stage's progress into [Begin, End] of the remesher's, and the remesher's
-/// abort request into the stage.
+double SecondsSince(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Forwards the quality filter's progress into [Begin, 1] of the remesher's, and the
+/// remesher's abort request into it; keeps its first error message.
 struct ProgressRelay
 {
   vtkKappaCVTRemesher* Owner;
-  double Begin, End;
-  std::string Name;
+  double Begin;
   std::string Error;
 };
 
@@ -70,47 +69,12 @@ void OnStageEvent(vtkObject* caller, unsigned long event, void* clientData, void
     return;
   }
   const double p = callData ? *static_cast<double*>(callData) : 0.0;
-  const std::string text =
-    relay->Name + (stage->GetProgressText() ? std::string(": ") + stage->GetProgressText() : "");
-  relay->Owner->SetProgressText(text.c_str());
-  relay->Owner->UpdateProgress(relay->Begin + (relay->End - relay->Begin) * p);
+  relay->Owner->SetProgressText("quality");
+  relay->Owner->UpdateProgress(relay->Begin + (1.0 - relay->Begin) * p);
   if (relay->Owner->CheckAbort())
   {
     stage->SetAbortExecute(1);
   }
-}
-
-/// Runs one stage with its progress mapped to [begin, end] of the owner's; records its wall
-/// time. Returns 1 when done, 0 when it failed (the error is reported on the owner), -1
-/// when the user aborted.
-int RunStage(vtkKappaCVTRemesher* owner,
-  const Stage& s,
-  double begin,
-  double end,
-  std::vector<std::pair<const char*, double>>& seconds)
-{
-  ProgressRelay relay{ owner, begin, end, s.Name, {} };
-  vtkNew<vtkCallbackCommand> cb;
-  cb->SetCallback(OnStageEvent);
-  cb->SetClientData(&relay);
-  const unsigned long progressTag = s.Filter->AddObserver(vtkCommand::ProgressEvent, cb);
-  const unsigned long errorTag = s.Filter->AddObserver(vtkCommand::ErrorEvent, cb);
-  const auto t0 = std::chrono::steady_clock::now();
-  s.Filter->Update();
-  seconds.emplace_back(
-    s.Seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  s.Filter->RemoveObserver(progressTag);
-  s.Filter->RemoveObserver(errorTag);
-  if (owner->CheckAbort())
-  {
-    return -1;
-  }
-  if (!relay.Error.empty())
-  {
-    vtkErrorWithObjectMacro(owner, "The " << s.Name << " stage failed: " << relay.Error);
-    return 0;
-  }
-  return 1;
 }
 
 /// Every rank's surface on rank 0: one non-empty part is taken as is; several parts (a
@@ -150,6 +114,101 @@ vtkSmartPointer<vtkPolyData> GatherSurface(vtkMultiProcessController* c, vtkPoly
   }
   return whole;
 }
+
+vtkSmartPointer<vtkIntArray> LabelArray(const char* name, const std::vector<int>& labels)
+{
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName(name);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(labels.size()));
+  for (std::size_t i = 0; i < labels.size(); ++i)
+  {
+    a->SetValue(static_cast<vtkIdType>(i), labels[i]);
+  }
+  return a;
+}
+
+std::vector<int> ReadLabels(vtkDataArray* a)
+{
+  std::vector<int> v(a ? static_cast<std::size_t>(a->GetNumberOfTuples()) : 0);
+  for (std::size_t i = 0; i < v.size(); ++i)
+  {
+    v[i] = static_cast<int>(a->GetComponent(static_cast<vtkIdType>(i), 0));
+  }
+  return v;
+}
+
+/// The report as field data (with StitchMessages after a stitch).
+void AddReport(vtkFieldData* fd, const kcvt::Report& report)
+{
+  kappacvt::AddReport(
+    fd, report, report.has(names::StitchSeconds) ? names::StitchMessages : nullptr);
+}
+
+/// The inverse of AddReport for numeric arrays (one tuple: a value; more: an array).
+kcvt::Report ReadReport(vtkFieldData* fd)
+{
+  kcvt::Report report;
+  for (int i = 0; i < fd->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* a = fd->GetArray(i);
+    if (!a || !a->GetName())
+    {
+      continue;
+    }
+    if (a->GetNumberOfTuples() == 1 && std::string(a->GetName()) != names::SegmentSeeds)
+    {
+      report.set(a->GetName(), a->GetTuple1(0));
+    }
+    else
+    {
+      report.set_array(a->GetName(), kappacvt::ToVector(a));
+    }
+  }
+  return report;
+}
+
+/// A mesh with its per-face labels and its report, to travel between ranks.
+vtkSmartPointer<vtkPolyData> PiecesToPolyData(const kcvt::RemeshedPieces& pieces)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  vtkKappaCVTMeshAdapter::ToPolyData(pieces.mesh, pd);
+  pd->GetCellData()->AddArray(LabelArray(names::SegmentId, pieces.face_label));
+  AddReport(pd->GetFieldData(), pieces.report);
+  return pd;
+}
+
+kcvt::RemeshedPieces PiecesFromPolyData(vtkPolyData* pd)
+{
+  kcvt::RemeshedPieces pieces;
+  vtkKappaCVTMeshAdapter::ToTriangleMesh(pd, pieces.mesh);
+  pieces.face_label = ReadLabels(pd->GetCellData()->GetArray(names::SegmentId));
+  pieces.report = ReadReport(pd->GetFieldData());
+  return pieces;
+}
+
+/// The point array of the density while it travels between ranks.
+constexpr const char* kDensity = "Density";
+
+/// Rank 0's segmented surface and its density, to every rank.
+void BroadcastPrepared(vtkMultiProcessController* ctrl,
+  kcvt::TriangleMesh& mesh,
+  kcvt::PreparedSurface& prepared)
+{
+  vtkNew<vtkPolyData> segmented;
+  if (ctrl->GetLocalProcessId() == 0)
+  {
+    vtkKappaCVTMeshAdapter::ToPolyData(mesh, segmented);
+    segmented->GetCellData()->AddArray(LabelArray(names::SegmentId, prepared.segment));
+    segmented->GetPointData()->AddArray(kappacvt::MakeDoubleArray(kDensity, prepared.density));
+  }
+  ctrl->Broadcast(segmented, 0);
+  if (ctrl->GetLocalProcessId() != 0)
+  {
+    vtkKappaCVTMeshAdapter::ToTriangleMesh(segmented, mesh);
+    prepared.segment = ReadLabels(segmented->GetCellData()->GetArray(names::SegmentId));
+    prepared.density = kappacvt::ToVector(segmented->GetPointData()->GetArray(kDensity));
+  }
+}
 }
 
 //------------------------------------------------------------------------------
@@ -165,6 +224,39 @@ vtkKappaCVTRemesher::~vtkKappaCVTRemesher()
 }
 
 //------------------------------------------------------------------------------
+kcvt::RemeshParams vtkKappaCVTRemesher::MakeParams() const
+{
+  kcvt::RemeshParams p;
+  p.method = static_cast<kcvt::RemeshMethod>(this->Method);
+  p.n_samples = static_cast<std::size_t>(std::max(0, this->NumberOfSamples));
+  p.threads = this->NumberOfThreads;
+  p.lfs.add_surface_samples = this->AddSurfaceSamples;
+  p.segmentation.compatibility.radius_factor = this->RadiusFactor;
+  p.segmentation.compatibility.cap_radius = this->CapRadius;
+  kcvt::CVTParams& cvt = p.cvt.cvt;
+  cvt.lloyd_iterations = this->LloydIterations;
+  cvt.lbfgs_iterations = this->LBFGSIterations;
+  cvt.project_to_surface = this->ProjectToSurface;
+  cvt.repair_topology = this->RepairTopology;
+  cvt.random_seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
+  if (!this->EnforcePieceTopology)
+  {
+    p.cvt.refine_short_loops = false;
+    p.cvt.topology_retries = 0;
+  }
+  p.cvt.allocation =
+    this->SeedAllocation == 1 ? kcvt::SeedAllocation::SqrtDensity : kcvt::SeedAllocation::Density;
+  p.stitch.relax_iterations = this->StitchRelaxIterations;
+  p.stitch.flip_edges = this->StitchRelaxIterations > 0; // 0 = the paper's stitches, untouched
+  p.fit_to_surface = this->FitToSurface;
+  if (this->PaperMode)
+  {
+    kcvt::set_paper_mode(p);
+  }
+  return p;
+}
+
+//------------------------------------------------------------------------------
 int vtkKappaCVTRemesher::RequestData(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
@@ -175,241 +267,198 @@ int vtkKappaCVTRemesher::RequestData(vtkInformation*,
   const int nRanks = ctrl ? ctrl->GetNumberOfProcesses() : 1;
   const int rank = ctrl ? ctrl->GetLocalProcessId() : 0;
   vtkNew<vtkPolyData> source;
-  if (nRanks > 1)
-  {
-    source->ShallowCopy(GatherSurface(ctrl, input));
-  }
-  else
-  {
-    source->ShallowCopy(input);
-  }
+  source->ShallowCopy(nRanks > 1 ? GatherSurface(ctrl, input).GetPointer() : input);
   const bool distributed = nRanks > 1 && this->Method == KappaCVT;
   if (nRanks > 1 && !distributed && rank != 0)
   {
     return 1; // the baselines are one piece: rank 0 does it all
   }
 
-  vtkNew<vtkLFSEstimate> lfs;
-  vtkNew<vtkJetFittingCurvature> curvature;
-  vtkNew<vtkCurvatureDominantSegmentation> segmentation;
-  vtkNew<vtkRestrictedCVT> cvt;
-  vtkNew<vtkSegmentStitcher> stitcher;
+  const auto start = Clock::now();
+  kcvt::TriangleMesh mesh;
+  if (rank == 0 && !kappacvt::ConvertInput(this, source, mesh))
+  {
+    if (distributed)
+    {
+      int ok = 0;
+      ctrl->Broadcast(&ok, 1, 0); // release the other ranks
+    }
+    return 0;
+  }
+  if (this->NumberOfSamples < 0)
+  {
+    vtkErrorMacro("NumberOfSamples is " << this->NumberOfSamples << "; it must be at least 4");
+    return 0;
+  }
+  const kcvt::RemeshParams params = this->MakeParams();
+  const double remeshShare = this->ComputeQuality ? 0.9 : 1.0;
+  kcvt::RemeshResult result;
+  const int status = distributed ? this->RemeshDistributed(mesh, params, remeshShare, result)
+                                 : this->Remesh(mesh, params, remeshShare, result);
+  if (status != 1 || (distributed && rank != 0))
+  {
+    output->Initialize();
+    return status == 0 ? 0 : 1; // an abort (-1) is not an error
+  }
+
+  vtkNew<vtkPolyData> remeshed;
+  vtkKappaCVTMeshAdapter::ToPolyData(result.mesh, remeshed);
+  remeshed->GetCellData()->AddArray(LabelArray(names::SegmentId, result.segment));
+  if (!result.face_kind.empty())
+  {
+    vtkNew<vtkUnsignedCharArray> kind;
+    kind->SetName(names::StitchFace);
+    kind->SetNumberOfTuples(static_cast<vtkIdType>(result.face_kind.size()));
+    for (std::size_t f = 0; f < result.face_kind.size(); ++f)
+    {
+      kind->SetValue(static_cast<vtkIdType>(f), static_cast<unsigned char>(result.face_kind[f]));
+    }
+    remeshed->GetCellData()->AddArray(kind);
+  }
+  AddReport(remeshed->GetFieldData(), result.report);
+  if (!this->ComputeQuality)
+  {
+    output->ShallowCopy(remeshed);
+    kappacvt::SetFieldValue(output->GetFieldData(), names::PipelineSeconds, SecondsSince(start));
+    return 1;
+  }
+  return this->Measure(remeshed, source, remeshShare, start, output);
+}
+
+//------------------------------------------------------------------------------
+int vtkKappaCVTRemesher::Remesh(const kcvt::TriangleMesh& mesh,
+  const kcvt::RemeshParams& params,
+  double share,
+  kcvt::RemeshResult& result)
+{
+  return this->RunRemeshPhase(
+    [&] { result = kcvt::remesh(mesh, params, kappacvt::ForwardProgress(this, 0.0, share)); });
+}
+
+//------------------------------------------------------------------------------
+int vtkKappaCVTRemesher::RemeshDistributed(kcvt::TriangleMesh& mesh,
+  const kcvt::RemeshParams& params,
+  double share,
+  kcvt::RemeshResult& result)
+{
+  // Rank 0 computes the fields and the segmentation; every rank remeshes its share of
+  // the pieces; rank 0 stitches. Every rank takes part in every collective call, whatever
+  // its status.
+  vtkMultiProcessController* ctrl = this->Controller;
+  const int nRanks = ctrl->GetNumberOfProcesses();
+  const int rank = ctrl->GetLocalProcessId();
+  const auto start = Clock::now();
+  kcvt::PreparedSurface prepared;
+  int ok = 1;
+  if (rank == 0)
+  {
+    ok = this->RunRemeshPhase(
+      [&] {
+        prepared = kcvt::prepare_remesh(mesh, params, kappacvt::ForwardProgress(this, 0.0, 0.45));
+      });
+  }
+  ctrl->Broadcast(&ok, 1, 0);
+  if (ok != 1)
+  {
+    return rank == 0 ? ok : 1;
+  }
+  BroadcastPrepared(ctrl, mesh, prepared);
+
+  kcvt::RemeshedPieces mine;
+  const int status = this->RunRemeshPhase(
+    [&]
+    {
+      mine = kcvt::remesh_pieces(
+        mesh, prepared, params, kappacvt::ForwardProgress(this, 0.45, 0.85 * share), rank, nRanks);
+    });
+  int failed = status == 1 ? 0 : 1, anyFailed = 0;
+  ctrl->AllReduce(&failed, &anyFailed, 1, vtkCommunicator::MAX_OP);
+  std::vector<vtkSmartPointer<vtkDataObject>> parts;
+  ctrl->Gather(PiecesToPolyData(mine), parts, 0);
+  if (anyFailed)
+  {
+    return status == 1 ? 1 : status;
+  }
+  if (rank != 0)
+  {
+    return 1;
+  }
+  std::vector<kcvt::RemeshedPieces> pieces;
+  for (auto& p : parts)
+  {
+    if (auto* pd = vtkPolyData::SafeDownCast(p))
+    {
+      pieces.push_back(PiecesFromPolyData(pd));
+    }
+  }
+  kcvt::RemeshedPieces merged = kcvt::merge_remeshed_pieces(pieces);
+  merged.report.set(names::Ranks, nRanks);
+  return this->RunRemeshPhase(
+    [&]
+    {
+      result = kcvt::finish_remesh(
+        mesh, prepared, merged, params, kappacvt::ForwardProgress(this, 0.85 * share, share));
+      result.report.set(names::PipelineSeconds, SecondsSince(start));
+      result.report.set(names::Method, this->Method);
+      result.report.set(names::PaperMode, params.paper_mode ? 1 : 0);
+    });
+}
+
+//------------------------------------------------------------------------------
+int vtkKappaCVTRemesher::RunRemeshPhase(const std::function<void()>& phase)
+{
+  try
+  {
+    phase();
+    return 1;
+  }
+  catch (const kcvt::Aborted&)
+  {
+    return -1; // not an error (VTK's convention): an empty output
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkKappaCVTRemesher::Measure(vtkPolyData* remeshed,
+  vtkPolyData* source,
+  double begin,
+  std::chrono::steady_clock::time_point start,
+  vtkPolyData* output)
+{
   vtkNew<vtkRemeshQuality> quality;
-
-  lfs->SetAddSurfaceSamples(this->AddSurfaceSamples);
-  curvature->SetNumberOfThreads(this->NumberOfThreads);
-  lfs->SetNumberOfThreads(this->NumberOfThreads);
-  segmentation->SetNumberOfThreads(this->NumberOfThreads);
-  segmentation->SetNumberOfSamples(std::max(4, this->NumberOfSamples));
-  segmentation->SetRadiusFactor(this->RadiusFactor);
-  segmentation->SetCapRadius(this->CapRadius);
-  cvt->SetNumberOfSamples(this->NumberOfSamples);
-  cvt->SetLloydIterations(this->LloydIterations);
-  cvt->SetLBFGSIterations(this->LBFGSIterations);
-  cvt->SetProjectToSurface(this->ProjectToSurface);
-  // κCVT fits once, after the stitching; the baselines fit their one piece.
-  cvt->SetFitToSurface(this->FitToSurface && this->Method != KappaCVT);
-  stitcher->SetFitToSurface(this->FitToSurface);
-  stitcher->SetNumberOfThreads(this->NumberOfThreads);
-  cvt->SetRandomSeed(this->RandomSeed);
-  cvt->SetNumberOfThreads(this->NumberOfThreads);
-  cvt->SetSeedAllocation(this->SeedAllocation);
-  cvt->SetRepairTopology(this->RepairTopology && this->Method == KappaCVT);
-  cvt->SetRefineShortLoops(this->EnforcePieceTopology);
-  cvt->SetTopologyRetries(this->EnforcePieceTopology ? 5 : 0);
-  stitcher->SetRelaxIterations(this->StitchRelaxIterations);
   quality->SetNumberOfThreads(this->NumberOfThreads);
-
-  std::vector<Stage> stages;
-  vtkAlgorithm* last = nullptr;
-  if (this->Method == KappaCVT)
+  quality->SetInputData(0, remeshed);
+  quality->SetInputData(1, source);
+  ProgressRelay relay{ this, begin, {} };
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetCallback(OnStageEvent);
+  cb->SetClientData(&relay);
+  quality->AddObserver(vtkCommand::ProgressEvent, cb);
+  quality->AddObserver(vtkCommand::ErrorEvent, cb);
+  const auto t0 = Clock::now();
+  quality->Update();
+  const double seconds = SecondsSince(t0);
+  if (this->CheckAbort())
   {
-    lfs->SetInputData(source);
-    curvature->SetInputConnection(lfs->GetOutputPort());
-    segmentation->SetInputConnection(curvature->GetOutputPort());
-    cvt->SetInputConnection(segmentation->GetOutputPort(0));
-    cvt->SetDensityModeToSqrtCurvature();
-    cvt->SetPerSegment(true);
-    stitcher->SetInputConnection(0, cvt->GetOutputPort());
-    stitcher->SetInputConnection(1, segmentation->GetOutputPort(0));
-    stages = { { lfs, "lfs", "LFSSeconds", 0.1 },
-      { curvature, "curvature", "CurvatureSeconds", 0.1 },
-      { segmentation, "segmentation", "SegmentationSeconds", 0.25 },
-      { cvt, "cvt", "CVTSeconds", 0.4 },
-      { stitcher, "stitching", "StitchSeconds", 0.1 } };
-    last = stitcher;
+    output->Initialize();
+    return 1;
   }
-  else if (this->Method == LFSCVT)
+  if (!relay.Error.empty())
   {
-    lfs->SetInputData(source);
-    cvt->SetInputConnection(lfs->GetOutputPort());
-    cvt->SetDensityModeToInverseLFSSquared();
-    cvt->SetPerSegment(false);
-    stages = { { lfs, "lfs", "LFSSeconds", 0.2 }, { cvt, "cvt", "CVTSeconds", 0.7 } };
-    last = cvt;
+    vtkErrorMacro("The quality stage failed: " << relay.Error);
+    output->Initialize();
+    return 0;
   }
-  else
-  {
-    cvt->SetInputData(source);
-    cvt->SetDensityModeToUniform();
-    cvt->SetPerSegment(false);
-    stages = { { cvt, "cvt", "CVTSeconds", 0.9 } };
-    last = cvt;
-  }
-  if (this->ComputeQuality)
-  {
-    quality->SetInputConnection(0, last->GetOutputPort());
-    quality->SetInputData(1, source);
-    stages.push_back({ quality, "quality", "QualitySeconds", 0.1 });
-    last = quality;
-  }
-
-  double total = 0;
-  for (const Stage& s : stages)
-  {
-    total += s.Weight;
-  }
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<std::pair<const char*, double>> seconds;
-  double begin = 0;
-  // Distributed kappa-CVT: rank 0 runs lfs, curvature and segmentation (stages 0-2), every
-  // rank its share of the CVT (stage 3), rank 0 the stitcher and the quality.
-  for (std::size_t i = 0; i < stages.size(); ++i)
-  {
-    const Stage& s = stages[i];
-    const double b0 = begin / total, b1 = (begin + s.Weight) / total;
-    begin += s.Weight;
-    if (distributed && i == 3)
-    {
-      // Broadcast the segmented surface (or the news that rank 0 failed).
-      int ok = rank == 0 ? 1 : 0;
-      ctrl->Broadcast(&ok, 1, 0);
-      if (!ok)
-      {
-        output->Initialize();
-        return rank == 0 ? 0 : 1;
-      }
-      vtkNew<vtkPolyData> segmented;
-      if (rank == 0)
-      {
-        segmented->ShallowCopy(segmentation->GetOutput(0));
-      }
-      ctrl->Broadcast(segmented, 0);
-      cvt->SetInputData(segmented);
-      cvt->SetPartitionIndex(rank);
-      cvt->SetPartitionCount(nRanks);
-      const int status = RunStage(this, s, b0, b1, seconds);
-      // Gather the pieces on rank 0 (every rank takes part, whatever its status).
-      vtkNew<vtkPolyData> mine;
-      if (status == 1)
-      {
-        mine->ShallowCopy(cvt->GetOutput());
-      }
-      int failed = status == 1 ? 0 : 1, anyFailed = 0;
-      ctrl->AllReduce(&failed, &anyFailed, 1, vtkCommunicator::MAX_OP);
-      std::vector<vtkSmartPointer<vtkDataObject>> parts;
-      ctrl->Gather(mine, parts, 0);
-      if (anyFailed)
-      {
-        output->Initialize();
-        return status == 0 ? 0 : 1;
-      }
-      if (rank != 0)
-      {
-        output->Initialize();
-        return 1;
-      }
-      vtkNew<vtkAppendPolyData> append;
-      // The per-piece counters of vtkRestrictedCVT's field data add up over the ranks.
-      const char* const summed[] = { "NumberOfSeeds",
-        "TBPViolations",
-        "DuplicateTriangles",
-        "SeedsAdded",
-        "ShortLoops",
-        "NarrowBandPoints",
-        "LoopSeeds",
-        "RetriedPieces",
-        "RetrySeeds",
-        "PieceTopologyMismatches" };
-      constexpr int nSummed = static_cast<int>(std::size(summed));
-      double sums[nSummed] = {};
-      for (auto& p : parts)
-      {
-        auto* pd = vtkPolyData::SafeDownCast(p);
-        if (pd && pd->GetNumberOfCells() > 0)
-        {
-          append->AddInputData(pd);
-          for (int k = 0; k < nSummed; ++k)
-          {
-            if (vtkDataArray* a = pd->GetFieldData()->GetArray(summed[k]))
-            {
-              sums[k] += a->GetTuple1(0);
-            }
-          }
-        }
-      }
-      append->Update();
-      vtkNew<vtkPolyData> pieces;
-      pieces->ShallowCopy(append->GetOutput());
-      vtkNew<vtkFieldData> pfd;
-      for (int k = 0; k < nSummed; ++k)
-      {
-        kappacvt::SetFieldValue(pfd, summed[k], sums[k]);
-      }
-      kappacvt::SetFieldValue(pfd, "Ranks", nRanks);
-      pieces->SetFieldData(pfd);
-      stitcher->SetInputData(0, pieces);
-      continue;
-    }
-    if (distributed && rank != 0)
-    {
-      continue; // only the CVT stage runs on every rank
-    }
-    const int status = RunStage(this, s, b0, b1, seconds);
-    if (status != 1)
-    {
-      if (distributed && i < 3)
-      {
-        int ok = 0;
-        ctrl->Broadcast(&ok, 1, 0); // release the other ranks
-      }
-      output->Initialize();
-      return status == 0 ? 0 : 1;
-    }
-  }
-
-  vtkPolyData* result = vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
-  output->ShallowCopy(result);
-  if (!output->GetCellData()->GetArray(kappacvt::arrays::SegmentId))
-  {
-    // One piece: every face belongs to segment 0.
-    vtkNew<vtkIntArray> seg;
-    seg->SetName(kappacvt::arrays::SegmentId);
-    seg->SetNumberOfTuples(output->GetNumberOfCells());
-    seg->Fill(0);
-    output->GetCellData()->AddArray(seg);
-  }
+  output->ShallowCopy(quality->GetOutput());
   vtkNew<vtkFieldData> fd;
-  fd->ShallowCopy(result->GetFieldData());
-  if (this->Method == KappaCVT)
-  {
-    vtkFieldData* sfd = segmentation->GetOutput(0)->GetFieldData();
-    for (const char* name : { "NumberOfSegments", "IncompatiblePairs", "FlaggedSegments" })
-    {
-      if (vtkDataArray* a = sfd->GetArray(name))
-      {
-        fd->AddArray(a);
-      }
-    }
-  }
-  for (const auto& [name, value] : seconds)
-  {
-    kappacvt::SetFieldValue(fd, name, value);
-  }
-  kappacvt::SetFieldValue(fd,
-    "PipelineSeconds",
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  kappacvt::SetFieldValue(fd, "Method", this->Method);
+  fd->ShallowCopy(quality->GetOutput()->GetFieldData());
+  kappacvt::SetFieldValue(fd, names::QualitySeconds, seconds);
+  kappacvt::SetFieldValue(fd, names::PipelineSeconds, SecondsSince(start));
   output->SetFieldData(fd);
   return 1;
 }
@@ -431,6 +480,7 @@ void vtkKappaCVTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CapRadius: " << this->CapRadius << "\n";
   os << indent << "SeedAllocation: " << this->SeedAllocation << "\n";
   os << indent << "StitchRelaxIterations: " << this->StitchRelaxIterations << "\n";
+  os << indent << "PaperMode: " << this->PaperMode << "\n";
   os << indent << "ComputeQuality: " << this->ComputeQuality << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

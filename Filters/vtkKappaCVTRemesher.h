@@ -3,18 +3,22 @@
  * @brief   The whole κCVT pipeline in one filter: a remesh into NumberOfSamples vertices that
  *          stays homeomorphic to the input where flat sheets pass close to each other.
  *
- * Method KappaCVT (the default) runs vtkLFSEstimate → vtkJetFittingCurvature →
- * vtkCurvatureDominantSegmentation → vtkRestrictedCVT (per segment, ρ = √κ measured on the
- * whole surface) → vtkSegmentStitcher → vtkRemeshQuality. The baselines of the paper's
- * Table 1 are there too: UniformCVT (ρ = 1) and LFSCVT (ρ = 1/lfs²), one restricted CVT of
- * the whole surface with no segmentation.
+ * The filter converts its input and calls Core's kcvt::remesh() (kcvt/remesh.h), which
+ * holds the pipeline and its defaults: Method KappaCVT (the default) computes lfs,
+ * curvature and the segmentation (what vtkLFSEstimate, vtkJetFittingCurvature and
+ * vtkCurvatureDominantSegmentation do), remeshes each segment by restricted CVT with
+ * ρ = √κ measured on the whole surface (vtkRestrictedCVT, per segment), stitches the pieces
+ * (vtkSegmentStitcher) and fits the result to the input; vtkRemeshQuality then measures it.
+ * The baselines of the paper's Table 1 are there too: UniformCVT (ρ = 1) and LFSCVT
+ * (ρ = 1/lfs²), one restricted CVT of the whole surface with no segmentation.
  *
  * The output carries the cell arrays `SegmentId`, `StitchFace` (κCVT), `Quality`,
  * `MinAngle` and `NonManifold`, and field data with the metrics of vtkRemeshQuality against
  * the input (when ComputeQuality is on), the stage filters' own field data, and the wall
  * time of each stage: `LFSSeconds`, `CurvatureSeconds`, `SegmentationSeconds`,
- * `CVTSeconds`, `StitchSeconds`, `QualitySeconds`, `PipelineSeconds`. Progress runs across
- * the stages with the stage's name as progress text; aborting stops the running stage.
+ * `CVTSeconds`, `StitchSeconds`, `FitSeconds`, `QualitySeconds`, `PipelineSeconds` (the
+ * names are in kcvt/names.h). Progress runs across the stages with the stage's name as
+ * progress text; aborting stops the running stage.
  *
  * Distributed (pvbatch or pvserver with several MPI ranks, or any Controller with more
  * than one process): the input, on one rank or partitioned across ranks, is gathered on
@@ -29,6 +33,16 @@
 
 #include "KappaCVTFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <chrono>     // for the start time of Measure
+#include <functional> // for RunRemeshPhase
+
+namespace kcvt
+{
+struct RemeshParams;
+struct RemeshResult;
+struct TriangleMesh;
+}
 
 class vtkMultiProcessController;
 
@@ -139,6 +153,17 @@ public:
   ///@}
 
   ///@{
+  /// Reproduce the paper as published (kcvt::set_paper_mode): a fixed seed count (no
+  /// piece-topology steps, no repair), sweep merging, no radius cap, no sub-cell segment
+  /// absorption, greedy zipping, no stitch relaxation, flips or collapses and no surface
+  /// fit. When on, it overrides EnforcePieceTopology, RepairTopology, CapRadius,
+  /// StitchRelaxIterations and FitToSurface. Default off.
+  vtkSetMacro(PaperMode, bool);
+  vtkGetMacro(PaperMode, bool);
+  vtkBooleanMacro(PaperMode, bool);
+  ///@}
+
+  ///@{
   /// Measure the result against the input (vtkRemeshQuality). Default on.
   vtkSetMacro(ComputeQuality, bool);
   vtkGetMacro(ComputeQuality, bool);
@@ -170,6 +195,27 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /// The Core parameters of the properties.
+  kcvt::RemeshParams MakeParams() const;
+  /// kcvt::remesh() on one process. Returns 1 (done), 0 (failed, reported) or -1 (aborted).
+  int Remesh(const kcvt::TriangleMesh& mesh,
+    const kcvt::RemeshParams& params,
+    double share,
+    kcvt::RemeshResult& result);
+  /// The phases of kcvt::remesh() with the CVT spread over the Controller's processes.
+  int RemeshDistributed(kcvt::TriangleMesh& mesh,
+    const kcvt::RemeshParams& params,
+    double share,
+    kcvt::RemeshResult& result);
+  /// Runs a Core phase: exceptions become a vtkErrorMacro (0), an abort -1.
+  int RunRemeshPhase(const std::function<void()>& phase);
+  /// vtkRemeshQuality of the result against the input, into the output.
+  int Measure(vtkPolyData* remeshed,
+    vtkPolyData* source,
+    double begin,
+    std::chrono::steady_clock::time_point start,
+    vtkPolyData* output);
+
   vtkMultiProcessController* Controller = nullptr;
 
   int Method = KappaCVT;
@@ -185,6 +231,7 @@ protected:
   bool CapRadius = true;
   int SeedAllocation = 0;
   int StitchRelaxIterations = 3;
+  bool PaperMode = false;
   bool ComputeQuality = true;
   int RandomSeed = 1;
   int NumberOfThreads = 0;

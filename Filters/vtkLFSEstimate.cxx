@@ -43,12 +43,9 @@ int vtkLFSEstimate::RequestData(vtkInformation*,
       output->GetPointData()->AddArray(kappacvt::MakeDoubleArray(kappacvt::arrays::LFS, lfs.lfs));
       vtkNew<vtkFieldData> fd;
       fd->ShallowCopy(input->GetFieldData());
-      kappacvt::SetFieldValue(fd, "LFSMin", lfs.min);
-      kappacvt::SetFieldValue(fd, "LFSMedian", lfs.median);
-      kappacvt::SetFieldValue(fd, "LFSMax", lfs.max);
-      kappacvt::SetFieldValue(fd, "LFSPoles", static_cast<double>(lfs.poles.size()));
-      kappacvt::SetFieldValue(fd, "LFSSurfaceSamples", static_cast<double>(lfs.n_surface_samples));
-      kappacvt::SetFieldValue(fd, "LFSSeconds", lfs.seconds);
+      kcvt::Report report;
+      kcvt::add_to_report(report, lfs);
+      kappacvt::AddReport(fd, report);
       output->SetFieldData(fd);
     });
 }

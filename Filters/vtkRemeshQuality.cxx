@@ -26,15 +26,22 @@ using kappacvt::SetFieldValue;
 
 void AddTopology(vtkFieldData* fd, const kcvt::TopologyReport& t, const std::string& prefix)
 {
-  SetFieldValue(fd, prefix + "Vertices", static_cast<double>(t.n_vertices));
-  SetFieldValue(fd, prefix + "Faces", static_cast<double>(t.n_faces));
-  SetFieldValue(fd, prefix + "Components", static_cast<double>(t.n_components));
-  SetFieldValue(fd, prefix + "BoundaryEdges", static_cast<double>(t.n_boundary_edges));
-  SetFieldValue(fd, prefix + "BoundaryLoops", static_cast<double>(t.n_boundary_loops));
-  SetFieldValue(fd, prefix + "EulerCharacteristic", static_cast<double>(t.euler_characteristic));
-  SetFieldValue(fd, prefix + "Orientable", t.orientable ? 1.0 : 0.0);
-  SetFieldValue(fd, prefix + "NonManifoldEdges", static_cast<double>(t.n_nonmanifold_edges));
-  SetFieldValue(fd, prefix + "NonManifoldVertices", static_cast<double>(t.n_nonmanifold_vertices));
+  SetFieldValue(fd, prefix + kappacvt::arrays::Vertices, static_cast<double>(t.n_vertices));
+  SetFieldValue(fd, prefix + kappacvt::arrays::Faces, static_cast<double>(t.n_faces));
+  SetFieldValue(fd, prefix + kappacvt::arrays::Components, static_cast<double>(t.n_components));
+  SetFieldValue(
+    fd, prefix + kappacvt::arrays::BoundaryEdges, static_cast<double>(t.n_boundary_edges));
+  SetFieldValue(
+    fd, prefix + kappacvt::arrays::BoundaryLoops, static_cast<double>(t.n_boundary_loops));
+  SetFieldValue(fd,
+    prefix + kappacvt::arrays::EulerCharacteristic,
+    static_cast<double>(t.euler_characteristic));
+  SetFieldValue(fd, prefix + kappacvt::arrays::Orientable, t.orientable ? 1.0 : 0.0);
+  SetFieldValue(
+    fd, prefix + kappacvt::arrays::NonManifoldEdges, static_cast<double>(t.n_nonmanifold_edges));
+  SetFieldValue(fd,
+    prefix + kappacvt::arrays::NonManifoldVertices,
+    static_cast<double>(t.n_nonmanifold_vertices));
 }
 }
 
@@ -118,25 +125,26 @@ int vtkRemeshQuality::RequestData(vtkInformation*,
 
       vtkNew<vtkFieldData> fd;
       fd->ShallowCopy(result->GetFieldData());
-      SetFieldValue(fd, "errors", static_cast<double>(m.result_topology.n_error_faces));
+      SetFieldValue(
+        fd, kappacvt::arrays::errors, static_cast<double>(m.result_topology.n_error_faces));
       AddTopology(fd, m.result_topology, "");
-      AddTopology(fd, m.reference_topology, "Reference");
-      SetFieldValue(fd, "Homeomorphic", m.homeomorphic ? 1.0 : 0.0);
-      SetFieldValue(fd, "H_mean", m.reference_to_result.mean);
-      SetFieldValue(fd, "H_RMS", m.reference_to_result.rms);
-      SetFieldValue(fd, "H_max", m.reference_to_result.max);
+      AddTopology(fd, m.reference_topology, kappacvt::arrays::ReferencePrefix);
+      SetFieldValue(fd, kappacvt::arrays::Homeomorphic, m.homeomorphic ? 1.0 : 0.0);
+      SetFieldValue(fd, kappacvt::arrays::H_mean, m.reference_to_result.mean);
+      SetFieldValue(fd, kappacvt::arrays::H_RMS, m.reference_to_result.rms);
+      SetFieldValue(fd, kappacvt::arrays::H_max, m.reference_to_result.max);
       if (this->ComputeReverseDistance)
       {
-        SetFieldValue(fd, "H_mean_WS", m.result_to_reference.mean);
-        SetFieldValue(fd, "H_RMS_WS", m.result_to_reference.rms);
-        SetFieldValue(fd, "H_max_WS", m.result_to_reference.max);
+        SetFieldValue(fd, kappacvt::arrays::H_mean_WS, m.result_to_reference.mean);
+        SetFieldValue(fd, kappacvt::arrays::H_RMS_WS, m.result_to_reference.rms);
+        SetFieldValue(fd, kappacvt::arrays::H_max_WS, m.result_to_reference.max);
       }
-      SetFieldValue(fd, "Q_min", m.q_min);
-      SetFieldValue(fd, "Q_ave", m.q_ave);
-      SetFieldValue(fd, "theta_min", m.theta_min_deg);
-      SetFieldValue(fd, "theta_min_ave", m.theta_min_ave_deg);
-      SetFieldValue(fd, "ReferenceDiagonal", m.reference_diagonal);
-      SetFieldValue(fd, "Seconds", m.seconds);
+      SetFieldValue(fd, kappacvt::arrays::Q_min, m.q_min);
+      SetFieldValue(fd, kappacvt::arrays::Q_ave, m.q_ave);
+      SetFieldValue(fd, kappacvt::arrays::theta_min, m.theta_min_deg);
+      SetFieldValue(fd, kappacvt::arrays::theta_min_ave, m.theta_min_ave_deg);
+      SetFieldValue(fd, kappacvt::arrays::ReferenceDiagonal, m.reference_diagonal);
+      SetFieldValue(fd, kappacvt::arrays::QualitySeconds, m.seconds);
       output->SetFieldData(fd);
     });
 }

@@ -17,6 +17,7 @@
 #include "kcvt/density.h"
 #include "kcvt/errors.h"
 #include "kcvt/piecewise_cvt.h"
+#include "kcvt/report.h"
 #include "kcvt/surface_fit.h"
 
 #include <chrono>
@@ -27,7 +28,6 @@ vtkStandardNewMacro(vtkRestrictedCVT);
 
 namespace
 {
-using kappacvt::MakeDoubleArray;
 using kappacvt::ToVector;
 }
 
@@ -153,52 +153,18 @@ int vtkRestrictedCVT::RequestData(vtkInformation*,
         kcvt::PiecewiseCVTResult r = kcvt::run_piecewise_cvt(mesh, labels, rho, params);
         result = std::move(r.mesh);
         labels = std::move(r.face_label);
-        std::vector<double> perPiece(r.pieces.empty() ? 0 : r.pieces.back().label + 1, 0.0);
-        double tSampling = 0, tLloyd = 0, tLBFGS = 0, tRDT = 0;
-        for (const kcvt::PieceResult& p : r.pieces)
-        {
-          perPiece[static_cast<std::size_t>(p.label)] = static_cast<double>(p.cvt.seeds.size());
-          tSampling += p.cvt.time_sampling;
-          tLloyd += p.cvt.time_lloyd;
-          tLBFGS += p.cvt.time_lbfgs;
-          tRDT += p.cvt.time_rdt;
-        }
-        fd->AddArray(MakeDoubleArray("SegmentSeeds", perPiece));
-        kappacvt::SetFieldValue(fd, "NumberOfSeeds", static_cast<double>(r.n_seeds));
-        kappacvt::SetFieldValue(fd, "TBPViolations", static_cast<double>(r.n_tbp_violations));
-        kappacvt::SetFieldValue(
-          fd, "DuplicateTriangles", static_cast<double>(r.n_duplicate_triangles));
-        kappacvt::SetFieldValue(fd, "SeedsAdded", static_cast<double>(r.n_seeds_added));
-        kappacvt::SetFieldValue(fd, "ShortLoops", static_cast<double>(r.n_short_loops));
-        kappacvt::SetFieldValue(fd, "NarrowBandPoints", static_cast<double>(r.n_narrow_points));
-        kappacvt::SetFieldValue(fd, "LoopSeeds", static_cast<double>(r.n_loop_seeds));
-        kappacvt::SetFieldValue(fd, "RetriedPieces", static_cast<double>(r.n_retried_pieces));
-        kappacvt::SetFieldValue(fd, "RetrySeeds", static_cast<double>(r.n_retry_seeds));
-        kappacvt::SetFieldValue(
-          fd, "PieceTopologyMismatches", static_cast<double>(r.n_topology_mismatches));
-        kappacvt::SetFieldValue(fd, "SamplingSeconds", tSampling);
-        kappacvt::SetFieldValue(fd, "LloydSeconds", tLloyd);
-        kappacvt::SetFieldValue(fd, "LBFGSSeconds", tLBFGS);
-        kappacvt::SetFieldValue(fd, "RDTSeconds", tRDT);
-        kappacvt::SetFieldValue(fd, "TotalSeconds", r.seconds);
+        kcvt::Report report;
+        kcvt::add_to_report(report, r);
+        kappacvt::AddReport(fd, report);
       }
       else
       {
         cvt.density = rho;
         kcvt::CVTResult r = kcvt::run_cvt(mesh, cvt);
         result = std::move(r.mesh);
-        fd->AddArray(MakeDoubleArray("CVTEnergy", r.history.energy));
-        fd->AddArray(MakeDoubleArray("CVTGradientNorm", r.history.gradient_norm));
-        kappacvt::SetFieldValue(fd, "NumberOfSeeds", static_cast<double>(r.seeds.size()));
-        kappacvt::SetFieldValue(fd, "TBPViolations", static_cast<double>(r.n_tbp_violations));
-        kappacvt::SetFieldValue(
-          fd, "DuplicateTriangles", static_cast<double>(r.n_duplicate_triangles));
-        kappacvt::SetFieldValue(fd, "SeedsAdded", static_cast<double>(r.n_seeds_added));
-        kappacvt::SetFieldValue(fd, "SamplingSeconds", r.time_sampling);
-        kappacvt::SetFieldValue(fd, "LloydSeconds", r.time_lloyd);
-        kappacvt::SetFieldValue(fd, "LBFGSSeconds", r.time_lbfgs);
-        kappacvt::SetFieldValue(fd, "RDTSeconds", r.time_rdt);
-        kappacvt::SetFieldValue(fd, "TotalSeconds", r.time_total);
+        kcvt::Report report;
+        kcvt::add_to_report(report, r);
+        kappacvt::AddReport(fd, report);
       }
       if (this->FitToSurface)
       {
@@ -206,11 +172,11 @@ int vtkRestrictedCVT::RequestData(vtkInformation*,
         kcvt::SurfaceFitParams fit;
         fit.threads = this->NumberOfThreads;
         const kcvt::SurfaceFitReport report = kcvt::fit_to_surface(result, mesh, fit);
-        kappacvt::SetFieldValue(fd,
-          "FitSeconds",
+        kcvt::Report fitReport;
+        kcvt::add_to_report(fitReport,
+          report,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        kappacvt::SetFieldValue(fd, "FitMaxDisplacement", report.max_displacement);
-        kappacvt::SetFieldValue(fd, "FitRevertedVertices", static_cast<double>(report.n_reverted));
+        kappacvt::AddReport(fd, fitReport);
       }
       vtkKappaCVTMeshAdapter::ToPolyData(result, output);
       if (perSegment)

@@ -11,6 +11,7 @@
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "kcvt/report.h"
 #include "kcvt/stitching.h"
 #include "kcvt/submesh.h"
 
@@ -122,7 +123,7 @@ int vtkSegmentStitcher::RequestData(vtkInformation*,
       seg->SetName(kappacvt::arrays::SegmentId);
       seg->SetNumberOfTuples(static_cast<vtkIdType>(r.face_label.size()));
       vtkNew<vtkUnsignedCharArray> kind;
-      kind->SetName("StitchFace");
+      kind->SetName(kappacvt::arrays::StitchFace);
       kind->SetNumberOfTuples(static_cast<vtkIdType>(r.face_kind.size()));
       for (std::size_t f = 0; f < r.face_label.size(); ++f)
       {
@@ -132,44 +133,11 @@ int vtkSegmentStitcher::RequestData(vtkInformation*,
       output->GetCellData()->AddArray(seg);
       output->GetCellData()->AddArray(kind);
 
-      const kcvt::StitchValidation& v = r.validation;
       vtkNew<vtkFieldData> fd;
       fd->ShallowCopy(pieces->GetFieldData());
-      using kappacvt::SetFieldValue;
-      SetFieldValue(fd, "Homeomorphic", v.homeomorphic ? 1 : 0);
-      SetFieldValue(fd, "EulerCharacteristic", static_cast<double>(v.euler_characteristic));
-      SetFieldValue(
-        fd, "ReferenceEulerCharacteristic", static_cast<double>(v.surface_euler_characteristic));
-      SetFieldValue(fd, "NonManifoldEdges", static_cast<double>(v.topology.n_nonmanifold_edges));
-      SetFieldValue(
-        fd, "NonManifoldVertices", static_cast<double>(v.topology.n_nonmanifold_vertices));
-      SetFieldValue(fd, "BoundaryEdges", static_cast<double>(v.topology.n_boundary_edges));
-      SetFieldValue(fd, "Orientable", v.topology.orientable ? 1 : 0);
-      SetFieldValue(fd, "ConsistentlyOriented", v.topology.consistently_oriented ? 1 : 0);
-      SetFieldValue(fd, "Connectors", static_cast<double>(r.n_connectors));
-      SetFieldValue(fd, "Strips", static_cast<double>(r.n_strips));
-      SetFieldValue(fd, "CyclicStrips", static_cast<double>(r.n_cyclic_strips));
-      SetFieldValue(fd, "FallbackHoles", static_cast<double>(r.n_fallback_holes));
-      SetFieldValue(fd, "OpenHoles", static_cast<double>(r.n_open_holes));
-      SetFieldValue(fd, "BowtiesSplit", static_cast<double>(r.n_bowties_split));
-      SetFieldValue(fd, "EmptyPieces", static_cast<double>(r.n_empty_pieces));
-      SetFieldValue(fd, "StitchQ_min", r.stitch_q_min);
-      SetFieldValue(fd, "StitchTheta_min", r.stitch_theta_min_deg);
-      SetFieldValue(fd, "StitchQ_minBeforeRelax", r.stitch_q_min_before_relax);
-      SetFieldValue(fd, "StitchTheta_minBeforeRelax", r.stitch_theta_min_before_relax_deg);
-      SetFieldValue(fd, "StitchSeconds", r.seconds);
-      SetFieldValue(fd, "StitchFlips", static_cast<double>(r.n_flips));
-      SetFieldValue(fd, "StitchCollapses", static_cast<double>(r.n_collapses));
-      SetFieldValue(fd, "FitSeconds", r.seconds_fit);
-      SetFieldValue(fd, "FitMaxDisplacement", r.fit.max_displacement);
-      SetFieldValue(fd, "FitRevertedVertices", static_cast<double>(r.fit.n_reverted));
-      vtkNew<vtkStringArray> messages;
-      messages->SetName("StitchMessages");
-      for (const std::string& m : v.messages)
-      {
-        messages->InsertNextValue(m);
-      }
-      fd->AddArray(messages);
+      kcvt::Report report;
+      kcvt::add_to_report(report, r);
+      kappacvt::AddReport(fd, report, kappacvt::arrays::StitchMessages);
       output->SetFieldData(fd);
     });
 }

@@ -41,6 +41,14 @@
         <BooleanDomain name="bool"/>
         <Documentation>Then offset the vertices along their normals so that the triangles straddle the input surface instead of cutting chords under it (least squares; about half the distance to the surface on smooth parts). Border vertices stay; the connectivity never changes. For κCVT it runs once, after the stitching.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="PaperMode" command="SetPaperMode" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Reproduce the paper as published: a fixed seed count (no piece-topology steps, no repair), sweep merging, no radius cap, no sub-cell segment absorption, greedy zipping, no stitch relaxation, flips or collapses, no surface fit. Overrides Enforce Piece Topology, Repair Topology, Cap Radius, Stitch Relax Iterations and Fit To Surface.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
+        </Hints>
+      </IntVectorProperty>
       <IntVectorProperty name="StitchRelaxIterations" command="SetStitchRelaxIterations" number_of_elements="1"
                          default_values="3" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>

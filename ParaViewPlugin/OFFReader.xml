@@ -1,6 +1,6 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
-    <SourceProxy name="OFFReader" class="vtkOFFReader" label="OFF Reader">
+    <SourceProxy name="OFFReader" class="vtkKappaCVTOFFReader" label="OFF Reader">
       <Documentation short_help="Reads .off surface meshes."
                      long_help="Reads ASCII Object File Format (.off) surfaces, such as the CGAL sample meshes.">
         ASCII OFF with optional comments. Polygons with more than three corners are

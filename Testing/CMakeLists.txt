@@ -1,4 +1,5 @@
 add_subdirectory(Core)
+add_subdirectory(Style)
 if(KAPPACVT_BUILD_VTK)
   add_subdirectory(Cxx)
   add_subdirectory(Apps)

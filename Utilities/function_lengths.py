@@ -3,8 +3,10 @@
 
 A function body is a line that is exactly "{" at the start of a line, closed by the next
 "}" at the same column; the signature is the text before it. Usage:
-  Utilities/function_lengths.py [--limit N] FILE...   (exit 1 when one is longer)
+  Utilities/function_lengths.py [--limit N] [--root DIR] [FILE...]
+(exit 1 when one is longer; --root adds every .h/.cpp under DIR)
 """
+import pathlib
 import re
 import sys
 
@@ -38,6 +40,9 @@ def main(argv):
     if argv[:1] == ["--limit"]:
         limit = int(argv[1])
         argv = argv[2:]
+    if argv[:1] == ["--root"]:
+        root = pathlib.Path(argv[1])
+        argv = argv[2:] + sorted(str(p) for p in root.rglob("*") if p.suffix in (".h", ".cpp"))
     long_ones = []
     for path in argv:
         for name, line, n in functions(path):
@@ -45,6 +50,7 @@ def main(argv):
                 long_ones.append((n, path, line, name))
     for n, path, line, name in sorted(long_ones, reverse=True):
         print(f"{n:5d}  {path}:{line}  {name}")
+    print(f"{len(long_ones)} functions longer than {limit} lines")
     return 1 if long_ones else 0
 
 

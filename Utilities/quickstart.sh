@@ -24,7 +24,7 @@ PACKAGES=(
   libcgal-dev libcgal-demo libgmp-dev libmpfr-dev libeigen3-dev liblbfgspp-dev
   libnanoflann-dev libboost-dev libtbb-dev
   libgtest-dev libbenchmark-dev
-  xvfb xauth
+  xvfb xauth clang-format
 )
 
 say() { printf '\033[1m[kappacvt]\033[0m %s\n' "$*"; }

@@ -2,6 +2,7 @@
 // in ParaView.
 #include "kcvt_cli.h"
 
+#include "kcvt/names.h"
 #include "vtkCurvatureDominantSegmentation.h"
 #include "vtkJetFittingCurvature.h"
 #include "vtkLFSEstimate.h"
@@ -141,7 +142,8 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
     {
       RenderToPNG(filter->GetOutput(),
         png,
-        std::to_string(static_cast<int>(fd->GetArray("NumberOfSegments")->GetTuple1(0))) +
+        std::to_string(
+          static_cast<int>(fd->GetArray(kcvt::names::NumberOfSegments)->GetTuple1(0))) +
           " segments");
     }
     if (json)
@@ -149,11 +151,13 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
       PrintJson(FieldValues(fd));
       return 0;
     }
-    std::cout << "wrote " << output << " with " << fd->GetArray("NumberOfSegments")->GetTuple1(0)
-              << " segments (SegmentId), " << fd->GetArray("NumberOfJunctions")->GetTuple1(0)
-              << " junction points, " << fd->GetArray("IncompatiblePairs")->GetTuple1(0)
+    std::cout << "wrote " << output << " with "
+              << fd->GetArray(kcvt::names::NumberOfSegments)->GetTuple1(0)
+              << " segments (SegmentId), "
+              << fd->GetArray(kcvt::names::NumberOfJunctions)->GetTuple1(0) << " junction points, "
+              << fd->GetArray(kcvt::names::IncompatiblePairs)->GetTuple1(0)
               << " incompatible face pairs, in "
-              << fd->GetArray("SegmentationSeconds")->GetTuple1(0) << " s\n";
+              << fd->GetArray(kcvt::names::SegmentationSeconds)->GetTuple1(0) << " s\n";
     return 0;
   }
   const char* array = which == "lfs" ? "LFS" : "KappaMax";

@@ -1,8 +1,8 @@
 // Reading and writing surfaces for the kcvt command.
 #include "kcvt_cli.h"
 
-#include "vtkOFFReader.h"
-#include "vtkOFFWriter.h"
+#include "vtkKappaCVTOFFReader.h"
+#include "vtkKappaCVTOFFWriter.h"
 
 #include "vtkCellArray.h"
 #include "vtkLogger.h"
@@ -194,7 +194,7 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
   }
   else
   {
-    surface = RunReader<vtkOFFReader>(path);
+    surface = RunReader<vtkKappaCVTOFFReader>(path);
   }
 
   if (surface->GetNumberOfPoints() == 0)
@@ -296,7 +296,7 @@ void WriteSurface(vtkPolyData* surface, const std::string& path)
   }
   else
   {
-    vtkNew<vtkOFFWriter> w;
+    vtkNew<vtkKappaCVTOFFWriter> w;
     w->SetInputData(surface);
     w->SetFileName(tmp.c_str());
     ok = w->Write();

@@ -1,6 +1,7 @@
 // kcvt remesh IN -n N -o OUT: restricted-CVT remeshing, then the Table 1 metrics.
 #include "kcvt_cli.h"
 
+#include "kcvt/names.h"
 #include "vtkKappaCVTRemesher.h"
 
 #include "vtkDataArray.h"
@@ -37,6 +38,9 @@ manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
   --fixed-count       kcvt: keep exactly N seeds (the paper) instead of adding seeds to
                       segments whose remesh would lose a hole or pinch a narrow band
   --no-relax          kcvt: keep the paper's stitches (no relaxation of the stitch vertices)
+  --paper             kcvt: the paper as published: fixed count, sweep merging, no radius
+                      cap, greedy zipping, no stitch clean-up and no fit (overrides the
+                      options above)
   --png FILE          render the result to FILE (faces touching a non-manifold edge or
                       vertex in red, kcvt segments in colours); needs an X display (e.g.
                       run under xvfb-run)
@@ -56,7 +60,8 @@ int RunRemesh(const std::vector<std::string>& args)
   std::vector<std::string> files;
   std::string output, method = "kcvt", png;
   int samples = 0, lloyd = 5, lbfgs = 30, seed = 1, threads = 0;
-  bool project = true, fit = true, enforce = true, relax = true, json = false, quiet = false;
+  bool project = true, fit = true, enforce = true, relax = true, paper = false, json = false,
+       quiet = false;
   Options o(args, "remesh");
   while (o.Next())
   {
@@ -108,6 +113,10 @@ int RunRemesh(const std::vector<std::string>& args)
     else if (o.Is("--fixed-count"))
     {
       enforce = false;
+    }
+    else if (o.Is("--paper"))
+    {
+      paper = true;
     }
     else if (o.Is("--no-relax"))
     {
@@ -164,6 +173,7 @@ int RunRemesh(const std::vector<std::string>& args)
   remesher->SetFitToSurface(fit);
   remesher->SetEnforcePieceTopology(enforce);
   remesher->SetStitchRelaxIterations(relax ? 3 : 0);
+  remesher->SetPaperMode(paper);
   remesher->SetRandomSeed(seed);
   remesher->SetNumberOfThreads(threads);
   remesher->SetComputeQuality(!quiet || !png.empty());
@@ -189,7 +199,7 @@ int RunRemesh(const std::vector<std::string>& args)
     vtkFieldData* fd = result->GetFieldData();
     std::cerr << "wrote " << output << ": " << result->GetNumberOfPoints() << " vertices, "
               << result->GetNumberOfPolys() << " triangles in "
-              << fd->GetArray("PipelineSeconds")->GetTuple1(0) << " s"
+              << fd->GetArray(kcvt::names::PipelineSeconds)->GetTuple1(0) << " s"
               << (png.empty() ? "" : ", picture " + png) << "\n";
     const auto rows = FieldValues(fd);
     if (json)

@@ -1,6 +1,7 @@
 // Offscreen pictures of a remesh: non-manifold faces in red (the paper's Fig. 1).
 #include "kcvt_cli.h"
 
+#include "kcvt/names.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -40,8 +41,8 @@ void RenderToPNG(vtkPolyData* surface, const std::string& png, const std::string
   CheckCanRender(png);
   vtkNew<vtkPolyData> shown;
   shown->ShallowCopy(surface);
-  vtkDataArray* bad = surface->GetCellData()->GetArray("NonManifold");
-  vtkDataArray* seg = surface->GetCellData()->GetArray("SegmentId");
+  vtkDataArray* bad = surface->GetCellData()->GetArray(kcvt::names::NonManifold);
+  vtkDataArray* seg = surface->GetCellData()->GetArray(kcvt::names::SegmentId);
   vtkNew<vtkUnsignedCharArray> colors;
   colors->SetName("Colors");
   colors->SetNumberOfComponents(3);

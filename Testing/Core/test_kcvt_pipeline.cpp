@@ -1,67 +1,68 @@
-// The whole kappa-CVT path in Core (lfs, curvature, segmentation, per-piece CVT with the
-// piece-topology steps, stitching) on the shared meshes where the best open peer breaks
-// (PEERS.md): the casting at 1000 samples (geogram loses handles) and the turbine at 800
-// (geogram opens holes). Skipped when ../shared/data/meshes is absent.
-#include "kcvt/curvature.h"
-#include "kcvt/density.h"
-#include "kcvt/lfs.h"
+// The whole pipeline in Core, kcvt::remesh() (remesh.h): on generated shapes (what the
+// pipeline composes, paper mode, determinism, partitions, bad input), and on the shared
+// meshes where the best open peer breaks (PEERS.md): the casting at 1000 samples (geogram
+// loses handles) and the turbine at 800 (geogram opens holes). The shared-mesh tests skip
+// when ../shared/data/meshes is absent.
+#include "kcvt/errors.h"
 #include "kcvt/metrics.h"
-#include "kcvt/piecewise_cvt.h"
-#include "kcvt/segmentation.h"
-#include "kcvt/stitching.h"
+#include "kcvt/names.h"
+#include "kcvt/primitives.h"
+#include "kcvt/remesh.h"
 #include "kcvt/topology.h"
 #include "test_helpers.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 using namespace kcvt;
 
 namespace
 {
 
-struct PipelineRun
+//! A closed thin slab: its two sides are incompatible, so kappa-CVT cuts it in pieces.
+TriangleMesh slab()
 {
-  PiecewiseCVTResult pieces;
-  StitchResult stitched;
-};
-
-// The remesher's defaults (vtkKappaCVTRemesher with EnforcePieceTopology on).
-PipelineRun kappa_cvt(const TriangleMesh& s, std::size_t n, bool enforce)
-{
-  const LFSResult lfs = estimate_lfs(s);
-  const CurvatureResult curvature = estimate_curvature(s);
-  SegmentationParams sp;
-  sp.compatibility.radius_factor = 1.1;
-  sp.compatibility.cap_radius = true;
-  sp.compatibility.n_samples = n;
-  sp.merging.n_samples = n;
-  const SegmentationResult seg = segment_curvature_dominant(s, lfs.lfs, sp);
-  const std::vector<int> label(seg.segment.begin(), seg.segment.end());
-  PiecewiseCVTParams pp;
-  pp.cvt.n_samples = n;
-  pp.cvt.project_to_surface = true;
-  pp.refine_short_loops = enforce;
-  pp.topology_retries = enforce ? 5 : 0;
-  PipelineRun r;
-  r.pieces = run_piecewise_cvt(s, label, sqrt_curvature_density(s, curvature.kappa_max), pp);
-  r.stitched = stitch_pieces(s, r.pieces);
-  return r;
+  return make_box(1.0, 1.0, 0.1, 0.05);
 }
 
-void expect_homeomorphic_and_well_shaped(const PipelineRun& r, const TriangleMesh& s, std::size_t n)
+RemeshParams params_with(std::size_t n, int threads = 2)
 {
-  EXPECT_TRUE(r.stitched.validation.homeomorphic);
-  for (const std::string& m : r.stitched.validation.messages)
+  RemeshParams p;
+  p.n_samples = n;
+  p.threads = threads;
+  return p;
+}
+
+void expect_same_mesh(const TriangleMesh& a, const TriangleMesh& b)
+{
+  ASSERT_EQ(a.n_vertices(), b.n_vertices());
+  ASSERT_EQ(a.n_faces(), b.n_faces());
+  for (std::size_t i = 0; i < a.n_vertices(); ++i)
+  {
+    ASSERT_EQ(a.points[i].x, b.points[i].x) << "vertex " << i;
+    ASSERT_EQ(a.points[i].y, b.points[i].y) << "vertex " << i;
+    ASSERT_EQ(a.points[i].z, b.points[i].z) << "vertex " << i;
+  }
+  EXPECT_TRUE(a.triangles == b.triangles);
+}
+
+void expect_homeomorphic_and_well_shaped(const RemeshResult& r,
+  const TriangleMesh& s,
+  std::size_t n)
+{
+  EXPECT_TRUE(r.homeomorphic);
+  for (const std::string& m : r.report.messages)
   {
     std::printf("  stitcher: %s\n", m.c_str());
   }
-  EXPECT_EQ(r.pieces.n_topology_mismatches, 0u);
-  const TopologyReport t = analyse_topology(r.stitched.mesh);
+  EXPECT_EQ(r.report.value(names::PieceTopologyMismatches, -1), 0.0);
+  const TopologyReport t = analyse_topology(r.mesh);
   EXPECT_EQ(t.n_error_faces, 0u);
   EXPECT_EQ(t.euler_characteristic, analyse_topology(s).euler_characteristic);
   // Seeds were added, but not without bound.
   EXPECT_LE(t.n_vertices, 2 * n + n / 4);
-  const RemeshMetrics m = evaluate_remesh(r.stitched.mesh, s);
+  const RemeshMetrics m = evaluate_remesh(r.mesh, s);
   EXPECT_GE(m.q_min, 0.30);
   EXPECT_GE(m.theta_min_deg, 15.0);
   std::printf("  %zu vertices for N = %zu, H_mean %.3fe-3, Q_min %.3f, theta_min %.1f deg\n",
@@ -74,20 +75,162 @@ void expect_homeomorphic_and_well_shaped(const PipelineRun& r, const TriangleMes
 
 } // namespace
 
+TEST(Remesh, KappaCVTCutsAThinSlabAndStitchesItBackHomeomorphic)
+{
+  const TriangleMesh s = slab();
+  const RemeshResult r = remesh(s, params_with(300));
+  EXPECT_TRUE(r.homeomorphic);
+  EXPECT_GE(r.report.value(names::NumberOfSegments), 2.0); // top and bottom apart
+  const TopologyReport t = analyse_topology(r.mesh);
+  EXPECT_EQ(t.n_error_faces, 0u);
+  EXPECT_EQ(t.euler_characteristic, 2);
+  ASSERT_EQ(r.segment.size(), r.mesh.n_faces());
+  ASSERT_EQ(r.face_kind.size(), r.mesh.n_faces());
+  EXPECT_TRUE(std::any_of(r.face_kind.begin(),
+    r.face_kind.end(),
+    [](StitchFaceKind k) { return k != StitchFaceKind::Piece; }));
+  // Every stage reported its time, and the whole took at least as long as its stages.
+  for (const char* stage : { names::LFSSeconds,
+         names::CurvatureSeconds,
+         names::SegmentationSeconds,
+         names::CVTSeconds,
+         names::StitchSeconds,
+         names::FitSeconds })
+  {
+    EXPECT_TRUE(r.report.has(stage)) << stage;
+  }
+  EXPECT_GE(r.report.value(names::PipelineSeconds),
+    r.report.value(names::CVTSeconds) + r.report.value(names::SegmentationSeconds));
+}
+
+TEST(Remesh, ThePhasesGiveWhatRemeshGives)
+{
+  const TriangleMesh s = slab();
+  const RemeshParams p = params_with(300);
+  const RemeshResult whole = remesh(s, p);
+  const PreparedSurface prepared = prepare_remesh(s, p);
+  ASSERT_EQ(prepared.segment.size(), s.n_faces());
+  ASSERT_EQ(prepared.density.size(), s.n_vertices());
+  const RemeshResult phased = finish_remesh(s, prepared, remesh_pieces(s, prepared, p), p);
+  expect_same_mesh(whole.mesh, phased.mesh);
+  EXPECT_EQ(whole.segment, phased.segment);
+}
+
+TEST(Remesh, PiecesSplitOverWorkersMergeIntoTheSerialResult)
+{
+  const TriangleMesh s = slab();
+  const RemeshParams p = params_with(300);
+  const PreparedSurface prepared = prepare_remesh(s, p);
+  const RemeshedPieces serial = remesh_pieces(s, prepared, p);
+  std::vector<RemeshedPieces> parts;
+  for (int w = 0; w < 3; ++w)
+  {
+    parts.push_back(remesh_pieces(s, prepared, p, {}, w, 3));
+  }
+  const RemeshedPieces merged = merge_remeshed_pieces(parts);
+  EXPECT_EQ(merged.mesh.n_vertices(), serial.mesh.n_vertices());
+  EXPECT_EQ(merged.mesh.n_faces(), serial.mesh.n_faces());
+  for (const std::string& counter : summed_piece_counters())
+  {
+    EXPECT_EQ(merged.report.value(counter), serial.report.value(counter)) << counter;
+  }
+  // Stitched, the merged pieces give the serial result exactly.
+  expect_same_mesh(
+    finish_remesh(s, prepared, merged, p).mesh, finish_remesh(s, prepared, serial, p).mesh);
+}
+
+TEST(Remesh, TheResultDoesNotDependOnTheThreadCount)
+{
+  const TriangleMesh s = slab();
+  expect_same_mesh(remesh(s, params_with(300, 1)).mesh, remesh(s, params_with(300, 2)).mesh);
+}
+
+TEST(Remesh, PaperModeKeepsExactlyNSeedsAndTheRawStitches)
+{
+  const TriangleMesh s = slab();
+  RemeshParams p = params_with(300);
+  set_paper_mode(p);
+  EXPECT_EQ(p.stitch.zip, ZipMethod::Greedy);
+  EXPECT_EQ(p.segmentation.merging.order, MergeOrder::Sweep);
+  EXPECT_FALSE(p.segmentation.compatibility.cap_radius);
+  const RemeshResult r = remesh(s, p);
+  EXPECT_EQ(r.report.value(names::NumberOfSeeds), 300.0);
+  EXPECT_EQ(r.report.value(names::LoopSeeds), 0.0);
+  EXPECT_EQ(r.report.value(names::RetrySeeds), 0.0);
+  EXPECT_EQ(r.report.value(names::StitchFlips), 0.0);
+  EXPECT_EQ(r.report.value(names::StitchCollapses), 0.0);
+  EXPECT_EQ(r.report.value(names::FitMaxDisplacement), 0.0); // no fit
+  EXPECT_EQ(r.report.value(names::PaperMode), 1.0);
+  // The defaults are not the paper's.
+  const RemeshParams d;
+  EXPECT_TRUE(d.cvt.refine_short_loops);
+  EXPECT_GT(d.cvt.topology_retries, 0);
+  EXPECT_TRUE(d.fit_to_surface);
+  EXPECT_FALSE(d.paper_mode);
+}
+
+TEST(Remesh, BaselinesAreOneUnstitchedPiece)
+{
+  const TriangleMesh s = make_torus(1.0, 0.4, 48, 24);
+  for (RemeshMethod m : { RemeshMethod::UniformCVT, RemeshMethod::LFSCVT })
+  {
+    RemeshParams p = params_with(400);
+    p.method = m;
+    const RemeshResult r = remesh(s, p);
+    EXPECT_EQ(r.mesh.n_vertices(), 400u);
+    EXPECT_TRUE(r.face_kind.empty());
+    ASSERT_EQ(r.segment.size(), r.mesh.n_faces());
+    EXPECT_TRUE(std::all_of(r.segment.begin(), r.segment.end(), [](int l) { return l == 0; }));
+    EXPECT_FALSE(r.report.has(names::NumberOfSegments));
+    EXPECT_EQ(r.report.has(names::LFSSeconds), m == RemeshMethod::LFSCVT);
+    EXPECT_EQ(r.report.value(names::Method), static_cast<double>(static_cast<int>(m)));
+  }
+}
+
+TEST(Remesh, ASampleCountOutOfRangeNamesTheStage)
+{
+  const TriangleMesh s = make_icosphere(1); // 80 faces: at most 1280 samples
+  for (std::size_t n : { std::size_t(3), std::size_t(1281) })
+  {
+    try
+    {
+      remesh(s, params_with(n));
+      ADD_FAILURE() << "N = " << n << " was accepted";
+    }
+    catch (const InvalidInput& e)
+    {
+      EXPECT_NE(
+        std::string(e.what()).find("The cvt stage failed: NumberOfSamples is"), std::string::npos)
+        << e.what();
+    }
+  }
+}
+
+TEST(Remesh, AnAbortStopsThePipeline)
+{
+  const TriangleMesh s = slab();
+  int calls = 0;
+  EXPECT_THROW(
+    remesh(s, params_with(300), [&](double, const std::string&) { return ++calls < 3; }), Aborted);
+  EXPECT_EQ(calls, 3);
+}
+
 TEST(KappaCVTPipeline, CastingAt1000KeepsItsNineHandles)
 {
   KCVT_READ_SHARED_MESH_OR_SKIP(casting, "casting_vhacd.off");
-  const PipelineRun fixed = kappa_cvt(casting, 1000, false);
-  EXPECT_FALSE(fixed.stitched.validation.homeomorphic); // the paper's fixed seed count fails
-  const PipelineRun r = kappa_cvt(casting, 1000, true);
+  RemeshParams fixed = params_with(1000, 0);
+  fixed.cvt.refine_short_loops = false; // kcvt --fixed-count: the paper's seed count
+  fixed.cvt.topology_retries = 0;
+  EXPECT_FALSE(remesh(casting, fixed).homeomorphic); // the paper's fixed seed count fails
+  const RemeshResult r = remesh(casting, params_with(1000, 0));
   expect_homeomorphic_and_well_shaped(r, casting, 1000);
-  EXPECT_GT(r.pieces.n_retried_pieces + r.pieces.n_narrow_points, 0u);
+  EXPECT_GT(r.report.value(names::RetriedPieces) + r.report.value(names::NarrowBandPoints), 0.0);
 }
 
 TEST(KappaCVTPipeline, TurbineAt800KeepsItsHoles)
 {
   KCVT_READ_SHARED_MESH_OR_SKIP(turbine, "turbine_cgal.off");
-  const PipelineRun r = kappa_cvt(turbine, 800, true);
+  const RemeshResult r = remesh(turbine, params_with(800, 0));
   expect_homeomorphic_and_well_shaped(r, turbine, 800);
-  EXPECT_GT(r.pieces.n_short_loops, 0u); // the small holes were refined
+  EXPECT_GT(r.report.value(names::ShortLoops), 0.0); // the small holes were refined
 }

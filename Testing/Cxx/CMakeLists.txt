@@ -1,7 +1,7 @@
 # VTK C++ tests: one TestClassName.cxx per filter, numeric checks.
 set(kcvt_cxx_tests
   TestCurvatureDominantSegmentation
-  TestOFFReaderWriter
+  TestKappaCVTOFFReaderWriter
   TestRemeshQuality
   TestRestrictedCVT
   TestSizeFields)

@@ -14,5 +14,5 @@ fd = q.GetOutput().GetFieldData()
 assert fd.GetArray("H_max").GetValue(0) < 1e-12
 assert fd.GetArray("Homeomorphic").GetValue(0) == 1.0
 assert q.GetNumberOfThreads() == 2
-assert hasattr(kappacvt, "vtkOFFReader") and hasattr(kappacvt, "vtkOFFWriter")
+assert hasattr(kappacvt, "vtkKappaCVTOFFReader") and hasattr(kappacvt, "vtkKappaCVTOFFWriter")
 print("1 passed, 0 failed")

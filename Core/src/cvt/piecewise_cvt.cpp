@@ -1,10 +1,10 @@
 #include "kcvt/piecewise_cvt.h"
 
+#include "cvt/loop_refinement.h"
 #include "kcvt/density.h"
 #include "kcvt/errors.h"
 #include "kcvt/parallel.h"
 #include "kcvt/topology.h"
-#include "cvt/loop_refinement.h"
 
 #include <algorithm>
 #include <chrono>

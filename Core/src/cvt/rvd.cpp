@@ -1,9 +1,9 @@
 #include "kcvt/rvd.h"
 
+#include "cvt/rvd_impl.h"
 #include "kcvt/errors.h"
 #include "kcvt/parallel.h"
 #include "kcvt/topology.h"
-#include "cvt/rvd_impl.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,8 +3,8 @@
 // Private to rvd.cpp / rvd_setup.cpp: the data of RestrictedVoronoiDiagram (facets in Morton
 // order, seeds with their kd-tree and k-nearest-neighbour lists, per-thread scratch).
 
-#include "kcvt/rvd.h"
 #include "cvt/rvd_clip.h"
+#include "kcvt/rvd.h"
 
 #include <nanoflann.hpp>
 #include <tbb/enumerable_thread_specific.h>

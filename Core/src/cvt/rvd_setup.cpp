@@ -1,10 +1,10 @@
 // RestrictedVoronoiDiagram: construction (facet order, adjacency, chunks), seeds (kd-tree
 // and k-nearest neighbours) and accessors. The clipping itself is in rvd.cpp.
+#include "cvt/rvd_impl.h"
+#include "cvt/rvd_morton.h"
 #include "kcvt/errors.h"
 #include "kcvt/parallel.h"
 #include "kcvt/topology.h"
-#include "cvt/rvd_impl.h"
-#include "cvt/rvd_morton.h"
 
 #include <algorithm>
 #include <cmath>

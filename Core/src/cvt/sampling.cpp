@@ -1,8 +1,8 @@
 #include "kcvt/sampling.h"
 
+#include "cvt/rvd_morton.h"
 #include "kcvt/errors.h"
 #include "kcvt/topology.h"
-#include "cvt/rvd_morton.h"
 
 #include <algorithm>
 #include <cmath>

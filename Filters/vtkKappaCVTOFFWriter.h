@@ -1,13 +1,13 @@
 /**
- * @class   vtkOFFWriter
+ * @class   vtkKappaCVTOFFWriter
  * @brief   Writes the triangles of a vtkPolyData as an ASCII .off file (full precision).
  *
  * Polygons that are not triangles, strips, lines and vertices are an error: triangulate
  * first. The file is written to a temporary name and renamed, so a failed write never
  * leaves a half-written file behind.
  */
-#ifndef vtkOFFWriter_h
-#define vtkOFFWriter_h
+#ifndef vtkKappaCVTOFFWriter_h
+#define vtkKappaCVTOFFWriter_h
 
 #include "KappaCVTFiltersModule.h" // for export macro
 #include "vtkWriter.h"
@@ -16,11 +16,11 @@
 
 class vtkPolyData;
 
-class KAPPACVTFILTERS_EXPORT vtkOFFWriter : public vtkWriter
+class KAPPACVTFILTERS_EXPORT vtkKappaCVTOFFWriter : public vtkWriter
 {
 public:
-  static vtkOFFWriter* New();
-  vtkTypeMacro(vtkOFFWriter, vtkWriter);
+  static vtkKappaCVTOFFWriter* New();
+  vtkTypeMacro(vtkKappaCVTOFFWriter, vtkWriter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -30,8 +30,8 @@ public:
   ///@}
 
 protected:
-  vtkOFFWriter() = default;
-  ~vtkOFFWriter() override = default;
+  vtkKappaCVTOFFWriter() = default;
+  ~vtkKappaCVTOFFWriter() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   void WriteData() override;
@@ -39,8 +39,8 @@ protected:
   std::string FileName;
 
 private:
-  vtkOFFWriter(const vtkOFFWriter&) = delete;
-  void operator=(const vtkOFFWriter&) = delete;
+  vtkKappaCVTOFFWriter(const vtkKappaCVTOFFWriter&) = delete;
+  void operator=(const vtkKappaCVTOFFWriter&) = delete;
 };
 
 #endif

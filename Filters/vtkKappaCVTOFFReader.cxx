@@ -1,4 +1,4 @@
-#include "vtkOFFReader.h"
+#include "vtkKappaCVTOFFReader.h"
 
 #include "vtkKappaCVTMeshAdapter.h"
 
@@ -13,16 +13,16 @@
 
 #include <fstream>
 
-vtkStandardNewMacro(vtkOFFReader);
+vtkStandardNewMacro(vtkKappaCVTOFFReader);
 
 //------------------------------------------------------------------------------
-vtkOFFReader::vtkOFFReader()
+vtkKappaCVTOFFReader::vtkKappaCVTOFFReader()
 {
   this->SetNumberOfInputPorts(0);
 }
 
 //------------------------------------------------------------------------------
-int vtkOFFReader::CanReadFile(const char* filename)
+int vtkKappaCVTOFFReader::CanReadFile(const char* filename)
 {
   std::ifstream in(filename ? filename : "");
   std::string header;
@@ -30,7 +30,7 @@ int vtkOFFReader::CanReadFile(const char* filename)
 }
 
 //------------------------------------------------------------------------------
-int vtkOFFReader::RequestInformation(vtkInformation*,
+int vtkKappaCVTOFFReader::RequestInformation(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
 {
@@ -39,7 +39,7 @@ int vtkOFFReader::RequestInformation(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
-int vtkOFFReader::RequestData(vtkInformation*,
+int vtkKappaCVTOFFReader::RequestData(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
 {
@@ -75,7 +75,7 @@ int vtkOFFReader::RequestData(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
-void vtkOFFReader::PrintSelf(ostream& os, vtkIndent indent)
+void vtkKappaCVTOFFReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";

@@ -1,7 +1,7 @@
-// vtkOFFReader / vtkOFFWriter: exact round trip, triangulation warning, errors.
+// vtkKappaCVTOFFReader / vtkKappaCVTOFFWriter: exact round trip, triangulation warning, errors.
 #include "kcvtTestUtilities.h"
-#include "vtkOFFReader.h"
-#include "vtkOFFWriter.h"
+#include "vtkKappaCVTOFFReader.h"
+#include "vtkKappaCVTOFFWriter.h"
 
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -20,12 +20,12 @@ int main(int argc, char* argv[])
   sphere->Update();
   vtkPolyData* in = sphere->GetOutput();
 
-  vtkNew<vtkOFFWriter> writer;
+  vtkNew<vtkKappaCVTOFFWriter> writer;
   writer->SetInputData(in);
   writer->SetFileName(path.c_str());
   KCVT_CHECK(writer->Write() == 1);
 
-  vtkNew<vtkOFFReader> reader;
+  vtkNew<vtkKappaCVTOFFReader> reader;
   KCVT_CHECK(reader->CanReadFile(path.c_str()) == 1);
   reader->SetFileName(path.c_str());
   reader->Update();
@@ -52,7 +52,7 @@ int main(int argc, char* argv[])
     std::ofstream f(quadPath);
     f << "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n";
   }
-  vtkNew<vtkOFFReader> quad;
+  vtkNew<vtkKappaCVTOFFReader> quad;
   vtkNew<kcvttest::ErrorObserver> qobs;
   qobs->Observe(quad);
   quad->SetFileName(quadPath.c_str());
@@ -61,7 +61,7 @@ int main(int argc, char* argv[])
   KCVT_CHECK(qobs->Warnings.find("triangulated") != std::string::npos);
 
   // A missing file is an error naming the file.
-  vtkNew<vtkOFFReader> missing;
+  vtkNew<vtkKappaCVTOFFReader> missing;
   vtkNew<kcvttest::ErrorObserver> obs;
   obs->Observe(missing);
   obs->Observe(missing->GetExecutive());

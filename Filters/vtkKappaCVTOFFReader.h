@@ -1,5 +1,5 @@
 /**
- * @class   vtkOFFReader
+ * @class   vtkKappaCVTOFFReader
  * @brief   Reads Object File Format (.off) surfaces, the format of the CGAL test meshes.
  *
  * VTK and ParaView 5.11 have no OFF reader. This one reads ASCII OFF (comments allowed);
@@ -9,19 +9,19 @@
  * In a parallel pipeline (pvbatch, pvserver with several ranks) the whole surface goes to
  * piece 0 and the other pieces are empty, so that the data is not duplicated on every rank.
  */
-#ifndef vtkOFFReader_h
-#define vtkOFFReader_h
+#ifndef vtkKappaCVTOFFReader_h
+#define vtkKappaCVTOFFReader_h
 
 #include "KappaCVTFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string>
 
-class KAPPACVTFILTERS_EXPORT vtkOFFReader : public vtkPolyDataAlgorithm
+class KAPPACVTFILTERS_EXPORT vtkKappaCVTOFFReader : public vtkPolyDataAlgorithm
 {
 public:
-  static vtkOFFReader* New();
-  vtkTypeMacro(vtkOFFReader, vtkPolyDataAlgorithm);
+  static vtkKappaCVTOFFReader* New();
+  vtkTypeMacro(vtkKappaCVTOFFReader, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -34,8 +34,8 @@ public:
   int CanReadFile(const char* filename);
 
 protected:
-  vtkOFFReader();
-  ~vtkOFFReader() override = default;
+  vtkKappaCVTOFFReader();
+  ~vtkKappaCVTOFFReader() override = default;
 
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -43,8 +43,8 @@ protected:
   std::string FileName;
 
 private:
-  vtkOFFReader(const vtkOFFReader&) = delete;
-  void operator=(const vtkOFFReader&) = delete;
+  vtkKappaCVTOFFReader(const vtkKappaCVTOFFReader&) = delete;
+  void operator=(const vtkKappaCVTOFFReader&) = delete;
 };
 
 #endif

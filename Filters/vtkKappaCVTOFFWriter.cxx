@@ -1,4 +1,4 @@
-#include "vtkOFFWriter.h"
+#include "vtkKappaCVTOFFWriter.h"
 
 #include "vtkKappaCVTMeshAdapter.h"
 
@@ -12,17 +12,17 @@
 
 #include <cstdio>
 
-vtkStandardNewMacro(vtkOFFWriter);
+vtkStandardNewMacro(vtkKappaCVTOFFWriter);
 
 //------------------------------------------------------------------------------
-int vtkOFFWriter::FillInputPortInformation(int, vtkInformation* info)
+int vtkKappaCVTOFFWriter::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
   return 1;
 }
 
 //------------------------------------------------------------------------------
-void vtkOFFWriter::WriteData()
+void vtkKappaCVTOFFWriter::WriteData()
 {
   vtkPolyData* input = vtkPolyData::SafeDownCast(this->GetInput());
   if (this->FileName.empty())
@@ -62,7 +62,7 @@ void vtkOFFWriter::WriteData()
 }
 
 //------------------------------------------------------------------------------
-void vtkOFFWriter::PrintSelf(ostream& os, vtkIndent indent)
+void vtkKappaCVTOFFWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";

@@ -1,0 +1,143 @@
+#ifndef KCVT_NAMES_H
+#define KCVT_NAMES_H
+//! \file names.h
+//! \brief Every array and field-data name of KappaCVT, in one place.
+//!
+//! The stages talk through named arrays (the pipeline contract: each VTK filter
+//! shallow-copies its input and adds arrays with these names), and report what they did
+//! in single-value field-data arrays. Core's remesh report (remesh.h) uses the same names,
+//! so a report reads the same from C++, from VTK field data and from the CLI.
+//!
+//! Timing fields follow one pattern: `<Stage>Seconds`, the wall time of that stage
+//! (`PipelineSeconds` for the whole remesh).
+
+namespace kcvt
+{
+namespace names
+{
+
+// ---- Point arrays
+inline constexpr const char* LFS = "LFS";           //!< local feature size (estimate_lfs)
+inline constexpr const char* Kappa1 = "Kappa1";     //!< max signed principal curvature
+inline constexpr const char* Kappa2 = "Kappa2";     //!< min signed principal curvature
+inline constexpr const char* KappaMax = "KappaMax"; //!< max(|Kappa1|, |Kappa2|)
+inline constexpr const char* PrincipalDirection1 = "PrincipalDirection1";
+inline constexpr const char* PrincipalDirection2 = "PrincipalDirection2";
+inline constexpr const char* JunctionValence = "JunctionValence"; //!< segments at a vertex
+inline constexpr const char* Colors = "Colors"; //!< RGB(A) colours read from a file
+
+// ---- Cell arrays
+inline constexpr const char* SegmentId = "SegmentId";   //!< curvature-dominant piece of a face
+inline constexpr const char* StitchFace = "StitchFace"; //!< kcvt::StitchFaceKind of a face
+inline constexpr const char* Quality = "Quality";       //!< Q = 6/sqrt(3) r_in / h_max
+inline constexpr const char* MinAngle = "MinAngle";     //!< smallest angle of the face, degrees
+//! 1 if the face touches a non-manifold edge or vertex.
+inline constexpr const char* NonManifold = "NonManifold";
+// Cell arrays of the segmentation's arcs (its second output): the two segments an arc
+// separates, and whether it is a closed loop.
+inline constexpr const char* RegionA = "RegionA";
+inline constexpr const char* RegionB = "RegionB";
+inline constexpr const char* Closed = "Closed";
+
+// ---- Field data: what the remesh did
+inline constexpr const char* Method = "Method";       //!< 0 kappa-CVT, 1 uniform CVT, 2 lfs CVT
+inline constexpr const char* PaperMode = "PaperMode"; //!< 1 when the paper's settings ran
+inline constexpr const char* Ranks = "Ranks";         //!< MPI processes of a distributed CVT
+// lfs
+inline constexpr const char* LFSMin = "LFSMin";
+inline constexpr const char* LFSMedian = "LFSMedian";
+inline constexpr const char* LFSMax = "LFSMax";
+inline constexpr const char* LFSPoles = "LFSPoles";
+inline constexpr const char* LFSSurfaceSamples = "LFSSurfaceSamples";
+// curvature
+inline constexpr const char* CurvatureFailedFits = "CurvatureFailedFits";
+inline constexpr const char* CurvatureLowerDegreeFits = "CurvatureLowerDegreeFits";
+// segmentation
+inline constexpr const char* NumberOfSegments = "NumberOfSegments";
+inline constexpr const char* IncompatiblePairs = "IncompatiblePairs";
+inline constexpr const char* FlaggedSegments = "FlaggedSegments";
+inline constexpr const char* NumberOfJunctions = "NumberOfJunctions";
+inline constexpr const char* NumberOfArcs = "NumberOfArcs";
+// CVT
+inline constexpr const char* NumberOfSeeds = "NumberOfSeeds";
+inline constexpr const char* SegmentSeeds = "SegmentSeeds";       //!< array: seeds per segment
+inline constexpr const char* CVTEnergy = "CVTEnergy";             //!< array: energy per iteration
+inline constexpr const char* CVTGradientNorm = "CVTGradientNorm"; //!< array: |gradient|
+inline constexpr const char* TBPViolations = "TBPViolations";
+inline constexpr const char* DuplicateTriangles = "DuplicateTriangles";
+inline constexpr const char* SeedsAdded = "SeedsAdded";
+inline constexpr const char* ShortLoops = "ShortLoops";
+inline constexpr const char* NarrowBandPoints = "NarrowBandPoints";
+inline constexpr const char* LoopSeeds = "LoopSeeds";
+inline constexpr const char* RetriedPieces = "RetriedPieces";
+inline constexpr const char* RetrySeeds = "RetrySeeds";
+inline constexpr const char* PieceTopologyMismatches = "PieceTopologyMismatches";
+// stitching
+inline constexpr const char* Connectors = "Connectors";
+inline constexpr const char* Strips = "Strips";
+inline constexpr const char* CyclicStrips = "CyclicStrips";
+inline constexpr const char* FallbackHoles = "FallbackHoles";
+inline constexpr const char* OpenHoles = "OpenHoles";
+inline constexpr const char* BowtiesSplit = "BowtiesSplit";
+inline constexpr const char* EmptyPieces = "EmptyPieces";
+inline constexpr const char* StitchQ_min = "StitchQ_min";
+inline constexpr const char* StitchTheta_min = "StitchTheta_min";
+inline constexpr const char* StitchQ_minBeforeRelax = "StitchQ_minBeforeRelax";
+inline constexpr const char* StitchTheta_minBeforeRelax = "StitchTheta_minBeforeRelax";
+inline constexpr const char* StitchFlips = "StitchFlips";
+inline constexpr const char* StitchCollapses = "StitchCollapses";
+inline constexpr const char* StitchMessages = "StitchMessages"; //!< string array
+inline constexpr const char* ConsistentlyOriented = "ConsistentlyOriented";
+// surface fit
+inline constexpr const char* FitMaxDisplacement = "FitMaxDisplacement";
+inline constexpr const char* FitRevertedVertices = "FitRevertedVertices";
+
+// ---- Field data: metrics (metrics.h); the topology fields also come with the prefix
+// "Reference" for the reference surface (ReferenceVertices, ...).
+inline constexpr const char* errors = "errors";
+inline constexpr const char* Vertices = "Vertices";
+inline constexpr const char* Faces = "Faces";
+inline constexpr const char* Components = "Components";
+inline constexpr const char* BoundaryEdges = "BoundaryEdges";
+inline constexpr const char* BoundaryLoops = "BoundaryLoops";
+inline constexpr const char* EulerCharacteristic = "EulerCharacteristic";
+inline constexpr const char* Orientable = "Orientable";
+inline constexpr const char* NonManifoldEdges = "NonManifoldEdges";
+inline constexpr const char* NonManifoldVertices = "NonManifoldVertices";
+inline constexpr const char* ReferencePrefix = "Reference";
+inline constexpr const char* ReferenceEulerCharacteristic = "ReferenceEulerCharacteristic";
+inline constexpr const char* Homeomorphic = "Homeomorphic";
+inline constexpr const char* H_mean = "H_mean";
+inline constexpr const char* H_RMS = "H_RMS";
+inline constexpr const char* H_max = "H_max";
+inline constexpr const char* H_mean_WS = "H_mean_WS";
+inline constexpr const char* H_RMS_WS = "H_RMS_WS";
+inline constexpr const char* H_max_WS = "H_max_WS";
+inline constexpr const char* Q_min = "Q_min";
+inline constexpr const char* Q_ave = "Q_ave";
+inline constexpr const char* theta_min = "theta_min";
+inline constexpr const char* theta_min_ave = "theta_min_ave";
+inline constexpr const char* ReferenceDiagonal = "ReferenceDiagonal";
+
+// ---- Field data: wall times, `<Stage>Seconds`
+inline constexpr const char* LFSSeconds = "LFSSeconds";
+inline constexpr const char* CurvatureSeconds = "CurvatureSeconds";
+inline constexpr const char* SegmentationSeconds = "SegmentationSeconds";
+inline constexpr const char* CandidatesSeconds = "CandidatesSeconds";
+inline constexpr const char* IncompatibilitySeconds = "IncompatibilitySeconds";
+inline constexpr const char* MergingSeconds = "MergingSeconds";
+inline constexpr const char* JunctionsSeconds = "JunctionsSeconds";
+inline constexpr const char* CVTSeconds = "CVTSeconds";
+inline constexpr const char* SamplingSeconds = "SamplingSeconds";
+inline constexpr const char* LloydSeconds = "LloydSeconds";
+inline constexpr const char* LBFGSSeconds = "LBFGSSeconds";
+inline constexpr const char* RDTSeconds = "RDTSeconds";
+inline constexpr const char* StitchSeconds = "StitchSeconds";
+inline constexpr const char* FitSeconds = "FitSeconds";
+inline constexpr const char* QualitySeconds = "QualitySeconds";
+inline constexpr const char* PipelineSeconds = "PipelineSeconds";
+
+} // namespace names
+} // namespace kcvt
+
+#endif

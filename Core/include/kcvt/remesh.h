@@ -1,0 +1,153 @@
+#ifndef KCVT_REMESH_H
+#define KCVT_REMESH_H
+//! \file remesh.h
+//! \brief The whole pipeline: kappa-CVT (lfs, curvature, segmentation, restricted CVT of
+//! each piece, stitching, surface fit) and its two baselines (one restricted CVT of the
+//! whole surface with density 1 or 1/lfs^2), with every default in one place.
+//!
+//! \code
+//! kcvt::RemeshParams params;           // the defaults of kcvt remesh and the VTK filter
+//! params.n_samples = 2000;
+//! kcvt::RemeshResult r = kcvt::remesh(surface, params);
+//! \endcode
+//! Documentation/DESIGN.md §12 describes the phases.
+
+#include "kcvt/curvature.h"
+#include "kcvt/lfs.h"
+#include "kcvt/mesh.h"
+#include "kcvt/piecewise_cvt.h"
+#include "kcvt/progress.h"
+#include "kcvt/report.h"
+#include "kcvt/segmentation.h"
+#include "kcvt/stitching.h"
+#include "kcvt/surface_fit.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace kcvt
+{
+
+//! The remeshing method.
+enum class RemeshMethod
+{
+  KappaCVT = 0,   //!< the paper's method: segment, remesh each piece, stitch
+  UniformCVT = 1, //!< baseline: one restricted CVT of the whole surface, density 1
+  LFSCVT = 2      //!< baseline: one restricted CVT of the whole surface, density 1/lfs^2
+};
+
+//! Every parameter of the pipeline. The constructor sets the pipeline's defaults, which are
+//! those of `kcvt remesh` and of vtkKappaCVTRemesher; where they differ from a stage's own
+//! defaults (the stage structs default to the paper where the paper says something), it is
+//! said below.
+struct RemeshParams
+{
+  RemeshParams();
+
+  RemeshMethod method = RemeshMethod::KappaCVT;
+  //! N, the number of seeds (output vertices before stitching; the piece-topology steps may
+  //! add seeds, see cvt). remesh() copies it into segmentation (the radius cap and the
+  //! small-segment thresholds predict the spacing from it) and into cvt.cvt.n_samples.
+  //! Default 2000. \pre 4 <= n_samples <= 16 * the input's triangles.
+  std::size_t n_samples = 2000;
+  //! Worker threads of every stage (0 = all cores); the result does not depend on it.
+  //! remesh() copies it into every stage's params.
+  int threads = 0;
+
+  LFSParams lfs;             //!< kappa-CVT and lfs CVT; the stage's defaults
+  CurvatureParams curvature; //!< kappa-CVT; the stage's defaults
+  //! kappa-CVT. Differs from the stage's defaults: compatibility.cap_radius = true (r_A
+  //! capped at compatibility.cap_factor = 2 spacings; the paper has no cap).
+  SegmentationParams segmentation;
+  //! rho^exponent: the density of the CVT is rho = sqrt(kappa) (kappa-CVT) or 1/lfs^2 (lfs
+  //! CVT), raised to this power. Default 1.
+  double density_exponent = 1.0;
+  //! The restricted CVT: cvt.cvt for the baselines' single CVT and for every piece.
+  //! Differs from the stage's defaults: cvt.cvt.project_to_surface = true (the output
+  //! vertices lie on the input), refine_short_loops = true and topology_retries = 5 (the
+  //! piece-topology steps, kappa-CVT only; the output then has more vertices than N where
+  //! the pieces need them). cvt.cvt.repair_topology (Yan et al.) applies to kappa-CVT only:
+  //! the baselines are never repaired, Table 1 counts their errors.
+  PiecewiseCVTParams cvt;
+  //! kappa-CVT: the stitcher. Its fit_to_surface is overridden by fit_to_surface below.
+  StitchParams stitch;
+  //! Fit the output to the input at the end (kappa-CVT: once, after the stitching; the
+  //! baselines: their one piece). Default true.
+  bool fit_to_surface = true;
+  SurfaceFitParams fit; //!< the stage's defaults
+  //! Set by set_paper_mode(); recorded in the report.
+  bool paper_mode = false;
+};
+
+//! Switches \p params to the paper's method as published: a fixed seed count (no
+//! piece-topology steps, no Yan repair), sweep merging, no radius cap, no sub-cell segment
+//! absorption, greedy zipping, no stitch relaxation, flips or collapses, no surface fit.
+//! Documentation/DESIGN.md §0 lists what each of these changes.
+void set_paper_mode(RemeshParams& params);
+
+//! Output of prepare_remesh(): the fields on the input and its segmentation.
+struct PreparedSurface
+{
+  std::vector<double> lfs;     //!< per input vertex (kappa-CVT, lfs CVT), else empty
+  std::vector<double> density; //!< rho per input vertex (empty = uniform)
+  std::vector<int> segment;    //!< per input face (kappa-CVT), else empty
+  Report report;
+};
+
+//! The remeshed pieces, side by side (not stitched).
+struct RemeshedPieces
+{
+  TriangleMesh mesh;
+  std::vector<int> face_label; //!< segment of each face (0 for the baselines)
+  Report report;
+};
+
+//! What remesh() returns.
+struct RemeshResult
+{
+  TriangleMesh mesh;
+  std::vector<int> segment;              //!< segment of each output face
+  std::vector<StitchFaceKind> face_kind; //!< kappa-CVT: what made each face; else empty
+  //! kappa-CVT: the stitcher's check that the result is homeomorphic to the input (the
+  //! baselines: not checked here, see evaluate_remesh()).
+  bool homeomorphic = false;
+  //! Everything the stages reported, with the names of names.h (`<Stage>Seconds` for the
+  //! wall times, PipelineSeconds for the whole).
+  Report report;
+};
+
+//! The whole pipeline: prepare_remesh(), remesh_pieces(), finish_remesh().
+//! \pre surface valid (require_valid_input), params as documented. Throws InvalidInput
+//! (with the stage that refused) or Aborted when \p progress returns false.
+RemeshResult remesh(const TriangleMesh& surface,
+  const RemeshParams& params,
+  const ProgressCallback& progress = {});
+
+//! The phases of remesh(), for callers that distribute the CVT over processes
+//! (vtkKappaCVTRemesher under MPI): phase 1 computes the fields and the segmentation;
+//! phase 2, the restricted CVT, can run on several workers, each with its share of the
+//! pieces; phase 3 stitches and fits. The progress fractions are those of each phase.
+PreparedSurface prepare_remesh(const TriangleMesh& surface,
+  const RemeshParams& params,
+  const ProgressCallback& progress = {});
+//! Phase 2: worker \p partition_index of \p partition_count remeshes its pieces (the
+//! baselines are one piece: worker 0 does it, the others get nothing).
+RemeshedPieces remesh_pieces(const TriangleMesh& surface,
+  const PreparedSurface& prepared,
+  const RemeshParams& params,
+  const ProgressCallback& progress = {},
+  int partition_index = 0,
+  int partition_count = 1);
+//! The workers' pieces as one: meshes side by side in the given order, the counters of
+//! summed_piece_counters() and the arrays added up, the largest of each `...Seconds`.
+RemeshedPieces merge_remeshed_pieces(const std::vector<RemeshedPieces>& parts);
+//! Phase 3: stitching (kappa-CVT) and the surface fit.
+RemeshResult finish_remesh(const TriangleMesh& surface,
+  const PreparedSurface& prepared,
+  const RemeshedPieces& pieces,
+  const RemeshParams& params,
+  const ProgressCallback& progress = {});
+
+} // namespace kcvt
+
+#endif

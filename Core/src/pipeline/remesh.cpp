@@ -1,0 +1,344 @@
+// The whole pipeline as a list of phases: prepare (lfs, curvature, segmentation, density),
+// remesh the pieces (restricted CVT), finish (stitch, fit). Each stage is called with the
+// parameters RemeshParams holds, so the VTK remesher, the CLI and the tests run the same
+// thing.
+#include "kcvt/remesh.h"
+
+#include "kcvt/cvt.h"
+#include "kcvt/density.h"
+#include "kcvt/errors.h"
+#include "kcvt/names.h"
+#include "kcvt/submesh.h"
+#include "util/timing.h"
+
+#include <algorithm>
+#include <string>
+#include <utility>
+
+namespace kcvt
+{
+
+RemeshParams::RemeshParams()
+{
+  // The pipeline's defaults where they differ from the stages' own (see remesh.h).
+  segmentation.compatibility.cap_radius = true;
+  cvt.cvt.project_to_surface = true;
+  cvt.refine_short_loops = true;
+  cvt.topology_retries = 5;
+}
+
+void set_paper_mode(RemeshParams& p)
+{
+  p.paper_mode = true;
+  // A fixed seed count: N seeds, allocated by the integral of rho, nothing added.
+  p.cvt.refine_short_loops = false;
+  p.cvt.topology_retries = 0;
+  p.cvt.cvt.repair_topology = false;
+  p.cvt.allocation = SeedAllocation::Density;
+  // Algorithm 1 as published: sweeps, r_A = 2.2 lfs uncapped, no post-passes.
+  p.segmentation.compatibility.cap_radius = false;
+  p.segmentation.merging.order = MergeOrder::Sweep;
+  p.segmentation.merging.min_segment_seeds = 0;
+  p.segmentation.merging.smooth_passes = 0;
+  // The paper's stitches: greedy zipping, left as they are.
+  p.stitch.zip = ZipMethod::Greedy;
+  p.stitch.relax_iterations = 0;
+  p.stitch.flip_edges = false;
+  p.fit_to_surface = false;
+}
+
+namespace
+{
+
+using detail::Clock;
+using detail::seconds_since;
+
+//! Maps a phase's progress in [0,1] into [begin, end] of the caller's.
+ProgressCallback sub_progress(const ProgressCallback& progress, double begin, double end)
+{
+  if (!progress)
+  {
+    return {};
+  }
+  return [progress, begin, end](double fraction, const std::string& stage)
+  { return progress(begin + (end - begin) * fraction, stage); };
+}
+
+//! Runs one stage; its precondition failures name the stage.
+template <typename Body>
+auto run_stage(const char* stage, Body&& body)
+{
+  try
+  {
+    return body();
+  }
+  catch (const InvalidInput& e)
+  {
+    throw InvalidInput(std::string("The ") + stage + " stage failed: " + e.what());
+  }
+}
+
+void require_sample_count(const TriangleMesh& surface, std::size_t n)
+{
+  const std::size_t max_samples = 16 * surface.n_faces();
+  if (n < 4 || n > max_samples)
+  {
+    throw InvalidInput("The cvt stage failed: NumberOfSamples is " + std::to_string(n) +
+      "; it must be at least 4 and at most " + std::to_string(max_samples) +
+      " (16 per input triangle)");
+  }
+}
+
+// Shares of the progress bar: kappa-CVT lfs, curvature, segmentation | cvt | stitch.
+constexpr double kPrepareShare = 0.45 / 0.95, kPiecesShare = 0.40 / 0.95;
+
+std::vector<double> estimate_lfs_phase(const TriangleMesh& surface,
+  const RemeshParams& params,
+  const ProgressCallback& progress,
+  Report& report)
+{
+  LFSParams lp = params.lfs;
+  lp.threads = params.threads;
+  lp.progress = progress;
+  LFSResult lfs = run_stage("lfs", [&] { return estimate_lfs(surface, lp); });
+  add_to_report(report, lfs);
+  return std::move(lfs.lfs);
+}
+
+std::vector<double> estimate_curvature_phase(const TriangleMesh& surface,
+  const RemeshParams& params,
+  const ProgressCallback& progress,
+  Report& report)
+{
+  CurvatureParams cp = params.curvature;
+  cp.threads = params.threads;
+  cp.progress = progress;
+  CurvatureResult c = run_stage("curvature", [&] { return estimate_curvature(surface, cp); });
+  add_to_report(report, c);
+  return std::move(c.kappa_max);
+}
+
+std::vector<int> segment_phase(const TriangleMesh& surface,
+  const std::vector<double>& lfs,
+  const RemeshParams& params,
+  const ProgressCallback& progress,
+  Report& report)
+{
+  SegmentationParams sp = params.segmentation;
+  sp.compatibility.n_samples = std::max<std::size_t>(4, params.n_samples);
+  sp.merging.n_samples = sp.compatibility.n_samples;
+  sp.threads = params.threads;
+  sp.progress = progress;
+  const SegmentationResult s =
+    run_stage("segmentation", [&] { return segment_curvature_dominant(surface, lfs, sp); });
+  add_to_report(report, s);
+  return std::vector<int>(s.segment.begin(), s.segment.end());
+}
+
+} // namespace
+
+PreparedSurface prepare_remesh(const TriangleMesh& surface,
+  const RemeshParams& params,
+  const ProgressCallback& progress)
+{
+  require_sample_count(surface, params.n_samples);
+  PreparedSurface p;
+  switch (params.method)
+  {
+    case RemeshMethod::KappaCVT:
+    {
+      p.lfs = estimate_lfs_phase(surface, params, sub_progress(progress, 0.0, 0.2), p.report);
+      const std::vector<double> kappa =
+        estimate_curvature_phase(surface, params, sub_progress(progress, 0.2, 0.4), p.report);
+      p.segment = segment_phase(surface, p.lfs, params, sub_progress(progress, 0.4, 1.0), p.report);
+      p.density = run_stage("cvt", [&] { return sqrt_curvature_density(surface, kappa); });
+      break;
+    }
+    case RemeshMethod::LFSCVT:
+      p.lfs = estimate_lfs_phase(surface, params, progress, p.report);
+      p.density = run_stage("cvt", [&] { return inverse_lfs_squared_density(surface, p.lfs); });
+      break;
+    case RemeshMethod::UniformCVT:
+      break;
+  }
+  if (!p.density.empty())
+  {
+    apply_density_exponent(p.density, params.density_exponent);
+  }
+  return p;
+}
+
+RemeshedPieces remesh_pieces(const TriangleMesh& surface,
+  const PreparedSurface& prepared,
+  const RemeshParams& params,
+  const ProgressCallback& progress,
+  int partition_index,
+  int partition_count)
+{
+  RemeshedPieces out;
+  if (params.method == RemeshMethod::KappaCVT)
+  {
+    PiecewiseCVTParams pp = params.cvt;
+    pp.cvt.n_samples = params.n_samples;
+    pp.cvt.threads = params.threads;
+    pp.cvt.progress = progress;
+    pp.partition_index = partition_index;
+    pp.partition_count = partition_count;
+    PiecewiseCVTResult r = run_stage(
+      "cvt", [&] { return run_piecewise_cvt(surface, prepared.segment, prepared.density, pp); });
+    add_to_report(out.report, r);
+    out.mesh = std::move(r.mesh);
+    out.face_label = std::move(r.face_label);
+    return out;
+  }
+  if (partition_index != 0)
+  {
+    return out; // a baseline is one piece: worker 0 does it
+  }
+  CVTParams cp = params.cvt.cvt;
+  cp.n_samples = params.n_samples;
+  cp.density = prepared.density;
+  cp.repair_topology = false; // Table 1 counts the baselines' errors
+  cp.threads = params.threads;
+  cp.progress = progress;
+  CVTResult r = run_stage("cvt", [&] { return run_cvt(surface, cp); });
+  add_to_report(out.report, r);
+  out.mesh = std::move(r.mesh);
+  out.face_label.assign(out.mesh.n_faces(), 0);
+  return out;
+}
+
+RemeshedPieces merge_remeshed_pieces(const std::vector<RemeshedPieces>& parts)
+{
+  RemeshedPieces all;
+  const std::vector<std::string>& summed = summed_piece_counters();
+  for (const RemeshedPieces& part : parts)
+  {
+    const auto offset = static_cast<std::uint32_t>(all.mesh.n_vertices());
+    all.mesh.points.insert(all.mesh.points.end(), part.mesh.points.begin(), part.mesh.points.end());
+    for (Triangle t : part.mesh.triangles)
+    {
+      all.mesh.triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+    }
+    all.face_label.insert(all.face_label.end(), part.face_label.begin(), part.face_label.end());
+    for (const auto& [name, value] : part.report.values)
+    {
+      const bool is_sum = std::find(summed.begin(), summed.end(), name) != summed.end();
+      const bool is_time = name.size() > 7 && name.compare(name.size() - 7, 7, "Seconds") == 0;
+      const double before = all.report.value(name, 0.0);
+      all.report.set(name, is_sum ? before + value : is_time ? std::max(before, value) : value);
+    }
+    for (const auto& [name, values] : part.report.arrays)
+    {
+      std::vector<double> sum = values;
+      for (const auto& [n, v] : all.report.arrays)
+      {
+        if (n == name)
+        {
+          sum.resize(std::max(sum.size(), v.size()), 0.0);
+          for (std::size_t i = 0; i < v.size(); ++i)
+          {
+            sum[i] += v[i];
+          }
+        }
+      }
+      all.report.set_array(name, std::move(sum));
+    }
+  }
+  return all;
+}
+
+namespace
+{
+
+RemeshResult stitch_phase(const TriangleMesh& surface,
+  const PreparedSurface& prepared,
+  const RemeshedPieces& pieces,
+  const RemeshParams& params,
+  const ProgressCallback& progress)
+{
+  // One piece per label, with its own compact vertices.
+  const int n_labels = pieces.face_label.empty()
+    ? 0
+    : *std::max_element(pieces.face_label.begin(), pieces.face_label.end()) + 1;
+  std::vector<SubMesh> split = split_by_label(pieces.mesh, pieces.face_label, n_labels);
+  std::vector<PieceInput> inputs;
+  for (int label = 0; label < n_labels; ++label)
+  {
+    if (!split[label].mesh.triangles.empty())
+    {
+      inputs.push_back({ label, std::move(split[label].mesh) });
+    }
+  }
+  StitchParams sp = params.stitch;
+  sp.fit_to_surface = params.fit_to_surface;
+  sp.threads = params.threads;
+  sp.progress = progress;
+  StitchResult s =
+    run_stage("stitching", [&] { return stitch_pieces(surface, prepared.segment, inputs, sp); });
+  RemeshResult r;
+  add_to_report(r.report, s);
+  r.mesh = std::move(s.mesh);
+  r.segment = std::move(s.face_label);
+  r.face_kind = std::move(s.face_kind);
+  r.homeomorphic = s.validation.homeomorphic;
+  return r;
+}
+
+RemeshResult fit_phase(const TriangleMesh& surface,
+  const RemeshedPieces& pieces,
+  const RemeshParams& params)
+{
+  RemeshResult r;
+  r.mesh = pieces.mesh;
+  r.segment = pieces.face_label;
+  if (params.fit_to_surface)
+  {
+    const auto t0 = Clock::now();
+    SurfaceFitParams fp = params.fit;
+    fp.threads = params.threads;
+    const SurfaceFitReport fit =
+      run_stage("cvt", [&] { return fit_to_surface(r.mesh, surface, fp); });
+    add_to_report(r.report, fit, seconds_since(t0));
+  }
+  return r;
+}
+
+} // namespace
+
+RemeshResult finish_remesh(const TriangleMesh& surface,
+  const PreparedSurface& prepared,
+  const RemeshedPieces& pieces,
+  const RemeshParams& params,
+  const ProgressCallback& progress)
+{
+  RemeshResult r = params.method == RemeshMethod::KappaCVT
+    ? stitch_phase(surface, prepared, pieces, params, progress)
+    : fit_phase(surface, pieces, params);
+  Report report = prepared.report;
+  report.merge(pieces.report);
+  report.merge(r.report);
+  r.report = std::move(report);
+  return r;
+}
+
+RemeshResult remesh(const TriangleMesh& surface,
+  const RemeshParams& params,
+  const ProgressCallback& progress)
+{
+  const auto t0 = Clock::now();
+  const bool kcvt = params.method == RemeshMethod::KappaCVT;
+  const double b1 = kcvt ? kPrepareShare : params.method == RemeshMethod::LFSCVT ? 0.2 : 0.0;
+  const double b2 = kcvt ? kPrepareShare + kPiecesShare : 1.0;
+  const PreparedSurface prepared = prepare_remesh(surface, params, sub_progress(progress, 0.0, b1));
+  const RemeshedPieces pieces =
+    remesh_pieces(surface, prepared, params, sub_progress(progress, b1, b2));
+  RemeshResult r =
+    finish_remesh(surface, prepared, pieces, params, sub_progress(progress, b2, 1.0));
+  r.report.set(names::PipelineSeconds, seconds_since(t0));
+  r.report.set(names::Method, static_cast<double>(static_cast<int>(params.method)));
+  r.report.set(names::PaperMode, params.paper_mode ? 1 : 0);
+  return r;
+}
+
+} // namespace kcvt
