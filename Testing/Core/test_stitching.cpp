@@ -365,3 +365,41 @@ TEST(Stitching, FlipsAndCollapsesKeepTopologyAndImproveQuality)
     a.stitch_q_min,
     b.stitch_q_min);
 }
+
+// The clean-up thresholds are parameters whose defaults are the values the stitcher was
+// tuned with; no sweep of collapses or flips is the same as no clean-up at all.
+TEST(Stitching, CleanUpParametersHaveTheirDefaultsAndZeroSweepsDoNothing)
+{
+  const StitchParams d;
+  EXPECT_EQ(d.connector_max_candidates, 4096);
+  EXPECT_EQ(d.prefill_max_loop_size, 12u);
+  EXPECT_EQ(d.fallback_zip_gap, 1.5);
+  EXPECT_EQ(d.fallback_zip_max_gaps, 200u);
+  EXPECT_EQ(d.fill_max_loop_size, 600u);
+  EXPECT_EQ(d.needle_angle_deg, 20.0);
+  EXPECT_EQ(d.needle_edge_ratio, 0.6);
+  EXPECT_EQ(d.collapse_max_sweeps, 5);
+  EXPECT_EQ(d.flip_candidate_quality, 0.7);
+  EXPECT_EQ(d.flip_max_fold_deg, 25.0);
+  EXPECT_EQ(d.flip_max_sweeps, 10);
+
+  const TriangleMesh s = make_box(1, 1, 1, 0.05);
+  const std::vector<int> label = kcvt_test::label_by_normal(s);
+  PiecewiseCVTParams params;
+  params.cvt.n_samples = 300;
+  params.cvt.threads = 2;
+  const PiecewiseCVTResult rem = run_piecewise_cvt(s, label, {}, params);
+  StitchParams off;
+  off.zip = ZipMethod::Greedy;
+  off.flip_edges = false;
+  StitchParams none = off;
+  none.flip_edges = true;
+  none.collapse_max_sweeps = 0;
+  none.flip_max_sweeps = 0;
+  const StitchResult a = stitch_pieces(s, rem, off);
+  const StitchResult b = stitch_pieces(s, rem, none);
+  EXPECT_EQ(b.n_flips + b.n_collapses, 0u);
+  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+  EXPECT_EQ(a.face_kind, b.face_kind);
+  EXPECT_EQ(a.mesh.points.size(), b.mesh.points.size());
+}

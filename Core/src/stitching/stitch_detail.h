@@ -1,17 +1,29 @@
-// Private structures shared by the stitcher's translation units (stitch_*.cpp).
+// Private interface of the stitcher (Core/src/stitching/). stitch_pieces() (stitching.cpp)
+// runs the phases of DESIGN §8 in order on one StitchState; each phase and the kernels it
+// uses are declared below under the file that defines them.
 #ifndef KCVT_STITCH_DETAIL_H
 #define KCVT_STITCH_DETAIL_H
 
 #include "kcvt/junctions.h"
 #include "kcvt/stitching.h"
 
+#include "util/edge_key.h"
+
 #include <cstdint>
 #include <functional>
 #include <set>
+#include <unordered_set>
+#include <utility>
 #include <vector>
 
 namespace kcvt::stitch_detail
 {
+
+//! A move, flip or collapse is refused when it turns a face by 60 degrees or more: the
+//! cosine between its old and its new normal must stay above this.
+constexpr double kMinNormalCos = 0.5;
+//! A flip or collapse must raise the worst quality Q around by more than this.
+constexpr double kMinQualityGain = 1e-9;
 
 //! The soup being assembled, with global vertex ids.
 struct Assembly
@@ -21,6 +33,38 @@ struct Assembly
   std::vector<int> face_label;
   std::vector<StitchFaceKind> face_kind;
   std::vector<int> vertex_piece;
+
+  void add_face(const Triangle& t, int label, StitchFaceKind kind)
+  {
+    triangles.push_back(t);
+    face_label.push_back(label);
+    face_kind.push_back(kind);
+  }
+};
+
+//! The undirected edges of a set of triangles, for triangulate_polygon()'s edge_exists.
+struct EdgeSet
+{
+  std::unordered_set<std::uint64_t> keys;
+
+  explicit EdgeSet(const std::vector<Triangle>& triangles)
+  {
+    for (const Triangle& t : triangles)
+    {
+      insert(t);
+    }
+  }
+  void insert(const Triangle& t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      keys.insert(detail::edge_key(t[k], t[(k + 1) % 3]));
+    }
+  }
+  bool contains(std::uint32_t u, std::uint32_t v) const
+  {
+    return keys.count(detail::edge_key(u, v)) > 0;
+  }
 };
 
 //! Boundary loops of all pieces, global vertex ids in loop order (piece on the left).
@@ -53,7 +97,85 @@ struct JunctionWedges
   bool on_border = false;
 };
 
-// stitch_boundary.cpp
+//! A connector vertex on a boundary loop: its position in the loop and the arcs along
+//! which the loop comes into it and leaves it.
+struct ConnectorMark
+{
+  std::uint32_t pos = 0, arc_in = kNone, arc_out = kNone;
+};
+
+//! Chains of boundary vertices per side of an arc: [2*arc + side] (side as in
+//! Boundaries::arc_vertices).
+using ChainsPerArcSide = std::vector<std::vector<std::vector<std::uint32_t>>>;
+
+//! What the phases of stitch_pieces() pass on to each other, in the order they fill it.
+struct StitchState
+{
+  // Input (checked by stitch_pieces()).
+  const TriangleMesh& surface;
+  const std::vector<int>& face_label;
+  const std::vector<PieceInput>& pieces;
+  const StitchParams& params;
+  std::vector<int> piece_of_label; //!< index into pieces per label of S, -1 when none
+
+  // merge_degenerate_pieces(): the segmentation of S the stitch follows.
+  FaceAdjacency adjacency;
+  std::vector<std::uint8_t> degenerate;   //!< per label: dropped and merged into a neighbour
+  std::vector<std::uint32_t> labels;      //!< per face of S, after the merge
+  SegmentBoundaries segments;             //!< arcs and junctions of labels
+  std::vector<TopologyReport> m_topology; //!< per label: M_i after the merge
+
+  // assemble_pieces(), find_boundaries(), prefill_spurious_holes(), find_junction_wedges().
+  Assembly assembly;
+  Boundaries boundaries;
+  std::vector<JunctionWedges> wedges; //!< per junction of segments
+
+  // build_connectors(), cut_loops_into_chains(): W boundary edges on the border of S (undirected
+  // keys, never filled), connector vertices per loop, chains to zip per arc side.
+  std::set<std::uint64_t> border_edges;
+  std::vector<std::vector<ConnectorMark>> marks;
+  ChainsPerArcSide chains, cyclic;
+
+  StitchResult result;
+
+  StitchState(const TriangleMesh& surface_,
+    const std::vector<int>& face_label_,
+    const std::vector<PieceInput>& pieces_,
+    const StitchParams& params_,
+    std::vector<int> piece_of_label_)
+    : surface(surface_)
+    , face_label(face_label_)
+    , pieces(pieces_)
+    , params(params_)
+    , piece_of_label(std::move(piece_of_label_))
+  {
+  }
+  int n_labels() const { return static_cast<int>(piece_of_label.size()); }
+};
+
+//! Side of \p arc (0 or 1, as in Boundaries::arc_vertices) on which region \p label lies.
+inline int arc_side(const SegmentBoundaries& sb, std::uint32_t arc, int label)
+{
+  return sb.arcs[arc].region_a == label ? 0 : 1;
+}
+
+//! Whether \p arc is an arc between two regions (not kNone, not on the border of S).
+inline bool is_interior_arc(const SegmentBoundaries& sb, std::uint32_t arc)
+{
+  return arc != kNone && sb.arcs[arc].region_b != kOutside;
+}
+
+// stitch_pieces.cpp: the pieces, as the stitch starts from them (DESIGN §8.1, §8.5).
+//! Marks the pieces that are missing or cover less than degenerate_area_ratio of M_i and
+//! merges their regions into neighbours; fills the segmentation part of the state.
+void merge_degenerate_pieces(StitchState& s);
+//! Appends every non-degenerate piece (stray components dropped) to the assembly.
+void assemble_pieces(StitchState& s);
+//! Compares the loops and components of every W_i with M_i (result.piece_checks).
+void check_pieces(StitchState& s);
+//! Fills the smallest extra loops of a W_i that has more loops than M_i, then finds the
+//! boundaries again.
+void prefill_spurious_holes(StitchState& s);
 //! Appends piece meshes (bow-ties split, each component consistently oriented like the
 //! majority of its faces) to the assembly; returns the number of split vertices.
 std::size_t append_piece(Assembly& out,
@@ -62,6 +184,12 @@ std::size_t append_piece(Assembly& out,
   bool split_bowties,
   std::size_t& n_nonmanifold_edges,
   std::size_t& n_reoriented);
+
+// stitch_boundary.cpp: boundary loops, arc labels, junction wedges (DESIGN §8.1-8.2).
+//! Boundary loops of the assembly, labelled by arc (boundary_loops(), label_boundary()).
+void find_boundaries(StitchState& s);
+//! The wedges of every junction (junction_wedges()).
+void find_junction_wedges(StitchState& s);
 //! Boundary loops of the faces [0, n_faces) of the assembly.
 Boundaries boundary_loops(const Assembly& out);
 //! Labels every loop vertex by the nearest arc of its piece (CGAL AABB tree of segments),
@@ -76,31 +204,20 @@ std::vector<JunctionWedges> junction_wedges(const TriangleMesh& surface,
   const std::vector<std::uint32_t>& labels,
   const SegmentBoundaries& sb);
 
-// stitch_relax.cpp
-//! Tangential Laplacian sweeps of the stitch faces' vertices, projected onto \p surface;
-//! a move is kept only if it raises the smallest angle of the vertex's fan.
-void relax_stitch_vertices(Assembly& out, const TriangleMesh& surface, int iterations);
+// stitch_connectors.cpp (DESIGN §8.2).
+//! At every junction with three or more pieces (two on the border of S), the min-cost
+//! connector polygon over candidate vertices of the pieces, scored with the greedy
+//! look-ahead along its arcs; marks its vertices on their loops.
+void build_connectors(StitchState& s);
 
-//! Flips interior edges of stitch triangles where that raises the worse Q of the pair
-//! (stitch_flip.cpp); returns the number of flips. Topology unchanged.
-std::size_t flip_stitch_edges(Assembly& out, int max_sweeps);
+// stitch_strips.cpp (DESIGN §8.3-8.4).
+//! Cuts every boundary loop into chains at its connector marks (a loop without marks goes
+//! whole to its closed arc, or to the border of S).
+void cut_loops_into_chains(StitchState& s);
+//! Zips the two chains of every open arc and the two loops of every closed arc.
+void zip_arcs(StitchState& s);
 
-//! Collapses the shortest edge of needle triangles where that keeps the topology (link
-//! condition) and raises the worst Q around (stitch_improve.cpp); removes the vertices it
-//! frees. Returns the number of collapses.
-std::size_t collapse_needles(Assembly& out, int max_sweeps);
-
-// stitch_fill.cpp
-//! Zips mutually nearest leftover loops (gap < 1.5 mean edge) and fills the other gaps
-//! that carry no edge of \p border_edges (undirected keys) with the polygon DP.
-void fill_remaining_gaps(Assembly& out,
-  const std::set<std::uint64_t>& border_edges,
-  const StitchParams& params,
-  StitchResult& result);
-//! Fills result.validation from result.mesh (moved in) and the counters, with messages.
-void validate_stitch(StitchResult& result, const TriangleMesh& surface, std::size_t n_broken_walks);
-
-// stitch_zipper.cpp
+// stitch_triangulate.cpp: the triangulation kernels (paper section 4, DESIGN §8.2-8.4).
 //! Min-cost polygon triangulation; with \p edge_exists, chords that already are edges (and
 //! triangles on repeated vertices) are forbidden; empty when nothing admissible remains.
 std::vector<Triangle> triangulate_polygon(const std::vector<Vec3>& points,
@@ -108,6 +225,11 @@ std::vector<Triangle> triangulate_polygon(const std::vector<Vec3>& points,
   double gamma,
   const std::function<bool(std::uint32_t, std::uint32_t)>& edge_exists);
 double tri_cost(const Vec3& a, const Vec3& b, const Vec3& c, double gamma);
+//! The k entries of \p candidates nearest to \p x (by distance, then id).
+std::vector<std::uint32_t> nearest_vertices(const std::vector<Vec3>& p,
+  const std::vector<std::uint32_t>& candidates,
+  const Vec3& x,
+  std::size_t k);
 //! Strip between chain a (forward in its loop) and chain b (already reversed, same
 //! direction): triangles appended to \p tris; returns the total cost.
 double zip_strip(const std::vector<Vec3>& p,
@@ -117,8 +239,9 @@ double zip_strip(const std::vector<Vec3>& p,
   ZipMethod method,
   std::vector<Triangle>* tris);
 //! Cyclic zipper between two boundary loops facing each other (both in their own loop
-//! order): start rungs near the point of minimal gap, each scored by its whole strip; the
-//! best strip's triangles are appended. Returns its cost.
+//! order): start rungs near the point of minimal gap (n_first on loop_a, n_alpha on
+//! loop_b), each scored by its whole strip; the best strip's triangles are appended.
+//! Returns its cost.
 double cyclic_zip(const std::vector<Vec3>& p,
   const std::vector<std::uint32_t>& loop_a,
   const std::vector<std::uint32_t>& loop_b,
@@ -130,6 +253,39 @@ double greedy_lookahead(const std::vector<Vec3>& p,
   const std::vector<std::uint32_t>& y,
   int n_beta,
   double gamma);
+
+// stitch_fill.cpp (DESIGN §8.6).
+//! Gaps left open (loops that carry no edge of border_edges): mutually nearest pairs of
+//! loops facing each other (gap < fallback_zip_gap mean edges) are zipped cyclically, the
+//! other gaps filled with the polygon DP (no edge created twice). Nothing when
+//! fill_remaining_holes is off.
+void fill_remaining_gaps(StitchState& s);
+
+// stitch_relax.cpp (DESIGN §8.8).
+//! Gauss-Seidel tangential Laplacian sweeps of the vertices of stitch faces that are on no
+//! border or non-manifold edge, each move projected onto \p surface and kept only if it
+//! raises the smallest angle of the vertex's fan, does not lower its smallest Q and turns
+//! no face by 60 degrees or more (kMinNormalCos). Only points move.
+void relax_stitch_vertices(Assembly& out, const TriangleMesh& surface, int iterations);
+
+// stitch_flip.cpp (DESIGN §8.9).
+//! Flips interior edges of the triangles (piece or stitch) with Q < flip_candidate_quality
+//! where that raises the worse Q of the pair, in sweeps (at most flip_max_sweeps). A
+//! flipped pair takes the stitch kind of either face (Piece only if both were piece faces),
+//! so piece faces can become stitch faces; face labels stay. Returns the number of flips.
+//! V, E and F do not change.
+std::size_t flip_stitch_edges(Assembly& out, const StitchParams& params);
+
+// stitch_collapse.cpp (DESIGN §8.9).
+//! Collapses the shortest edge of needle triangles (piece or stitch) where that keeps the
+//! topology (link condition, no border) and raises the worst Q around, in sweeps (at most
+//! collapse_max_sweeps); removes the faces and the vertices it frees (vertices renumbered).
+//! Returns the number of collapses.
+std::size_t collapse_needles(Assembly& out, const StitchParams& params);
+
+// stitching.cpp (DESIGN §8.7).
+//! Fills result.validation from result.mesh (moved in) and the counters, with messages.
+void validate_stitch(StitchResult& result, const TriangleMesh& surface, std::size_t n_broken_walks);
 
 } // namespace kcvt::stitch_detail
 

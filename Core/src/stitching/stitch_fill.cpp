@@ -1,40 +1,24 @@
-// Stitcher, part 5: the fallback for gaps the strips did not close (pairs of leftover
-// loops zipped cyclically, the rest filled by the min-cost polygon DP without creating an
-// existing edge again) and the explicit validation of the result (DESIGN §8.6-8.7).
+// Stitcher, the fallback for the gaps the connectors and strips did not close (DESIGN
+// §8.6): pairs of leftover loops facing each other zipped cyclically, every other gap filled
+// by the min-cost polygon DP without creating an existing edge again.
 #include "stitching/stitch_detail.h"
+#include "util/edge_key.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
-#include <unordered_set>
 
 namespace kcvt::stitch_detail
 {
 
 namespace
 {
-std::uint64_t ukey(std::uint32_t u, std::uint32_t v)
-{
-  return (static_cast<std::uint64_t>(std::min(u, v)) << 32) | std::max(u, v);
-}
-} // namespace
 
-void fill_remaining_gaps(Assembly& A,
-  const std::set<std::uint64_t>& border_edges,
-  const StitchParams& P,
-  StitchResult& R)
+//! The loops of \p rest that carry no edge of \p border_edges: the gaps to close.
+std::vector<std::size_t> gap_loops(const Boundaries& rest,
+  const std::set<std::uint64_t>& border_edges)
 {
-  const Boundaries rest = boundary_loops(A);
-  std::unordered_set<std::uint64_t> edges;
-  for (const Triangle& t : A.triangles)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      edges.insert(ukey(t[k], t[(k + 1) % 3]));
-    }
-  }
-  auto exists = [&](std::uint32_t u, std::uint32_t v) { return edges.count(ukey(u, v)) > 0; };
   std::vector<std::size_t> gaps;
   for (std::size_t li = 0; li < rest.loops.size(); ++li)
   {
@@ -42,193 +26,169 @@ void fill_remaining_gaps(Assembly& A,
     bool on_border = false;
     for (std::size_t i = 0; i < loop.size() && !on_border; ++i)
     {
-      on_border = border_edges.count(ukey(loop[i], loop[(i + 1) % loop.size()])) > 0;
+      on_border = border_edges.count(detail::edge_key(loop[i], loop[(i + 1) % loop.size()])) > 0;
     }
     if (!on_border)
     {
       gaps.push_back(li);
     }
   }
-  // Two leftover loops facing each other across a gap of about one edge (a closed arc
-  // whose loops did not match one to one): zip them cyclically, then fill the rest.
-  std::vector<std::uint8_t> done(rest.loops.size(), 0);
-  if (gaps.size() >= 2 && gaps.size() <= 200)
+  return gaps;
+}
+
+//! Mean edge length of closed loop \p l.
+double mean_edge(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& l)
+{
+  double s = 0;
+  for (std::size_t i = 0; i < l.size(); ++i)
   {
-    const std::size_t g = gaps.size();
-    auto mean_edge = [&](const std::vector<std::uint32_t>& l)
+    s += distance(p[l[i]], p[l[(i + 1) % l.size()]]);
+  }
+  return s / static_cast<double>(l.size());
+}
+
+//! Mean over the vertices of \p a of the distance to the nearest vertex of \p b.
+double one_way_gap(const std::vector<Vec3>& p,
+  const std::vector<std::uint32_t>& a,
+  const std::vector<std::uint32_t>& b)
+{
+  double s = 0;
+  for (std::uint32_t u : a)
+  {
+    double d = std::numeric_limits<double>::infinity();
+    for (std::uint32_t v : b)
     {
-      double s = 0;
-      for (std::size_t i = 0; i < l.size(); ++i)
-      {
-        s += distance(A.points[l[i]], A.points[l[(i + 1) % l.size()]]);
-      }
-      return s / static_cast<double>(l.size());
-    };
-    auto one_way = [&](const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b)
-    {
-      double s = 0;
-      for (std::uint32_t u : a)
-      {
-        double d = std::numeric_limits<double>::infinity();
-        for (std::uint32_t v : b)
-        {
-          d = std::min(d, distance(A.points[u], A.points[v]));
-        }
-        s += d;
-      }
-      return s / static_cast<double>(a.size());
-    };
-    std::vector<double> gap(g * g, std::numeric_limits<double>::infinity());
-    for (std::size_t i = 0; i < g; ++i)
-    {
-      for (std::size_t j = i + 1; j < g; ++j)
-      {
-        const auto &a = rest.loops[gaps[i]], &b = rest.loops[gaps[j]];
-        if (a.size() < 3 || b.size() < 3)
-        {
-          continue;
-        }
-        const double d = std::max(one_way(a, b), one_way(b, a));
-        if (d < 1.5 * std::max(mean_edge(a), mean_edge(b)))
-        {
-          gap[i * g + j] = gap[j * g + i] = d;
-        }
-      }
+      d = std::min(d, distance(p[u], p[v]));
     }
-    for (std::size_t i = 0; i < g; ++i)
+    s += d;
+  }
+  return s / static_cast<double>(a.size());
+}
+
+//! gap[i * g + j]: symmetric mean gap between gap loops i and j when below
+//! fallback_zip_gap times the larger mean edge (and both have 3 vertices or more),
+//! infinity otherwise.
+std::vector<double> gap_matrix(const std::vector<Vec3>& p,
+  const Boundaries& rest,
+  const std::vector<std::size_t>& gaps,
+  double max_gap_in_edges)
+{
+  const std::size_t g = gaps.size();
+  std::vector<double> gap(g * g, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < g; ++i)
+  {
+    for (std::size_t j = i + 1; j < g; ++j)
     {
-      const std::size_t j =
-        static_cast<std::size_t>(std::min_element(gap.begin() + static_cast<std::ptrdiff_t>(i * g),
-                                   gap.begin() + static_cast<std::ptrdiff_t>((i + 1) * g)) -
-          (gap.begin() + static_cast<std::ptrdiff_t>(i * g)));
-      if (j <= i || !(gap[i * g + j] < std::numeric_limits<double>::infinity()) || done[gaps[i]] ||
-        done[gaps[j]])
+      const auto &a = rest.loops[gaps[i]], &b = rest.loops[gaps[j]];
+      if (a.size() < 3 || b.size() < 3)
       {
         continue;
       }
-      const std::size_t jj =
-        static_cast<std::size_t>(std::min_element(gap.begin() + static_cast<std::ptrdiff_t>(j * g),
-                                   gap.begin() + static_cast<std::ptrdiff_t>((j + 1) * g)) -
-          (gap.begin() + static_cast<std::ptrdiff_t>(j * g)));
-      if (jj != i)
+      const double d = std::max(one_way_gap(p, a, b), one_way_gap(p, b, a));
+      if (d < max_gap_in_edges * std::max(mean_edge(p, a), mean_edge(p, b)))
       {
-        continue; // not mutual nearest
+        gap[i * g + j] = gap[j * g + i] = d;
       }
-      std::vector<Triangle> tris;
-      cyclic_zip(A.points, rest.loops[gaps[i]], rest.loops[gaps[j]], P, &tris);
-      for (const Triangle& t : tris)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          edges.insert(ukey(t[k], t[(k + 1) % 3]));
-        }
-        A.triangles.push_back(t);
-        A.face_label.push_back(A.vertex_piece[t[0]]);
-        A.face_kind.push_back(StitchFaceKind::Fallback);
-      }
-      done[gaps[i]] = done[gaps[j]] = 1;
-      ++R.n_fallback_zips;
     }
   }
-  for (std::size_t li : gaps)
+  return gap;
+}
+
+//! Index of the (first) smallest entry of row i of the g x g matrix \p gap.
+std::size_t row_argmin(const std::vector<double>& gap, std::size_t g, std::size_t i)
+{
+  return static_cast<std::size_t>(std::min_element(gap.begin() + static_cast<std::ptrdiff_t>(i * g),
+                                    gap.begin() + static_cast<std::ptrdiff_t>((i + 1) * g)) -
+    (gap.begin() + static_cast<std::ptrdiff_t>(i * g)));
+}
+
+//! Two leftover loops facing each other across a gap of about one edge (a closed arc whose
+//! loops did not match one to one): mutually nearest pairs are zipped cyclically (done[]).
+void zip_facing_loops(StitchState& s,
+  const Boundaries& rest,
+  const std::vector<std::size_t>& gaps,
+  EdgeSet& edges,
+  std::vector<std::uint8_t>& done)
+{
+  Assembly& A = s.assembly;
+  const std::size_t g = gaps.size();
+  const std::vector<double> gap = gap_matrix(A.points, rest, gaps, s.params.fallback_zip_gap);
+  for (std::size_t i = 0; i < g; ++i)
   {
-    const auto& loop = rest.loops[li];
-    if (done[li])
+    const std::size_t j = row_argmin(gap, g, i);
+    if (j <= i || !(gap[i * g + j] < std::numeric_limits<double>::infinity()) || done[gaps[i]] ||
+      done[gaps[j]])
     {
       continue;
     }
-    if (loop.size() > 600)
+    if (row_argmin(gap, g, j) != i)
     {
-      R.validation.messages.push_back(
-        "gap of " + std::to_string(loop.size()) + " edges too large to fill");
-      continue;
+      continue; // not mutual nearest
     }
-    std::vector<std::uint32_t> rev(loop.rbegin(), loop.rend());
-    const std::vector<Triangle> fill = triangulate_polygon(A.points, rev, P.gamma, exists);
-    if (fill.empty())
+    std::vector<Triangle> tris;
+    cyclic_zip(A.points, rest.loops[gaps[i]], rest.loops[gaps[j]], s.params, &tris);
+    for (const Triangle& t : tris)
     {
-      R.validation.messages.push_back(
-        "gap of " + std::to_string(loop.size()) + " edges has no admissible fill");
-      continue;
+      edges.insert(t);
+      A.add_face(t, A.vertex_piece[t[0]], StitchFaceKind::Fallback);
     }
-    for (const Triangle& t : fill)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        edges.insert(ukey(t[k], t[(k + 1) % 3]));
-      }
-      A.triangles.push_back(t);
-      A.face_label.push_back(A.vertex_piece[t[0]]);
-      A.face_kind.push_back(StitchFaceKind::Fallback);
-    }
-    ++R.n_fallback_holes;
+    done[gaps[i]] = done[gaps[j]] = 1;
+    ++s.result.n_fallback_zips;
   }
 }
 
-void validate_stitch(StitchResult& R, const TriangleMesh& surface, std::size_t n_broken_walks)
+//! Fills gap loop \p loop by the polygon DP (reported when too large or impossible).
+void fill_gap(StitchState& s, const std::vector<std::uint32_t>& loop, EdgeSet& edges)
 {
-  StitchValidation& V = R.validation;
-  V.topology = analyse_topology(R.mesh);
-  V.surface_topology = analyse_topology(surface);
-  V.homeomorphic = homeomorphic(V.topology, V.surface_topology);
-  V.euler_characteristic = V.topology.euler_characteristic;
-  V.surface_euler_characteristic = V.surface_topology.euler_characteristic;
+  Assembly& A = s.assembly;
+  StitchResult& R = s.result;
+  if (loop.size() > s.params.fill_max_loop_size)
   {
-    std::vector<std::uint64_t> e;
-    for (const Triangle& t : R.mesh.triangles)
+    R.validation.messages.push_back(
+      "gap of " + std::to_string(loop.size()) + " edges too large to fill");
+    return;
+  }
+  auto exists = [&](std::uint32_t u, std::uint32_t v) { return edges.contains(u, v); };
+  std::vector<std::uint32_t> rev(loop.rbegin(), loop.rend());
+  const std::vector<Triangle> fill = triangulate_polygon(A.points, rev, s.params.gamma, exists);
+  if (fill.empty())
+  {
+    R.validation.messages.push_back(
+      "gap of " + std::to_string(loop.size()) + " edges has no admissible fill");
+    return;
+  }
+  for (const Triangle& t : fill)
+  {
+    edges.insert(t);
+    A.add_face(t, A.vertex_piece[t[0]], StitchFaceKind::Fallback);
+  }
+  ++R.n_fallback_holes;
+}
+
+} // namespace
+
+void fill_remaining_gaps(StitchState& s)
+{
+  if (!s.params.fill_remaining_holes)
+  {
+    return;
+  }
+  report_progress(s.params.progress, 0.6, "stitch: fallback fill");
+  const Boundaries rest = boundary_loops(s.assembly);
+  EdgeSet edges(s.assembly.triangles);
+  const std::vector<std::size_t> gaps = gap_loops(rest, s.border_edges);
+  std::vector<std::uint8_t> done(rest.loops.size(), 0);
+  if (gaps.size() >= 2 && gaps.size() <= s.params.fallback_zip_max_gaps)
+  {
+    zip_facing_loops(s, rest, gaps, edges, done);
+  }
+  for (std::size_t li : gaps)
+  {
+    if (!done[li])
     {
-      for (int k = 0; k < 3; ++k)
-      {
-        e.push_back(ukey(t[k], t[(k + 1) % 3]));
-      }
-    }
-    std::sort(e.begin(), e.end());
-    V.edge_valence.assign(5, 0);
-    for (std::size_t i = 0; i < e.size();)
-    {
-      std::size_t j = i;
-      while (j < e.size() && e[j] == e[i])
-      {
-        ++j;
-      }
-      ++V.edge_valence[std::min<std::size_t>(j - i, 4)];
-      i = j;
+      fill_gap(s, rest.loops[li], edges);
     }
   }
-  if (V.topology.n_boundary_loops > V.surface_topology.n_boundary_loops)
-  {
-    R.n_open_holes = V.topology.n_boundary_loops - V.surface_topology.n_boundary_loops;
-  }
-  auto msg = [&](bool bad, const std::string& s)
-  {
-    if (bad)
-    {
-      V.messages.push_back(s);
-    }
-  };
-  msg(V.topology.n_nonmanifold_edges > 0,
-    std::to_string(V.topology.n_nonmanifold_edges) + " non-manifold edges");
-  msg(V.topology.n_nonmanifold_vertices > 0,
-    std::to_string(V.topology.n_nonmanifold_vertices) + " non-manifold vertices");
-  msg(!V.topology.consistently_oriented, "not consistently oriented");
-  msg(R.n_open_holes > 0, std::to_string(R.n_open_holes) + " gaps left open");
-  msg(V.topology.n_components != V.surface_topology.n_components,
-    std::to_string(V.topology.n_components) + " components, S has " +
-      std::to_string(V.surface_topology.n_components));
-  msg(V.euler_characteristic != V.surface_euler_characteristic,
-    "Euler characteristic " + std::to_string(V.euler_characteristic) + ", S has " +
-      std::to_string(V.surface_euler_characteristic));
-  msg(
-    R.n_unmatched_chains > 0, std::to_string(R.n_unmatched_chains) + " unmatched boundary chains");
-  msg(R.n_inconsistent_loops > 0,
-    std::to_string(R.n_inconsistent_loops) + " loops with inconsistent connectors");
-  msg(R.n_nonmanifold_piece_edges > 0,
-    std::to_string(R.n_nonmanifold_piece_edges) + " non-manifold edges in the pieces");
-  msg(R.n_prefilled_holes > 0,
-    std::to_string(R.n_prefilled_holes) + " spurious holes of the pieces filled");
-  msg(R.n_reoriented_piece_faces > 0,
-    std::to_string(R.n_reoriented_piece_faces) + " piece faces reoriented");
-  msg(n_broken_walks > 0, std::to_string(n_broken_walks) + " broken boundary walks in the pieces");
 }
 
 } // namespace kcvt::stitch_detail

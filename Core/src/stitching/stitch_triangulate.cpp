@@ -1,5 +1,7 @@
-// Stitcher, part 2: triangle cost (paper eq. 6), optimal strip DP (Fuchs-Kedem-Uselton),
-// greedy zipper, greedy look-ahead for connector scoring, min-cost polygon triangulation.
+// Stitcher, the triangulation kernels (paper section 4, DESIGN §8.2-8.4): the triangle cost (paper
+// eq. 6), the min-cost polygon triangulation, the strip between two chains (optimal DP of
+// Fuchs-Kedem-Uselton, or the paper's greedy zipper), the greedy look-ahead that scores
+// connectors, and the cyclic zipper between two loops.
 #include "stitching/stitch_detail.h"
 
 #include "kcvt/metrics.h"
@@ -12,13 +14,21 @@
 namespace kcvt
 {
 
+namespace
+{
+//! stitch_triangle_cost(): the area is floored at this fraction of the squared longest
+//! edge, and Q at kMinCostQuality.
+constexpr double kMinAreaFraction = 0.01;
+constexpr double kMinCostQuality = 1e-6;
+} // namespace
+
 double stitch_triangle_cost(const Vec3& a, const Vec3& b, const Vec3& c, double gamma)
 {
   // Paper eq. 6 is area * Q^-gamma, which gives a zero-area sliver zero cost; the area is
   // floored at 1% of the squared longest edge so that slivers are penalised instead.
   const double h2 = std::max({ squared_norm(b - a), squared_norm(c - b), squared_norm(a - c) });
-  const double area = std::max(0.5 * norm(cross(b - a, c - a)), 0.01 * h2);
-  const double q = std::max(triangle_quality(a, b, c), 1e-6);
+  const double area = std::max(0.5 * norm(cross(b - a, c - a)), kMinAreaFraction * h2);
+  const double q = std::max(triangle_quality(a, b, c), kMinCostQuality);
   return area * std::pow(q, -gamma);
 }
 
@@ -31,6 +41,114 @@ std::vector<Triangle> triangulate_polygon_min_cost(const std::vector<Vec3>& poin
 
 namespace stitch_detail
 {
+
+namespace
+{
+
+//! Steps of a strip: 0 = A-step (along chain a), 1 = B-step (along chain b), in order.
+using StripSteps = std::vector<std::uint8_t>;
+
+//! The paper's greedy zipper: at each rung the cheaper of the two next triangles.
+template <class CostA, class CostB>
+double greedy_steps(std::size_t m,
+  std::size_t n,
+  const CostA& cost_a,
+  const CostB& cost_b,
+  StripSteps& steps)
+{
+  double total = 0;
+  std::size_t s = 0, t = 0;
+  while (s < m || t < n)
+  {
+    const double ca = (s < m) ? cost_a(s + 1, t) : std::numeric_limits<double>::infinity();
+    const double cb = (t < n) ? cost_b(s, t + 1) : std::numeric_limits<double>::infinity();
+    if (ca <= cb)
+    {
+      steps.push_back(0);
+      total += ca;
+      ++s;
+    }
+    else
+    {
+      steps.push_back(1);
+      total += cb;
+      ++t;
+    }
+  }
+  return total;
+}
+
+//! The min-cost strip (Fuchs-Kedem-Uselton DP over the (m+1) x (n+1) rungs).
+template <class CostA, class CostB>
+double optimal_steps(std::size_t m,
+  std::size_t n,
+  const CostA& cost_a,
+  const CostB& cost_b,
+  StripSteps& steps)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::size_t w = n + 1;
+  std::vector<double> c((m + 1) * w, inf);
+  std::vector<std::uint8_t> from((m + 1) * w, 0);
+  c[0] = 0;
+  for (std::size_t s = 0; s <= m; ++s)
+  {
+    for (std::size_t t = 0; t <= n; ++t)
+    {
+      if (s == 0 && t == 0)
+      {
+        continue;
+      }
+      double best = inf;
+      std::uint8_t arg = 0;
+      if (s > 0)
+      {
+        best = c[(s - 1) * w + t] + cost_a(s, t);
+      }
+      if (t > 0)
+      {
+        const double cb = c[s * w + t - 1] + cost_b(s, t);
+        if (cb < best)
+        {
+          best = cb;
+          arg = 1;
+        }
+      }
+      c[s * w + t] = best;
+      from[s * w + t] = arg;
+    }
+  }
+  std::size_t s = m, t = n;
+  while (s > 0 || t > 0)
+  {
+    const std::uint8_t f = from[s * w + t];
+    steps.push_back(f);
+    if (f == 0)
+    {
+      --s;
+    }
+    else
+    {
+      --t;
+    }
+  }
+  std::reverse(steps.begin(), steps.end());
+  return c[m * w + n];
+}
+
+//! Loop \p l as a closed chain starting at \p v0 (v0 repeated at the end).
+std::vector<std::uint32_t> rotated_closed(const std::vector<std::uint32_t>& l, std::uint32_t v0)
+{
+  const std::size_t i0 = static_cast<std::size_t>(std::find(l.begin(), l.end(), v0) - l.begin());
+  std::vector<std::uint32_t> r;
+  for (std::size_t k = 0; k <= l.size(); ++k)
+  {
+    r.push_back(l[(i0 + k) % l.size()]);
+  }
+  return r;
+}
+
+} // namespace
 
 std::vector<Triangle> triangulate_polygon(const std::vector<Vec3>& points,
   const std::vector<std::uint32_t>& polygon,
@@ -108,6 +226,27 @@ double tri_cost(const Vec3& a, const Vec3& b, const Vec3& c, double gamma)
   return stitch_triangle_cost(a, b, c, gamma);
 }
 
+std::vector<std::uint32_t> nearest_vertices(const std::vector<Vec3>& p,
+  const std::vector<std::uint32_t>& candidates,
+  const Vec3& x,
+  std::size_t k)
+{
+  std::vector<std::pair<double, std::uint32_t>> d;
+  d.reserve(candidates.size());
+  for (std::uint32_t v : candidates)
+  {
+    d.emplace_back(distance(p[v], x), v);
+  }
+  k = std::min(k, d.size());
+  std::partial_sort(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(k), d.end());
+  std::vector<std::uint32_t> r;
+  for (std::size_t i = 0; i < k; ++i)
+  {
+    r.push_back(d[i].second);
+  }
+  return r;
+}
+
 double zip_strip(const std::vector<Vec3>& p,
   const std::vector<std::uint32_t>& a,
   const std::vector<std::uint32_t>& b,
@@ -127,80 +266,9 @@ double zip_strip(const std::vector<Vec3>& p,
   { return tri_cost(p[a[s - 1]], p[a[s]], p[b[t]], gamma); };
   auto cost_b = [&](std::size_t s, std::size_t t)
   { return tri_cost(p[a[s]], p[b[t - 1]], p[b[t]], gamma); };
-  std::vector<std::uint8_t> steps; // 0 = A, 1 = B, in order
-  double total = 0;
-  if (method == ZipMethod::Greedy)
-  {
-    std::size_t s = 0, t = 0;
-    while (s < m || t < n)
-    {
-      const double ca = (s < m) ? cost_a(s + 1, t) : std::numeric_limits<double>::infinity();
-      const double cb = (t < n) ? cost_b(s, t + 1) : std::numeric_limits<double>::infinity();
-      if (ca <= cb)
-      {
-        steps.push_back(0);
-        total += ca;
-        ++s;
-      }
-      else
-      {
-        steps.push_back(1);
-        total += cb;
-        ++t;
-      }
-    }
-  }
-  else
-  {
-    const double inf = std::numeric_limits<double>::infinity();
-    const std::size_t w = n + 1;
-    std::vector<double> c((m + 1) * w, inf);
-    std::vector<std::uint8_t> from((m + 1) * w, 0);
-    c[0] = 0;
-    for (std::size_t s = 0; s <= m; ++s)
-    {
-      for (std::size_t t = 0; t <= n; ++t)
-      {
-        if (s == 0 && t == 0)
-        {
-          continue;
-        }
-        double best = inf;
-        std::uint8_t arg = 0;
-        if (s > 0)
-        {
-          best = c[(s - 1) * w + t] + cost_a(s, t);
-        }
-        if (t > 0)
-        {
-          const double cb = c[s * w + t - 1] + cost_b(s, t);
-          if (cb < best)
-          {
-            best = cb;
-            arg = 1;
-          }
-        }
-        c[s * w + t] = best;
-        from[s * w + t] = arg;
-      }
-    }
-    total = c[m * w + n];
-    std::size_t s = m, t = n;
-    while (s > 0 || t > 0)
-    {
-      const std::uint8_t f = from[s * w + t];
-      steps.push_back(f);
-      if (f == 0)
-      {
-        --s;
-      }
-      else
-      {
-        --t;
-      }
-    }
-    std::reverse(steps.begin(), steps.end());
-  }
+  StripSteps steps;
+  const double total = method == ZipMethod::Greedy ? greedy_steps(m, n, cost_a, cost_b, steps)
+                                                   : optimal_steps(m, n, cost_a, cost_b, steps);
   if (tris)
   {
     std::size_t s = 0, t = 0;
@@ -280,39 +348,15 @@ double cyclic_zip(const std::vector<Vec3>& p,
       }
     }
   }
-  auto nearest = [&](const std::vector<std::uint32_t>& c, const Vec3& x, int k)
-  {
-    std::vector<std::pair<double, std::uint32_t>> d;
-    for (std::uint32_t v : c)
-    {
-      d.emplace_back(distance(p[v], x), v);
-    }
-    const std::size_t kk = std::min(d.size(), static_cast<std::size_t>(std::max(1, k)));
-    std::partial_sort(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(kk), d.end());
-    std::vector<std::uint32_t> r;
-    for (std::size_t i = 0; i < kk; ++i)
-    {
-      r.push_back(d[i].second);
-    }
-    return r;
-  };
-  auto rot = [](const std::vector<std::uint32_t>& l, std::uint32_t v0)
-  {
-    const std::size_t i0 = static_cast<std::size_t>(std::find(l.begin(), l.end(), v0) - l.begin());
-    std::vector<std::uint32_t> r;
-    for (std::size_t k = 0; k <= l.size(); ++k)
-    {
-      r.push_back(l[(i0 + k) % l.size()]);
-    }
-    return r;
-  };
+  const auto n_first = static_cast<std::size_t>(std::max(1, params.n_first));
+  const auto n_alpha = static_cast<std::size_t>(std::max(1, params.n_alpha));
   double best = std::numeric_limits<double>::infinity();
   std::vector<std::uint32_t> besta, bestb;
-  for (std::uint32_t a0 : nearest(loop_a, p[astar], params.n_first))
+  for (std::uint32_t a0 : nearest_vertices(p, loop_a, p[astar], n_first))
   {
-    for (std::uint32_t b0 : nearest(rb, p[a0], params.n_alpha))
+    for (std::uint32_t b0 : nearest_vertices(p, rb, p[a0], n_alpha))
     {
-      auto ra = rot(loop_a, a0), rbb = rot(rb, b0);
+      auto ra = rotated_closed(loop_a, a0), rbb = rotated_closed(rb, b0);
       const double c = zip_strip(p, ra, rbb, params.gamma, params.zip, nullptr);
       if (c < best)
       {

@@ -1,0 +1,334 @@
+// Stitcher, needle collapses over the stitched surface (beyond the paper, DESIGN §8.9), after the
+// relaxation and before the flips.
+//
+// A needle (a triangle, stitch or piece, with an angle below needle_angle_deg whose shortest
+// edge is under needle_edge_ratio times its next one) loses its shortest edge when neither end
+// is on a border or non-manifold edge, the link condition holds (the two ends share exactly
+// the two opposite vertices: the collapse keeps the surface a manifold of the same topology,
+// V - E + F drops by 1 - 3 + 2 = 0), no face around turns over and the worst Q around gets
+// better. The kept vertex goes to whichever of the two ends or their midpoint gives the best
+// fan. A face is changed at most once per sweep; the vertices left unused are removed at the
+// end.
+#include "stitching/stitch_detail.h"
+
+#include "kcvt/metrics.h"
+
+#include <algorithm>
+#include <iterator>
+#include <map>
+#include <set>
+
+namespace kcvt::stitch_detail
+{
+
+namespace
+{
+
+Vec3 unit_normal(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  return normalized(cross(b - a, c - a));
+}
+
+double face_quality(const Assembly& out, const Triangle& u)
+{
+  return triangle_quality(out.points[u[0]], out.points[u[1]], out.points[u[2]]);
+}
+
+//! One sweep of collapses over the faces of the assembly as they are at its start.
+class CollapseSweep
+{
+public:
+  CollapseSweep(Assembly& out, const StitchParams& params);
+  //! Collapses the short edge of face f if it is a needle and passes the tests.
+  bool try_collapse(std::uint32_t f);
+  //! Drops the faces the sweep removed.
+  void compact_faces();
+
+private:
+  std::set<std::uint32_t> neighbours(std::uint32_t v) const;
+  bool needle_edge(const Triangle& t, std::uint32_t& a, std::uint32_t& b) const;
+  bool link_condition(std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t>& shared) const;
+  int best_position(std::uint32_t a,
+    std::uint32_t b,
+    const std::set<std::uint32_t>& fan,
+    const std::vector<std::uint32_t>& shared,
+    const Vec3 (&candidates)[3]) const;
+
+  Assembly& out_;
+  const StitchParams& params_;
+  std::vector<std::vector<std::uint32_t>> vfaces_; //!< faces around every vertex
+  std::vector<std::uint8_t> border_;               //!< on a border or non-manifold edge
+  std::vector<std::uint8_t> touched_, removed_;    //!< per face
+};
+
+CollapseSweep::CollapseSweep(Assembly& out, const StitchParams& params)
+  : out_(out)
+  , params_(params)
+  , vfaces_(out.points.size())
+  , border_(out.points.size(), 0)
+  , touched_(out.triangles.size(), 0)
+  , removed_(out.triangles.size(), 0)
+{
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edge_count;
+  for (std::uint32_t f = 0; f < out_.triangles.size(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t a = out_.triangles[f][k], b = out_.triangles[f][(k + 1) % 3];
+      vfaces_[a].push_back(f);
+      ++edge_count[{ std::min(a, b), std::max(a, b) }];
+    }
+  }
+  for (const auto& [e, c] : edge_count)
+  {
+    if (c != 2)
+    {
+      border_[e.first] = border_[e.second] = 1; // border or non-manifold: never collapsed
+    }
+  }
+}
+
+std::set<std::uint32_t> CollapseSweep::neighbours(std::uint32_t v) const
+{
+  std::set<std::uint32_t> n;
+  for (std::uint32_t f : vfaces_[v])
+  {
+    for (std::uint32_t w : out_.triangles[f])
+    {
+      if (w != v)
+      {
+        n.insert(w);
+      }
+    }
+  }
+  return n;
+}
+
+//! The shortest edge (a, b) of t if t is a needle whose edge may collapse.
+bool CollapseSweep::needle_edge(const Triangle& t, std::uint32_t& a, std::uint32_t& b) const
+{
+  const Vec3 &p0 = out_.points[t[0]], &p1 = out_.points[t[1]], &p2 = out_.points[t[2]];
+  if (!(triangle_min_angle_deg(p0, p1, p2) < params_.needle_angle_deg))
+  {
+    return false;
+  }
+  double len[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    len[k] = distance(out_.points[t[k]], out_.points[t[(k + 1) % 3]]);
+  }
+  const int k = static_cast<int>(std::min_element(len, len + 3) - len);
+  const double next = std::min(len[(k + 1) % 3], len[(k + 2) % 3]);
+  if (!(len[k] < params_.needle_edge_ratio * next))
+  {
+    return false;
+  }
+  a = t[k];
+  b = t[(k + 1) % 3];
+  return !border_[a] && !border_[b];
+}
+
+//! Edge (a, b) has exactly two faces (\p shared), and the common neighbours of a and b are
+//! exactly their two opposite vertices.
+bool CollapseSweep::link_condition(std::uint32_t a,
+  std::uint32_t b,
+  std::vector<std::uint32_t>& shared) const
+{
+  std::vector<std::uint32_t> opposite;
+  for (std::uint32_t g : vfaces_[a])
+  {
+    const Triangle& u = out_.triangles[g];
+    if (u[0] == b || u[1] == b || u[2] == b)
+    {
+      shared.push_back(g);
+      for (std::uint32_t w : u)
+      {
+        if (w != a && w != b)
+        {
+          opposite.push_back(w);
+        }
+      }
+    }
+  }
+  if (shared.size() != 2 || opposite[0] == opposite[1])
+  {
+    return false;
+  }
+  const std::set<std::uint32_t> na = neighbours(a), nb = neighbours(b);
+  std::vector<std::uint32_t> common;
+  std::set_intersection(na.begin(), na.end(), nb.begin(), nb.end(), std::back_inserter(common));
+  std::sort(opposite.begin(), opposite.end());
+  return common == opposite;
+}
+
+//! Index of the candidate position of the merged vertex whose fan (the faces of \p fan but
+//! the two \p shared ones) turns no face over and has the best worst Q, if better than the
+//! current fan's by kMinQualityGain; -1 when none.
+int CollapseSweep::best_position(std::uint32_t a,
+  std::uint32_t b,
+  const std::set<std::uint32_t>& fan,
+  const std::vector<std::uint32_t>& shared,
+  const Vec3 (&candidates)[3]) const
+{
+  double best_worst = 2; // above any Q
+  for (std::uint32_t g : fan)
+  {
+    best_worst = std::min(best_worst, face_quality(out_, out_.triangles[g]));
+  }
+  int best = -1;
+  for (int c = 0; c < 3; ++c)
+  {
+    double worst = 2; // above any Q
+    bool ok = true;
+    for (std::uint32_t g : fan)
+    {
+      if (g == shared[0] || g == shared[1])
+      {
+        continue;
+      }
+      Vec3 q[3];
+      for (int j = 0; j < 3; ++j)
+      {
+        const std::uint32_t w = out_.triangles[g][j];
+        q[j] = (w == a || w == b) ? candidates[c] : out_.points[w];
+      }
+      const Triangle& u = out_.triangles[g];
+      const Vec3 before = unit_normal(out_.points[u[0]], out_.points[u[1]], out_.points[u[2]]);
+      const Vec3 after = unit_normal(q[0], q[1], q[2]);
+      if (!(dot(before, after) > kMinNormalCos))
+      {
+        ok = false;
+        break;
+      }
+      worst = std::min(worst, triangle_quality(q[0], q[1], q[2]));
+    }
+    if (ok && worst > best_worst + kMinQualityGain)
+    {
+      best_worst = worst;
+      best = c;
+    }
+  }
+  return best;
+}
+
+bool CollapseSweep::try_collapse(std::uint32_t f)
+{
+  if (touched_[f])
+  {
+    return false;
+  }
+  std::uint32_t a = kNone, b = kNone;
+  std::vector<std::uint32_t> shared;
+  if (!needle_edge(out_.triangles[f], a, b) || !link_condition(a, b, shared))
+  {
+    return false;
+  }
+  std::set<std::uint32_t> fan(vfaces_[a].begin(), vfaces_[a].end());
+  fan.insert(vfaces_[b].begin(), vfaces_[b].end());
+  for (std::uint32_t g : fan)
+  {
+    if (touched_[g])
+    {
+      return false;
+    }
+  }
+  const Vec3 candidates[3] = {
+    out_.points[a], out_.points[b], (out_.points[a] + out_.points[b]) * 0.5
+  };
+  const int best = best_position(a, b, fan, shared, candidates);
+  if (best < 0)
+  {
+    return false;
+  }
+  out_.points[a] = candidates[best];
+  for (std::uint32_t g : fan)
+  {
+    touched_[g] = 1;
+    for (std::uint32_t& w : out_.triangles[g])
+    {
+      w = w == b ? a : w;
+    }
+  }
+  removed_[shared[0]] = removed_[shared[1]] = 1;
+  return true;
+}
+
+void CollapseSweep::compact_faces()
+{
+  std::size_t kept = 0;
+  for (std::size_t f = 0; f < out_.triangles.size(); ++f)
+  {
+    if (!removed_[f])
+    {
+      out_.triangles[kept] = out_.triangles[f];
+      out_.face_kind[kept] = out_.face_kind[f];
+      out_.face_label[kept] = out_.face_label[f];
+      ++kept;
+    }
+  }
+  out_.triangles.resize(kept);
+  out_.face_kind.resize(kept);
+  out_.face_label.resize(kept);
+}
+
+//! Drops the vertices no face refers to (renumbering the others in order).
+void drop_unreferenced_vertices(Assembly& out)
+{
+  std::vector<std::uint32_t> map(out.points.size(), kNone);
+  for (const Triangle& t : out.triangles)
+  {
+    for (std::uint32_t v : t)
+    {
+      map[v] = 0;
+    }
+  }
+  std::uint32_t next = 0;
+  for (std::size_t v = 0; v < map.size(); ++v)
+  {
+    if (map[v] == 0)
+    {
+      map[v] = next;
+      out.points[next] = out.points[v];
+      out.vertex_piece[next] = out.vertex_piece[v];
+      ++next;
+    }
+  }
+  out.points.resize(next);
+  out.vertex_piece.resize(next);
+  for (Triangle& t : out.triangles)
+  {
+    for (std::uint32_t& v : t)
+    {
+      v = map[v];
+    }
+  }
+}
+
+} // namespace
+
+std::size_t collapse_needles(Assembly& out, const StitchParams& params)
+{
+  std::size_t n_collapses = 0;
+  for (int sweep = 0; sweep < params.collapse_max_sweeps; ++sweep)
+  {
+    CollapseSweep s(out, params);
+    std::size_t collapses = 0;
+    for (std::uint32_t f = 0; f < out.triangles.size(); ++f)
+    {
+      collapses += s.try_collapse(f) ? 1 : 0;
+    }
+    if (collapses == 0)
+    {
+      break;
+    }
+    n_collapses += collapses;
+    s.compact_faces();
+  }
+  if (n_collapses > 0)
+  {
+    drop_unreferenced_vertices(out);
+  }
+  return n_collapses;
+}
+
+} // namespace kcvt::stitch_detail
