@@ -31,12 +31,12 @@ set(kcvt_core_sources
   src/cvt/rvd_setup.cpp
   src/cvt/sampling.cpp
   # stitching/: boundaries, connectors, zippers, holes, relaxation and clean-up
+  src/stitching/stitch_assembly.cpp
   src/stitching/stitch_boundary.cpp
   src/stitching/stitch_collapse.cpp
   src/stitching/stitch_connectors.cpp
   src/stitching/stitch_fill.cpp
   src/stitching/stitch_flip.cpp
-  src/stitching/stitch_pieces.cpp
   src/stitching/stitch_relax.cpp
   src/stitching/stitch_strips.cpp
   src/stitching/stitch_triangulate.cpp

@@ -165,7 +165,7 @@ inline bool is_interior_arc(const SegmentBoundaries& sb, std::uint32_t arc)
   return arc != kNone && sb.arcs[arc].region_b != kOutside;
 }
 
-// stitch_pieces.cpp: the pieces, as the stitch starts from them (DESIGN §8.1, §8.5).
+// stitch_assembly.cpp: the pieces, as the stitch starts from them (DESIGN §8.1, §8.5).
 //! Marks the pieces that are missing or cover less than degenerate_area_ratio of M_i and
 //! merges their regions into neighbours; fills the segmentation part of the state.
 void merge_degenerate_pieces(StitchState& s);
