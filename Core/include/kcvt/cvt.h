@@ -32,9 +32,10 @@ struct CVTParams
   bool project_to_surface = false;
   //! Insert a seed at the centroid of each extra component of a multi-component cell (and
   //! one into each connected non-disk cell, RDTResult::non_disk_split_points) and
-  //! re-optimize (Yan et al. 2009), up to max_repair_rounds rounds; in a round where every
-  //! cell is a disk but triples are duplicated or RDT edges carry more than two triangles,
-  //! insert seeds at those extra Voronoi vertices instead. Default false.
+  //! re-optimize (Yan et al. 2009), up to max_repair_rounds rounds; in a round where no cell
+  //! gives such a point but triples are duplicated or RDT edges carry more than two
+  //! triangles, insert seeds at those extra Voronoi vertices instead
+  //! (RDTResult::duplicate_voronoi_vertices, nonmanifold_edge_points). Default false.
   bool repair_topology = false;
   int max_repair_rounds = 3; //!< Default 3. \pre >= 0.
   //! k of the cached nearest-neighbour lists (geogram's 20). L-BFGS and the RDT use exact
@@ -47,8 +48,9 @@ struct CVTParams
 };
 
 //! Energy and gradient norm, one entry per Lloyd iteration (before its update) and per
-//! L-BFGS iteration (at its accepted point, which is the final point after the last one);
-//! without L-BFGS a last entry (stage 2) gives the final point.
+//! L-BFGS iteration (at its accepted point, or after a failed line search at the best point
+//! seen); with lbfgs_iterations == 0 a last entry (stage 2) gives the final point. L-BFGS
+//! returns the best point it evaluated, normally its last accepted one.
 struct CVTHistory
 {
   std::vector<double> energy;
@@ -72,18 +74,21 @@ struct CVTResult
   int n_repair_rounds = 0;                      //!< rounds that added seeds
   std::size_t n_lbfgs_line_search_failures = 0; //!< line searches that stopped early (best x kept)
   std::vector<CellTopology> cells;              //!< per final seed
-  // Wall-clock seconds per stage.
+  // Wall-clock seconds per stage (summed over the repair rounds; time_rdt includes the
+  // projection).
   double time_sampling = 0, time_lloyd = 0, time_lbfgs = 0, time_rdt = 0, time_total = 0;
 };
 
 //! Restricted CVT of \p surface followed by its restricted Delaunay triangulation.
 //! \pre surface valid (require_valid_input), n_samples >= 4 (or >= 4 initial seeds, all
 //! finite), density empty or of size n_vertices with finite values > 0, iteration counts
-//! and max_repair_rounds >= 0, lbfgs_memory >= 1. Throws InvalidInput otherwise.
+//! and max_repair_rounds >= 0, lbfgs_memory >= 1, n_neighbors >= 1. Throws InvalidInput
+//! otherwise.
 CVTResult run_cvt(const TriangleMesh& surface, const CVTParams& params);
 
-//! \p iterations Lloyd steps on \p seeds (cells clipped with the cached neighbours only, as
-//! geogram does); appends to \p history when given.
+//! \p iterations Lloyd steps x_i <- M_i / m_i on \p seeds (cells clipped with the cached
+//! neighbours only, as geogram does; seeds whose cell is empty stay); appends to \p history
+//! when given.
 void lloyd_iterations(RestrictedVoronoiDiagram& rvd,
   std::vector<Vec3>& seeds,
   int iterations,
@@ -91,9 +96,13 @@ void lloyd_iterations(RestrictedVoronoiDiagram& rvd,
   CVTHistory* history = nullptr,
   const ProgressCallback& progress = {});
 
-//! \p iterations L-BFGS iterations (LBFGS++ backtracking line search with the Wolfe
-//! condition, memory \p memory) on the exact energy. The best point seen is kept when a line
-//! search fails. Returns the number of failed line searches.
+//! Up to \p iterations L-BFGS iterations (LBFGS++ backtracking line search with the Wolfe
+//! condition, memory \p memory) on the exact energy, in the coordinates z_i = sqrt(2 m_i) x_i
+//! with the masses m_i of the start (DESIGN §6), from a unit first step. A failed line
+//! search restarts from the best point seen with an empty memory, and ends the run when it
+//! was a steepest-descent step already; the run also ends when |grad| <= 1e-10 in z. On
+//! return \p seeds is the best point evaluated. Appends to \p history when given. Returns
+//! the number of failed line searches.
 std::size_t lbfgs_iterations(RestrictedVoronoiDiagram& rvd,
   std::vector<Vec3>& seeds,
   int iterations,

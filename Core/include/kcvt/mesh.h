@@ -72,7 +72,8 @@ struct FaceAdjacency
 FaceAdjacency compute_face_adjacency(const TriangleMesh& mesh);
 
 //! Vertex -> incident faces, compressed rows: faces of v are
-//! faces[offsets[v] .. offsets[v+1]) in increasing face order.
+//! faces[offsets[v] .. offsets[v+1]) in increasing face order (a face with a repeated
+//! corner is listed once per corner).
 struct VertexFaces
 {
   std::vector<std::uint32_t> offsets;
@@ -80,7 +81,8 @@ struct VertexFaces
 };
 VertexFaces compute_vertex_faces(const TriangleMesh& mesh);
 
-//! The one-ring vertex neighbours of every vertex, compressed rows, sorted ascending.
+//! The one-ring vertex neighbours of every vertex (itself excluded), compressed rows,
+//! sorted ascending.
 struct VertexNeighbors
 {
   std::vector<std::uint32_t> offsets;

@@ -14,11 +14,13 @@ namespace kcvt
 {
 
 //! Reads an OFF file. Polygons with more than three corners are fan-triangulated and
-//! counted in \p n_polygons_split (if non-null). Throws IOError naming the file and the
-//! problem (missing, bad header, truncated, index out of range).
+//! counted in \p n_polygons_split (if non-null); per-face colours are skipped. Throws
+//! IOError naming the file and the problem (missing, bad header (COFF, NOFF and binary OFF
+//! are not supported), truncated, bad number, face with fewer than 3 corners, index out of
+//! range). Coordinates "nan" and "inf" are read as such (require_valid_input rejects them).
 TriangleMesh read_off(const std::string& path, std::size_t* n_polygons_split = nullptr);
 
-//! Writes an OFF file (full precision). Throws IOError on failure.
+//! Writes an OFF file (17 significant digits: doubles round-trip). Throws IOError on failure.
 void write_off(const TriangleMesh& mesh, const std::string& path);
 
 } // namespace kcvt

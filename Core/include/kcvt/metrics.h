@@ -7,16 +7,19 @@
 //! Sampling (deterministic, Metro's vertex + edge + face scheme). For a target of T face
 //! samples on a mesh of total area A:
 //! - every referenced vertex is one sample;
-//! - every distinct undirected edge of length L gets floor(L * sqrt(T / A)) samples,
-//!   evenly spaced strictly inside the edge (its end points are vertex samples);
+//! - every distinct undirected edge of length L gets floor(L * sqrt(T / A)) samples (at
+//!   most 4096), evenly spaced strictly inside the edge (its end points are vertex samples);
 //! - every face of area a is split into k^2 similar sub-triangles,
-//!   k = max(1, ceil(sqrt(T * a / A))), and gets one sample at each sub-triangle's centroid.
+//!   k = max(1, ceil(sqrt(T * a / A))) (at most 4096), and gets one sample at each
+//!   sub-triangle's centroid.
 //!
 //! Weights: a face sample has weight a / k^2 (the area of its sub-triangle), vertex and edge
 //! samples have weight 0. So mean = sum(w d) / sum(w) and rms = sqrt(sum(w d^2) / sum(w))
 //! are midpoint-rule estimates of the area integrals of d and d^2 over the sampled surface
 //! (sum(w) = its area), while max is taken over all samples: the vertex and edge samples
-//! are there to catch the extremes (one-sided Hausdorff distance), as in Metro.
+//! are there to catch the extremes (one-sided Hausdorff distance), as in Metro. When the
+//! total weight is 0 (only degenerate faces), mean and rms are plain averages over all
+//! samples.
 //!
 //! Closest points come from a CGAL AABB tree over the target's triangles. Queries run on
 //! kcvt::parallel_chunks with per-chunk sums reduced in chunk order, so results are
@@ -52,10 +55,10 @@ struct DistanceStats
 //! Parameters of evaluate_remesh().
 struct MetricsParams
 {
-  //! ~ this many face samples per face of the larger mesh (Metro's default is 10).
+  //! ~ this many face samples per face of the larger mesh (Metro's default). Default 10.
   double samples_per_face = 10;
   int threads = 0;             //!< 0 = all
-  bool both_directions = true; //!< also W -> S
+  bool both_directions = true; //!< also W -> S. Default true.
   ProgressCallback progress;   //!< called from the calling thread only
 };
 
@@ -83,7 +86,8 @@ struct RemeshMetrics
 //! paper's "homeomorphic", per-face Q and minimum angle of W with their min and mean
 //! (degenerate faces give 0 and count), and sampled distances with about
 //! samples_per_face * max(|F_S|, |F_W|) face samples per direction, divided by diag(bbox(S))
-//! (only the sample counts and sampled_area stay absolute).
+//! (only the sample counts and sampled_area stay absolute; nothing is divided when that
+//! diagonal is 0).
 //! \pre both meshes valid (require_valid_input), else InvalidInput.
 //! \pre params.samples_per_face > 0 and finite, else InvalidInput.
 RemeshMetrics evaluate_remesh(const TriangleMesh& result,

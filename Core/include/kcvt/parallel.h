@@ -22,13 +22,17 @@ std::size_t chunk_count(std::size_t n, std::size_t grain);
 
 //! Calls body(chunk, begin, end) for every chunk of [0, n) of size \p grain (the last one
 //! shorter), on up to \p threads threads (0 = all). Chunk boundaries do not depend on
-//! \p threads. Exceptions thrown by body are rethrown in the caller (the first one).
+//! \p threads. Chunks run in order on the calling thread when one thread is used or there
+//! is one chunk. An exception thrown by body is rethrown in the caller: on one thread at
+//! once (the later chunks do not run); on several, the first one caught, after the other
+//! chunks have run.
 void parallel_chunks(std::size_t n,
   std::size_t grain,
   int threads,
   const std::function<void(std::size_t chunk, std::size_t begin, std::size_t end)>& body);
 
-//! Calls body(i) for every i in [0, n); per-item work must write only to item i's slot.
+//! Calls body(i) for every i in [0, n) (parallel_chunks() with \p grain items per chunk);
+//! per-item work must write only to item i's slot.
 void parallel_for(std::size_t n,
   int threads,
   const std::function<void(std::size_t i)>& body,

@@ -49,15 +49,22 @@ struct PiecewiseCVTParams
   //! A piece whose raw RDT W_i is not homeomorphic to M_i (non-manifold, or another number
   //! of components, boundary loops or Euler characteristic: a band of M_i narrower than a
   //! cell pinched it, or a cell swallowed a hole) is remeshed again from scratch, up to
-  //! this many times, until a try matches: where the failed try has the piece's components
-  //! and loops but shows a few defects (faces at a non-manifold spot, cells that are not
-  //! disks; at most a tenth of its cells) the spacing is halved around them (the piece gets the
-  //! seeds this takes, at most retry_growth times more per retry), otherwise the piece takes
-  //! retry_growth times more seeds everywhere. When no try matches, the first is kept (the output
-  //! does not grow for nothing). Every retry is local to its piece, so the result stays
-  //! deterministic and the same for any partition. The output then has more vertices than
-  //! n_samples. 0 = off (the paper). Default 0.
+  //! this many times, until a try matches. Each retry starts from the last one's density
+  //! and seed count: where the failed try has the piece's components and loops but shows a
+  //! few defects (faces at a non-manifold spot, cells that are not disks; at most one per
+  //! retry_seeds_per_defect of its seeds) the spacing is divided by retry_defect_refinement
+  //! around them (the piece gets the seeds this takes: at least one more, at most
+  //! retry_growth times more), otherwise the piece takes retry_growth times more seeds
+  //! everywhere. When no try matches, the first is kept (the output does not grow for
+  //! nothing). Every retry is local to its piece, so the result stays deterministic and the
+  //! same for any partition. The output then has more vertices than n_samples. 0 = off (the
+  //! paper). Default 0. \pre >= 0.
   int topology_retries = 0;
+  //! Around the defects of a failed try the spacing is divided by this. Default 2.
+  double retry_defect_refinement = 2.0;
+  //! A failed try is refined around its defects only when it has at most one defect per
+  //! this many seeds (otherwise it takes retry_growth times more seeds). Default 10.
+  std::size_t retry_seeds_per_defect = 10;
   //! Refine around the short boundary loops of each piece: a loop (typically the wall of a
   //! small hole, cut by the segmentation) shorter than cells_per_loop seed spacings is
   //! swallowed by the cells around it. Around such a loop the density is raised so that
@@ -66,14 +73,15 @@ struct PiecewiseCVTParams
   //! max_loop_seed_factor times its share: beyond that the rest of the piece gets sparser),
   //! the spacing elsewhere stays. Default false.
   bool refine_short_loops = false;
-  double cells_per_loop = 4.0; //!< \pre > 0
+  double cells_per_loop = 4.0; //!< Default 4. \pre > 0
   //! Also where two boundary loops of a piece come closer than this many spacings (a
   //! narrow band, e.g. a hole next to the piece's outer border), the spacing around the
   //! narrow spot is made gap / cells_across_band. 0 = off. Default 2. \pre >= 0
   double cells_across_band = 2.0;
-  double loop_gradation = 0.3;       //!< \pre > 0
-  double max_loop_seed_factor = 1.5; //!< \pre >= 1
-  double retry_growth = 1.5; //!< largest seed factor per retry. \pre > 1 when topology_retries > 0.
+  double loop_gradation = 0.3;       //!< Default 0.3. \pre > 0
+  double max_loop_seed_factor = 1.5; //!< Default 1.5. \pre >= 1
+  //! Largest seed factor per retry. Default 1.5. \pre > 1 when topology_retries > 0.
+  double retry_growth = 1.5;
 };
 
 //! The worker (0..n_workers-1) each piece goes to: pieces sorted by decreasing seed count
@@ -119,7 +127,9 @@ bool piece_topology_matches(const TriangleMesh& m, const TriangleMesh& w);
 //! Remeshes every labelled piece of \p surface on its own. Labels are 0..n_labels-1 with
 //! n_labels = max label + 1; faces labelled < 0 are left out. Each piece gets its share of
 //! params.cvt.n_samples and the random seed params.cvt.random_seed + label.
-//! \pre surface valid; face_label.size() == n_faces; density valid on S (finite, > 0).
+//! \pre surface valid; face_label.size() == n_faces; density empty (uniform) or one finite
+//! value > 0 per vertex of S; params within their \pre and partition_index in
+//! [0, partition_count). Throws InvalidInput otherwise.
 PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
   const std::vector<int>& face_label,
   const std::vector<double>& density,

@@ -47,8 +47,8 @@ struct RDTResult
   //! Voronoi vertices on the mesh border yield no triangle, so the output is open too.
   TriangleMesh mesh;
   std::size_t n_voronoi_vertices = 0; //!< Voronoi vertices inside facets (triangles found)
-  std::size_t n_duplicate_triangles =
-    0; //!< triples found at more than one Voronoi vertex (extra copies)
+  //! Triples found at more than one Voronoi vertex (the extra copies, left out of mesh).
+  std::size_t n_duplicate_triangles = 0;
   std::size_t n_violating_cells = 0;       //!< non-empty cells that are not disks
   std::size_t n_multi_component_cells = 0; //!< cells with more than one component
   std::size_t n_empty_cells = 0;           //!< seeds whose cell misses the surface
@@ -56,8 +56,9 @@ struct RDTResult
   //! several arcs, the third TBP condition).
   std::size_t n_nonmanifold_edges = 0;
   std::vector<CellTopology> cells; //!< per seed
-  //! Area centroid of every component of every cell except that cell's largest component:
-  //! where Yan et al. (2009) insert new seeds to restore the TBP.
+  //! Area centroid of every component of every cell except that cell's largest component
+  //! (components without area give none): where Yan et al. (2009) insert new seeds to
+  //! restore the TBP.
   std::vector<Vec3> extra_component_centroids;
   //! For every connected cell that is not a disk (annulus, handle): the centroid of its
   //! piece farthest from its seed, where a new seed cuts it.
@@ -66,7 +67,7 @@ struct RDTResult
   //! of the two other seeds crosses the surface again, so a new seed there separates them.
   std::vector<Vec3> duplicate_voronoi_vertices;
   //! The Voronoi vertex of every triangle beyond the first two on an RDT edge with more
-  //! than two triangles.
+  //! than two triangles (each triangle once).
   std::vector<Vec3> nonmanifold_edge_points;
 };
 

@@ -22,16 +22,18 @@ struct SubMesh
 };
 
 //! The faces of \p parent listed in \p faces (in that order), with the vertices they use
-//! (in increasing parent order). \pre face indices < parent.n_faces().
+//! (in increasing parent order). \pre face indices < parent.n_faces() (InvalidInput
+//! otherwise).
 SubMesh extract_faces(const TriangleMesh& parent, const std::vector<std::uint32_t>& faces);
 
 //! One SubMesh per label 0..n_labels-1 (faces in increasing order); labels outside that
-//! range are skipped. \pre face_label.size() == parent.n_faces().
+//! range are skipped. \pre face_label.size() == parent.n_faces() (InvalidInput otherwise).
 std::vector<SubMesh> split_by_label(const TriangleMesh& parent,
   const std::vector<int>& face_label,
   int n_labels);
 
 //! Values of a per-parent-vertex field on the piece's vertices.
+//! \pre parent_field has a value per parent vertex (not checked).
 std::vector<double> restrict_to(const SubMesh& piece, const std::vector<double>& parent_field);
 
 } // namespace kcvt

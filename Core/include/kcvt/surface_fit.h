@@ -30,8 +30,8 @@ struct SurfaceFitParams
   //! Least-squares passes (each one re-targets from the moved vertices). Default 1.
   //! \pre >= 1.
   int iterations = 1;
-  //! Border vertices of the remesh stay where they are (they lie on the border of the
-  //! reference surface). Default true.
+  //! Border vertices of the remesh (and the vertices of its non-manifold edges) stay where
+  //! they are (they lie on the border of the reference surface). Default true.
   bool fix_border = true;
   int threads = 0; //!< Worker threads (0 = all); the result does not depend on it.
 };
@@ -46,10 +46,14 @@ struct SurfaceFitReport
 
 //! Offsets the vertices of \p remesh along their normals to fit \p reference (see the file
 //! comment): minimises sum_v |lambda_v - t_v|^2 + sum_f |(1/3) sum_{v in f} lambda_v N_v -
-//! t_f D_f|^2 over the offsets lambda, where t_v (t_f) is the distance along the vertex
-//! normal N_v (the centroid direction D_f) to the nearest crossing of the reference. Each
-//! offset is clamped to max_offset times the local edge length, and a vertex whose move
-//! turns a triangle around it over (normal rotated by more than 90 degrees) is put back.
+//! t_f D_f|^2 over the offsets lambda of the free vertices, where t_v (t_f) is the signed
+//! distance along the vertex normal N_v (along D_f, the normalised sum of the corners'
+//! normals, from the centroid) to the nearest crossing of the reference within reach; the
+//! terms without a crossing are left out (a vertex without one gets 1e-6 lambda_v^2 to keep
+//! it at rest). Each offset is clamped to max_offset times the local edge length. After
+//! each pass, every moved vertex of a triangle whose normal is turned by 90 degrees or more
+//! from its normal before the fit (or has become degenerate) is put back where it was
+//! before that pass (repeated until nothing changes); n_reverted counts those put-backs.
 //! \pre both meshes valid (InvalidInput otherwise), params as documented.
 SurfaceFitReport fit_to_surface(TriangleMesh& remesh,
   const TriangleMesh& reference,

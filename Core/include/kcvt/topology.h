@@ -19,7 +19,7 @@ struct TopologyReport
   std::size_t n_vertices = 0; //!< referenced vertices
   std::size_t n_unreferenced_vertices = 0;
   std::size_t n_faces = 0;
-  std::size_t n_edges = 0;                //!< distinct undirected edges
+  std::size_t n_edges = 0;                //!< distinct undirected edges (a -> a left out)
   std::size_t n_boundary_edges = 0;       //!< edges with exactly one face
   std::size_t n_boundary_loops = 0;       //!< connected components of the boundary-edge graph
   std::size_t n_nonmanifold_edges = 0;    //!< edges with more than two faces
@@ -29,7 +29,8 @@ struct TopologyReport
   long long euler_characteristic = 0; //!< V - E + F
   bool consistently_oriented = true;  //!< every two-face edge is traversed both ways
   bool orientable = true;             //!< some flip of faces makes it consistently oriented
-  std::size_t n_degenerate_faces = 0; //!< repeated corner index or zero area
+  //! Repeated corner index, or area <= 1e-12 times the longest squared edge.
+  std::size_t n_degenerate_faces = 0;
   std::size_t n_duplicate_faces = 0;  //!< faces with the same vertex set as an earlier face
   std::size_t n_nonfinite_points = 0; //!< NaN or Inf coordinates (all points counted)
   //! 1 for each face touching a non-manifold edge or vertex, else 0 (size n_faces).
@@ -44,6 +45,8 @@ struct TopologyReport
 };
 
 //! Computes every count of TopologyReport. Works on any soup (never throws on bad topology).
+//! When a face refers to a point that does not exist, only n_faces and n_nonfinite_points
+//! are computed and every face counts as degenerate.
 TopologyReport analyse_topology(const TriangleMesh& mesh);
 
 //! The paper's "homeomorphic": W manifold and orientable, and its components, boundary

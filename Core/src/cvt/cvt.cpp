@@ -3,11 +3,11 @@
 #include "kcvt/errors.h"
 #include "kcvt/sampling.h"
 #include "kcvt/topology.h"
+#include "util/timing.h"
 
 #include <Eigen/Core>
 #include <LBFGS.h>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -17,11 +17,6 @@ namespace kcvt
 
 namespace
 {
-
-double seconds_since(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void record(CVTHistory* h, double f, double g, int stage)
 {
@@ -35,9 +30,9 @@ void record(CVTHistory* h, double f, double g, int stage)
 
 // The CVT energy as a function of z = D x, D = diag(sqrt(2 m_i^0)) fixed per run
 // (DESIGN §6): the Hessian of F is close to diag(2 m_i), so in z it is close to the
-// identity, which makes the first step 1/|g| and the BFGS initial scaling sensible under
-// density contrast. Keeps the best (f, z) seen: a failed line search leaves z at its last
-// trial point.
+// identity, which makes the unit first step (the Lloyd step) and the BFGS initial scaling
+// sensible under density contrast. Keeps the best (f, z) seen: a failed line search leaves
+// z at its last trial point.
 class Objective
 {
 public:
@@ -143,6 +138,137 @@ void lloyd_iterations(RestrictedVoronoiDiagram& rvd,
   }
 }
 
+namespace
+{
+
+// Masses below this fraction of the mean (cells that nearly miss the surface) take the mean
+// in the L-BFGS scaling, which would otherwise blow their coordinates up.
+constexpr double kMinScaleMassFraction = 1e-6;
+
+// The LBFGS++ settings of lbfgs_iterations(): stop on |g| <= 1e-10 in the scaled
+// coordinates (no relative or progress-based test), backtracking line search with the
+// Wolfe curvature condition (the default Armijo one can break s'y > 0), at most 20 trials,
+// Armijo constant 1e-4, curvature constant 0.9, steps within [1e-20, 1e20].
+LBFGSpp::LBFGSParam<double> lbfgs_settings(int iterations, int memory)
+{
+  LBFGSpp::LBFGSParam<double> p;
+  p.m = memory;
+  p.max_iterations = iterations;
+  p.epsilon = 1e-10;
+  p.epsilon_rel = 0;
+  p.past = 0;
+  p.delta = 0;
+  p.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_WOLFE;
+  p.max_linesearch = 20;
+  p.ftol = 1e-4;
+  p.wolfe = 0.9;
+  p.min_step = 1e-20;
+  p.max_step = 1e20;
+  p.check_param();
+  return p;
+}
+
+// The state of an L-BFGS run in the scaled coordinates z = D x of Objective.
+struct LBFGSState
+{
+  Eigen::VectorXd scale; // D (per coordinate), fixed for the run
+  Eigen::VectorXd z, g;  // current point and gradient (in z)
+  Eigen::VectorXd zp, gp, d;
+  double fx = 0;
+  LBFGSpp::BFGSMat<double> bfgs;
+  bool fresh = true; // the memory is empty: the next direction is -g
+  std::size_t failures = 0;
+};
+
+// Evaluates the start point (its masses give the fixed scaling) and fills scale, z and g.
+RVDIntegrals scaled_start(RestrictedVoronoiDiagram& rvd,
+  const std::vector<Vec3>& seeds,
+  int threads,
+  LBFGSState& s)
+{
+  const Eigen::Index N = static_cast<Eigen::Index>(3 * seeds.size());
+  rvd.set_seeds(seeds, threads);
+  RVDIntegrals I0 = rvd.integrate(true, threads);
+  const double mean_mass = I0.total_mass / static_cast<double>(seeds.size());
+  s.scale.resize(N);
+  s.z.resize(N);
+  s.g.resize(N);
+  s.d.resize(N);
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+  {
+    const double m = I0.mass[i] > kMinScaleMassFraction * mean_mass ? I0.mass[i] : mean_mass;
+    for (int c = 0; c < 3; ++c)
+    {
+      s.scale[3 * i + c] = std::sqrt(2.0 * m);
+      s.z[3 * i + c] = seeds[i][c] * s.scale[3 * i + c];
+    }
+  }
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      s.g[3 * i + c] = I0.gradient[i][c] / s.scale[3 * i + c];
+    }
+  }
+  s.fx = I0.energy;
+  return I0;
+}
+
+// One iteration of LBFGSSolver::minimize's loop, written out with the same LBFGS++ pieces
+// (BFGSMat, LineSearchBacktracking) so that every iteration can be recorded and aborted,
+// and a failed line search restarts from the best point with a fresh memory instead of
+// ending the run. Returns false when the run is over.
+bool lbfgs_step(LBFGSState& s,
+  Objective& obj,
+  const LBFGSpp::LBFGSParam<double>& p,
+  int memory,
+  CVTHistory* history)
+{
+  if (s.g.norm() <= p.epsilon)
+  {
+    return false;
+  }
+  // In z the Hessian is close to the identity, so the unit step along -g is the Lloyd
+  // step; LBFGS++'s own first step 1/|g| would overshoot by orders of magnitude.
+  double step = 1.0;
+  if (s.fresh)
+  {
+    s.d = -s.g;
+  }
+  else
+  {
+    s.bfgs.apply_Hv(s.g, -1.0, s.d);
+  }
+  s.zp = s.z;
+  s.gp = s.g;
+  try
+  {
+    LBFGSpp::LineSearchBacktracking<double>::LineSearch(obj, s.fx, s.z, s.g, step, s.d, s.zp, p);
+  }
+  catch (const std::exception&)
+  {
+    // Line-search failure: z is the last trial point. Restore the best point seen.
+    ++s.failures;
+    s.z = obj.best_z();
+    s.g = obj.best_g();
+    s.fx = obj.best_f();
+    record(history, s.fx, obj.best_gnorm(), 1);
+    if (s.fresh)
+    {
+      return false; // even steepest descent failed: converged to rounding
+    }
+    s.bfgs.reset(static_cast<int>(s.z.size()), memory);
+    s.fresh = true;
+    return true;
+  }
+  record(history, s.fx, obj.last_gnorm(), 1);
+  s.bfgs.add_correction(s.z - s.zp, s.g - s.gp);
+  s.fresh = false;
+  return true;
+}
+
+} // namespace
+
 std::size_t lbfgs_iterations(RestrictedVoronoiDiagram& rvd,
   std::vector<Vec3>& seeds,
   int iterations,
@@ -155,118 +281,41 @@ std::size_t lbfgs_iterations(RestrictedVoronoiDiagram& rvd,
   {
     return 0;
   }
-  const Eigen::Index N = static_cast<Eigen::Index>(3 * seeds.size());
-  // Fixed diagonal scaling from the masses at the start.
-  rvd.set_seeds(seeds, threads);
-  const RVDIntegrals I0 = rvd.integrate(true, threads);
-  const double mean_mass = I0.total_mass / static_cast<double>(seeds.size());
-  Eigen::VectorXd scale(N), z(N), g(N), zp, gp, d(N);
-  for (std::size_t i = 0; i < seeds.size(); ++i)
-  {
-    const double m = I0.mass[i] > 1e-6 * mean_mass ? I0.mass[i] : mean_mass;
-    for (int c = 0; c < 3; ++c)
-    {
-      scale[3 * i + c] = std::sqrt(2.0 * m);
-      z[3 * i + c] = seeds[i][c] * scale[3 * i + c];
-    }
-  }
+  LBFGSState s;
+  const RVDIntegrals I0 = scaled_start(rvd, seeds, threads, s);
   if (history)
   {
     ++history->n_evaluations;
   }
-  Objective obj(rvd, scale, threads, history);
-
-  LBFGSpp::LBFGSParam<double> p;
-  p.m = memory;
-  p.max_iterations = iterations;
-  p.epsilon = 1e-10;
-  p.epsilon_rel = 0;
-  p.past = 0;
-  p.delta = 0;
-  p.linesearch =
-    LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_WOLFE; // the default Armijo can break s'y > 0
-  p.max_linesearch = 20;
-  p.ftol = 1e-4;
-  p.wolfe = 0.9;
-  p.min_step = 1e-20;
-  p.max_step = 1e20;
-  p.check_param();
-
-  // LBFGSSolver::minimize's loop, written out with the same LBFGS++ pieces (BFGSMat,
-  // LineSearchBacktracking) so that every iteration can be recorded and aborted, and a
-  // failed line search restarts from the best point with a fresh memory instead of ending.
-  LBFGSpp::BFGSMat<double> bfgs;
-  bfgs.reset(static_cast<int>(N), memory);
+  Objective obj(rvd, s.scale, threads, history);
+  const LBFGSpp::LBFGSParam<double> p = lbfgs_settings(iterations, memory);
+  s.bfgs.reset(static_cast<int>(s.z.size()), memory);
   // The first point was just evaluated (for the scaling): hand it to the objective.
-  for (std::size_t i = 0; i < seeds.size(); ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      g[3 * i + c] = I0.gradient[i][c] / scale[3 * i + c];
-    }
-  }
-  double fx = I0.energy;
-  obj.set_start(z, fx, g, I0.gradient_norm());
-  std::size_t failures = 0;
-  bool fresh = true;
+  obj.set_start(s.z, s.fx, s.g, I0.gradient_norm());
   for (int k = 0; k < iterations; ++k)
   {
     report_progress(progress, double(k) / iterations, "cvt: L-BFGS");
-    if (g.norm() <= p.epsilon)
+    if (!lbfgs_step(s, obj, p, memory, history))
     {
       break;
     }
-    // In z the Hessian is close to the identity, so the unit step along -g is the Lloyd
-    // step; LBFGS++'s own first step 1/|g| would overshoot by orders of magnitude.
-    double step = 1.0;
-    if (fresh)
-    {
-      d = -g;
-    }
-    else
-    {
-      bfgs.apply_Hv(g, -1.0, d);
-    }
-    zp = z;
-    gp = g;
-    try
-    {
-      LBFGSpp::LineSearchBacktracking<double>::LineSearch(obj, fx, z, g, step, d, zp, p);
-    }
-    catch (const std::exception&)
-    {
-      // Line-search failure: z is the last trial point. Restore the best point seen.
-      ++failures;
-      z = obj.best_z();
-      g = obj.best_g();
-      fx = obj.best_f();
-      record(history, fx, obj.best_gnorm(), 1);
-      if (fresh)
-      {
-        break; // even steepest descent failed: converged to rounding
-      }
-      bfgs.reset(static_cast<int>(N), memory);
-      fresh = true;
-      continue;
-    }
-    record(history, fx, obj.last_gnorm(), 1);
-    bfgs.add_correction(z - zp, g - gp);
-    fresh = false;
   }
   const Eigen::VectorXd& zb = obj.best_z();
   for (std::size_t i = 0; i < seeds.size(); ++i)
   {
     for (int c = 0; c < 3; ++c)
     {
-      seeds[i][c] = zb[3 * i + c] / scale[3 * i + c];
+      seeds[i][c] = zb[3 * i + c] / s.scale[3 * i + c];
     }
   }
-  return failures;
+  return s.failures;
 }
 
-CVTResult run_cvt(const TriangleMesh& surface, const CVTParams& params)
+namespace
 {
-  const auto t_start = std::chrono::steady_clock::now();
+
+void validate(const TriangleMesh& surface, const CVTParams& params)
+{
   require_valid_input(surface, "restricted CVT");
   if (params.initial_seeds.empty() && params.n_samples < 4)
   {
@@ -296,86 +345,103 @@ CVTResult run_cvt(const TriangleMesh& surface, const CVTParams& params)
   {
     throw InvalidInput("restricted CVT: n_neighbors must be >= 1");
   }
-  // Validates the density too.
-  RestrictedVoronoiDiagram rvd(surface, params.density);
-  rvd.set_neighbor_count(params.n_neighbors);
+}
 
-  CVTResult R;
-  auto t0 = std::chrono::steady_clock::now();
-  std::vector<Vec3> seeds = params.initial_seeds.empty()
-    ? sample_surface(surface, params.n_samples, params.density, params.random_seed)
-    : params.initial_seeds;
-  R.time_sampling = seconds_since(t0);
+// What the phases of run_cvt() share.
+struct CVTRun
+{
+  RestrictedVoronoiDiagram& rvd;
+  const CVTParams& params;
+  std::vector<Vec3> seeds;
+  CVTResult result;
+  RDTResult rdt; // of the current seeds, after triangulate()
+};
 
-  auto optimize = [&]()
-  {
-    R.history = CVTHistory{};
-    auto t = std::chrono::steady_clock::now();
-    lloyd_iterations(
-      rvd, seeds, params.lloyd_iterations, params.threads, &R.history, params.progress);
-    R.time_lloyd += seconds_since(t);
-    t = std::chrono::steady_clock::now();
-    R.n_lbfgs_line_search_failures += lbfgs_iterations(rvd,
-      seeds,
-      params.lbfgs_iterations,
-      params.lbfgs_memory,
-      params.threads,
-      &R.history,
-      params.progress);
-    R.time_lbfgs += seconds_since(t);
-  };
-  RDTResult rdt;
-  auto triangulate = [&]()
-  {
-    report_progress(params.progress, 1.0, "cvt: restricted Delaunay triangulation");
-    auto t = std::chrono::steady_clock::now();
-    rvd.set_seeds(seeds, params.threads);
-    if (params.lbfgs_iterations == 0)
-    { // otherwise the last L-BFGS entry already is the final point
-      const RVDIntegrals I = rvd.integrate(true, params.threads);
-      record(&R.history, I.energy, I.gradient_norm(), 2);
-      ++R.history.n_evaluations;
-    }
-    rdt = compute_rdt(rvd, RDTParams{ false, params.threads });
-    R.time_rdt += seconds_since(t);
-  };
+// Lloyd then L-BFGS from the current seeds; the history restarts.
+void optimize(CVTRun& run)
+{
+  const CVTParams& params = run.params;
+  CVTResult& R = run.result;
+  R.history = CVTHistory{};
+  auto t = detail::Clock::now();
+  lloyd_iterations(
+    run.rvd, run.seeds, params.lloyd_iterations, params.threads, &R.history, params.progress);
+  R.time_lloyd += detail::seconds_since(t);
+  t = detail::Clock::now();
+  R.n_lbfgs_line_search_failures += lbfgs_iterations(run.rvd,
+    run.seeds,
+    params.lbfgs_iterations,
+    params.lbfgs_memory,
+    params.threads,
+    &R.history,
+    params.progress);
+  R.time_lbfgs += detail::seconds_since(t);
+}
 
-  optimize();
-  triangulate();
-  if (params.repair_topology)
-  {
-    for (int round = 0; round < params.max_repair_rounds; ++round)
-    {
-      // Split multi-component and other non-disk cells first; when every cell is a disk
-      // but some Voronoi edge still crosses the surface twice (duplicated triples),
-      // separate those seeds.
-      std::vector<Vec3> add = rdt.extra_component_centroids;
-      add.insert(add.end(), rdt.non_disk_split_points.begin(), rdt.non_disk_split_points.end());
-      if (add.empty())
-      {
-        add = rdt.duplicate_voronoi_vertices;
-        add.insert(
-          add.end(), rdt.nonmanifold_edge_points.begin(), rdt.nonmanifold_edge_points.end());
-      }
-      if (add.empty())
-      {
-        break;
-      }
-      seeds.insert(seeds.end(), add.begin(), add.end());
-      R.n_seeds_added += add.size();
-      ++R.n_repair_rounds;
-      optimize();
-      triangulate();
-    }
+// The RDT and the cell diagnostics of the current seeds.
+void triangulate(CVTRun& run)
+{
+  const CVTParams& params = run.params;
+  CVTResult& R = run.result;
+  report_progress(params.progress, 1.0, "cvt: restricted Delaunay triangulation");
+  const auto t = detail::Clock::now();
+  run.rvd.set_seeds(run.seeds, params.threads);
+  if (params.lbfgs_iterations == 0)
+  { // otherwise the last L-BFGS entry already is the final point
+    const RVDIntegrals I = run.rvd.integrate(true, params.threads);
+    record(&R.history, I.energy, I.gradient_norm(), 2);
+    ++R.history.n_evaluations;
   }
+  run.rdt = compute_rdt(run.rvd, RDTParams{ false, params.threads });
+  R.time_rdt += detail::seconds_since(t);
+}
 
-  R.seeds = seeds;
-  R.mesh = std::move(rdt.mesh);
-  if (params.project_to_surface)
+// Where the repair inserts seeds: split multi-component and other non-disk cells first;
+// when no cell needs a split but some Voronoi edge still crosses the surface twice
+// (duplicated triples, crowded RDT edges), separate those seeds.
+std::vector<Vec3> repair_points(const RDTResult& rdt)
+{
+  std::vector<Vec3> add = rdt.extra_component_centroids;
+  add.insert(add.end(), rdt.non_disk_split_points.begin(), rdt.non_disk_split_points.end());
+  if (add.empty())
   {
-    const auto t = std::chrono::steady_clock::now();
-    R.mesh.points = project_to_surface(surface, seeds, params.threads);
-    R.time_rdt += seconds_since(t);
+    add = rdt.duplicate_voronoi_vertices;
+    add.insert(add.end(), rdt.nonmanifold_edge_points.begin(), rdt.nonmanifold_edge_points.end());
+  }
+  return add;
+}
+
+// CVTParams::repair_topology: insert seeds, re-optimize, re-triangulate, until nothing is
+// left to repair or the rounds are used up.
+void repair_topology(CVTRun& run)
+{
+  for (int round = 0; round < run.params.max_repair_rounds; ++round)
+  {
+    const std::vector<Vec3> add = repair_points(run.rdt);
+    if (add.empty())
+    {
+      break;
+    }
+    run.seeds.insert(run.seeds.end(), add.begin(), add.end());
+    run.result.n_seeds_added += add.size();
+    ++run.result.n_repair_rounds;
+    optimize(run);
+    triangulate(run);
+  }
+}
+
+// Moves the seeds, the RDT and its diagnostics into the result (projecting when asked).
+void finish(CVTRun& run, const TriangleMesh& surface)
+{
+  CVTResult& R = run.result;
+  RDTResult& rdt = run.rdt;
+  R.seeds = run.seeds;
+  R.mesh = std::move(rdt.mesh);
+  if (run.params.project_to_surface)
+  {
+    const auto t = detail::Clock::now();
+    R.mesh.points = project_to_surface(surface, run.seeds, run.params.threads);
+    R.time_rdt += detail::seconds_since(t);
   }
   R.n_tbp_violations = rdt.n_violating_cells;
   R.n_multi_component_cells = rdt.n_multi_component_cells;
@@ -383,8 +449,34 @@ CVTResult run_cvt(const TriangleMesh& surface, const CVTParams& params)
   R.n_duplicate_triangles = rdt.n_duplicate_triangles;
   R.n_nonmanifold_edges = rdt.n_nonmanifold_edges;
   R.cells = std::move(rdt.cells);
-  R.time_total = seconds_since(t_start);
-  return R;
+}
+
+} // namespace
+
+CVTResult run_cvt(const TriangleMesh& surface, const CVTParams& params)
+{
+  const auto t_start = detail::Clock::now();
+  validate(surface, params);
+  // Validates the density too.
+  RestrictedVoronoiDiagram rvd(surface, params.density);
+  rvd.set_neighbor_count(params.n_neighbors);
+
+  CVTRun run{ rvd, params, {}, {}, {} };
+  const auto t0 = detail::Clock::now();
+  run.seeds = params.initial_seeds.empty()
+    ? sample_surface(surface, params.n_samples, params.density, params.random_seed)
+    : params.initial_seeds;
+  run.result.time_sampling = detail::seconds_since(t0);
+
+  optimize(run);
+  triangulate(run);
+  if (params.repair_topology)
+  {
+    repair_topology(run);
+  }
+  finish(run, surface);
+  run.result.time_total = detail::seconds_since(t_start);
+  return std::move(run.result);
 }
 
 } // namespace kcvt

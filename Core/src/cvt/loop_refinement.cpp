@@ -140,6 +140,138 @@ private:
   std::vector<double> boost_;
 };
 
+// Length of a boundary loop and the length-weighted mean density along it.
+struct LoopMeasure
+{
+  double length = 0;
+  double rho = 0;
+};
+
+LoopMeasure measure_loop(const TriangleMesh& piece,
+  const std::vector<double>& rho,
+  const std::vector<Edge>& loop)
+{
+  LoopMeasure M;
+  for (const Edge& e : loop)
+  {
+    const double l = distance(piece.points[e.first], piece.points[e.second]);
+    M.length += l;
+    M.rho += l * 0.5 * (rho[e.first] + rho[e.second]);
+  }
+  M.rho /= M.length > 0 ? M.length : 1.0;
+  return M;
+}
+
+// Distance of p to the nearest edge of loop.
+double distance_to_loop(const TriangleMesh& piece, const Vec3& p, const std::vector<Edge>& loop)
+{
+  double d = std::numeric_limits<double>::max();
+  for (const Edge& e : loop)
+  {
+    d = std::min(d, point_segment_distance(p, piece.points[e.first], piece.points[e.second]));
+    if (d == 0)
+    {
+      break;
+    }
+  }
+  return d;
+}
+
+// Phase 1: every loop shorter than cells_per_loop spacings gets the spacing
+// length / cells_per_loop around it. Returns the number of such loops.
+std::size_t refine_loops(const TriangleMesh& piece,
+  const std::vector<double>& rho,
+  const std::vector<std::vector<Edge>>& loops,
+  const LoopRefinementParams& params,
+  Booster& B)
+{
+  std::size_t n_short = 0;
+  for (const std::vector<Edge>& loop : loops)
+  {
+    const LoopMeasure M = measure_loop(piece, rho, loop);
+    if (!(M.length > 0) || M.length >= params.cells_per_loop * B.spacing(M.rho))
+    {
+      continue;
+    }
+    ++n_short;
+    B.raise(M.length / params.cells_per_loop,
+      params.gradation,
+      [&](std::size_t v, double) { return distance_to_loop(piece, piece.points[v], loop); });
+  }
+  return n_short;
+}
+
+// The distinct vertices of every loop, sorted.
+std::vector<std::vector<std::uint32_t>> loop_vertices(const std::vector<std::vector<Edge>>& loops)
+{
+  std::vector<std::vector<std::uint32_t>> out;
+  for (const std::vector<Edge>& loop : loops)
+  {
+    std::vector<std::uint32_t> vs;
+    for (const Edge& e : loop)
+    {
+      vs.push_back(e.first);
+      vs.push_back(e.second);
+    }
+    std::sort(vs.begin(), vs.end());
+    vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+    out.push_back(std::move(vs));
+  }
+  return out;
+}
+
+// Distance of p to the nearest vertex of every loop but loop `a`.
+double gap_to_other_loops(const TriangleMesh& piece,
+  const Vec3& p,
+  const std::vector<std::vector<std::uint32_t>>& loops,
+  std::size_t a)
+{
+  double gap = std::numeric_limits<double>::max();
+  for (std::size_t b = 0; b < loops.size(); ++b)
+  {
+    if (b == a)
+    {
+      continue;
+    }
+    for (std::uint32_t w : loops[b])
+    {
+      gap = std::min(gap, distance(p, piece.points[w]));
+    }
+  }
+  return gap;
+}
+
+// Phase 2, narrow bands: a border vertex closer than cells_across_band spacings to another
+// loop of the piece sits where the piece is a band its cells would span from side to side;
+// around it the spacing is made gap / cells_across_band. Returns the number of such
+// vertices.
+std::size_t refine_narrow_bands(const TriangleMesh& piece,
+  const std::vector<std::vector<Edge>>& loops,
+  const LoopRefinementParams& params,
+  Booster& B)
+{
+  const double cells_across_band = params.cells_across_band;
+  if (!(cells_across_band > 0 && loops.size() > 1))
+  {
+    return 0;
+  }
+  std::size_t n_narrow = 0;
+  const std::vector<std::vector<std::uint32_t>> vertices = loop_vertices(loops);
+  for (std::size_t a = 0; a < vertices.size(); ++a)
+  {
+    for (std::uint32_t v : vertices[a])
+    {
+      const double gap = gap_to_other_loops(piece, piece.points[v], vertices, a);
+      if (gap < cells_across_band * B.spacing_at(v))
+      {
+        ++n_narrow;
+        B.raise_around(piece.points[v], gap / cells_across_band, params.gradation);
+      }
+    }
+  }
+  return n_narrow;
+}
+
 } // namespace
 
 LoopRefinement refine_short_loops(const TriangleMesh& piece,
@@ -147,9 +279,6 @@ LoopRefinement refine_short_loops(const TriangleMesh& piece,
   std::size_t n_seeds,
   const LoopRefinementParams& params)
 {
-  const double cells_per_loop = params.cells_per_loop;
-  const double cells_across_band = params.cells_across_band;
-  const double gradation = params.gradation;
   Booster B(piece, rho, n_seeds);
   LoopRefinement unchanged;
   unchanged.density = rho;
@@ -158,81 +287,9 @@ LoopRefinement refine_short_loops(const TriangleMesh& piece,
   {
     return unchanged;
   }
-  std::size_t n_short = 0, n_narrow = 0;
   const std::vector<std::vector<Edge>> loops = boundary_loops(piece);
-  for (const std::vector<Edge>& loop : loops)
-  {
-    double length = 0, rho_loop = 0;
-    for (const Edge& e : loop)
-    {
-      const double l = distance(piece.points[e.first], piece.points[e.second]);
-      length += l;
-      rho_loop += l * 0.5 * (rho[e.first] + rho[e.second]);
-    }
-    rho_loop /= length > 0 ? length : 1.0;
-    if (!(length > 0) || length >= cells_per_loop * B.spacing(rho_loop))
-    {
-      continue;
-    }
-    ++n_short;
-    B.raise(length / cells_per_loop,
-      gradation,
-      [&](std::size_t v, double)
-      {
-        double d = std::numeric_limits<double>::max();
-        for (const Edge& e : loop)
-        {
-          d = std::min(d,
-            point_segment_distance(piece.points[v], piece.points[e.first], piece.points[e.second]));
-          if (d == 0)
-          {
-            break;
-          }
-        }
-        return d;
-      });
-  }
-  // Narrow bands: a border vertex closer than cells_across_band spacings to another loop
-  // of the piece sits where the piece is a band its cells would span from side to side.
-  if (cells_across_band > 0 && loops.size() > 1)
-  {
-    std::vector<std::vector<std::uint32_t>> loop_vertices;
-    for (const std::vector<Edge>& loop : loops)
-    {
-      std::vector<std::uint32_t> vs;
-      for (const Edge& e : loop)
-      {
-        vs.push_back(e.first);
-        vs.push_back(e.second);
-      }
-      std::sort(vs.begin(), vs.end());
-      vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
-      loop_vertices.push_back(std::move(vs));
-    }
-    for (std::size_t a = 0; a < loop_vertices.size(); ++a)
-    {
-      for (std::uint32_t v : loop_vertices[a])
-      {
-        double gap = std::numeric_limits<double>::max();
-        for (std::size_t b = 0; b < loop_vertices.size(); ++b)
-        {
-          if (b == a)
-          {
-            continue;
-          }
-          for (std::uint32_t w : loop_vertices[b])
-          {
-            gap = std::min(gap, distance(piece.points[v], piece.points[w]));
-          }
-        }
-        if (gap < cells_across_band * B.spacing_at(v))
-        {
-          ++n_narrow;
-          B.raise_around(piece.points[v], gap / cells_across_band, gradation);
-        }
-      }
-    }
-  }
+  const std::size_t n_short = refine_loops(piece, rho, loops, params, B);
+  const std::size_t n_narrow = refine_narrow_bands(piece, loops, params, B);
   if (n_short == 0 && n_narrow == 0)
   {
     return unchanged;

@@ -1,9 +1,9 @@
 #include "kcvt/rvd.h"
 
+#include "cvt/rvd_impl.h"
 #include "kcvt/errors.h"
 #include "kcvt/parallel.h"
 #include "kcvt/topology.h"
-#include "cvt/rvd_impl.h"
 
 #include <algorithm>
 #include <cmath>
@@ -66,7 +66,7 @@ inline const ClipPolygon* RestrictedVoronoiDiagram::Impl::clip_cell(std::uint32_
   for (std::uint32_t t = 0; t < cnt; ++t)
   {
     const double d2 = nbr_d2[base + t];
-    if (d2 > 4.1 * r2)
+    if (d2 > detail::kSecurityRadiusFactor * r2)
     {
       done = true;
       break;
@@ -84,7 +84,10 @@ inline const ClipPolygon* RestrictedVoronoiDiagram::Impl::clip_cell(std::uint32_
     const double q[3] = { xi.x, xi.y, xi.z };
     const double last = cnt > 0 ? nbr_d2[base + cnt - 1] : 0.0;
     S.radius_hits.clear();
-    tree->radiusSearch(q, 4.1 * r2, S.radius_hits, nanoflann::SearchParams(32, 0, true));
+    tree->radiusSearch(q,
+      detail::kSecurityRadiusFactor * r2,
+      S.radius_hits,
+      nanoflann::SearchParams(32, 0, true)); // (checks: ignored, eps = 0, sorted)
     for (const auto& h : S.radius_hits)
     {
       const std::uint32_t j = h.first;
@@ -98,7 +101,7 @@ inline const ClipPolygon* RestrictedVoronoiDiagram::Impl::clip_cell(std::uint32_
       {
         continue;
       }
-      if (d2 > 4.1 * r2)
+      if (d2 > detail::kSecurityRadiusFactor * r2)
       {
         break;
       }

@@ -3,8 +3,8 @@
 // Private to rvd.cpp / rvd_setup.cpp: the data of RestrictedVoronoiDiagram (facets in Morton
 // order, seeds with their kd-tree and k-nearest-neighbour lists, per-thread scratch).
 
-#include "kcvt/rvd.h"
 #include "cvt/rvd_clip.h"
+#include "kcvt/rvd.h"
 
 #include <nanoflann.hpp>
 #include <tbb/enumerable_thread_specific.h>
@@ -19,6 +19,19 @@ namespace kcvt
 
 namespace detail
 {
+
+// geogram's security radius: with R the largest distance of the cell's polygon to x_i, a
+// seed with |x_j - x_i|^2 > 4 R^2 cannot clip it; 4.1 keeps a margin for rounding.
+constexpr double kSecurityRadiusFactor = 4.1;
+// Leaf size of the seeds' kd-tree (nanoflann).
+constexpr std::size_t kKDTreeLeafSize = 24;
+// Seeds per parallel chunk of the k-nearest-neighbour queries.
+constexpr std::size_t kNeighborGrain = 1024;
+// Facets per traversal chunk: nf / kFacetChunkDivisor, clamped to [kMinFacetGrain,
+// kMaxFacetGrain]; a function of the facet count only (determinism for any thread count).
+constexpr std::size_t kFacetChunkDivisor = 64;
+constexpr std::size_t kMinFacetGrain = 256;
+constexpr std::size_t kMaxFacetGrain = 8192;
 
 // nanoflann dataset adaptor over the seeds.
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");

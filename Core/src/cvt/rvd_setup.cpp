@@ -1,10 +1,10 @@
 // RestrictedVoronoiDiagram: construction (facet order, adjacency, chunks), seeds (kd-tree
 // and k-nearest neighbours) and accessors. The clipping itself is in rvd.cpp.
+#include "cvt/rvd_impl.h"
+#include "cvt/rvd_morton.h"
 #include "kcvt/errors.h"
 #include "kcvt/parallel.h"
 #include "kcvt/topology.h"
-#include "cvt/rvd_impl.h"
-#include "cvt/rvd_morton.h"
 
 #include <algorithm>
 #include <cmath>
@@ -67,7 +67,8 @@ RestrictedVoronoiDiagram::RestrictedVoronoiDiagram(const TriangleMesh& mesh,
     I.centroid[t] = cent[f];
   }
   // Chunks depend on the facet count only (determinism for any thread count).
-  I.grain = std::clamp<std::size_t>(I.nf / 64, 256, 8192);
+  I.grain = std::clamp<std::size_t>(
+    I.nf / detail::kFacetChunkDivisor, detail::kMinFacetGrain, detail::kMaxFacetGrain);
 }
 
 RestrictedVoronoiDiagram::~RestrictedVoronoiDiagram() = default;
@@ -88,8 +89,8 @@ void RestrictedVoronoiDiagram::set_seeds(const std::vector<Vec3>& seeds, int thr
   Impl& I = *impl_;
   I.seeds = seeds;
   I.cloud.pts = &I.seeds;
-  I.tree =
-    std::make_unique<detail::KDTree>(3, I.cloud, nanoflann::KDTreeSingleIndexAdaptorParams(24));
+  I.tree = std::make_unique<detail::KDTree>(
+    3, I.cloud, nanoflann::KDTreeSingleIndexAdaptorParams(detail::kKDTreeLeafSize));
   const std::size_t n = seeds.size();
   if (k <= 0)
   {
@@ -102,7 +103,7 @@ void RestrictedVoronoiDiagram::set_seeds(const std::vector<Vec3>& seeds, int thr
   I.nbr_n.assign(n, 0);
   I.alias.resize(n);
   parallel_chunks(n,
-    1024,
+    detail::kNeighborGrain,
     threads,
     [&](std::size_t, std::size_t b, std::size_t e)
     {

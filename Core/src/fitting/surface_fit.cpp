@@ -23,6 +23,15 @@ using detail::CgalPoint;
 using detail::K;
 using detail::to_cgal;
 
+// vertex_normals() gives unit normals, or zero ones (isolated or cancelling faces): a
+// squared norm above this tells them apart.
+constexpr double kMinSquaredNormal = 0.5;
+// A face whose corner normals sum to less than this (they cancel) gets no target.
+constexpr double kMinDirectionNorm = 1e-12;
+// Weight of lambda_v^2 for a free vertex without a target: keeps it at rest and the
+// normal equations positive definite.
+constexpr double kRegularisation = 1e-6;
+
 // Signed distance s with |s| <= reach from p along the unit direction d to the nearest
 // crossing of the reference surface, or nothing. The query is the segment
 // [p - reach d, p + reach d], so only the boxes near p are visited.
@@ -123,7 +132,7 @@ Targets find_targets(const TriangleMesh& m,
     threads,
     [&](std::size_t v)
     {
-      if (reach[v] > 0 && dot(normal[v], normal[v]) > 0.5)
+      if (reach[v] > 0 && dot(normal[v], normal[v]) > kMinSquaredNormal)
       {
         T.vertex[v] = offset_to_surface(tree, m.points[v], normal[v], reach[v]);
       }
@@ -136,7 +145,7 @@ Targets find_targets(const TriangleMesh& m,
       const Vec3 d = normal[t[0]] + normal[t[1]] + normal[t[2]];
       const double len = norm(d);
       const double r = (reach[t[0]] + reach[t[1]] + reach[t[2]]) / 3.0;
-      if (len > 1e-12 && r > 0)
+      if (len > kMinDirectionNorm && r > 0)
       {
         T.face_direction[f] = d / len;
         const Vec3 c = (m.points[t[0]] + m.points[t[1]] + m.points[t[2]]) / 3.0;
@@ -148,7 +157,8 @@ Targets find_targets(const TriangleMesh& m,
 
 // Solves the normal equations of the least-squares problem in the header for the free
 // vertices (the fixed ones keep lambda = 0). Eigen's sparse Cholesky: the matrix is SPD
-// (a unit or 1e-6 diagonal term per free vertex) with the sparsity of the one-ring.
+// (a unit or kRegularisation diagonal term per free vertex) with the sparsity of the
+// one-ring.
 std::vector<double> solve_offsets(const TriangleMesh& m,
   const std::vector<Vec3>& normal,
   const Targets& T,
@@ -172,7 +182,6 @@ std::vector<double> solve_offsets(const TriangleMesh& m,
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(n_free + 9 * m.n_faces());
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n_free);
-  constexpr double kRegularisation = 1e-6; // keeps vertices without any target at rest
   for (std::size_t v = 0; v < n; ++v)
   {
     if (index[v] < 0)

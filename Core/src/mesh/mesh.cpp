@@ -1,7 +1,8 @@
 #include "kcvt/mesh.h"
 
+#include "util/edge_key.h"
+
 #include <algorithm>
-#include <unordered_map>
 
 namespace kcvt
 {
@@ -86,18 +87,6 @@ std::vector<Vec3> vertex_normals(const TriangleMesh& mesh)
   return n;
 }
 
-namespace
-{
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b)
-{
-  if (a > b)
-  {
-    std::swap(a, b);
-  }
-  return (static_cast<std::uint64_t>(a) << 32) | b;
-}
-} // namespace
-
 FaceAdjacency compute_face_adjacency(const TriangleMesh& mesh)
 {
   // Sort half-edges by undirected key: linear memory, no hashing, deterministic.
@@ -107,7 +96,7 @@ FaceAdjacency compute_face_adjacency(const TriangleMesh& mesh)
   {
     for (int k = 0; k < 3; ++k)
     {
-      half[3 * f + k] = { edge_key(mesh.triangles[f][k], mesh.triangles[f][(k + 1) % 3]),
+      half[3 * f + k] = { detail::edge_key(mesh.triangles[f][k], mesh.triangles[f][(k + 1) % 3]),
         static_cast<std::uint32_t>(3 * f + k) };
     }
   }

@@ -1,6 +1,7 @@
 #include "kcvt/primitives.h"
 
 #include "kcvt/errors.h"
+#include "util/constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,10 +11,7 @@
 namespace kcvt
 {
 
-namespace
-{
-constexpr double kPi = 3.14159265358979323846;
-}
+using detail::kPi;
 
 TriangleMesh make_icosphere(int levels, double radius, Vec3 center)
 {

@@ -4,7 +4,9 @@
 #include "util/union_find.h"
 
 #include <algorithm>
+#include <array>
 #include <sstream>
+#include <vector>
 
 namespace kcvt
 {
@@ -18,6 +20,10 @@ double TopologyReport::genus() const
 
 namespace
 {
+
+// A face is degenerate when its area is at most this times its longest squared edge (or a
+// corner index repeats): scale-free, and far below any face a mesher makes.
+constexpr double kDegenerateAreaRatio = 1e-12;
 
 struct HalfEdge
 {
@@ -33,6 +39,246 @@ struct HalfEdge
 bool same_edge(const HalfEdge& a, const HalfEdge& b)
 {
   return a.lo == b.lo && a.hi == b.hi;
+}
+
+// Counts the referenced vertices; returns which ones are.
+std::vector<std::uint8_t> count_vertices(const TriangleMesh& mesh, TopologyReport& r)
+{
+  const std::size_t nv = mesh.n_vertices();
+  std::vector<std::uint8_t> used(nv, 0);
+  for (const Triangle& t : mesh.triangles)
+  {
+    used[t[0]] = used[t[1]] = used[t[2]] = 1;
+  }
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    r.n_vertices += used[v];
+  }
+  r.n_unreferenced_vertices = nv - r.n_vertices;
+  return used;
+}
+
+bool is_degenerate(const TriangleMesh& mesh, std::size_t f)
+{
+  const Triangle& t = mesh.triangles[f];
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+  {
+    return true;
+  }
+  double longest = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    longest = std::max(longest, squared_distance(mesh.corner(f, k), mesh.corner(f, (k + 1) % 3)));
+  }
+  return !(face_area(mesh, f) > kDegenerateAreaRatio * longest);
+}
+
+void count_degenerate_and_duplicate_faces(const TriangleMesh& mesh, TopologyReport& r)
+{
+  const std::size_t nf = mesh.n_faces();
+  std::vector<std::array<std::uint32_t, 4>> sorted_faces(nf);
+  for (std::size_t f = 0; f < nf; ++f)
+  {
+    r.n_degenerate_faces += is_degenerate(mesh, f) ? 1 : 0;
+    std::array<std::uint32_t, 3> s = mesh.triangles[f];
+    std::sort(s.begin(), s.end());
+    sorted_faces[f] = { s[0], s[1], s[2], static_cast<std::uint32_t>(f) };
+  }
+  std::sort(sorted_faces.begin(), sorted_faces.end());
+  for (std::size_t i = 1; i < nf; ++i)
+  {
+    const auto& a = sorted_faces[i - 1];
+    const auto& b = sorted_faces[i];
+    r.n_duplicate_faces += (a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) ? 1 : 0;
+  }
+}
+
+// The half-edges of the faces (without the collapsed ones) sorted by undirected key.
+std::vector<HalfEdge> sorted_half_edges(const TriangleMesh& mesh)
+{
+  std::vector<HalfEdge> half;
+  half.reserve(3 * mesh.n_faces());
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+  {
+    const Triangle& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+      if (a == b)
+      {
+        continue;
+      }
+      half.push_back({ std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(f), a < b });
+    }
+  }
+  std::sort(half.begin(), half.end());
+  return half;
+}
+
+// The edge classification's state: boundary loops as vertex sets, orientation as a
+// 2-colouring (node 2f = f as is, 2f+1 = f flipped).
+struct EdgeSets
+{
+  EdgeSets(std::size_t nv, std::size_t nf)
+    : boundary(nv)
+    , orient(2 * nf)
+    , on_boundary(nv, 0)
+  {
+  }
+  detail::UnionFind boundary, orient;
+  std::vector<std::uint8_t> on_boundary;
+};
+
+// The two faces of a manifold edge: consistent when they traverse it both ways.
+void join_orientations(const HalfEdge& h0, const HalfEdge& h1, TopologyReport& r, EdgeSets& S)
+{
+  const std::uint32_t f = h0.face, g = h1.face;
+  const bool opposite = h0.forward != h1.forward;
+  if (!opposite)
+  {
+    r.consistently_oriented = false;
+  }
+  if (opposite)
+  {
+    S.orient.unite(2 * f, 2 * g);
+    S.orient.unite(2 * f + 1, 2 * g + 1);
+  }
+  else
+  {
+    S.orient.unite(2 * f, 2 * g + 1);
+    S.orient.unite(2 * f + 1, 2 * g);
+  }
+}
+
+// Edges by their number of faces: boundary (1), manifold (2, orientation), non-manifold.
+void classify_edges(const std::vector<HalfEdge>& half, TopologyReport& r, EdgeSets& S)
+{
+  for (std::size_t i = 0; i < half.size();)
+  {
+    std::size_t j = i + 1;
+    while (j < half.size() && same_edge(half[j], half[i]))
+    {
+      ++j;
+    }
+    const std::size_t valence = j - i;
+    ++r.n_edges;
+    if (valence == 1)
+    {
+      ++r.n_boundary_edges;
+      S.boundary.unite(half[i].lo, half[i].hi);
+      S.on_boundary[half[i].lo] = S.on_boundary[half[i].hi] = 1;
+    }
+    else if (valence == 2)
+    {
+      join_orientations(half[i], half[i + 1], r, S);
+    }
+    else
+    {
+      ++r.n_nonmanifold_edges;
+      for (std::size_t h = i; h < j; ++h)
+      {
+        r.error_face[half[h].face] = 1;
+      }
+    }
+    i = j;
+  }
+}
+
+void check_orientability(std::size_t nf, TopologyReport& r, EdgeSets& S)
+{
+  for (std::size_t f = 0; f < nf; ++f)
+  {
+    if (S.orient.find(2 * f) == S.orient.find(2 * f + 1))
+    {
+      r.orientable = false;
+      break;
+    }
+  }
+  if (!r.orientable)
+  {
+    r.consistently_oriented = false;
+  }
+}
+
+void count_components_and_loops(const TriangleMesh& mesh,
+  const std::vector<std::uint8_t>& used,
+  EdgeSets& S,
+  TopologyReport& r)
+{
+  const std::size_t nv = mesh.n_vertices();
+  detail::UnionFind vertex_sets(nv);
+  for (const Triangle& t : mesh.triangles)
+  {
+    vertex_sets.unite(t[0], t[1]);
+    vertex_sets.unite(t[1], t[2]);
+  }
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    if (used[v] && vertex_sets.find(v) == v)
+    {
+      ++r.n_components;
+    }
+    if (S.on_boundary[v] && S.boundary.find(v) == v)
+    {
+      ++r.n_boundary_loops;
+    }
+  }
+}
+
+// Number of fans of the faces vf.faces[b..e) around v: faces joined when they share an
+// edge incident to v (each face contributes its two other vertices, the spokes).
+std::size_t count_fans(const TriangleMesh& mesh,
+  const VertexFaces& vf,
+  std::size_t v,
+  std::uint32_t b,
+  std::uint32_t e)
+{
+  detail::UnionFind fans(e - b);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> spokes; // (other vertex, local face)
+  for (std::uint32_t i = b; i < e; ++i)
+  {
+    const Triangle& t = mesh.triangles[vf.faces[i]];
+    for (std::uint32_t w : t)
+    {
+      if (w != v)
+      {
+        spokes.push_back({ w, i - b });
+      }
+    }
+  }
+  std::sort(spokes.begin(), spokes.end());
+  for (std::size_t s = 1; s < spokes.size(); ++s)
+  {
+    if (spokes[s].first == spokes[s - 1].first)
+    {
+      fans.unite(spokes[s].second, spokes[s - 1].second);
+    }
+  }
+  std::size_t nfans = 0;
+  for (std::uint32_t i = 0; i < e - b; ++i)
+  {
+    nfans += fans.find(i) == i ? 1 : 0;
+  }
+  return nfans;
+}
+
+// Vertices whose faces form more than one fan; their faces are error faces.
+void find_nonmanifold_vertices(const TriangleMesh& mesh, TopologyReport& r)
+{
+  const VertexFaces vf = compute_vertex_faces(mesh);
+  for (std::size_t v = 0; v < mesh.n_vertices(); ++v)
+  {
+    const std::uint32_t b = vf.offsets[v], e = vf.offsets[v + 1];
+    if (e - b < 2 || count_fans(mesh, vf, v, b, e) < 2)
+    {
+      continue;
+    }
+    ++r.n_nonmanifold_vertices;
+    for (std::uint32_t i = b; i < e; ++i)
+    {
+      r.error_face[vf.faces[i]] = 1;
+    }
+  }
 }
 
 } // namespace
@@ -59,190 +305,15 @@ TopologyReport analyse_topology(const TriangleMesh& mesh)
       }
     }
   }
-
-  std::vector<std::uint8_t> used(nv, 0);
-  for (const Triangle& t : mesh.triangles)
-  {
-    used[t[0]] = used[t[1]] = used[t[2]] = 1;
-  }
-  for (std::size_t v = 0; v < nv; ++v)
-  {
-    r.n_vertices += used[v];
-  }
-  r.n_unreferenced_vertices = nv - r.n_vertices;
-
-  // Degenerate and duplicate faces.
-  std::vector<std::array<std::uint32_t, 4>> sorted_faces(nf);
-  for (std::size_t f = 0; f < nf; ++f)
-  {
-    const Triangle& t = mesh.triangles[f];
-    bool degenerate = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
-    if (!degenerate)
-    {
-      double longest = 0;
-      for (int k = 0; k < 3; ++k)
-      {
-        longest =
-          std::max(longest, squared_distance(mesh.corner(f, k), mesh.corner(f, (k + 1) % 3)));
-      }
-      degenerate = !(face_area(mesh, f) > 1e-12 * longest);
-    }
-    r.n_degenerate_faces += degenerate ? 1 : 0;
-    std::array<std::uint32_t, 3> s = t;
-    std::sort(s.begin(), s.end());
-    sorted_faces[f] = { s[0], s[1], s[2], static_cast<std::uint32_t>(f) };
-  }
-  std::sort(sorted_faces.begin(), sorted_faces.end());
-  for (std::size_t i = 1; i < nf; ++i)
-  {
-    const auto& a = sorted_faces[i - 1];
-    const auto& b = sorted_faces[i];
-    r.n_duplicate_faces += (a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) ? 1 : 0;
-  }
-
-  // Edges: sorted half-edges grouped by undirected key.
-  std::vector<HalfEdge> half;
-  half.reserve(3 * nf);
-  for (std::size_t f = 0; f < nf; ++f)
-  {
-    const Triangle& t = mesh.triangles[f];
-    for (int k = 0; k < 3; ++k)
-    {
-      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-      if (a == b)
-      {
-        continue;
-      }
-      half.push_back({ std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(f), a < b });
-    }
-  }
-  std::sort(half.begin(), half.end());
-
-  detail::UnionFind vertex_sets(nv), boundary_sets(nv), orient(2 * nf);
-  std::vector<std::uint8_t> on_boundary(nv, 0);
-  for (const Triangle& t : mesh.triangles)
-  {
-    vertex_sets.unite(t[0], t[1]);
-    vertex_sets.unite(t[1], t[2]);
-  }
-  for (std::size_t i = 0; i < half.size();)
-  {
-    std::size_t j = i + 1;
-    while (j < half.size() && same_edge(half[j], half[i]))
-    {
-      ++j;
-    }
-    const std::size_t valence = j - i;
-    ++r.n_edges;
-    if (valence == 1)
-    {
-      ++r.n_boundary_edges;
-      boundary_sets.unite(half[i].lo, half[i].hi);
-      on_boundary[half[i].lo] = on_boundary[half[i].hi] = 1;
-    }
-    else if (valence == 2)
-    {
-      // Orientation as a 2-colouring: node 2f = f as is, 2f+1 = f flipped.
-      const std::uint32_t f = half[i].face, g = half[i + 1].face;
-      const bool opposite = half[i].forward != half[i + 1].forward;
-      if (!opposite)
-      {
-        r.consistently_oriented = false;
-      }
-      if (opposite)
-      {
-        orient.unite(2 * f, 2 * g);
-        orient.unite(2 * f + 1, 2 * g + 1);
-      }
-      else
-      {
-        orient.unite(2 * f, 2 * g + 1);
-        orient.unite(2 * f + 1, 2 * g);
-      }
-    }
-    else
-    {
-      ++r.n_nonmanifold_edges;
-      for (std::size_t h = i; h < j; ++h)
-      {
-        r.error_face[half[h].face] = 1;
-      }
-    }
-    i = j;
-  }
-  for (std::size_t f = 0; f < nf; ++f)
-  {
-    if (orient.find(2 * f) == orient.find(2 * f + 1))
-    {
-      r.orientable = false;
-      break;
-    }
-  }
-  if (!r.orientable)
-  {
-    r.consistently_oriented = false;
-  }
-
-  for (std::size_t v = 0; v < nv; ++v)
-  {
-    if (used[v] && vertex_sets.find(v) == v)
-    {
-      ++r.n_components;
-    }
-    if (on_boundary[v] && boundary_sets.find(v) == v)
-    {
-      ++r.n_boundary_loops;
-    }
-  }
+  const std::vector<std::uint8_t> used = count_vertices(mesh, r);
+  count_degenerate_and_duplicate_faces(mesh, r);
+  EdgeSets sets(nv, nf);
+  classify_edges(sorted_half_edges(mesh), r, sets);
+  check_orientability(nf, r, sets);
+  count_components_and_loops(mesh, used, sets, r);
   r.euler_characteristic = static_cast<long long>(r.n_vertices) -
     static_cast<long long>(r.n_edges) + static_cast<long long>(nf);
-
-  // Vertex fans: faces around v joined when they share an edge incident to v.
-  const VertexFaces vf = compute_vertex_faces(mesh);
-  std::vector<std::uint32_t> local;
-  for (std::size_t v = 0; v < nv; ++v)
-  {
-    const std::uint32_t b = vf.offsets[v], e = vf.offsets[v + 1];
-    if (e - b < 2)
-    {
-      continue;
-    }
-    detail::UnionFind fans(e - b);
-    // Each incident face contributes its two other vertices; faces sharing one are joined.
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> spokes; // (other vertex, local face)
-    for (std::uint32_t i = b; i < e; ++i)
-    {
-      const Triangle& t = mesh.triangles[vf.faces[i]];
-      for (std::uint32_t w : t)
-      {
-        if (w != v)
-        {
-          spokes.push_back({ w, i - b });
-        }
-      }
-    }
-    std::sort(spokes.begin(), spokes.end());
-    for (std::size_t s = 1; s < spokes.size(); ++s)
-    {
-      if (spokes[s].first == spokes[s - 1].first)
-      {
-        fans.unite(spokes[s].second, spokes[s - 1].second);
-      }
-    }
-    std::size_t nfans = 0;
-    for (std::uint32_t i = 0; i < e - b; ++i)
-    {
-      nfans += fans.find(i) == i ? 1 : 0;
-    }
-    if (nfans > 1)
-    {
-      ++r.n_nonmanifold_vertices;
-      for (std::uint32_t i = b; i < e; ++i)
-      {
-        r.error_face[vf.faces[i]] = 1;
-      }
-    }
-  }
+  find_nonmanifold_vertices(mesh, r);
   for (std::uint8_t e : r.error_face)
   {
     r.n_error_faces += e;

@@ -5,9 +5,10 @@
 #include "kcvt/errors.h"
 #include "kcvt/parallel.h"
 #include "metrics/surface_distance.h"
+#include "util/constants.h"
+#include "util/timing.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -16,7 +17,14 @@ namespace kcvt
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+// Progress fractions of evaluate_remesh()'s stages: topology from 0, quality from
+// kQualityProgress, the distances from kDistanceProgress, split at kSplitProgress between
+// the two directions (or all of it to S -> W).
+constexpr double kQualityProgress = 0.05;
+constexpr double kDistanceProgress = 0.1;
+constexpr double kSplitProgress = 0.55;
+// Faces per parallel chunk of the quality pass.
+constexpr std::size_t kQualityGrain = 4096;
 
 // Angle between u and v in radians; atan2 stays accurate for angles near 0 and pi.
 double angle_between(const Vec3& u, const Vec3& v)
@@ -49,7 +57,7 @@ double triangle_min_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c)
   const double alpha = angle_between(ab, -ca), beta = angle_between(bc, -ab),
                gamma = angle_between(ca, -bc);
   const double m = std::min({ alpha, beta, gamma });
-  return std::isfinite(m) ? m * (180.0 / kPi) : 0.0;
+  return std::isfinite(m) ? m * detail::kDegreesPerRadian : 0.0;
 }
 
 BoundingBox referenced_bounding_box(const TriangleMesh& mesh)
@@ -72,7 +80,7 @@ RemeshMetrics evaluate_remesh(const TriangleMesh& result,
   const TriangleMesh& reference,
   const MetricsParams& params)
 {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = detail::Clock::now();
   require_valid_input(result, "evaluate_remesh: result mesh");
   require_valid_input(reference, "evaluate_remesh: reference mesh");
   if (!(params.samples_per_face > 0) || !std::isfinite(params.samples_per_face))
@@ -88,7 +96,7 @@ RemeshMetrics evaluate_remesh(const TriangleMesh& result,
   m.homeomorphic = homeomorphic(m.result_topology, m.reference_topology);
 
   // Quality of W: each face writes its own slot, then an ordered serial reduction.
-  report_progress(progress, 0.05, "quality");
+  report_progress(progress, kQualityProgress, "quality");
   const std::size_t nf = result.n_faces();
   m.face_quality.resize(nf);
   m.face_min_angle_deg.resize(nf);
@@ -101,7 +109,7 @@ RemeshMetrics evaluate_remesh(const TriangleMesh& result,
       m.face_quality[f] = triangle_quality(a, b, c);
       m.face_min_angle_deg[f] = triangle_min_angle_deg(a, b, c);
     },
-    4096);
+    kQualityGrain);
   double q_sum = 0, theta_sum = 0;
   m.q_min = std::numeric_limits<double>::max();
   m.theta_min_deg = std::numeric_limits<double>::max();
@@ -119,13 +127,13 @@ RemeshMetrics evaluate_remesh(const TriangleMesh& result,
   m.reference_diagonal = referenced_bounding_box(reference).diagonal();
   const double target =
     params.samples_per_face * static_cast<double>(std::max(reference.n_faces(), nf));
-  const double split = params.both_directions ? 0.55 : 1.0;
+  const double split = params.both_directions ? kSplitProgress : 1.0;
   m.reference_to_result = detail::sampled_distance(reference,
     result,
     target,
     params.threads,
     progress,
-    0.1,
+    kDistanceProgress,
     split,
     "distance S->W",
     &m.reference_vertex_distance);
@@ -157,7 +165,7 @@ RemeshMetrics evaluate_remesh(const TriangleMesh& result,
       }
     }
   }
-  m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  m.seconds = detail::seconds_since(start);
   return m;
 }
 
