@@ -152,21 +152,41 @@ TEST(CVT, IdenticalForOneAndTwoThreads)
 
 TEST(CVT, DensityAttractsSeeds)
 {
-  // rho = 16 on x > 0.5 of the square: sqrt(rho) = 4 times more seeds per area there.
+  // rho = 16 on x > 0.5 of the unit square, 1 elsewhere. A 2D CVT has seed density
+  // ~ rho^(1/2): as N grows the dense half holds sqrt(16) = 4 times as many seeds as the
+  // other (80%). With 300 seeds the cells along the border and the density step pull the
+  // optimum below that (about 72% here), so the test asks for at least 2:1 and at most 4:1.
+  // The seeds are given (initial_seeds): only the optimisation can move them into the
+  // dense half; with the density ignored they stay split about evenly.
   const TriangleMesh square = make_grid(30);
-  std::vector<double> rho(square.n_vertices());
+  std::vector<double> rho(square.n_vertices()), mirrored(square.n_vertices());
   for (std::size_t v = 0; v < rho.size(); ++v)
   {
     rho[v] = square.points[v].x > 0.5 + 1e-9 ? 16.0 : 1.0;
+    mirrored[v] = square.points[v].x < 0.5 - 1e-9 ? 16.0 : 1.0;
   }
+  auto dense_half = [](const std::vector<Vec3>& seeds)
+  { return std::count_if(seeds.begin(), seeds.end(), [](const Vec3& s) { return s.x > 0.5; }); };
   CVTParams p;
-  p.n_samples = 300;
   p.density = rho;
-  p.lbfgs_iterations = 10;
-  const CVTResult r = run_cvt(square, p);
-  const auto right =
-    std::count_if(r.seeds.begin(), r.seeds.end(), [](const Vec3& s) { return s.x > 0.5; });
-  EXPECT_GT(right, 200); // about 4/5 of 300
+  p.lloyd_iterations = 5;
+  p.lbfgs_iterations = 100; // the migration across the square is slow: near convergence
+  // From seeds spread uniformly (half of them in the dense half).
+  p.initial_seeds = sample_surface(square, 300, {}, 5);
+  const auto uniform_start = dense_half(p.initial_seeds);
+  ASSERT_GE(uniform_start, 140);
+  ASSERT_LE(uniform_start, 160);
+  const CVTResult from_uniform = run_cvt(square, p);
+  ASSERT_EQ(from_uniform.seeds.size(), 300u);
+  EXPECT_GE(dense_half(from_uniform.seeds), 200); // measured 215-217 over random seeds
+  EXPECT_LE(dense_half(from_uniform.seeds), 240);
+  // From seeds biased the wrong way (sampled with the mirrored density: 20% in the dense
+  // half), which must cross over.
+  p.initial_seeds = sample_surface(square, 300, mirrored, 5);
+  ASSERT_LE(dense_half(p.initial_seeds), 75);
+  const CVTResult from_wrong_side = run_cvt(square, p);
+  EXPECT_GE(dense_half(from_wrong_side.seeds), 180); // measured 198-206 over random seeds
+  EXPECT_LE(dense_half(from_wrong_side.seeds), 240);
 }
 
 TEST(CVT, ThinSlabBreaksTheRawRDT)
