@@ -23,7 +23,8 @@ enum class SeedAllocation
 
 //! Shares \p n_total among pieces with the given weights by largest remainders: the counts
 //! add up to n_total exactly, ties go to the lower index, and every piece with a positive
-//! weight gets at least \p min_per_piece (then the total may exceed n_total).
+//! weight gets at least \p min_per_piece (then the total may exceed n_total). All 0 when
+//! the weights do not sum to a positive value.
 std::vector<std::size_t> allocate_seeds(const std::vector<double>& weights,
   std::size_t n_total,
   std::size_t min_per_piece);
@@ -35,7 +36,8 @@ struct PiecewiseCVTParams
   //! initial_seeds are ignored (the density comes as an argument).
   CVTParams cvt;
   SeedAllocation allocation = SeedAllocation::Density;
-  //! Every piece gets at least this many seeds. Default 4 (the least a CVT accepts).
+  //! Every piece with a positive weight gets at least this many seeds. Default 4 (the least
+  //! a CVT accepts).
   std::size_t min_seeds_per_piece = 4;
   //! Remesh the pieces concurrently (on cvt.threads threads, on top of each CVT's own
   //! threads). The result is the same either way. Default true.
@@ -86,7 +88,7 @@ struct PiecewiseCVTParams
 
 //! The worker (0..n_workers-1) each piece goes to: pieces sorted by decreasing seed count
 //! (ties by label), each given to the worker with the fewest seeds so far (ties: lowest
-//! index). Pieces with 0 seeds get -1.
+//! index). Pieces with 0 seeds get -1. \pre n_workers >= 1 (InvalidInput otherwise).
 std::vector<int> assign_pieces(const std::vector<std::size_t>& seeds_per_piece, int n_workers);
 
 //! One remeshed piece.

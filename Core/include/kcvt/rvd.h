@@ -79,8 +79,9 @@ public:
   RestrictedVoronoiDiagram& operator=(const RestrictedVoronoiDiagram&) = delete;
 
   //! Sets the seeds: rebuilds the kd-tree and the lists of the \p k nearest neighbours
-  //! (0 = neighbor_count()). The cells are exact for any k (the security radius enlarges
-  //! the neighbourhood where needed); k only trades kNN time against enlargements.
+  //! (0 = neighbor_count(); at most n - 1, at least 1). The cells are exact for any k
+  //! (the security radius enlarges the neighbourhood where needed); k only trades kNN
+  //! time against enlargements.
   //! \pre at least one seed, all finite.
   void set_seeds(const std::vector<Vec3>& seeds, int threads = 0, int k = 0);
   //! Default k of set_seeds(): geogram's 20 unless changed. \pre k >= 1.
