@@ -316,6 +316,13 @@ int vtkKappaCVTRemesher::RequestData(vtkInformation*,
     remeshed->GetCellData()->AddArray(kind);
   }
   AddReport(remeshed->GetFieldData(), result.report);
+  vtkNew<vtkStringArray> defects;
+  defects->SetName(names::TopologyDefects);
+  for (const std::string& d : result.topology_defects)
+  {
+    defects->InsertNextValue(d);
+  }
+  remeshed->GetFieldData()->AddArray(defects);
   if (!this->ComputeQuality)
   {
     output->ShallowCopy(remeshed);

@@ -86,9 +86,11 @@ public:
 
   ///@{
   /// Relaxation sweeps over the stitch vertices (0 = off). After them, needle triangles
-  /// lose their shortest edge and edges are flipped where that raises the worse quality of
-  /// the two triangles (topology unchanged; field data `StitchCollapses`, `StitchFlips`),
-  /// then the sweeps run again. 0 = the paper's stitches, untouched. Default 3.
+  /// lose their shortest edge and the edges of triangles with Q < 0.7 are flipped where that
+  /// raises the worse quality of the two triangles; both may change faces of the pieces next
+  /// to the stitches too, not only stitch triangles (topology unchanged; field data
+  /// `StitchCollapses`, `StitchFlips`), then the sweeps run again. 0 = the paper's stitches,
+  /// untouched. Default 3.
   vtkSetClampMacro(RelaxIterations, int, 0, 1000);
   vtkGetMacro(RelaxIterations, int);
   ///@}

@@ -50,7 +50,7 @@
       </InputProperty>
       <IntVectorProperty name="RelaxIterations" command="SetRelaxIterations" number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="0" max="1000"/>
-        <Documentation>Relaxation sweeps of the stitch vertices on the surface, raising their worst angles; after them, needle triangles lose their shortest edge and edges are flipped where that raises the worse quality of the two triangles (the topology does not change), then the sweeps run again. 0: the paper's stitches, untouched.</Documentation>
+        <Documentation>Relaxation sweeps of the stitch vertices on the surface, raising their worst angles; after them, needle triangles lose their shortest edge and the edges of triangles with Q below 0.7 are flipped where that raises the worse quality of the two triangles; both may change faces of the pieces next to the stitches too (the topology does not change), then the sweeps run again. 0: the paper's stitches, untouched.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FitToSurface" command="SetFitToSurface" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

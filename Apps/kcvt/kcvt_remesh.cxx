@@ -8,6 +8,7 @@
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 
 #include <iostream>
 
@@ -38,6 +39,8 @@ manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
   --fixed-count       kcvt: keep exactly N seeds (the paper) instead of adding seeds to
                       segments whose remesh would lose a hole or pinch a narrow band
   --no-relax          kcvt: keep the paper's stitches (no relaxation of the stitch vertices)
+  --strict            exit with status 3 when the result is not homeomorphic to IN (it is
+                      still written; a warning names what differs either way)
   --paper             kcvt: the paper as published: fixed count, sweep merging, no radius
                       cap, greedy zipping, no stitch clean-up and no fit (overrides the
                       options above)
@@ -60,8 +63,8 @@ int RunRemesh(const std::vector<std::string>& args)
   std::vector<std::string> files;
   std::string output, method = "kcvt", png;
   int samples = 0, lloyd = 5, lbfgs = 30, seed = 1, threads = 0;
-  bool project = true, fit = true, enforce = true, relax = true, paper = false, json = false,
-       quiet = false;
+  bool project = true, fit = true, enforce = true, relax = true, paper = false, strict = false,
+       json = false, quiet = false;
   Options o(args, "remesh");
   while (o.Next())
   {
@@ -113,6 +116,10 @@ int RunRemesh(const std::vector<std::string>& args)
     else if (o.Is("--fixed-count"))
     {
       enforce = false;
+    }
+    else if (o.Is("--strict"))
+    {
+      strict = true;
     }
     else if (o.Is("--paper"))
     {
@@ -210,6 +217,19 @@ int RunRemesh(const std::vector<std::string>& args)
     {
       PrintTable(rows);
     }
+  }
+  // A wrong result is never silent.
+  auto* defects = vtkStringArray::SafeDownCast(
+    result->GetFieldData()->GetAbstractArray(kcvt::names::TopologyDefects));
+  if (defects && defects->GetNumberOfValues() > 0)
+  {
+    std::cerr << "warning: " << output << " is not homeomorphic to " << files[0] << ":";
+    for (vtkIdType i = 0; i < defects->GetNumberOfValues(); ++i)
+    {
+      std::cerr << (i ? "; " : " ") << defects->GetValue(i);
+    }
+    std::cerr << "\n";
+    return strict ? 3 : 0;
   }
   return 0;
 }

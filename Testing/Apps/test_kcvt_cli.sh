@@ -121,10 +121,15 @@ python3 "$DATA/make_slab.py" slab.off 0.05 0.025
 check "uniform CVT on the slab" run 0 "$KCVT" remesh slab.off -n 300 -o slab_uniform.off --method uniform --json
 tail -n 1 out.txt > fit.json
 check "uniform CVT breaks the slab's topology" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Homeomorphic"] == 0, d'
+check "a wrong result is not silent" has "warning: slab_uniform.off is not homeomorphic to slab.off:" err.txt
+check "the warning names what differs" grep -Eq "non-manifold|components|Euler characteristic|boundary loops" err.txt
+check "--strict: status 3 for a wrong result" run 3 "$KCVT" remesh slab.off -n 300 -o slab_strict.off --method uniform --strict --quiet
+check "--strict still writes the result" test -s slab_strict.off
 for n in 300 1000; do
   # At 1000 the rim is its own segment and a corner of the other sheet rides along with a
   # sheet: the stitcher drops the stray bit of that piece's remesh and closes over it.
   check "kcvt on the slab, $n samples" run 0 "$KCVT" remesh slab.off -n $n -o slab_kcvt.off --json
+  check "kcvt at $n: no warning" bash -c '! grep -q "warning" err.txt'
   check "kcvt keeps the slab's topology at $n" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Homeomorphic"] == 1 and d["errors"] == 0 and d["EulerCharacteristic"] == 2 and d["Q_min"] > 0.3, d'
 done
 # The surface fit (the default) gives a lower H_mean than --no-fit with the same number of

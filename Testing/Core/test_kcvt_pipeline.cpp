@@ -187,6 +187,34 @@ TEST(Remesh, BaselinesAreOneUnstitchedPiece)
   }
 }
 
+TEST(Remesh, AWrongResultSaysWhatDiffers)
+{
+  // Uniform CVT with few seeds on a slab thinner than the spacing: cells straddle the two
+  // sheets (the CLI test's case).
+  const TriangleMesh s = make_box(1.0, 1.0, 0.05, 0.025);
+  RemeshParams p = params_with(300);
+  p.method = RemeshMethod::UniformCVT;
+  const RemeshResult r = remesh(s, p);
+  EXPECT_FALSE(r.homeomorphic);
+  ASSERT_FALSE(r.topology_defects.empty());
+  EXPECT_EQ(r.report.value(names::Homeomorphic, -1), 0.0);
+  const TopologyReport w = analyse_topology(r.mesh);
+  const bool names_a_defect = std::any_of(r.topology_defects.begin(),
+    r.topology_defects.end(),
+    [&](const std::string& d)
+    {
+      return (w.n_nonmanifold_edges > 0 && d.find("non-manifold edges") != std::string::npos) ||
+        d.find("Euler characteristic") != std::string::npos ||
+        d.find("components") != std::string::npos;
+    });
+  EXPECT_TRUE(names_a_defect) << r.topology_defects.front();
+  EXPECT_EQ(r.report.value(std::string(names::ReferencePrefix) + names::Components, -1), 1.0);
+  // kappa-CVT on the same slab is homeomorphic and says nothing.
+  const RemeshResult k = remesh(s, params_with(300));
+  EXPECT_TRUE(k.homeomorphic);
+  EXPECT_TRUE(k.topology_defects.empty());
+}
+
 TEST(Remesh, ASampleCountOutOfRangeNamesTheStage)
 {
   const TriangleMesh s = make_icosphere(1); // 80 faces: at most 1280 samples

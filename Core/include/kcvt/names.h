@@ -87,6 +87,8 @@ inline constexpr const char* StitchTheta_minBeforeRelax = "StitchTheta_minBefore
 inline constexpr const char* StitchFlips = "StitchFlips";
 inline constexpr const char* StitchCollapses = "StitchCollapses";
 inline constexpr const char* StitchMessages = "StitchMessages"; //!< string array
+//! String array: what differs between the result's topology and the input's (remesh.h).
+inline constexpr const char* TopologyDefects = "TopologyDefects";
 inline constexpr const char* ConsistentlyOriented = "ConsistentlyOriented";
 // surface fit
 inline constexpr const char* FitMaxDisplacement = "FitMaxDisplacement";

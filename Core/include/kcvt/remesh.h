@@ -23,6 +23,7 @@
 #include "kcvt/surface_fit.h"
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace kcvt
@@ -108,9 +109,15 @@ struct RemeshResult
   TriangleMesh mesh;
   std::vector<int> segment;              //!< segment of each output face
   std::vector<StitchFaceKind> face_kind; //!< kappa-CVT: what made each face; else empty
-  //! kappa-CVT: the stitcher's check that the result is homeomorphic to the input (the
-  //! baselines: not checked here, see evaluate_remesh()).
+  //! The result is homeomorphic to the input (homeomorphic() of topology.h: manifold and
+  //! orientable, with the input's components, boundary loops and Euler characteristic),
+  //! checked at the end of every method.
   bool homeomorphic = false;
+  //! When it is not: what differs, one human-readable line each ("2 components (the input
+  //! has 1)", "12 non-manifold edges", ...); also in the report as Homeomorphic, Components,
+  //! BoundaryLoops, EulerCharacteristic, NonManifoldEdges, NonManifoldVertices and their
+  //! Reference... counterparts.
+  std::vector<std::string> topology_defects;
   //! Everything the stages reported, with the names of names.h (`<Stage>Seconds` for the
   //! wall times, PipelineSeconds for the whole).
   Report report;
@@ -141,7 +148,8 @@ RemeshedPieces remesh_pieces(const TriangleMesh& surface,
 //! The workers' pieces as one: meshes side by side in the given order, the counters of
 //! summed_piece_counters() and the arrays added up, the largest of each `...Seconds`.
 RemeshedPieces merge_remeshed_pieces(const std::vector<RemeshedPieces>& parts);
-//! Phase 3: stitching (kappa-CVT) and the surface fit.
+//! Phase 3: stitching (kappa-CVT) and the surface fit, then the topology check of the
+//! result against the input (RemeshResult::homeomorphic, topology_defects).
 RemeshResult finish_remesh(const TriangleMesh& surface,
   const PreparedSurface& prepared,
   const RemeshedPieces& pieces,

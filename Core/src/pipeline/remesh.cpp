@@ -9,6 +9,7 @@
 #include "kcvt/errors.h"
 #include "kcvt/names.h"
 #include "kcvt/submesh.h"
+#include "kcvt/topology.h"
 #include "util/timing.h"
 
 #include <algorithm>
@@ -304,6 +305,62 @@ RemeshResult fit_phase(const TriangleMesh& surface,
   return r;
 }
 
+//! What differs between the topology of the result and of the input, one line each.
+std::vector<std::string> topology_defects(const TopologyReport& w, const TopologyReport& s)
+{
+  std::vector<std::string> defects;
+  const auto differ = [&](std::size_t got, std::size_t want, const char* what)
+  {
+    if (got != want)
+    {
+      defects.push_back(
+        std::to_string(got) + " " + what + " (the input has " + std::to_string(want) + ")");
+    }
+  };
+  differ(w.n_components, s.n_components, "components");
+  differ(w.n_boundary_loops, s.n_boundary_loops, "boundary loops");
+  if (w.euler_characteristic != s.euler_characteristic)
+  {
+    defects.push_back("Euler characteristic " + std::to_string(w.euler_characteristic) +
+      " (the input has " + std::to_string(s.euler_characteristic) + ")");
+  }
+  if (w.n_nonmanifold_edges > 0)
+  {
+    defects.push_back(std::to_string(w.n_nonmanifold_edges) + " non-manifold edges");
+  }
+  if (w.n_nonmanifold_vertices > 0)
+  {
+    defects.push_back(std::to_string(w.n_nonmanifold_vertices) + " non-manifold vertices");
+  }
+  if (!w.orientable && s.orientable)
+  {
+    defects.push_back("not orientable");
+  }
+  return defects;
+}
+
+void check_topology(const TriangleMesh& surface, RemeshResult& r)
+{
+  const TopologyReport w = analyse_topology(r.mesh), s = analyse_topology(surface);
+  r.homeomorphic = homeomorphic(w, s);
+  r.topology_defects = r.homeomorphic ? std::vector<std::string>{} : topology_defects(w, s);
+  const auto both = [&](const std::string& name, double got, double want)
+  {
+    r.report.set(name, got);
+    r.report.set(names::ReferencePrefix + name, want);
+  };
+  r.report.set(names::Homeomorphic, r.homeomorphic ? 1 : 0);
+  both(names::Components, static_cast<double>(w.n_components), static_cast<double>(s.n_components));
+  both(names::BoundaryLoops,
+    static_cast<double>(w.n_boundary_loops),
+    static_cast<double>(s.n_boundary_loops));
+  both(names::EulerCharacteristic,
+    static_cast<double>(w.euler_characteristic),
+    static_cast<double>(s.euler_characteristic));
+  r.report.set(names::NonManifoldEdges, static_cast<double>(w.n_nonmanifold_edges));
+  r.report.set(names::NonManifoldVertices, static_cast<double>(w.n_nonmanifold_vertices));
+}
+
 } // namespace
 
 RemeshResult finish_remesh(const TriangleMesh& surface,
@@ -319,6 +376,7 @@ RemeshResult finish_remesh(const TriangleMesh& surface,
   report.merge(pieces.report);
   report.merge(r.report);
   r.report = std::move(report);
+  check_topology(surface, r);
   return r;
 }
 
