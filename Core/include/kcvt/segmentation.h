@@ -145,6 +145,9 @@ struct MergeParams
   //! comb boundaries greedy merging leaves, where B(p, r_A) ∩ M_i falls into several pieces
   //! even though pairwise compatibility holds through S. 0 = off (paper).
   int smooth_passes = 4;
+  //! At most this many face-by-face passes dissolve the small regions (see
+  //! min_region_area); the loop also stops after a pass that moves no face.
+  int dissolve_passes = 8;
   ProgressCallback progress;
 };
 

@@ -67,22 +67,22 @@ public:
     return x;
   }
   bool is_root(std::uint32_t x) const { return parent_[x] == x; }
-  //! Λ_a ⊕ Λ_b for current roots: no face of a is incompatible with a face of b.
+  // Λ_a ⊕ Λ_b for current roots: no face of a is incompatible with a face of b.
   bool compatible(std::uint32_t a, std::uint32_t b) const { return cl_[a].count(b) == 0; }
   double area(std::uint32_t x) const { return area_[x]; }
   const std::unordered_map<std::uint32_t, double>& neighbours(std::uint32_t x) const
   {
     return adj_[x];
   }
-  //! Shared boundary length of two current roots (0 when not adjacent).
+  // Shared boundary length of two current roots (0 when not adjacent).
   double shared(std::uint32_t a, std::uint32_t b) const
   {
     const auto it = adj_[a].find(b);
     return it == adj_[a].end() ? 0.0 : it->second;
   }
 
-  //! Merges two compatible roots; calls touched(r, c, length) for every neighbour c whose
-  //! shared length with the new root r changed. Returns r.
+  // Merges two compatible roots; calls touched(r, c, length) for every neighbour c whose
+  // shared length with the new root r changed. Returns r.
   template <class Touched>
   std::uint32_t merge(std::uint32_t a, std::uint32_t b, const Touched& touched)
   {
@@ -133,10 +133,514 @@ struct PairEntry
   }
 };
 
-} // namespace
-
-namespace
+// Regions::merge callback for the loops that keep no heap.
+struct IgnoreTouched
 {
+  void operator()(std::uint32_t, std::uint32_t, double) const {}
+};
+
+// The state of one merge_compatible_regions() run, handed from phase to phase.
+struct MergeState
+{
+  MergeState(const TriangleMesh& m,
+    const FaceAdjacency& a,
+    const IncompatibilityTable& t,
+    const MergeParams& p)
+    : mesh(m)
+    , adjacency(a)
+    , table(t)
+    , params(p)
+    , regions(m, a, t)
+  {
+  }
+
+  const TriangleMesh& mesh;
+  const FaceAdjacency& adjacency;
+  const IncompatibilityTable& table;
+  const MergeParams& params;
+  // Algorithm 1 and the small-region joins work on whole regions...
+  Regions regions;
+  // ...then boundary smoothing and dissolution move single faces: per-face region label
+  // (a root of \c regions).
+  std::vector<std::uint32_t> label;
+  // Area below which a region is small (0 = no small-region handling).
+  double threshold = 0;
+  // Per final segment, its area (after split_into_segments()).
+  std::vector<double> segment_area;
+  RegionMerging result;
+};
+
+void check_merge_inputs(const TriangleMesh& mesh,
+  const FaceAdjacency& adjacency,
+  const IncompatibilityTable& table,
+  const MergeParams& params)
+{
+  const std::size_t nf = mesh.n_faces();
+  if (adjacency.adjacent.size() != 3 * nf ||
+    (!table.offsets.empty() && table.offsets.size() != nf + 1))
+  {
+    throw InvalidInput("merge_compatible_regions: adjacency/table do not match the mesh");
+  }
+  if (!(params.min_region_area >= 0) || !(params.min_region_seeds >= 0))
+  {
+    throw InvalidInput("merge_compatible_regions: thresholds must be >= 0");
+  }
+}
+
+// True when face f is compatible with every face labelled q (an empty table constrains
+// nothing).
+bool compatible_with_label(const IncompatibilityTable& table,
+  const std::vector<std::uint32_t>& label,
+  std::uint32_t f,
+  std::uint32_t q)
+{
+  if (table.offsets.empty())
+  {
+    return true;
+  }
+  for (std::uint32_t i = table.offsets[f]; i < table.offsets[f + 1]; ++i)
+  {
+    if (label[table.neighbors[i]] == q)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// One region of MergeOrder::SeededGrowth: from \p seed, takes every compatible edge
+// neighbour that is still a region of its own, breadth-first.
+void grow_region(MergeState& s,
+  std::uint32_t seed,
+  std::vector<std::uint8_t>& grown,
+  std::vector<std::uint32_t>& queue)
+{
+  std::uint32_t root = seed;
+  grown[seed] = 1;
+  queue.assign(1, seed);
+  for (std::size_t qi = 0; qi < queue.size(); ++qi)
+  {
+    const std::uint32_t c = queue[qi];
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t g = s.adjacency.adjacent[3 * c + k];
+      if (g == kNone || grown[g] || !s.regions.is_root(g))
+      {
+        continue; // g already belongs to a region (this one or an earlier one)
+      }
+      if (s.regions.compatible(root, g))
+      {
+        root = s.regions.merge(root, g, IgnoreTouched{});
+        grown[g] = 1;
+        queue.push_back(g);
+        ++s.result.n_merges;
+      }
+    }
+  }
+}
+
+// The growing phase of MergeOrder::SeededGrowth: faces with more incompatible partners
+// seed first (ties by face index).
+void grow_seeded_regions(MergeState& s)
+{
+  const std::size_t nf = s.mesh.n_faces();
+  const IncompatibilityTable& table = s.table;
+  std::vector<std::uint32_t> seeds(nf);
+  std::iota(seeds.begin(), seeds.end(), 0u);
+  if (!table.offsets.empty())
+  {
+    std::stable_sort(seeds.begin(),
+      seeds.end(),
+      [&](std::uint32_t a, std::uint32_t b) {
+        return table.offsets[a + 1] - table.offsets[a] > table.offsets[b + 1] - table.offsets[b];
+      });
+  }
+  std::vector<std::uint8_t> grown(nf, 0);
+  std::vector<std::uint32_t> queue;
+  for (std::uint32_t seed : seeds)
+  {
+    if (grown[seed] || !s.regions.is_root(seed) || s.regions.neighbours(seed).empty())
+    {
+      grown[seed] = 1;
+      continue;
+    }
+    grow_region(s, seed, grown, queue);
+  }
+}
+
+// Algorithm 1 with a max-heap of adjacent region pairs by shared border length. When it
+// ends, every pair of adjacent regions is incompatible.
+void merge_by_boundary_length(MergeState& s)
+{
+  const auto nf = static_cast<std::uint32_t>(s.mesh.n_faces());
+  std::priority_queue<PairEntry> heap;
+  for (std::uint32_t f = 0; f < nf; ++f)
+  {
+    for (const auto& [g, len] : s.regions.neighbours(f))
+    {
+      if (f < g)
+      {
+        heap.push({ len, f, g });
+      }
+    }
+  }
+  auto push = [&](std::uint32_t r, std::uint32_t c, double l) {
+    heap.push({ l, std::min(r, c), std::max(r, c) });
+  };
+  while (!heap.empty())
+  {
+    const PairEntry e = heap.top();
+    heap.pop();
+    // Stale entries: a side is no longer a root, or the shared length changed since.
+    if (!s.regions.is_root(e.a) || !s.regions.is_root(e.b) ||
+      s.regions.shared(e.a, e.b) != e.length)
+    {
+      continue;
+    }
+    if (s.regions.compatible(e.a, e.b))
+    {
+      s.regions.merge(e.a, e.b, push);
+      ++s.result.n_merges;
+    }
+  }
+}
+
+// The paper's Algorithm 1: foreach region, foreach neighbour (by increasing root id), merge
+// when compatible; repeated until a sweep merges nothing.
+void merge_by_sweeps(MergeState& s)
+{
+  const auto nf = static_cast<std::uint32_t>(s.mesh.n_faces());
+  Regions& regions = s.regions;
+  std::vector<std::uint32_t> visited(nf, 0), snapshot;
+  std::uint32_t sweep = 0;
+  bool merged = true;
+  while (merged)
+  {
+    merged = false;
+    ++sweep;
+    for (std::uint32_t f = 0; f < nf; ++f)
+    {
+      std::uint32_t x = regions.find(f);
+      if (visited[x] == sweep)
+      {
+        continue;
+      }
+      visited[x] = sweep;
+      snapshot.clear();
+      for (const auto& kv : regions.neighbours(x))
+      {
+        snapshot.push_back(kv.first);
+      }
+      std::sort(snapshot.begin(), snapshot.end());
+      for (std::uint32_t c : snapshot)
+      {
+        x = regions.find(x);
+        const std::uint32_t y = regions.find(c);
+        if (x != y && regions.compatible(x, y))
+        {
+          x = regions.merge(x, y, IgnoreTouched{});
+          visited[x] = sweep;
+          merged = true;
+          ++s.result.n_merges;
+        }
+      }
+    }
+  }
+}
+
+// Area below which a region is small: min_region_area, raised to min_region_seeds
+// predicted cells when n_samples > 0.
+double small_region_threshold(const TriangleMesh& mesh, const MergeParams& params)
+{
+  double threshold = params.min_region_area;
+  if (params.n_samples > 0)
+  {
+    threshold =
+      std::max(threshold, params.min_region_seeds * surface_area(mesh) / double(params.n_samples));
+  }
+  return threshold;
+}
+
+// Small regions, smallest first, join the compatible neighbour with the longest shared
+// border (ties: smaller root). Those without a compatible neighbour are left to
+// dissolve_small_regions(). (After a complete Algorithm 1 adjacent regions are already
+// pairwise incompatible, so this only acts on what Algorithm 1 left mergeable.)
+void join_small_regions(MergeState& s)
+{
+  if (!(s.threshold > 0))
+  {
+    return;
+  }
+  const auto nf = static_cast<std::uint32_t>(s.mesh.n_faces());
+  Regions& regions = s.regions;
+  using Small = std::pair<double, std::uint32_t>; // (area, root), smallest first
+  std::priority_queue<Small, std::vector<Small>, std::greater<Small>> small;
+  for (std::uint32_t f = 0; f < nf; ++f)
+  {
+    if (regions.is_root(f) && regions.area(f) < s.threshold)
+    {
+      small.push({ regions.area(f), f });
+    }
+  }
+  while (!small.empty())
+  {
+    const Small e = small.top();
+    small.pop();
+    const std::uint32_t x = e.second;
+    if (!regions.is_root(x) || regions.area(x) != e.first || regions.area(x) >= s.threshold)
+    {
+      continue;
+    }
+    std::uint32_t best = kNone;
+    double best_len = -1;
+    for (const auto& [c, len] : regions.neighbours(x))
+    {
+      if (regions.compatible(x, c) && (len > best_len || (len == best_len && c < best)))
+      {
+        best = c;
+        best_len = len;
+      }
+    }
+    if (best == kNone)
+    {
+      continue;
+    }
+    const std::uint32_t r = regions.merge(x, best, IgnoreTouched{});
+    ++s.result.n_merges;
+    if (regions.area(r) < s.threshold)
+    {
+      small.push({ regions.area(r), r });
+    }
+  }
+}
+
+// Per-face labels from the regions (from here on single faces move).
+void label_faces(MergeState& s)
+{
+  const auto nf = static_cast<std::uint32_t>(s.mesh.n_faces());
+  s.label.resize(nf);
+  for (std::uint32_t f = 0; f < nf; ++f)
+  {
+    s.label[f] = s.regions.find(f);
+  }
+}
+
+// The region a leaf face f (at most one edge neighbour with its own label) would move to:
+// the first label other than its own that holds two of its edge neighbours; kNone if none.
+std::uint32_t smoothing_target(const MergeState& s, std::uint32_t f)
+{
+  const std::vector<std::uint32_t>& label = s.label;
+  std::uint32_t nb[3];
+  int n_own = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    nb[k] = s.adjacency.adjacent[3 * f + k];
+    nb[k] = nb[k] == kNone ? kNone : label[nb[k]];
+    n_own += nb[k] == label[f];
+  }
+  if (n_own > 1)
+  {
+    return kNone;
+  }
+  std::uint32_t q = kNone;
+  for (int k = 0; k < 3 && q == kNone; ++k)
+  {
+    if (nb[k] != kNone && nb[k] != label[f] && nb[k] == nb[(k + 1) % 3])
+    {
+      q = nb[k];
+    }
+    else if (nb[k] != kNone && nb[k] != label[f] && nb[k] == nb[(k + 2) % 3])
+    {
+      q = nb[k];
+    }
+  }
+  return q;
+}
+
+// Boundary smoothing (MergeParams::smooth_passes): leaf faces move, in face order, to the
+// region holding two of their edges when compatible with all of it.
+void smooth_boundaries(MergeState& s)
+{
+  const auto nf = static_cast<std::uint32_t>(s.mesh.n_faces());
+  for (int pass = 0; pass < s.params.smooth_passes; ++pass)
+  {
+    std::size_t moved = 0;
+    for (std::uint32_t f = 0; f < nf; ++f)
+    {
+      const std::uint32_t q = smoothing_target(s, f);
+      if (q != kNone && compatible_with_label(s.table, s.label, f, q))
+      {
+        s.label[f] = q;
+        ++moved;
+      }
+    }
+    s.result.n_moved_faces += moved;
+    if (moved == 0)
+    {
+      break;
+    }
+  }
+}
+
+// Where face f of the small region \p own may go: the edge-adjacent region it is compatible
+// with that is best by (not small, shared edges with f, area, smaller label); kNone if none.
+std::uint32_t dissolve_target(const MergeState& s,
+  const std::vector<double>& label_area,
+  std::uint32_t f,
+  std::uint32_t own)
+{
+  const std::vector<std::uint32_t>& label = s.label;
+  std::uint32_t best = kNone;
+  std::tuple<bool, int, double, std::uint32_t> best_key{ false, 0, 0.0, 0 };
+  for (int k = 0; k < 3; ++k)
+  {
+    const std::uint32_t g = s.adjacency.adjacent[3 * f + k];
+    if (g == kNone || label[g] == own)
+    {
+      continue;
+    }
+    const std::uint32_t q = label[g];
+    int shared = 0;
+    for (int j = 0; j < 3; ++j)
+    {
+      const std::uint32_t h = s.adjacency.adjacent[3 * f + j];
+      shared += h != kNone && label[h] == q;
+    }
+    const auto key = std::make_tuple(label_area[q] >= s.threshold,
+      shared,
+      label_area[q],
+      std::numeric_limits<std::uint32_t>::max() - q);
+    if (best != kNone && key <= best_key)
+    {
+      continue;
+    }
+    if (compatible_with_label(s.table, label, f, q))
+    {
+      best = q;
+      best_key = key;
+    }
+  }
+  return best;
+}
+
+// Small regions that could not join a neighbour as a whole are dissolved face by face, in
+// face order, for up to MergeParams::dissolve_passes passes: a face moves to an adjacent
+// region it is compatible with (dissolve_target()). What is left stays (and is flagged).
+void dissolve_small_regions(MergeState& s)
+{
+  if (!(s.threshold > 0))
+  {
+    return;
+  }
+  const auto nf = static_cast<std::uint32_t>(s.mesh.n_faces());
+  std::vector<std::uint32_t>& label = s.label;
+  std::vector<double> label_area(nf, 0.0);
+  for (std::uint32_t f = 0; f < nf; ++f)
+  {
+    label_area[label[f]] += face_area(s.mesh, f);
+  }
+  for (int pass = 0; pass < s.params.dissolve_passes; ++pass)
+  {
+    std::size_t moved = 0;
+    for (std::uint32_t f = 0; f < nf; ++f)
+    {
+      const std::uint32_t own = label[f];
+      if (label_area[own] >= s.threshold)
+      {
+        continue;
+      }
+      const std::uint32_t best = dissolve_target(s, label_area, f, own);
+      if (best != kNone)
+      {
+        const double a = face_area(s.mesh, f);
+        label[f] = best;
+        label_area[own] -= a;
+        label_area[best] += a;
+        ++moved;
+      }
+    }
+    s.result.n_moved_faces += moved;
+    if (moved == 0)
+    {
+      break;
+    }
+  }
+}
+
+// Final regions: edge-connected components of the labels (moves may split a region),
+// numbered by increasing smallest face index, with their areas.
+void split_into_segments(MergeState& s)
+{
+  const auto nf = static_cast<std::uint32_t>(s.mesh.n_faces());
+  RegionMerging& result = s.result;
+  result.segment.assign(nf, kNone);
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t f = 0; f < nf; ++f)
+  {
+    if (result.segment[f] != kNone)
+    {
+      continue;
+    }
+    const auto id = static_cast<std::uint32_t>(result.n_segments++);
+    double area = 0;
+    result.segment[f] = id;
+    stack.assign(1, f);
+    while (!stack.empty())
+    {
+      const std::uint32_t c = stack.back();
+      stack.pop_back();
+      area += face_area(s.mesh, c);
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::uint32_t g = s.adjacency.adjacent[3 * c + k];
+        if (g != kNone && result.segment[g] == kNone && s.label[g] == s.label[c])
+        {
+          result.segment[g] = id;
+          stack.push_back(g);
+        }
+      }
+    }
+    s.segment_area.push_back(area);
+  }
+}
+
+// The edge-adjacent segment (through \p root) with the longest border shared with segment
+// \p seg (ties: the smaller id); kNone when \p seg has no edge neighbour.
+template <class Root>
+std::uint32_t longest_border_neighbour(const TriangleMesh& mesh,
+  const FaceAdjacency& adjacency,
+  const std::vector<std::uint32_t>& segment,
+  std::uint32_t seg,
+  const Root& root)
+{
+  std::map<std::uint32_t, double> border; // neighbour segment -> shared length
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+  {
+    if (root(segment[f]) != seg)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t g = adjacency.adjacent[3 * f + k];
+      if (g != kNone && root(segment[g]) != seg)
+      {
+        border[root(segment[g])] += distance(mesh.corner(f, k), mesh.corner(f, (k + 1) % 3));
+      }
+    }
+  }
+  std::uint32_t best = kNone;
+  double best_len = -1;
+  for (const auto& [q, len] : border)
+  {
+    if (len > best_len)
+    {
+      best = q;
+      best_len = len;
+    }
+  }
+  return best;
+}
 
 // Segments smaller than min_segment_seeds predicted cells cannot be remeshed: no Voronoi
 // vertex falls in them, and the stitcher would drop them and bridge over them anyway.
@@ -155,6 +659,8 @@ void absorb_sub_cell_segments(const TriangleMesh& mesh,
   }
   const double cell = params.min_segment_seeds * surface_area(mesh) / double(params.n_samples);
   const std::size_t n = segment_area.size();
+  // target[s]: the segment s was absorbed into. A plain forest rather than
+  // detail::UnionFind, whose union by size would not keep the chosen neighbour as root.
   std::vector<std::uint32_t> target(n);
   std::iota(target.begin(), target.end(), 0u);
   const auto root = [&](std::uint32_t x)
@@ -178,32 +684,7 @@ void absorb_sub_cell_segments(const TriangleMesh& mesh,
     {
       continue;
     }
-    std::map<std::uint32_t, double> border; // neighbour segment -> shared length
-    for (std::size_t f = 0; f < mesh.n_faces(); ++f)
-    {
-      if (root(segment[f]) != s)
-      {
-        continue;
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        const std::uint32_t g = adjacency.adjacent[3 * f + k];
-        if (g != kNone && root(segment[g]) != s)
-        {
-          border[root(segment[g])] += distance(mesh.corner(f, k), mesh.corner(f, (k + 1) % 3));
-        }
-      }
-    }
-    std::uint32_t best = kNone;
-    double best_len = -1;
-    for (const auto& [q, len] : border)
-    {
-      if (len > best_len)
-      {
-        best = q;
-        best_len = len;
-      }
-    }
+    const std::uint32_t best = longest_border_neighbour(mesh, adjacency, segment, s, root);
     if (best == kNone)
     {
       continue; // a whole component of S: it stays
@@ -232,6 +713,21 @@ void absorb_sub_cell_segments(const TriangleMesh& mesh,
   }
 }
 
+// RegionMerging::flagged: the final segments still below the small-region threshold.
+void flag_small_segments(MergeState& s)
+{
+  RegionMerging& result = s.result;
+  result.n_segments = s.segment_area.size();
+  for (std::uint32_t seg = 0; seg < result.n_segments; ++seg)
+  {
+    if (s.segment_area[seg] < s.threshold)
+    {
+      result.flagged.push_back(seg);
+    }
+  }
+  std::sort(result.flagged.begin(), result.flagged.end());
+}
+
 } // namespace
 
 RegionMerging merge_compatible_regions(const TriangleMesh& mesh,
@@ -239,374 +735,36 @@ RegionMerging merge_compatible_regions(const TriangleMesh& mesh,
   const IncompatibilityTable& table,
   const MergeParams& params)
 {
-  const std::size_t nf = mesh.n_faces();
-  if (adjacency.adjacent.size() != 3 * nf ||
-    (!table.offsets.empty() && table.offsets.size() != nf + 1))
-  {
-    throw InvalidInput("merge_compatible_regions: adjacency/table do not match the mesh");
-  }
-  if (!(params.min_region_area >= 0) || !(params.min_region_seeds >= 0))
-  {
-    throw InvalidInput("merge_compatible_regions: thresholds must be >= 0");
-  }
-  RegionMerging result;
+  check_merge_inputs(mesh, adjacency, table, params);
   report_progress(params.progress, 0.0, "region merging");
-  Regions regions(mesh, adjacency, table);
-  auto no_op = [](std::uint32_t, std::uint32_t, double) {};
+  MergeState s(mesh, adjacency, table, params);
 
+  // Algorithm 1.
   if (params.order == MergeOrder::SeededGrowth)
   {
-    // Most constrained faces first; ties by face index.
-    std::vector<std::uint32_t> seeds(nf);
-    std::iota(seeds.begin(), seeds.end(), 0u);
-    if (!table.offsets.empty())
-    {
-      std::stable_sort(seeds.begin(),
-        seeds.end(),
-        [&](std::uint32_t a, std::uint32_t b) {
-          return table.offsets[a + 1] - table.offsets[a] > table.offsets[b + 1] - table.offsets[b];
-        });
-    }
-    std::vector<std::uint8_t> grown(nf, 0);
-    std::vector<std::uint32_t> queue;
-    for (std::uint32_t seed : seeds)
-    {
-      if (grown[seed] || !regions.is_root(seed) || regions.neighbours(seed).empty())
-      {
-        grown[seed] = 1;
-        continue;
-      }
-      std::uint32_t root = seed;
-      grown[seed] = 1;
-      queue.assign(1, seed);
-      for (std::size_t qi = 0; qi < queue.size(); ++qi)
-      {
-        const std::uint32_t c = queue[qi];
-        for (int k = 0; k < 3; ++k)
-        {
-          const std::uint32_t g = adjacency.adjacent[3 * c + k];
-          if (g == kNone || grown[g] || !regions.is_root(g))
-          {
-            continue; // g already belongs to a region (this one or an earlier one)
-          }
-          if (regions.compatible(root, g))
-          {
-            root = regions.merge(root, g, no_op);
-            grown[g] = 1;
-            queue.push_back(g);
-            ++result.n_merges;
-          }
-        }
-      }
-    }
+    grow_seeded_regions(s);
   }
   if (params.order == MergeOrder::BoundaryLength || params.order == MergeOrder::SeededGrowth)
   {
-    std::priority_queue<PairEntry> heap;
-    for (std::uint32_t f = 0; f < nf; ++f)
-    {
-      for (const auto& [g, len] : regions.neighbours(f))
-      {
-        if (f < g)
-        {
-          heap.push({ len, f, g });
-        }
-      }
-    }
-    auto push = [&](std::uint32_t r, std::uint32_t c, double l) {
-      heap.push({ l, std::min(r, c), std::max(r, c) });
-    };
-    while (!heap.empty())
-    {
-      const PairEntry e = heap.top();
-      heap.pop();
-      // Stale entries: a side is no longer a root, or the shared length changed since.
-      if (!regions.is_root(e.a) || !regions.is_root(e.b) || regions.shared(e.a, e.b) != e.length)
-      {
-        continue;
-      }
-      if (regions.compatible(e.a, e.b))
-      {
-        regions.merge(e.a, e.b, push);
-        ++result.n_merges;
-      }
-    }
+    merge_by_boundary_length(s);
   }
   else
   {
-    // Paper: foreach region, foreach neighbour, merge when compatible; repeat until stable.
-    std::vector<std::uint32_t> visited(nf, 0), snapshot;
-    std::uint32_t sweep = 0;
-    bool merged = true;
-    while (merged)
-    {
-      merged = false;
-      ++sweep;
-      for (std::uint32_t f = 0; f < nf; ++f)
-      {
-        std::uint32_t x = regions.find(f);
-        if (visited[x] == sweep)
-        {
-          continue;
-        }
-        visited[x] = sweep;
-        snapshot.clear();
-        for (const auto& kv : regions.neighbours(x))
-        {
-          snapshot.push_back(kv.first);
-        }
-        std::sort(snapshot.begin(), snapshot.end());
-        for (std::uint32_t c : snapshot)
-        {
-          x = regions.find(x);
-          const std::uint32_t y = regions.find(c);
-          if (x != y && regions.compatible(x, y))
-          {
-            x = regions.merge(x, y, no_op);
-            visited[x] = sweep;
-            merged = true;
-            ++result.n_merges;
-          }
-        }
-      }
-    }
+    merge_by_sweeps(s);
   }
   report_progress(params.progress, 0.8, "region merging");
 
-  // Post-pass: small regions join the compatible neighbour with the longest shared border.
-  double threshold = params.min_region_area;
-  if (params.n_samples > 0)
-  {
-    threshold =
-      std::max(threshold, params.min_region_seeds * surface_area(mesh) / double(params.n_samples));
-  }
-  std::unordered_set<std::uint32_t> flagged_roots;
-  if (threshold > 0)
-  {
-    using Small = std::pair<double, std::uint32_t>; // (area, root), smallest first
-    std::priority_queue<Small, std::vector<Small>, std::greater<Small>> small;
-    for (std::uint32_t f = 0; f < nf; ++f)
-    {
-      if (regions.is_root(f) && regions.area(f) < threshold)
-      {
-        small.push({ regions.area(f), f });
-      }
-    }
-    while (!small.empty())
-    {
-      const Small s = small.top();
-      small.pop();
-      const std::uint32_t x = s.second;
-      if (!regions.is_root(x) || regions.area(x) != s.first || regions.area(x) >= threshold)
-      {
-        continue;
-      }
-      std::uint32_t best = kNone;
-      double best_len = -1;
-      for (const auto& [c, len] : regions.neighbours(x))
-      {
-        if (regions.compatible(x, c) && (len > best_len || (len == best_len && c < best)))
-        {
-          best = c;
-          best_len = len;
-        }
-      }
-      if (best == kNone)
-      {
-        flagged_roots.insert(x);
-        continue;
-      }
-      const std::uint32_t r = regions.merge(x, best, no_op);
-      ++result.n_merges;
-      if (regions.area(r) < threshold)
-      {
-        small.push({ regions.area(r), r });
-      }
-    }
-  }
-
-  std::vector<std::uint32_t> label(nf);
-  for (std::uint32_t f = 0; f < nf; ++f)
-  {
-    label[f] = regions.find(f);
-  }
-
-  // Boundary smoothing: leaf faces move to the region holding two of their edges.
-  for (int pass = 0; pass < params.smooth_passes; ++pass)
-  {
-    std::size_t moved = 0;
-    for (std::uint32_t f = 0; f < nf; ++f)
-    {
-      std::uint32_t nb[3];
-      int n_own = 0;
-      for (int k = 0; k < 3; ++k)
-      {
-        nb[k] = adjacency.adjacent[3 * f + k];
-        nb[k] = nb[k] == kNone ? kNone : label[nb[k]];
-        n_own += nb[k] == label[f];
-      }
-      if (n_own > 1)
-      {
-        continue;
-      }
-      std::uint32_t q = kNone;
-      for (int k = 0; k < 3 && q == kNone; ++k)
-      {
-        if (nb[k] != kNone && nb[k] != label[f] && nb[k] == nb[(k + 1) % 3])
-        {
-          q = nb[k];
-        }
-        else if (nb[k] != kNone && nb[k] != label[f] && nb[k] == nb[(k + 2) % 3])
-        {
-          q = nb[k];
-        }
-      }
-      if (q == kNone)
-      {
-        continue;
-      }
-      bool ok = true;
-      if (!table.offsets.empty())
-      {
-        for (std::uint32_t i = table.offsets[f]; i < table.offsets[f + 1] && ok; ++i)
-        {
-          ok = label[table.neighbors[i]] != q;
-        }
-      }
-      if (ok)
-      {
-        label[f] = q;
-        ++moved;
-      }
-    }
-    result.n_moved_faces += moved;
-    if (moved == 0)
-    {
-      break;
-    }
-  }
-
-  // Small regions that could not join a neighbour as a whole are dissolved face by face:
-  // a face moves to an adjacent region it is compatible with (preferring regions that are
-  // not small, then more shared edges, then larger area). What is left stays flagged.
-  std::vector<double> label_area;
-  if (threshold > 0)
-  {
-    label_area.assign(nf, 0.0);
-    for (std::uint32_t f = 0; f < nf; ++f)
-    {
-      label_area[label[f]] += face_area(mesh, f);
-    }
-    for (int pass = 0; pass < 8; ++pass)
-    {
-      std::size_t moved = 0;
-      for (std::uint32_t f = 0; f < nf; ++f)
-      {
-        const std::uint32_t own = label[f];
-        if (label_area[own] >= threshold)
-        {
-          continue;
-        }
-        std::uint32_t best = kNone;
-        std::tuple<bool, int, double, std::uint32_t> best_key{ false, 0, 0.0, 0 };
-        for (int k = 0; k < 3; ++k)
-        {
-          const std::uint32_t g = adjacency.adjacent[3 * f + k];
-          if (g == kNone || label[g] == own)
-          {
-            continue;
-          }
-          const std::uint32_t q = label[g];
-          int shared = 0;
-          for (int j = 0; j < 3; ++j)
-          {
-            const std::uint32_t h = adjacency.adjacent[3 * f + j];
-            shared += h != kNone && label[h] == q;
-          }
-          const auto key = std::make_tuple(label_area[q] >= threshold,
-            shared,
-            label_area[q],
-            std::numeric_limits<std::uint32_t>::max() - q);
-          if (best != kNone && key <= best_key)
-          {
-            continue;
-          }
-          bool ok = true;
-          if (!table.offsets.empty())
-          {
-            for (std::uint32_t i = table.offsets[f]; i < table.offsets[f + 1] && ok; ++i)
-            {
-              ok = label[table.neighbors[i]] != q;
-            }
-          }
-          if (ok)
-          {
-            best = q;
-            best_key = key;
-          }
-        }
-        if (best != kNone)
-        {
-          const double a = face_area(mesh, f);
-          label[f] = best;
-          label_area[own] -= a;
-          label_area[best] += a;
-          ++moved;
-        }
-      }
-      result.n_moved_faces += moved;
-      if (moved == 0)
-      {
-        break;
-      }
-    }
-  }
-
-  // Final regions: edge-connected components of the labels (moves may split a small
-  // region), numbered by increasing smallest face index.
-  result.segment.assign(nf, kNone);
-  std::vector<double> segment_area;
-  std::vector<std::uint32_t> stack;
-  for (std::uint32_t f = 0; f < nf; ++f)
-  {
-    if (result.segment[f] != kNone)
-    {
-      continue;
-    }
-    const auto id = static_cast<std::uint32_t>(result.n_segments++);
-    double area = 0;
-    result.segment[f] = id;
-    stack.assign(1, f);
-    while (!stack.empty())
-    {
-      const std::uint32_t c = stack.back();
-      stack.pop_back();
-      area += face_area(mesh, c);
-      for (int k = 0; k < 3; ++k)
-      {
-        const std::uint32_t g = adjacency.adjacent[3 * c + k];
-        if (g != kNone && result.segment[g] == kNone && label[g] == label[c])
-        {
-          result.segment[g] = id;
-          stack.push_back(g);
-        }
-      }
-    }
-    segment_area.push_back(area);
-  }
-  absorb_sub_cell_segments(mesh, adjacency, params, result.segment, segment_area);
-  result.n_segments = segment_area.size();
-  for (std::uint32_t s = 0; s < result.n_segments; ++s)
-  {
-    if (segment_area[s] < threshold)
-    {
-      result.flagged.push_back(s);
-    }
-  }
-  (void)flagged_roots;
-  std::sort(result.flagged.begin(), result.flagged.end());
+  // Post-passes: small regions, boundary smoothing, final segments.
+  s.threshold = small_region_threshold(mesh, params);
+  join_small_regions(s);
+  label_faces(s);
+  smooth_boundaries(s);
+  dissolve_small_regions(s);
+  split_into_segments(s);
+  absorb_sub_cell_segments(mesh, adjacency, params, s.result.segment, s.segment_area);
+  flag_small_segments(s);
   report_progress(params.progress, 1.0, "region merging");
-  return result;
+  return std::move(s.result);
 }
 
 } // namespace kcvt
