@@ -5,6 +5,8 @@
 #include "kcvt/errors.h"
 #include "kcvt/parallel.h"
 #include "segmentation/segmentation_detail.h"
+#include "util/edge_key.h"
+#include "util/timing.h"
 
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
@@ -12,7 +14,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <iterator>
 #include <mutex>
@@ -32,13 +33,21 @@ using BBox = bg::model::box<BPoint>;
 using RValue = std::pair<BBox, std::uint32_t>;
 using RTree = bgi::rtree<RValue, bgi::rstar<16>>;
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0)
-{
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using detail::Clock;
+using detail::seconds_since;
 
-constexpr int kMaxLattice = 9; // (9+1)(9+2)/2 = 55 samples: one uint64_t per mask
+// The sample lattice of a source (DESIGN §4.2): n subdivisions per side give
+// (n+1)(n+2)/2 samples, one bit each in a 64-bit mask.
+// Largest lattice: (9+1)(9+2)/2 = 55 samples, one uint64_t per mask.
+constexpr int kMaxLattice = 9;
+// Smallest lattice: the corners and the edge midpoints.
+constexpr int kMinLattice = 2;
+// Lattice resolution: a source of longest edge l gets ceil(kLatticePerRadius * l / r_A)
+// subdivisions, i.e. samples at most r_A / 4 apart, unless that exceeds kMaxLattice even
+// after max_subdivision_level 1->4 splits.
+constexpr double kLatticePerRadius = 4.0;
+// Faces per chunk of the parallel loop (one progress call per chunk).
+constexpr std::size_t kFacesPerChunk = 128;
 
 // One source of samples: A itself or a sub-triangle of A after 1->4 splits.
 struct Source
@@ -136,6 +145,7 @@ struct Workspace
   std::vector<RValue> hits;
   std::vector<std::uint32_t> active, queue;
   std::vector<Source> sources;
+  Samples smp; // of the current source
   double t_candidates = 0, t_raster = 0;
 
   void init(std::size_t nf, std::size_t ne)
@@ -239,10 +249,40 @@ std::vector<double> compute_face_radii(const TriangleMesh& mesh,
   return r;
 }
 
-IncompatibilityTable compute_incompatibility(const TriangleMesh& mesh,
+namespace
+{
+
+// What the per-face tests read, shared by the worker threads (read only).
+struct Context
+{
+  const TriangleMesh& mesh;
+  const FaceAdjacency& adjacency;
+  const std::vector<double>& face_radius;
+  const CompatibilityParams& params;
+  const detail::EdgeIds& edges;
+  const std::vector<RValue>& boxes;
+  const RTree& tree;
+  bool flags; // CompatibilityMode::Flags
+};
+
+// The test of one source of face A: its radius r_A and the stamp of its scratch entries.
+struct SourceTest
+{
+  const Source& src;
+  std::uint32_t A;
+  double r;
+  std::uint32_t stamp;
+};
+
+// Counters of one chunk of faces (stored once per chunk: no false sharing).
+struct ChunkCounts
+{
+  std::size_t n_hits = 0, n_coarse = 0;
+};
+
+void check_incompatibility_inputs(const TriangleMesh& mesh,
   const FaceAdjacency& adjacency,
-  const std::vector<double>& face_radius,
-  const CompatibilityParams& params)
+  const std::vector<double>& face_radius)
 {
   const std::size_t nf = mesh.n_faces();
   if (face_radius.size() != nf || adjacency.adjacent.size() != 3 * nf)
@@ -260,11 +300,12 @@ IncompatibilityTable compute_incompatibility(const TriangleMesh& mesh,
   {
     throw InvalidInput("compute_incompatibility: too many faces");
   }
-  IncompatibilityTable table;
-  const auto t_start = Clock::now();
-  const detail::EdgeIds edges = detail::compute_edge_ids(mesh, adjacency);
+}
 
-  // R-tree over triangle boxes, bulk loaded (packing constructor).
+// The bounding box of every face, for the R-tree (bulk loaded by its packing constructor).
+std::vector<RValue> face_boxes(const TriangleMesh& mesh)
+{
+  const std::size_t nf = mesh.n_faces();
   std::vector<RValue> boxes(nf);
   for (std::size_t f = 0; f < nf; ++f)
   {
@@ -276,189 +317,198 @@ IncompatibilityTable compute_incompatibility(const TriangleMesh& mesh,
           std::max({ a.x, b.x, c.x }), std::max({ a.y, b.y, c.y }), std::max({ a.z, b.z, c.z }))),
       static_cast<std::uint32_t>(f));
   }
-  const RTree tree(boxes.begin(), boxes.end());
-  const double t_build = seconds_since(t_start);
+  return boxes;
+}
 
-  const bool flags = params.compat_mode == CompatibilityMode::Flags;
-  const std::size_t grain = 128;
-  const std::size_t nchunks = chunk_count(nf, grain);
-  std::vector<std::vector<std::uint64_t>> found(nchunks); // (A << 32 | B), per chunk
-  std::vector<std::size_t> chunk_candidates(nchunks, 0), chunk_coarse(nchunks, 0);
-  tbb::enumerable_thread_specific<Workspace> workspaces;
-  std::atomic<std::size_t> done{ 0 };
-  std::atomic<bool> abort{ false };
-  std::mutex progress_mutex;
-  const auto t_loop = Clock::now();
+// Candidates of face A (into ws.hits): the faces whose boxes meet A's box inflated by r.
+void query_candidates(const Context& c, std::uint32_t A, double r, Workspace& ws)
+{
+  const BBox& ab = c.boxes[A].first;
+  const BBox q(
+    BPoint(
+      ab.min_corner().get<0>() - r, ab.min_corner().get<1>() - r, ab.min_corner().get<2>() - r),
+    BPoint(
+      ab.max_corner().get<0>() + r, ab.max_corner().get<1>() + r, ab.max_corner().get<2>() + r));
+  ws.hits.clear();
+  c.tree.query(bgi::intersects(q), std::back_inserter(ws.hits));
+}
 
-  parallel_chunks(nf,
-    grain,
-    params.threads,
-    [&](std::size_t chunk, std::size_t b, std::size_t e)
-    {
-      if (abort.load())
-      {
-        return;
-      }
-      Workspace& ws = workspaces.local();
-      ws.init(nf, edges.n_edges);
-      Samples smp;
-      std::vector<std::uint64_t>& out = found[chunk];
-      std::size_t n_hits = 0, n_coarse = 0; // chunk-local, stored once (no false sharing)
-      for (std::size_t fa = b; fa < e; ++fa)
-      {
-        const auto A = static_cast<std::uint32_t>(fa);
-        const double r = face_radius[A];
-        const Vec3 &a0 = mesh.corner(A, 0), &a1 = mesh.corner(A, 1), &a2 = mesh.corner(A, 2);
+// The lattice of face A: A is split 1->4 \c level times until a source needs at most
+// kMaxLattice subdivisions (or max_level is reached), each source then gets n subdivisions.
+struct Lattice
+{
+  int level = 0;
+  int n = 0;
+  bool coarse = false; // coarser than r_A / kLatticePerRadius (max_level reached)
+};
 
-        // Candidates: boxes meeting A's box inflated by r_A.
-        const auto tc = Clock::now();
-        const BBox& ab = boxes[A].first;
-        const BBox q(BPoint(ab.min_corner().get<0>() - r,
-                       ab.min_corner().get<1>() - r,
-                       ab.min_corner().get<2>() - r),
-          BPoint(ab.max_corner().get<0>() + r,
-            ab.max_corner().get<1>() + r,
-            ab.max_corner().get<2>() + r));
-        ws.hits.clear();
-        tree.query(bgi::intersects(q), std::back_inserter(ws.hits));
-        n_hits += ws.hits.size();
-        const auto tr = Clock::now();
-        ws.t_candidates += std::chrono::duration<double>(tr - tc).count();
-
-        // Sources: A, or A split 1->4 until the lattice needs at most 9 subdivisions.
-        double me = max_edge(a0, a1, a2);
-        int level = 0;
-        while (std::ceil(4.0 * me / r) > kMaxLattice && level < params.max_subdivision_level)
-        {
-          me *= 0.5;
-          ++level;
-        }
-        const double nreq = std::ceil(4.0 * me / r);
-        if (nreq > kMaxLattice)
-        {
-          ++n_coarse;
-        }
-        const int n = static_cast<int>(std::min<double>(kMaxLattice, std::max(2.0, nreq)));
-        ws.sources.clear();
-        split_sources(Source{ { a0, a1, a2 } }, level, ws.sources);
-
-        for (const Source& src : ws.sources)
-        {
-          make_samples(src, n, smp);
-          const std::uint32_t st = ++ws.stamp;
-          ws.active.clear();
-          // P_{A,B} for every candidate B.
-          for (const RValue& h : ws.hits)
-          {
-            const std::uint32_t B = h.second;
-            const Vec3 &b0 = mesh.corner(B, 0), &b1 = mesh.corner(B, 1), &b2 = mesh.corner(B, 2);
-            const std::uint64_t m = sample_mask(smp,
-              src,
-              r,
-              [&](const Vec3& p) { return detail::sq_dist_point_triangle(p, b0, b1, b2); });
-            if (m != 0)
-            {
-              ws.face_stamp[B] = st;
-              ws.face_mask[B] = m;
-              ws.reach[B] = 0;
-              ws.active.push_back(B);
-            }
-          }
-          // BFS from A over candidates through shared edges (DESIGN §4.3). reach[] holds, per
-          // face, the samples whose ball component contains part of that face (PerSample),
-          // or the union of compatible neighbours' edge masks (Flags: "cover").
-          auto edge_mask = [&](std::uint32_t C, int k)
-          {
-            const std::uint32_t eid = edges.edge_of[3 * C + k];
-            if (ws.edge_stamp[eid] != st)
-            {
-              const Vec3& u = mesh.corner(C, k);
-              const Vec3& v = mesh.corner(C, (k + 1) % 3);
-              ws.edge_stamp[eid] = st;
-              ws.edge_mask[eid] = sample_mask(
-                smp, src, r, [&](const Vec3& p) { return detail::sq_dist_point_segment(p, u, v); });
-            }
-            return ws.edge_mask[eid];
-          };
-          ws.queue.clear();
-          ws.queue.push_back(A);
-          ws.queued[A] = st;
-          ws.reach[A] = smp.full; // A's own face: p lies in it, its piece is convex
-          for (std::size_t qi = 0; qi < ws.queue.size(); ++qi)
-          {
-            const std::uint32_t C = ws.queue[qi];
-            if (!flags)
-            {
-              ws.queued[C] = 0; // may be re-queued when its mask grows
-            }
-            for (int k = 0; k < 3; ++k)
-            {
-              const std::uint32_t B = adjacency.adjacent[3 * C + k];
-              if (B == kNone || ws.face_stamp[B] != st)
-              {
-                continue;
-              }
-              if (flags)
-              {
-                if (ws.queued[B] == st)
-                {
-                  continue; // already compatible
-                }
-                ws.reach[B] |= edge_mask(C, k);
-                if ((ws.face_mask[B] & ~ws.reach[B]) == 0)
-                {
-                  ws.queued[B] = st;
-                  ws.queue.push_back(B);
-                }
-              }
-              else
-              {
-                const std::uint64_t m = ws.reach[C] & edge_mask(C, k);
-                if ((m & ~ws.reach[B]) != 0)
-                {
-                  ws.reach[B] |= m;
-                  if (ws.queued[B] != st)
-                  {
-                    ws.queued[B] = st;
-                    ws.queue.push_back(B);
-                  }
-                }
-              }
-            }
-          }
-          // Incompatible: some sample's ball meets B outside its own component.
-          for (std::uint32_t B : ws.active)
-          {
-            const bool bad =
-              flags ? (ws.queued[B] != st && B != A) : (ws.face_mask[B] & ~ws.reach[B]) != 0;
-            if (bad && ws.inc_stamp[B] != A + 1)
-            {
-              ws.inc_stamp[B] = A + 1;
-              out.push_back((std::uint64_t(A) << 32) | B);
-            }
-          }
-        }
-        ws.t_raster += seconds_since(tr);
-      }
-      chunk_candidates[chunk] = n_hits;
-      chunk_coarse[chunk] = n_coarse;
-      const std::size_t d = done.fetch_add(e - b) + (e - b);
-      if (params.progress)
-      {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        if (!abort.load() && !params.progress(double(d) / double(nf), "incompatibility"))
-        {
-          abort.store(true);
-        }
-      }
-    });
-  if (abort.load())
+Lattice choose_lattice(const Vec3& a0, const Vec3& a1, const Vec3& a2, double r, int max_level)
+{
+  Lattice l;
+  double me = max_edge(a0, a1, a2);
+  while (std::ceil(kLatticePerRadius * me / r) > kMaxLattice && l.level < max_level)
   {
-    throw Aborted();
+    me *= 0.5;
+    ++l.level;
   }
-  const double t_parallel = seconds_since(t_loop);
+  const double nreq = std::ceil(kLatticePerRadius * me / r);
+  l.coarse = nreq > kMaxLattice;
+  l.n = static_cast<int>(std::min<double>(kMaxLattice, std::max(double(kMinLattice), nreq)));
+  return l;
+}
 
-  // Symmetrise: inc(A,B) = inc_A(B) or inc_B(A); sorted unique unordered pairs, then CSR.
+// P_{A,B} for every candidate B: the samples within r of B (ws.face_mask), for the
+// candidates that have any (ws.active, stamped).
+void sample_candidates(const Context& c, Workspace& ws, const SourceTest& t)
+{
+  ws.active.clear();
+  for (const RValue& h : ws.hits)
+  {
+    const std::uint32_t B = h.second;
+    const Vec3 &b0 = c.mesh.corner(B, 0), &b1 = c.mesh.corner(B, 1), &b2 = c.mesh.corner(B, 2);
+    const std::uint64_t m = sample_mask(ws.smp,
+      t.src,
+      t.r,
+      [&](const Vec3& p) { return detail::sq_dist_point_triangle(p, b0, b1, b2); });
+    if (m != 0)
+    {
+      ws.face_stamp[B] = t.stamp;
+      ws.face_mask[B] = m;
+      ws.reach[B] = 0;
+      ws.active.push_back(B);
+    }
+  }
+}
+
+// The samples within r of edge k of face C, computed once per source (edges are shared).
+std::uint64_t edge_mask(const Context& c,
+  Workspace& ws,
+  const SourceTest& t,
+  std::uint32_t C,
+  int k)
+{
+  const std::uint32_t eid = c.edges.edge_of[3 * C + k];
+  if (ws.edge_stamp[eid] != t.stamp)
+  {
+    const Vec3& u = c.mesh.corner(C, k);
+    const Vec3& v = c.mesh.corner(C, (k + 1) % 3);
+    ws.edge_stamp[eid] = t.stamp;
+    ws.edge_mask[eid] = sample_mask(
+      ws.smp, t.src, t.r, [&](const Vec3& p) { return detail::sq_dist_point_segment(p, u, v); });
+  }
+  return ws.edge_mask[eid];
+}
+
+// BFS from A over the candidates through shared edges (DESIGN §4.3). reach[] holds, per
+// face, the samples whose ball component contains part of that face (PerSample), or the
+// union of compatible neighbours' edge masks (Flags: "cover").
+void follow_components(const Context& c, Workspace& ws, const SourceTest& t)
+{
+  const std::uint32_t st = t.stamp;
+  ws.queue.clear();
+  ws.queue.push_back(t.A);
+  ws.queued[t.A] = st;
+  ws.reach[t.A] = ws.smp.full; // A's own face: p lies in it, its piece is convex
+  for (std::size_t qi = 0; qi < ws.queue.size(); ++qi)
+  {
+    const std::uint32_t C = ws.queue[qi];
+    if (!c.flags)
+    {
+      ws.queued[C] = 0; // may be re-queued when its mask grows
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t B = c.adjacency.adjacent[3 * C + k];
+      if (B == kNone || ws.face_stamp[B] != st)
+      {
+        continue;
+      }
+      if (c.flags)
+      {
+        if (ws.queued[B] == st)
+        {
+          continue; // already compatible
+        }
+        ws.reach[B] |= edge_mask(c, ws, t, C, k);
+        if ((ws.face_mask[B] & ~ws.reach[B]) == 0)
+        {
+          ws.queued[B] = st;
+          ws.queue.push_back(B);
+        }
+      }
+      else
+      {
+        const std::uint64_t m = ws.reach[C] & edge_mask(c, ws, t, C, k);
+        if ((m & ~ws.reach[B]) != 0)
+        {
+          ws.reach[B] |= m;
+          if (ws.queued[B] != st)
+          {
+            ws.queued[B] = st;
+            ws.queue.push_back(B);
+          }
+        }
+      }
+    }
+  }
+}
+
+// Incompatible: some sample's ball meets B outside its own component. Each B is reported
+// once per face A (ws.inc_stamp), as the directed key (A, B).
+void report_incompatible(const Context& c,
+  Workspace& ws,
+  const SourceTest& t,
+  std::vector<std::uint64_t>& out)
+{
+  for (std::uint32_t B : ws.active)
+  {
+    const bool bad =
+      c.flags ? (ws.queued[B] != t.stamp && B != t.A) : (ws.face_mask[B] & ~ws.reach[B]) != 0;
+    if (bad && ws.inc_stamp[B] != t.A + 1)
+    {
+      ws.inc_stamp[B] = t.A + 1;
+      out.push_back(detail::directed_edge_key(t.A, B));
+    }
+  }
+}
+
+// All the faces B incompatible with face A (DESIGN §4.1-§4.3), appended to \p out.
+void test_face(const Context& c,
+  Workspace& ws,
+  std::uint32_t A,
+  ChunkCounts& counts,
+  std::vector<std::uint64_t>& out)
+{
+  const double r = c.face_radius[A];
+  const Vec3 &a0 = c.mesh.corner(A, 0), &a1 = c.mesh.corner(A, 1), &a2 = c.mesh.corner(A, 2);
+
+  const auto tc = Clock::now();
+  query_candidates(c, A, r, ws);
+  counts.n_hits += ws.hits.size();
+  const auto tr = Clock::now();
+  ws.t_candidates += std::chrono::duration<double>(tr - tc).count();
+
+  const Lattice lattice = choose_lattice(a0, a1, a2, r, c.params.max_subdivision_level);
+  counts.n_coarse += lattice.coarse ? 1 : 0;
+  ws.sources.clear();
+  split_sources(Source{ { a0, a1, a2 } }, lattice.level, ws.sources);
+  for (const Source& src : ws.sources)
+  {
+    make_samples(src, lattice.n, ws.smp);
+    const SourceTest t{ src, A, r, ++ws.stamp };
+    sample_candidates(c, ws, t);
+    follow_components(c, ws, t);
+    report_incompatible(c, ws, t, out);
+  }
+  ws.t_raster += seconds_since(tr);
+}
+
+// inc(A,B) = inc_A(B) or inc_B(A): the directed pairs found per chunk become sorted unique
+// unordered pairs (freeing \p found), then the compressed rows of \p table.
+void build_table(std::vector<std::vector<std::uint64_t>>& found,
+  std::size_t nf,
+  IncompatibilityTable& table)
+{
   std::vector<std::uint64_t> pairs;
   std::size_t total = 0;
   for (const auto& v : found)
@@ -470,8 +520,7 @@ IncompatibilityTable compute_incompatibility(const TriangleMesh& mesh,
   {
     for (std::uint64_t key : v)
     {
-      const auto A = static_cast<std::uint32_t>(key >> 32), B = static_cast<std::uint32_t>(key);
-      pairs.push_back(A < B ? key : ((std::uint64_t(B) << 32) | A));
+      pairs.push_back(detail::edge_key(detail::edge_key_first(key), detail::edge_key_second(key)));
     }
     std::vector<std::uint64_t>().swap(v);
   }
@@ -481,8 +530,8 @@ IncompatibilityTable compute_incompatibility(const TriangleMesh& mesh,
   table.offsets.assign(nf + 1, 0);
   for (std::uint64_t key : pairs)
   {
-    ++table.offsets[(key >> 32) + 1];
-    ++table.offsets[(key & 0xffffffffu) + 1];
+    ++table.offsets[detail::edge_key_first(key) + 1];
+    ++table.offsets[detail::edge_key_second(key) + 1];
   }
   for (std::size_t f = 0; f < nf; ++f)
   {
@@ -494,26 +543,122 @@ IncompatibilityTable compute_incompatibility(const TriangleMesh& mesh,
   // entries, each in increasing order, so every row comes out sorted.
   for (std::uint64_t key : pairs)
   {
-    const auto lo = static_cast<std::uint32_t>(key >> 32);
-    const auto hi = static_cast<std::uint32_t>(key);
+    const std::uint32_t lo = detail::edge_key_first(key);
+    const std::uint32_t hi = detail::edge_key_second(key);
     table.neighbors[fill[lo]++] = hi;
     table.neighbors[fill[hi]++] = lo;
   }
-  for (std::size_t c = 0; c < nchunks; ++c)
+}
+
+// The parallel loop over the faces, chunk by chunk: per chunk its directed pairs and
+// counters; progress after each chunk (never concurrently), abort on request.
+struct FaceLoop
+{
+  explicit FaceLoop(std::size_t nf)
+    : nchunks(chunk_count(nf, kFacesPerChunk))
+    , found(nchunks)
+    , counts(nchunks)
   {
-    table.n_candidates += chunk_candidates[c];
-    table.n_coarse_faces += chunk_coarse[c];
+  }
+  std::size_t nchunks;
+  std::vector<std::vector<std::uint64_t>> found; // directed (A, B) keys, per chunk
+  std::vector<ChunkCounts> counts;
+  tbb::enumerable_thread_specific<Workspace> workspaces;
+  std::atomic<std::size_t> done{ 0 };
+  std::atomic<bool> abort{ false };
+  std::mutex progress_mutex;
+};
+
+void test_all_faces(const Context& c, FaceLoop& loop)
+{
+  const std::size_t nf = c.mesh.n_faces();
+  parallel_chunks(nf,
+    kFacesPerChunk,
+    c.params.threads,
+    [&](std::size_t chunk, std::size_t b, std::size_t e)
+    {
+      if (loop.abort.load())
+      {
+        return;
+      }
+      Workspace& ws = loop.workspaces.local();
+      ws.init(nf, c.edges.n_edges);
+      ChunkCounts counts;
+      for (std::size_t fa = b; fa < e; ++fa)
+      {
+        test_face(c, ws, static_cast<std::uint32_t>(fa), counts, loop.found[chunk]);
+      }
+      loop.counts[chunk] = counts;
+      const std::size_t d = loop.done.fetch_add(e - b) + (e - b);
+      if (c.params.progress)
+      {
+        std::lock_guard<std::mutex> lock(loop.progress_mutex);
+        if (!loop.abort.load() && !c.params.progress(double(d) / double(nf), "incompatibility"))
+        {
+          loop.abort.store(true);
+        }
+      }
+    });
+  if (loop.abort.load())
+  {
+    throw Aborted();
+  }
+}
+
+// Counters and timings of the table (DESIGN §4.2): the wall time of the parallel loop is
+// split between candidates and raster + BFS in proportion to the threads' time in each.
+void add_statistics(const FaceLoop& loop,
+  double t_build,
+  double t_parallel,
+  double t_total,
+  IncompatibilityTable& table)
+{
+  for (const ChunkCounts& counts : loop.counts)
+  {
+    table.n_candidates += counts.n_hits;
+    table.n_coarse_faces += counts.n_coarse;
   }
   double tc = 0, trb = 0;
-  for (const Workspace& ws : workspaces)
+  for (const Workspace& ws : loop.workspaces)
   {
     tc += ws.t_candidates;
     trb += ws.t_raster;
   }
   const double share = (tc + trb) > 0 ? tc / (tc + trb) : 0.0;
   table.seconds_candidates = t_build + share * t_parallel;
-  table.seconds_raster_bfs =
-    (1.0 - share) * t_parallel + seconds_since(t_start) - t_build - t_parallel;
+  table.seconds_raster_bfs = (1.0 - share) * t_parallel + t_total - t_build - t_parallel;
+}
+
+} // namespace
+
+IncompatibilityTable compute_incompatibility(const TriangleMesh& mesh,
+  const FaceAdjacency& adjacency,
+  const std::vector<double>& face_radius,
+  const CompatibilityParams& params)
+{
+  check_incompatibility_inputs(mesh, adjacency, face_radius);
+  const auto t_start = Clock::now();
+  const detail::EdgeIds edges = detail::compute_edge_ids(mesh, adjacency);
+  const std::vector<RValue> boxes = face_boxes(mesh);
+  const RTree tree(boxes.begin(), boxes.end());
+  const double t_build = seconds_since(t_start);
+
+  const Context context{ mesh,
+    adjacency,
+    face_radius,
+    params,
+    edges,
+    boxes,
+    tree,
+    params.compat_mode == CompatibilityMode::Flags };
+  FaceLoop loop(mesh.n_faces());
+  const auto t_loop = Clock::now();
+  test_all_faces(context, loop);
+  const double t_parallel = seconds_since(t_loop);
+
+  IncompatibilityTable table;
+  build_table(loop.found, mesh.n_faces(), table);
+  add_statistics(loop, t_build, t_parallel, seconds_since(t_start), table);
   return table;
 }
 
