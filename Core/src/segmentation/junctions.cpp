@@ -14,6 +14,10 @@ namespace kcvt
 namespace
 {
 
+// Guard of the walks around one vertex: a fan of more faces than this is cut short (no
+// real mesh has one; it stops a walk on a corrupt adjacency).
+constexpr std::size_t kMaxFanFaces = 4096;
+
 int corner_of(const Triangle& t, std::uint32_t v)
 {
   return t[0] == v ? 0 : (t[1] == v ? 1 : (t[2] == v ? 2 : -1));
@@ -81,7 +85,7 @@ public:
     std::uint32_t f = f0;
     int exit = corner_of(mesh_.triangles[f], v);
     bool open = false;
-    for (std::size_t guard = 0; guard < 4096; ++guard)
+    for (std::size_t guard = 0; guard < kMaxFanFaces; ++guard)
     {
       const std::uint32_t g = adj_.adjacent[3 * f + exit];
       if (g == kNone)
@@ -112,7 +116,7 @@ public:
       seq.push_back(kOutside);
     }
     f = start;
-    for (std::size_t guard = 0; guard < 4096; ++guard)
+    for (std::size_t guard = 0; guard < kMaxFanFaces; ++guard)
     {
       fan_faces.push_back(f);
       seq.push_back(label(f));
@@ -137,7 +141,7 @@ public:
   std::uint32_t step(std::uint32_t f, int k, std::uint32_t pivot) const
   {
     const std::int32_t la = label(f);
-    for (std::size_t guard = 0; guard < 4096; ++guard)
+    for (std::size_t guard = 0; guard < kMaxFanFaces; ++guard)
     {
       const Triangle& t = mesh_.triangles[f];
       const int j = other_slot(t, k, pivot);
@@ -178,14 +182,30 @@ void collapse_cyclic(std::vector<std::int32_t>& s)
   }
 }
 
-} // namespace
+// The state of one compute_segment_boundaries() run, handed from phase to phase.
+struct BoundaryState
+{
+  BoundaryState(const TriangleMesh& m,
+    const FaceAdjacency& a,
+    const std::vector<std::uint32_t>& labels)
+    : mesh(m)
+    , adjacency(a)
+    , bb(m, a, labels)
+    , junction_of(m.n_vertices(), kNone)
+  {
+  }
+  const TriangleMesh& mesh;
+  const FaceAdjacency& adjacency;
+  BoundaryBuilder bb;
+  std::vector<std::uint32_t> junction_of; // per vertex: its junction, kNone if none
+  SegmentBoundaries out;
+};
 
-SegmentBoundaries compute_segment_boundaries(const TriangleMesh& mesh,
+void check_boundary_inputs(const TriangleMesh& mesh,
   const FaceAdjacency& adjacency,
   const std::vector<std::uint32_t>& labels)
 {
-  const std::size_t nf = mesh.n_faces(), nv = mesh.n_vertices();
-  if (labels.size() != nf || adjacency.adjacent.size() != 3 * nf)
+  if (labels.size() != mesh.n_faces() || adjacency.adjacent.size() != 3 * mesh.n_faces())
   {
     throw InvalidInput("compute_segment_boundaries: labels/adjacency do not match the mesh");
   }
@@ -196,147 +216,190 @@ SegmentBoundaries compute_segment_boundaries(const TriangleMesh& mesh,
       throw InvalidInput("compute_segment_boundaries: labels must be >= 0 and < 2^31");
     }
   }
-  SegmentBoundaries out;
-  BoundaryBuilder bb(mesh, adjacency, labels);
-  const VertexFaces vf = compute_vertex_faces(mesh);
+}
 
-  // Only vertices of region-boundary edges can be junctions.
-  std::vector<std::uint8_t> on_boundary(nv, 0);
-  for (std::size_t f = 0; f < nf; ++f)
+// The vertices of region-boundary edges (mesh border edges included): only they can be
+// junctions.
+std::vector<std::uint8_t> boundary_vertices(const BoundaryState& s)
+{
+  std::vector<std::uint8_t> on_boundary(s.mesh.n_vertices(), 0);
+  for (std::size_t f = 0; f < s.mesh.n_faces(); ++f)
   {
     for (int k = 0; k < 3; ++k)
     {
-      const std::uint32_t g = adjacency.adjacent[3 * f + k];
-      if (bb.label(g) != bb.label(static_cast<std::uint32_t>(f)))
+      const std::uint32_t g = s.adjacency.adjacent[3 * f + k];
+      if (s.bb.label(g) != s.bb.label(static_cast<std::uint32_t>(f)))
       {
-        on_boundary[mesh.triangles[f][k]] = 1;
-        on_boundary[mesh.triangles[f][(k + 1) % 3]] = 1;
+        on_boundary[s.mesh.triangles[f][k]] = 1;
+        on_boundary[s.mesh.triangles[f][(k + 1) % 3]] = 1;
       }
     }
   }
+  return on_boundary;
+}
 
-  std::vector<std::uint32_t> junction_of(nv, kNone);
+// Scratch of junction_at(), reused from vertex to vertex.
+struct FanScratch
+{
   std::vector<std::int32_t> seq, all;
   std::vector<std::uint32_t> fan_faces, fan_seen;
-  for (std::uint32_t v = 0; v < nv; ++v)
+};
+
+// Adds vertex v to the JUNCTIONS table when the labels around it change at least 3 times
+// (cyclically), or when it joins several fans (a non-manifold vertex) and sees 2 labels.
+void junction_at(BoundaryState& s, const VertexFaces& vf, std::uint32_t v, FanScratch& w)
+{
+  w.fan_seen.clear();
+  w.all.clear();
+  std::size_t n_fans = 0;
+  bool border = false;
+  for (std::uint32_t i = vf.offsets[v]; i < vf.offsets[v + 1]; ++i)
   {
-    if (!on_boundary[v])
+    const std::uint32_t f = vf.faces[i];
+    if (std::find(w.fan_seen.begin(), w.fan_seen.end(), f) != w.fan_seen.end())
     {
       continue;
     }
-    const std::uint32_t b = vf.offsets[v], e = vf.offsets[v + 1];
-    fan_seen.clear();
-    all.clear();
-    std::size_t n_fans = 0;
-    bool border = false;
-    for (std::uint32_t i = b; i < e; ++i)
+    s.bb.fan_labels(v, f, w.seq, w.fan_faces);
+    w.fan_seen.insert(w.fan_seen.end(), w.fan_faces.begin(), w.fan_faces.end());
+    border = border || (!w.seq.empty() && w.seq.front() == kOutside);
+    collapse_cyclic(w.seq);
+    w.all.insert(w.all.end(), w.seq.begin(), w.seq.end());
+    ++n_fans;
+  }
+  std::vector<std::int32_t> collapsed = w.all;
+  collapse_cyclic(collapsed);
+  if (collapsed.size() >= 3 || (n_fans > 1 && collapsed.size() >= 2))
+  {
+    Junction j;
+    j.vertex = v;
+    j.position = s.mesh.points[v];
+    j.labels = n_fans > 1 ? w.all : collapsed;
+    j.on_border = border;
+    s.junction_of[v] = static_cast<std::uint32_t>(s.out.junctions.size());
+    s.out.junctions.push_back(std::move(j));
+  }
+}
+
+// The JUNCTIONS table, by increasing vertex id.
+void find_junctions(BoundaryState& s)
+{
+  const VertexFaces vf = compute_vertex_faces(s.mesh);
+  const std::vector<std::uint8_t> on_boundary = boundary_vertices(s);
+  FanScratch scratch;
+  for (std::uint32_t v = 0; v < s.mesh.n_vertices(); ++v)
+  {
+    if (on_boundary[v])
     {
-      const std::uint32_t f = vf.faces[i];
-      if (std::find(fan_seen.begin(), fan_seen.end(), f) != fan_seen.end())
-      {
-        continue;
-      }
-      bb.fan_labels(v, f, seq, fan_faces);
-      fan_seen.insert(fan_seen.end(), fan_faces.begin(), fan_faces.end());
-      border = border || (!seq.empty() && seq.front() == kOutside);
-      collapse_cyclic(seq);
-      all.insert(all.end(), seq.begin(), seq.end());
-      ++n_fans;
-    }
-    std::vector<std::int32_t> collapsed = all;
-    collapse_cyclic(collapsed);
-    if (collapsed.size() >= 3 || (n_fans > 1 && collapsed.size() >= 2))
-    {
-      Junction j;
-      j.vertex = v;
-      j.position = mesh.points[v];
-      j.labels = n_fans > 1 ? all : collapsed;
-      j.on_border = border;
-      junction_of[v] = static_cast<std::uint32_t>(out.junctions.size());
-      out.junctions.push_back(std::move(j));
+      junction_at(s, vf, v, scratch);
     }
   }
+}
 
-  // Arcs: chains of eligible halfedges (region a's side, a < b or b outside).
-  std::vector<std::uint8_t> visited(3 * nf, 0);
+// Where the arc through eligible halfedge h starts: walking back from h to the first
+// halfedge whose tail is a junction, or around a loop back to h (closed = true, start h).
+std::uint32_t arc_start(const BoundaryState& s, std::uint32_t h, bool& closed)
+{
+  const std::size_t guard_max = 3 * s.mesh.n_faces() + 1;
+  closed = false;
+  std::uint32_t cur = h;
+  std::uint32_t tail = s.mesh.triangles[h / 3][h % 3];
+  for (std::size_t guard = 0; guard < guard_max; ++guard)
+  {
+    if (s.junction_of[tail] != kNone)
+    {
+      return cur;
+    }
+    const std::uint32_t prev = s.bb.step(cur / 3, static_cast<int>(cur % 3), tail);
+    if (prev == h)
+    {
+      closed = true;
+      return h;
+    }
+    tail = other_end(s.mesh.triangles[prev / 3], static_cast<int>(prev % 3), tail);
+    cur = prev;
+  }
+  return h;
+}
+
+// The arc from halfedge \p start to the next junction (or around its loop), marking its
+// halfedges in \p visited.
+Arc trace_arc(const BoundaryState& s,
+  std::uint32_t h,
+  std::uint32_t start,
+  bool closed,
+  std::vector<std::uint8_t>& visited)
+{
+  const std::size_t guard_max = 3 * s.mesh.n_faces() + 1;
+  Arc arc;
+  arc.region_a = s.bb.label(h / 3);
+  arc.region_b = s.bb.label(s.adjacency.adjacent[h]);
+  const Triangle& ts = s.mesh.triangles[start / 3];
+  // Direction of travel: the start halfedge's corner order when its tail is the junction
+  // (or for loops); otherwise the walk-back found the junction at its other end.
+  std::uint32_t tail = ts[start % 3];
+  std::uint32_t head = ts[(start % 3 + 1) % 3];
+  if (!closed && s.junction_of[tail] == kNone)
+  {
+    std::swap(tail, head);
+  }
+  arc.polyline.push_back(tail);
+  std::uint32_t cur = start;
+  for (std::size_t guard = 0; guard < guard_max; ++guard)
+  {
+    visited[cur] = 1;
+    arc.halfedges.push_back(cur);
+    arc.polyline.push_back(head);
+    if (!closed && s.junction_of[head] != kNone)
+    {
+      break;
+    }
+    const std::uint32_t next = s.bb.step(cur / 3, static_cast<int>(cur % 3), head);
+    if (next == start || visited[next])
+    {
+      break;
+    }
+    head = other_end(s.mesh.triangles[next / 3], static_cast<int>(next % 3), head);
+    cur = next;
+  }
+  if (closed && arc.polyline.size() > 1 && arc.polyline.back() == arc.polyline.front())
+  {
+    arc.polyline.pop_back();
+  }
+  arc.closed = closed;
+  if (!closed)
+  {
+    arc.junction_begin = s.junction_of[arc.polyline.front()];
+    arc.junction_end = s.junction_of[arc.polyline.back()];
+  }
+  return arc;
+}
+
+// Arcs: chains of eligible halfedges (region a's side, a < b or b outside), found in
+// halfedge order.
+void trace_arcs(BoundaryState& s)
+{
+  const std::size_t n_halfedges = 3 * s.mesh.n_faces();
+  std::vector<std::uint8_t> visited(n_halfedges, 0);
   std::map<std::pair<std::int32_t, std::int32_t>, std::uint32_t> n_components;
-  const std::size_t guard_max = 3 * nf + 1;
-  for (std::uint32_t h = 0; h < 3 * nf; ++h)
+  for (std::uint32_t h = 0; h < n_halfedges; ++h)
   {
-    if (visited[h] || !bb.eligible(h))
+    if (visited[h] || !s.bb.eligible(h))
     {
       continue;
     }
-    // Walk back to the arc's first halfedge (a junction at its tail), or around a loop.
-    std::uint32_t start = h;
     bool closed = false;
-    {
-      std::uint32_t cur = h;
-      std::uint32_t tail = mesh.triangles[h / 3][h % 3];
-      for (std::size_t guard = 0; guard < guard_max; ++guard)
-      {
-        if (junction_of[tail] != kNone)
-        {
-          start = cur;
-          break;
-        }
-        const std::uint32_t prev = bb.step(cur / 3, static_cast<int>(cur % 3), tail);
-        if (prev == h)
-        {
-          closed = true;
-          start = h;
-          break;
-        }
-        tail = other_end(mesh.triangles[prev / 3], static_cast<int>(prev % 3), tail);
-        cur = prev;
-      }
-    }
-    Arc arc;
-    arc.region_a = bb.label(h / 3);
-    arc.region_b = bb.label(adjacency.adjacent[h]);
-    const Triangle& ts = mesh.triangles[start / 3];
-    // Direction of travel: the start halfedge's corner order when its tail is the junction
-    // (or for loops); otherwise the walk-back found the junction at its other end.
-    std::uint32_t tail = ts[start % 3];
-    std::uint32_t head = ts[(start % 3 + 1) % 3];
-    if (!closed && junction_of[tail] == kNone)
-    {
-      std::swap(tail, head);
-    }
-    arc.polyline.push_back(tail);
-    std::uint32_t cur = start;
-    for (std::size_t guard = 0; guard < guard_max; ++guard)
-    {
-      visited[cur] = 1;
-      arc.halfedges.push_back(cur);
-      arc.polyline.push_back(head);
-      if (!closed && junction_of[head] != kNone)
-      {
-        break;
-      }
-      const std::uint32_t next = bb.step(cur / 3, static_cast<int>(cur % 3), head);
-      if (next == start || visited[next])
-      {
-        break;
-      }
-      head = other_end(mesh.triangles[next / 3], static_cast<int>(next % 3), head);
-      cur = next;
-    }
-    if (closed && arc.polyline.size() > 1 && arc.polyline.back() == arc.polyline.front())
-    {
-      arc.polyline.pop_back();
-    }
-    arc.closed = closed;
-    if (!closed)
-    {
-      arc.junction_begin = junction_of[arc.polyline.front()];
-      arc.junction_end = junction_of[arc.polyline.back()];
-    }
+    const std::uint32_t start = arc_start(s, h, closed);
+    Arc arc = trace_arc(s, h, start, closed, visited);
     arc.component = n_components[{ arc.region_a, arc.region_b }]++;
-    out.arcs.push_back(std::move(arc));
+    s.out.arcs.push_back(std::move(arc));
   }
+}
 
-  // Clusters: junctions joined by a one-edge arc and carrying the same label set.
+// Clusters: junctions joined by a one-edge arc and carrying the same label set, numbered
+// by their first junction.
+void cluster_junctions(SegmentBoundaries& out)
+{
   detail::UnionFind uf(out.junctions.size());
   auto label_set = [&](const Junction& j)
   {
@@ -363,7 +426,20 @@ SegmentBoundaries compute_segment_boundaries(const TriangleMesh& mesh,
     }
     out.junctions[i].cluster = cluster_of[r];
   }
-  return out;
+}
+
+} // namespace
+
+SegmentBoundaries compute_segment_boundaries(const TriangleMesh& mesh,
+  const FaceAdjacency& adjacency,
+  const std::vector<std::uint32_t>& labels)
+{
+  check_boundary_inputs(mesh, adjacency, labels);
+  BoundaryState s(mesh, adjacency, labels);
+  find_junctions(s);
+  trace_arcs(s);
+  cluster_junctions(s.out);
+  return std::move(s.out);
 }
 
 } // namespace kcvt
