@@ -3,6 +3,7 @@
 #include "kcvt/errors.h"
 #include "kcvt/parallel.h"
 #include "kcvt/topology.h"
+#include "util/timing.h"
 
 #include <CGAL/Eigen_matrix.h>
 #include <CGAL/Eigen_vector.h>
@@ -11,7 +12,6 @@
 #include <Eigen/QR>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -22,11 +22,11 @@ namespace kcvt
 namespace
 {
 
-//! CGAL's SvdTraits concept solved by column-pivoting Householder QR instead of CGAL's
-//! default Eigen_svd (JacobiSVD): the same least-squares solution for a full-rank jet
-//! system, about twice as fast per fit (the SVD was ~45% of the run time). Rank-deficient
-//! systems (degenerate neighbourhoods) get QR's basic solution instead of the minimum-norm
-//! one. The returned condition number is estimated from R's diagonal, |r_00| / |r_kk|.
+// CGAL's SvdTraits concept solved by column-pivoting Householder QR instead of CGAL's
+// default Eigen_svd (JacobiSVD): the same least-squares solution for a full-rank jet
+// system, about twice as fast per fit (the SVD was ~45% of the run time). Rank-deficient
+// systems (degenerate neighbourhoods) get QR's basic solution instead of the minimum-norm
+// one. The returned condition number is estimated from R's diagonal, |r_00| / |r_kk|.
 struct QrSvdTraits
 {
   using FT = double;
@@ -72,7 +72,7 @@ void check_params(const CurvatureParams& p)
   }
 }
 
-//! Per-chunk scratch: a visit stamp per vertex (so rings are collected without clearing).
+// Per-chunk scratch: a visit stamp per vertex (so rings are collected without clearing).
 struct RingCollector
 {
   const VertexNeighbors& nbrs;
@@ -86,9 +86,9 @@ struct RingCollector
   {
   }
 
-  //! Collects whole rings around v into ids (v first): rings are added while fewer than
-  //! min_points points and fewer than max_rings rings, or while fewer than need points
-  //! and fewer than max_rings_fallback rings; stops early when a ring adds nothing.
+  // Collects whole rings around v into ids (v first): rings are added while fewer than
+  // min_points points and fewer than max_rings rings, or while fewer than need points
+  // and fewer than max_rings_fallback rings; stops early when a ring adds nothing.
   void collect(std::uint32_t v,
     std::size_t min_points,
     int max_rings,
@@ -136,15 +136,14 @@ Vec3 to_vec(const Kernel::Vector_3& v)
   return { v.x(), v.y(), v.z() };
 }
 
-} // namespace
+// Vertices per chunk of the parallel fit, and at most this many progress blocks.
+constexpr std::size_t kVerticesPerChunk = 512;
+constexpr std::size_t kMaxProgressBlocks = 10;
 
-CurvatureResult estimate_curvature(const TriangleMesh& mesh, const CurvatureParams& params)
+// Per vertex: 1 when a face uses it.
+std::vector<std::uint8_t> referenced_vertices(const TriangleMesh& mesh)
 {
-  const auto t0 = std::chrono::steady_clock::now();
-  require_valid_input(mesh, "estimate_curvature");
-  check_params(params);
-  const std::size_t nv = mesh.n_vertices();
-  std::vector<std::uint8_t> referenced(nv, 0);
+  std::vector<std::uint8_t> referenced(mesh.n_vertices(), 0);
   for (const Triangle& t : mesh.triangles)
   {
     for (std::uint32_t v : t)
@@ -152,6 +151,11 @@ CurvatureResult estimate_curvature(const TriangleMesh& mesh, const CurvaturePara
       referenced[v] = 1;
     }
   }
+  return referenced;
+}
+
+void check_enough_vertices(const std::vector<std::uint8_t>& referenced)
+{
   const std::size_t n_referenced =
     static_cast<std::size_t>(std::count(referenced.begin(), referenced.end(), 1));
   if (n_referenced < jet_coefficients(2))
@@ -159,11 +163,11 @@ CurvatureResult estimate_curvature(const TriangleMesh& mesh, const CurvaturePara
     throw InvalidInput("estimate_curvature: the mesh has " + std::to_string(n_referenced) +
       " referenced vertices; jet fitting needs at least 6");
   }
-  report_progress(params.progress, 0.0, "curvature");
+}
 
-  const VertexNeighbors nbrs = compute_vertex_neighbors(mesh);
-  const std::vector<Vec3> vnormal = vertex_normals(mesh);
-
+// Every vertex unreferenced with zero curvature until fitted.
+CurvatureResult unfitted_result(std::size_t nv)
+{
   CurvatureResult res;
   res.kappa1.assign(nv, 0.0);
   res.kappa2.assign(nv, 0.0);
@@ -173,81 +177,117 @@ CurvatureResult estimate_curvature(const TriangleMesh& mesh, const CurvaturePara
   res.normal.assign(nv, Vec3{});
   res.status.assign(nv, FitStatus::Unreferenced);
   res.n_points.assign(nv, 0);
+  return res;
+}
 
-  const std::size_t d = static_cast<std::size_t>(params.fitting_degree);
-  const std::size_t need = jet_coefficients(params.fitting_degree);
-  const std::size_t min_points = static_cast<std::size_t>(params.min_points);
+// What the per-vertex fits read (shared by the threads) and the result they write (each
+// vertex its own entries).
+struct FitContext
+{
+  const TriangleMesh& mesh;
+  const CurvatureParams& params;
+  const std::vector<std::uint8_t>& referenced;
+  const VertexNeighbors& nbrs;
+  const std::vector<Vec3>& vnormal;
+  std::size_t degree;     // fitting_degree
+  std::size_t need;       // points a degree-d fit needs
+  std::size_t min_points; // params.min_points
+  CurvatureResult& res;
+};
 
-  auto fit_vertex = [&](RingCollector& rings, std::vector<Kernel::Point_3>& pts, std::uint32_t v)
+void mark_failed(const FitContext& c, std::uint32_t v)
+{
+  c.res.status[v] = FitStatus::Failed;
+  c.res.normal[v] = c.vnormal[v];
+}
+
+// The jet fit of vertex v on the points of \p pts, stored with \p status.
+void fit_jet(const FitContext& c,
+  const std::vector<Kernel::Point_3>& pts,
+  std::uint32_t v,
+  std::size_t deg,
+  std::size_t mdeg,
+  FitStatus status)
+{
+  CurvatureResult& res = c.res;
+  try
   {
-    if (!referenced[v])
+    Fitter fitter;
+    Fitter::Monge_form mf = fitter(pts.begin(), pts.end(), deg, mdeg);
+    const Vec3& n = c.vnormal[v];
+    if (squared_norm(n) > 0)
     {
+      mf.comply_wrt_given_normal(Kernel::Vector_3(n.x, n.y, n.z));
+    }
+    // CGAL's Monge form is z = (k_max x^2 + k_min y^2)/2 along its normal, so a surface
+    // bending away from the normal has negative CGAL curvatures. We negate to make a
+    // sphere with outward normals positive; negation swaps max and min.
+    const double k1 = -mf.principal_curvatures(1);
+    const double k2 = -mf.principal_curvatures(0);
+    const Vec3 normal = to_vec(mf.normal_direction());
+    const Vec3 dir1 = to_vec(mf.minimal_principal_direction());
+    if (!std::isfinite(k1) || !std::isfinite(k2) || !is_finite(normal) || !is_finite(dir1))
+    {
+      mark_failed(c, v);
       return;
     }
-    rings.collect(v, min_points, params.max_rings, need, params.max_rings_fallback);
-    const std::size_t np = rings.ids.size();
-    res.n_points[v] = static_cast<std::uint32_t>(np);
-    std::size_t deg = d, mdeg = static_cast<std::size_t>(params.monge_degree);
-    FitStatus status = np >= min_points ? FitStatus::Ok : FitStatus::FewPoints;
-    if (np < need)
-    {
-      if (np < jet_coefficients(2) || d <= 2)
-      {
-        res.status[v] = FitStatus::Failed;
-        res.normal[v] = vnormal[v];
-        return;
-      }
-      deg = 2;
-      mdeg = std::min<std::size_t>(mdeg, 2);
-      status = FitStatus::LowerDegree;
-    }
-    pts.clear();
-    for (std::uint32_t id : rings.ids)
-    {
-      const Vec3& p = mesh.points[id];
-      pts.emplace_back(p.x, p.y, p.z);
-    }
-    try
-    {
-      Fitter fitter;
-      Fitter::Monge_form mf = fitter(pts.begin(), pts.end(), deg, mdeg);
-      const Vec3& n = vnormal[v];
-      if (squared_norm(n) > 0)
-      {
-        mf.comply_wrt_given_normal(Kernel::Vector_3(n.x, n.y, n.z));
-      }
-      // CGAL's Monge form is z = (k_max x^2 + k_min y^2)/2 along its normal, so a surface
-      // bending away from the normal has negative CGAL curvatures. We negate to make a
-      // sphere with outward normals positive; negation swaps max and min.
-      const double k1 = -mf.principal_curvatures(1);
-      const double k2 = -mf.principal_curvatures(0);
-      const Vec3 normal = to_vec(mf.normal_direction());
-      const Vec3 dir1 = to_vec(mf.minimal_principal_direction());
-      if (!std::isfinite(k1) || !std::isfinite(k2) || !is_finite(normal) || !is_finite(dir1))
-      {
-        res.status[v] = FitStatus::Failed;
-        res.normal[v] = vnormal[v];
-        return;
-      }
-      res.kappa1[v] = k1;
-      res.kappa2[v] = k2;
-      res.kappa_max[v] = std::max(std::fabs(k1), std::fabs(k2));
-      res.normal[v] = normalized(normal);
-      res.d1[v] = normalized(dir1);
-      res.d2[v] = normalized(cross(res.normal[v], res.d1[v]));
-      res.status[v] = status;
-    }
-    catch (const CGAL::Failure_exception&)
-    {
-      res.status[v] = FitStatus::Failed;
-      res.normal[v] = vnormal[v];
-    }
-  };
+    res.kappa1[v] = k1;
+    res.kappa2[v] = k2;
+    res.kappa_max[v] = std::max(std::fabs(k1), std::fabs(k2));
+    res.normal[v] = normalized(normal);
+    res.d1[v] = normalized(dir1);
+    res.d2[v] = normalized(cross(res.normal[v], res.d1[v]));
+    res.status[v] = status;
+  }
+  catch (const CGAL::Failure_exception&)
+  {
+    mark_failed(c, v);
+  }
+}
 
-  // Blocks give the progress callback a few calls from the calling thread; the work
-  // inside a block is per-vertex independent, so blocks and chunks do not affect results.
-  const std::size_t grain = 512;
-  const std::size_t n_blocks = std::min<std::size_t>(10, std::max<std::size_t>(1, nv / grain));
+// Vertex v: its rings, the degree they allow (d, or 2 when too few points), the fit.
+void fit_vertex(const FitContext& c,
+  RingCollector& rings,
+  std::vector<Kernel::Point_3>& pts,
+  std::uint32_t v)
+{
+  if (!c.referenced[v])
+  {
+    return;
+  }
+  const CurvatureParams& params = c.params;
+  rings.collect(v, c.min_points, params.max_rings, c.need, params.max_rings_fallback);
+  const std::size_t np = rings.ids.size();
+  c.res.n_points[v] = static_cast<std::uint32_t>(np);
+  std::size_t deg = c.degree, mdeg = static_cast<std::size_t>(params.monge_degree);
+  FitStatus status = np >= c.min_points ? FitStatus::Ok : FitStatus::FewPoints;
+  if (np < c.need)
+  {
+    if (np < jet_coefficients(2) || c.degree <= 2)
+    {
+      mark_failed(c, v);
+      return;
+    }
+    deg = 2;
+    mdeg = std::min<std::size_t>(mdeg, 2);
+    status = FitStatus::LowerDegree;
+  }
+  pts.clear();
+  for (std::uint32_t id : rings.ids)
+  {
+    const Vec3& p = c.mesh.points[id];
+    pts.emplace_back(p.x, p.y, p.z);
+  }
+  fit_jet(c, pts, v, deg, mdeg, status);
+}
+
+// Blocks give the progress callback a few calls from the calling thread; the work
+// inside a block is per-vertex independent, so blocks and chunks do not affect results.
+void fit_all_vertices(const FitContext& c)
+{
+  const std::size_t nv = c.mesh.n_vertices();
+  const std::size_t n_blocks =
+    std::min<std::size_t>(kMaxProgressBlocks, std::max<std::size_t>(1, nv / kVerticesPerChunk));
   const std::size_t block = (nv + n_blocks - 1) / n_blocks;
   for (std::size_t b = 0; b < n_blocks; ++b)
   {
@@ -257,20 +297,23 @@ CurvatureResult estimate_curvature(const TriangleMesh& mesh, const CurvaturePara
       break;
     }
     parallel_chunks(end - begin,
-      grain,
-      params.threads,
+      kVerticesPerChunk,
+      c.params.threads,
       [&](std::size_t, std::size_t cb, std::size_t ce)
       {
-        RingCollector rings(nbrs, nv);
+        RingCollector rings(c.nbrs, nv);
         std::vector<Kernel::Point_3> pts;
         for (std::size_t i = begin + cb; i < begin + ce; ++i)
         {
-          fit_vertex(rings, pts, static_cast<std::uint32_t>(i));
+          fit_vertex(c, rings, pts, static_cast<std::uint32_t>(i));
         }
       });
-    report_progress(params.progress, static_cast<double>(end) / nv, "curvature");
+    report_progress(c.params.progress, static_cast<double>(end) / nv, "curvature");
   }
+}
 
+void count_statuses(CurvatureResult& res)
+{
   for (FitStatus s : res.status)
   {
     res.n_few_points += s == FitStatus::FewPoints ? 1 : 0;
@@ -278,7 +321,34 @@ CurvatureResult estimate_curvature(const TriangleMesh& mesh, const CurvaturePara
     res.n_failed += s == FitStatus::Failed ? 1 : 0;
     res.n_unreferenced += s == FitStatus::Unreferenced ? 1 : 0;
   }
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+} // namespace
+
+CurvatureResult estimate_curvature(const TriangleMesh& mesh, const CurvatureParams& params)
+{
+  const auto t0 = detail::Clock::now();
+  require_valid_input(mesh, "estimate_curvature");
+  check_params(params);
+  const std::vector<std::uint8_t> referenced = referenced_vertices(mesh);
+  check_enough_vertices(referenced);
+  report_progress(params.progress, 0.0, "curvature");
+
+  const VertexNeighbors nbrs = compute_vertex_neighbors(mesh);
+  const std::vector<Vec3> vnormal = vertex_normals(mesh);
+  CurvatureResult res = unfitted_result(mesh.n_vertices());
+  const FitContext context{ mesh,
+    params,
+    referenced,
+    nbrs,
+    vnormal,
+    static_cast<std::size_t>(params.fitting_degree),
+    jet_coefficients(params.fitting_degree),
+    static_cast<std::size_t>(params.min_points),
+    res };
+  fit_all_vertices(context);
+  count_statuses(res);
+  res.seconds = detail::seconds_since(t0);
   return res;
 }
 

@@ -3,6 +3,9 @@
 #include "kcvt/errors.h"
 #include "kcvt/parallel.h"
 #include "kcvt/topology.h"
+#include "util/constants.h"
+#include "util/edge_key.h"
+#include "util/timing.h"
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -10,7 +13,6 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -28,15 +30,15 @@ using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb>;
 using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
 
-constexpr double kPi = 3.14159265358979323846;
-using Clock = std::chrono::steady_clock;
+using detail::Clock;
+using detail::seconds_since;
 
-double seconds_since(Clock::time_point t)
-{
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+// Items per task of the parallel loops over cells, samples and queries.
+constexpr std::size_t kItemsPerTask = 1024;
+// Leaf size of the nanoflann k-d trees (over vertices and over poles).
+constexpr std::size_t kKdTreeLeafSize = 10;
 
-//! nanoflann dataset adaptor over a vector of Vec3 (Vec3 is layout-compatible with double[3]).
+// nanoflann dataset adaptor over a vector of Vec3 (Vec3 is layout-compatible with double[3]).
 struct PointCloud
 {
   const std::vector<Vec3>& pts;
@@ -53,15 +55,15 @@ using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<
   3,
   std::uint32_t>;
 
-//! The surface samples put in the triangulation, each with the length scale its noise
-//! filter uses (mean incident edge length, or the spacing of an extra sample).
+// The surface samples put in the triangulation, each with the length scale its noise
+// filter uses (mean incident edge length, or the spacing of an extra sample).
 struct Samples
 {
   std::vector<Vec3> points;
   std::vector<double> scale;
 };
 
-//! Statistics of one pole computation.
+// Statistics of one pole computation.
 struct PoleStats
 {
   std::size_t n_cells = 0, n_slivers = 0, n_narrow = 0, n_filtered = 0, n_narrow_poles = 0;
@@ -90,8 +92,8 @@ void check_params(const LFSParams& p)
   }
 }
 
-//! Merges referenced vertices closer than tol (greedy in index order, so deterministic):
-//! vertex_sample[v] = sample of v (kNone when unreferenced).
+// Merges referenced vertices closer than tol (greedy in index order, so deterministic):
+// vertex_sample[v] = sample of v (kNone when unreferenced).
 Samples merge_vertices(const TriangleMesh& mesh,
   const std::vector<std::uint8_t>& referenced,
   double tol,
@@ -110,7 +112,7 @@ Samples merge_vertices(const TriangleMesh& mesh,
     }
   }
   PointCloud cloud{ ref_points };
-  KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(kKdTreeLeafSize));
   vertex_sample.assign(nv, kNone);
   Samples s;
   std::vector<std::pair<std::uint32_t, double>> hits;
@@ -163,10 +165,10 @@ Samples merge_vertices(const TriangleMesh& mesh,
   return s;
 }
 
-//! True when some dihedral angle of the tetrahedron is below the threshold or above 180
-//! minus it. For the edge e with opposite corners u, w (all from one corner):
-//! sin(dihedral_e) = |det(e,u,w)| |e| / (|e x u| |e x w|), and dihedral in [0, pi], so
-//! "dihedral < a or > pi - a" is "sin(dihedral) < sin(a)".
+// True when some dihedral angle of the tetrahedron is below the threshold or above 180
+// minus it. For the edge e with opposite corners u, w (all from one corner):
+// sin(dihedral_e) = |det(e,u,w)| |e| / (|e x u| |e x w|), and dihedral in [0, pi], so
+// "dihedral < a or > pi - a" is "sin(dihedral) < sin(a)".
 bool is_sliver(const Vec3 p[4], double sin_threshold)
 {
   const double det6 = std::fabs(dot(p[1] - p[0], cross(p[2] - p[0], p[3] - p[0])));
@@ -190,19 +192,22 @@ bool is_sliver(const Vec3 p[4], double sin_threshold)
   return false;
 }
 
-//! Builds the Delaunay triangulation of the samples plus the 8 dummy corners and returns
-//! the distinct poles of the samples (DESIGN §3 steps 2-6).
-std::vector<Vec3> compute_poles(const Samples& s,
-  const BoundingBox& box,
-  const LFSParams& params,
-  PoleStats& stats)
+// Step 1: the dummy corners are those of the bounding box scaled kDummyBoxScale times about
+// its centre, every half extent first raised to kMinDummyHalfExtent times the diagonal, so
+// that the triangulation is 3D even for a planar mesh.
+constexpr double kDummyBoxScale = 3.0;
+constexpr double kMinDummyHalfExtent = 0.25;
+
+using DelaunayInput = std::vector<std::pair<K::Point_3, std::uint32_t>>;
+
+// The triangulation's input: the samples (info = sample index) then the 8 dummy corners
+// (info ns..ns+7).
+DelaunayInput delaunay_input(const Samples& s, const BoundingBox& box)
 {
   const std::size_t ns = s.points.size();
-  // Step 1: dummy corners, bbox scaled 3x about its centre; a flat axis is thickened to
-  // half the diagonal so that the triangulation is 3D even for a planar mesh.
   const Vec3 c = box.center();
   const double diag = box.diagonal();
-  std::vector<std::pair<K::Point_3, std::uint32_t>> input;
+  DelaunayInput input;
   input.reserve(ns + 8);
   for (std::size_t i = 0; i < ns; ++i)
   {
@@ -212,7 +217,8 @@ std::vector<Vec3> compute_poles(const Samples& s,
   double half[3];
   for (int a = 0; a < 3; ++a)
   {
-    half[a] = 3.0 * std::max(0.5 * (box.max[a] - box.min[a]), 0.25 * diag);
+    half[a] =
+      kDummyBoxScale * std::max(0.5 * (box.max[a] - box.min[a]), kMinDummyHalfExtent * diag);
   }
   for (std::uint32_t k = 0; k < 8; ++k)
   {
@@ -221,6 +227,251 @@ std::vector<Vec3> compute_poles(const Samples& s,
                          c.z + ((k & 4) ? half[2] : -half[2])),
       static_cast<std::uint32_t>(ns + k));
   }
+  return input;
+}
+
+// What the pole selection knows of the finite cells of the triangulation.
+struct PoleCells
+{
+  std::vector<Delaunay::Cell_handle> cells;
+  std::vector<Vec3> cc; // circumcentres
+  // 0: sliver or non-finite centre (no candidate), 1: usable, 2: not a sliver but too
+  // narrow a ball (a candidate, but dropped when selected).
+  std::vector<std::uint8_t> usable;
+  // Sample -> incident finite cells, compressed rows in cell order.
+  std::vector<std::uint32_t> offsets, incident;
+};
+
+// Usability of one cell (PoleCells::usable), computing its circumcentre \p cc.
+std::uint8_t classify_cell(const Delaunay::Cell_handle& ch,
+  double sin_thr,
+  double cos_angle,
+  Vec3& cc)
+{
+  Vec3 p[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    const K::Point_3& q = ch->vertex(k)->point();
+    p[k] = { q.x(), q.y(), q.z() };
+  }
+  if (is_sliver(p, sin_thr))
+  {
+    return 0;
+  }
+  const K::Point_3 o = CGAL::circumcenter(
+    ch->vertex(0)->point(), ch->vertex(1)->point(), ch->vertex(2)->point(), ch->vertex(3)->point());
+  cc = { o.x(), o.y(), o.z() };
+  if (!is_finite(cc))
+  {
+    return 0;
+  }
+  // Angle filter: the widest angle at the centre between two corners of the cell.
+  double min_cos = 1;
+  for (int a = 0; a < 4; ++a)
+  {
+    for (int b = a + 1; b < 4; ++b)
+    {
+      const Vec3 u = p[a] - cc, w = p[b] - cc;
+      const double den = norm(u) * norm(w);
+      min_cos = std::min(min_cos, den > 0 ? dot(u, w) / den : 1.0);
+    }
+  }
+  return min_cos <= cos_angle ? 1 : 2;
+}
+
+// Step 3: circumcentres and sliver / angle flags of the finite cells.
+void classify_cells(const Delaunay& dt, const LFSParams& params, PoleCells& pc, PoleStats& stats)
+{
+  pc.cells.reserve(dt.number_of_finite_cells());
+  for (auto ch : dt.finite_cell_handles())
+  {
+    pc.cells.push_back(ch);
+  }
+  const std::size_t nc = pc.cells.size();
+  pc.cc.resize(nc);
+  pc.usable.assign(nc, 0);
+  const double sin_thr = std::sin(params.sliver_angle_deg * detail::kPi / 180.0);
+  const double cos_angle = std::cos(params.min_pole_angle_deg * detail::kPi / 180.0);
+  parallel_for(
+    nc,
+    params.threads,
+    [&](std::size_t i) { pc.usable[i] = classify_cell(pc.cells[i], sin_thr, cos_angle, pc.cc[i]); },
+    kItemsPerTask);
+  stats.n_cells += nc;
+  for (std::size_t i = 0; i < nc; ++i)
+  {
+    stats.n_slivers += pc.usable[i] == 0 ? 1 : 0;
+    stats.n_narrow += pc.usable[i] == 2 ? 1 : 0;
+  }
+}
+
+// Sample -> incident finite cells, compressed rows in cell order. Built by us rather than
+// with dt.incident_cells(), which marks cells and so cannot run on several threads.
+void link_samples_to_cells(std::size_t ns, PoleCells& pc)
+{
+  const std::size_t nc = pc.cells.size();
+  pc.offsets.assign(ns + 1, 0);
+  for (std::size_t i = 0; i < nc; ++i)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::uint32_t id = pc.cells[i]->vertex(k)->info();
+      if (id < ns) // dummy corners (ns..ns+7) get no poles
+      {
+        ++pc.offsets[id + 1];
+      }
+    }
+  }
+  for (std::size_t i = 0; i < ns; ++i)
+  {
+    pc.offsets[i + 1] += pc.offsets[i];
+  }
+  pc.incident.resize(pc.offsets[ns]);
+  std::vector<std::uint32_t> fill(pc.offsets.begin(), pc.offsets.end() - 1);
+  for (std::size_t i = 0; i < nc; ++i)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::uint32_t id = pc.cells[i]->vertex(k)->info();
+      if (id < ns)
+      {
+        pc.incident[fill[id]++] = static_cast<std::uint32_t>(i);
+      }
+    }
+  }
+}
+
+// The poles chosen for each sample (cell indices, kNone when none or dropped) and, per
+// sample, which filters dropped one: bit 0/1 small +/-, bit 2/3 narrow +/-.
+struct SamplePoles
+{
+  std::vector<std::uint32_t> plus, minus;
+  std::vector<std::uint8_t> filtered;
+};
+
+// Steps 4-5 and the filters for sample i: the farthest candidate circumcentre is the
+// positive pole, the farthest on the other side the negative one.
+void select_sample_poles(const Samples& s,
+  const PoleCells& pc,
+  const LFSParams& params,
+  std::size_t i,
+  SamplePoles& out)
+{
+  const Vec3& v = s.points[i];
+  std::uint32_t best = kNone;
+  double best_d2 = -1;
+  for (std::uint32_t k = pc.offsets[i]; k < pc.offsets[i + 1]; ++k)
+  {
+    const std::uint32_t ci = pc.incident[k];
+    if (pc.usable[ci] != 0 && squared_distance(pc.cc[ci], v) > best_d2) // 2 (narrow) included
+    {
+      best_d2 = squared_distance(pc.cc[ci], v);
+      best = ci;
+    }
+  }
+  if (best == kNone)
+  {
+    return;
+  }
+  const Vec3 dir = pc.cc[best] - v;
+  std::uint32_t neg = kNone;
+  double neg_d2 = -1;
+  for (std::uint32_t k = pc.offsets[i]; k < pc.offsets[i + 1]; ++k)
+  {
+    const std::uint32_t ci = pc.incident[k];
+    if (pc.usable[ci] != 0 && dot(pc.cc[ci] - v, dir) < 0 &&
+      squared_distance(pc.cc[ci], v) > neg_d2)
+    {
+      neg_d2 = squared_distance(pc.cc[ci], v);
+      neg = ci;
+    }
+  }
+  // Filters (DESIGN §3.7 small balls, and the angle filter of LFSParams): a dropped pole
+  // is not replaced by a nearer candidate.
+  const double min_r = params.noise_filter_factor * s.scale[i];
+  std::uint8_t flags = 0;
+  auto accept = [&](std::uint32_t ci, double d2, int sign_bit)
+  {
+    if (std::sqrt(d2) < min_r)
+    {
+      flags |= static_cast<std::uint8_t>(1u << sign_bit);
+      return false;
+    }
+    if (pc.usable[ci] != 1)
+    {
+      flags |= static_cast<std::uint8_t>(4u << sign_bit);
+      return false;
+    }
+    return true;
+  };
+  if (accept(best, best_d2, 0))
+  {
+    out.plus[i] = best;
+  }
+  if (neg != kNone && accept(neg, neg_d2, 1))
+  {
+    out.minus[i] = neg;
+  }
+  out.filtered[i] = flags;
+}
+
+SamplePoles select_poles(const Samples& s,
+  const PoleCells& pc,
+  const LFSParams& params,
+  PoleStats& stats)
+{
+  const std::size_t ns = s.points.size();
+  SamplePoles sp;
+  sp.plus.assign(ns, kNone);
+  sp.minus.assign(ns, kNone);
+  sp.filtered.assign(ns, 0);
+  parallel_for(
+    ns,
+    params.threads,
+    [&](std::size_t i) { select_sample_poles(s, pc, params, i, sp); },
+    kItemsPerTask);
+  for (std::size_t i = 0; i < ns; ++i)
+  {
+    stats.n_filtered += ((sp.filtered[i] & 1) ? 1 : 0) + ((sp.filtered[i] & 2) ? 1 : 0);
+    stats.n_narrow_poles += ((sp.filtered[i] & 4) ? 1 : 0) + ((sp.filtered[i] & 8) ? 1 : 0);
+  }
+  return sp;
+}
+
+// Step 6: the distinct poles, in cell order.
+std::vector<Vec3> distinct_poles(const PoleCells& pc, const SamplePoles& sp)
+{
+  std::vector<std::uint8_t> is_pole(pc.cells.size(), 0);
+  for (std::size_t i = 0; i < sp.plus.size(); ++i)
+  {
+    for (std::uint32_t ci : { sp.plus[i], sp.minus[i] })
+    {
+      if (ci != kNone)
+      {
+        is_pole[ci] = 1;
+      }
+    }
+  }
+  std::vector<Vec3> poles;
+  for (std::size_t i = 0; i < pc.cells.size(); ++i)
+  {
+    if (is_pole[i])
+    {
+      poles.push_back(pc.cc[i]);
+    }
+  }
+  return poles;
+}
+
+// Builds the Delaunay triangulation of the samples plus the 8 dummy corners and returns
+// the distinct poles of the samples (DESIGN §3 steps 1-6).
+std::vector<Vec3> compute_poles(const Samples& s,
+  const BoundingBox& box,
+  const LFSParams& params,
+  PoleStats& stats)
+{
+  const std::size_t ns = s.points.size();
+  const DelaunayInput input = delaunay_input(s, box);
 
   // Step 2: the triangulation (spatially sorted insertion inside CGAL).
   const auto t0 = Clock::now();
@@ -232,192 +483,14 @@ std::vector<Vec3> compute_poles(const Samples& s,
   }
   report_progress(params.progress, 0.4, "lfs");
 
-  // Step 3: circumcentres and sliver flags of the finite cells.
-  std::vector<Delaunay::Cell_handle> cells;
-  cells.reserve(dt.number_of_finite_cells());
-  for (auto ch : dt.finite_cell_handles())
-  {
-    cells.push_back(ch);
-  }
-  const std::size_t nc = cells.size();
-  std::vector<Vec3> cc(nc);
-  std::vector<std::uint8_t> usable(nc, 0);
-  const double sin_thr = std::sin(params.sliver_angle_deg * kPi / 180.0);
-  const double cos_angle = std::cos(params.min_pole_angle_deg * kPi / 180.0);
-  parallel_for(
-    nc,
-    params.threads,
-    [&](std::size_t i)
-    {
-      Vec3 p[4];
-      for (int k = 0; k < 4; ++k)
-      {
-        const K::Point_3& q = cells[i]->vertex(k)->point();
-        p[k] = { q.x(), q.y(), q.z() };
-      }
-      if (is_sliver(p, sin_thr))
-      {
-        return;
-      }
-      const K::Point_3 o = CGAL::circumcenter(cells[i]->vertex(0)->point(),
-        cells[i]->vertex(1)->point(),
-        cells[i]->vertex(2)->point(),
-        cells[i]->vertex(3)->point());
-      cc[i] = { o.x(), o.y(), o.z() };
-      if (!is_finite(cc[i]))
-      {
-        return;
-      }
-      // Angle filter: the widest angle at the centre between two corners of the cell.
-      double min_cos = 1;
-      for (int a = 0; a < 4; ++a)
-      {
-        for (int b = a + 1; b < 4; ++b)
-        {
-          const Vec3 u = p[a] - cc[i], w = p[b] - cc[i];
-          const double den = norm(u) * norm(w);
-          min_cos = std::min(min_cos, den > 0 ? dot(u, w) / den : 1.0);
-        }
-      }
-      usable[i] = min_cos <= cos_angle ? 1 : 2; // 2: not a sliver, but too narrow a ball
-    },
-    1024);
-  stats.n_cells += nc;
-  for (std::size_t i = 0; i < nc; ++i)
-  {
-    stats.n_slivers += usable[i] == 0 ? 1 : 0;
-    stats.n_narrow += usable[i] == 2 ? 1 : 0;
-  }
-
-  // Sample -> incident finite cells, compressed rows in cell order. Built by us rather than
-  // with dt.incident_cells(), which marks cells and so cannot run on several threads.
-  std::vector<std::uint32_t> offsets(ns + 1, 0), incident;
-  for (std::size_t i = 0; i < nc; ++i)
-  {
-    for (int k = 0; k < 4; ++k)
-    {
-      const std::uint32_t id = cells[i]->vertex(k)->info();
-      if (id < ns) // dummy corners (ns..ns+7) get no poles
-      {
-        ++offsets[id + 1];
-      }
-    }
-  }
-  for (std::size_t i = 0; i < ns; ++i)
-  {
-    offsets[i + 1] += offsets[i];
-  }
-  incident.resize(offsets[ns]);
-  {
-    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
-    for (std::size_t i = 0; i < nc; ++i)
-    {
-      for (int k = 0; k < 4; ++k)
-      {
-        const std::uint32_t id = cells[i]->vertex(k)->info();
-        if (id < ns)
-        {
-          incident[fill[id]++] = static_cast<std::uint32_t>(i);
-        }
-      }
-    }
-  }
-
-  // Steps 4-5 and the noise filter: per sample, the positive and negative pole cells.
-  std::vector<std::uint32_t> pole_plus(ns, kNone), pole_minus(ns, kNone);
-  std::vector<std::uint8_t> filtered(ns, 0);
-  parallel_for(
-    ns,
-    params.threads,
-    [&](std::size_t i)
-    {
-      const Vec3& v = s.points[i];
-      std::uint32_t best = kNone;
-      double best_d2 = -1;
-      for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
-      {
-        const std::uint32_t ci = incident[k];
-        if (usable[ci] != 0 && squared_distance(cc[ci], v) > best_d2) // 2 (narrow) included
-        {
-          best_d2 = squared_distance(cc[ci], v);
-          best = ci;
-        }
-      }
-      if (best == kNone)
-      {
-        return;
-      }
-      const Vec3 dir = cc[best] - v;
-      std::uint32_t neg = kNone;
-      double neg_d2 = -1;
-      for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
-      {
-        const std::uint32_t ci = incident[k];
-        if (usable[ci] != 0 && dot(cc[ci] - v, dir) < 0 && squared_distance(cc[ci], v) > neg_d2)
-        {
-          neg_d2 = squared_distance(cc[ci], v);
-          neg = ci;
-        }
-      }
-      // Filters (DESIGN §3.7 small balls, and the angle filter of LFSParams): a dropped pole
-      // is not replaced by a nearer candidate. filtered[i]: bit 0/1 small +/-, bit 2/3 narrow.
-      const double min_r = params.noise_filter_factor * s.scale[i];
-      std::uint8_t flags = 0;
-      auto accept = [&](std::uint32_t ci, double d2, int sign_bit)
-      {
-        if (std::sqrt(d2) < min_r)
-        {
-          flags |= static_cast<std::uint8_t>(1u << sign_bit);
-          return false;
-        }
-        if (usable[ci] != 1)
-        {
-          flags |= static_cast<std::uint8_t>(4u << sign_bit);
-          return false;
-        }
-        return true;
-      };
-      if (accept(best, best_d2, 0))
-      {
-        pole_plus[i] = best;
-      }
-      if (neg != kNone && accept(neg, neg_d2, 1))
-      {
-        pole_minus[i] = neg;
-      }
-      filtered[i] = flags;
-    },
-    1024);
-  for (std::size_t i = 0; i < ns; ++i)
-  {
-    stats.n_filtered += ((filtered[i] & 1) ? 1 : 0) + ((filtered[i] & 2) ? 1 : 0);
-    stats.n_narrow_poles += ((filtered[i] & 4) ? 1 : 0) + ((filtered[i] & 8) ? 1 : 0);
-  }
-
-  // Step 6: distinct poles, in cell order.
-  std::vector<std::uint8_t> is_pole(nc, 0);
-  for (std::size_t i = 0; i < ns; ++i)
-  {
-    for (std::uint32_t ci : { pole_plus[i], pole_minus[i] })
-    {
-      if (ci != kNone)
-      {
-        is_pole[ci] = 1;
-      }
-    }
-  }
-  std::vector<Vec3> poles;
-  for (std::size_t i = 0; i < nc; ++i)
-  {
-    if (is_pole[i])
-    {
-      poles.push_back(cc[i]);
-    }
-  }
-  return poles;
+  PoleCells pc;
+  classify_cells(dt, params, pc, stats);
+  link_samples_to_cells(ns, pc);
+  const SamplePoles sp = select_poles(s, pc, params, stats);
+  return distinct_poles(pc, sp);
 }
 
-//! Distance from each query point to the nearest pole (+inf when there is none).
+// Distance from each query point to the nearest pole (+inf when there is none).
 std::vector<double> nearest_pole_distance(const std::vector<Vec3>& poles,
   const std::vector<Vec3>& queries,
   int threads)
@@ -428,7 +501,7 @@ std::vector<double> nearest_pole_distance(const std::vector<Vec3>& poles,
     return d;
   }
   PointCloud cloud{ poles };
-  KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(kKdTreeLeafSize));
   parallel_for(
     queries.size(),
     threads,
@@ -441,12 +514,18 @@ std::vector<double> nearest_pole_distance(const std::vector<Vec3>& poles,
         d[i] = std::sqrt(d2);
       }
     },
-    1024);
+    kItemsPerTask);
   return d;
 }
 
-//! Extra samples on edges and faces whose spacing exceeds surface_sample_spacing times the
-//! lfs estimate at their corners (DESIGN §3 step 1). Deterministic (face order).
+// max_surface_samples: the spacing is widened by up to kMaxStretchTries factors, each the
+// square root of the count's excess times kStretchOvershoot (the last try is kept even if
+// it still exceeds the cap).
+constexpr int kMaxStretchTries = 20;
+constexpr double kStretchOvershoot = 1.05;
+
+// Extra samples on edges and faces whose spacing exceeds surface_sample_spacing times the
+// lfs estimate at their corners (DESIGN §3 step 1). Deterministic (face order).
 Samples surface_samples(const TriangleMesh& mesh,
   const std::vector<double>& lfs_est,
   const LFSParams& params)
@@ -468,7 +547,7 @@ Samples surface_samples(const TriangleMesh& mesh,
       for (int k = 0; k < 3; ++k)
       {
         const std::uint32_t u = std::min(t[k], t[(k + 1) % 3]), w = std::max(t[k], t[(k + 1) % 3]);
-        if (!done_edges.emplace((static_cast<std::uint64_t>(u) << 32) | w, 1).second)
+        if (!done_edges.emplace(detail::edge_key(u, w), 1).second)
         {
           continue;
         }
@@ -507,7 +586,7 @@ Samples surface_samples(const TriangleMesh& mesh,
   Samples out;
   double stretch = 1.0;
   const std::size_t cap = params.max_surface_samples;
-  for (int iter = 0; iter < 20 && cap > 0; ++iter)
+  for (int iter = 0; iter < kMaxStretchTries && cap > 0; ++iter)
   {
     const std::size_t n = generate(stretch, false, out);
     if (n <= cap)
@@ -515,15 +594,15 @@ Samples surface_samples(const TriangleMesh& mesh,
       break;
     }
     // In 2D the count scales as 1/stretch^2; overshoot a little to converge quickly.
-    stretch *= 1.05 * std::sqrt(static_cast<double>(n) / static_cast<double>(cap));
+    stretch *= kStretchOvershoot * std::sqrt(static_cast<double>(n) / static_cast<double>(cap));
   }
   generate(stretch, true, out);
   return out;
 }
 
-//! The vertex samples followed by the extra ones, without exact duplicates (an extra point
-//! could coincide with a vertex or another extra point on coincident triangles, and the
-//! triangulation would drop it). Vertex samples are all kept, in front.
+// The vertex samples followed by the extra ones, without exact duplicates (an extra point
+// could coincide with a vertex or another extra point on coincident triangles, and the
+// triangulation would drop it). Vertex samples are all kept, in front.
 Samples with_unique_extra(const Samples& base, const Samples& extra)
 {
   Samples all = base;
@@ -561,6 +640,51 @@ Samples with_unique_extra(const Samples& base, const Samples& extra)
   return unique;
 }
 
+// l clamped to [res.lower_clamp, res.upper_clamp].
+double clamped(double l, const LFSResult& res)
+{
+  return std::min(std::max(l, res.lower_clamp), res.upper_clamp);
+}
+
+void store_pole_stats(const PoleStats& stats, LFSResult& res)
+{
+  res.n_cells = stats.n_cells;
+  res.n_slivers = stats.n_slivers;
+  res.n_narrow_cells = stats.n_narrow;
+  res.n_filtered_poles = stats.n_filtered;
+  res.n_narrow_poles = stats.n_narrow_poles;
+  res.seconds_delaunay = stats.seconds_delaunay;
+}
+
+// Step 7: the clamped lfs of every referenced vertex (from its sample), the clamp counts
+// and min / median / max.
+void clamp_per_vertex(const std::vector<std::uint32_t>& vertex_sample,
+  const std::vector<double>& sample_lfs,
+  LFSResult& res)
+{
+  const std::size_t nv = vertex_sample.size();
+  res.lfs.assign(nv, 0.0);
+  std::vector<double> values;
+  values.reserve(nv);
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    if (vertex_sample[v] == kNone)
+    {
+      continue;
+    }
+    const double raw = sample_lfs[vertex_sample[v]];
+    res.n_clamped_low += raw < res.lower_clamp ? 1 : 0;
+    res.n_clamped_high += raw > res.upper_clamp ? 1 : 0;
+    res.lfs[v] = clamped(raw, res);
+    values.push_back(res.lfs[v]);
+  }
+  const auto [mn, mx] = std::minmax_element(values.begin(), values.end());
+  res.min = *mn;
+  res.max = *mx;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  res.median = values[values.size() / 2];
+}
+
 } // namespace
 
 LFSResult estimate_lfs(const TriangleMesh& mesh, const LFSParams& params)
@@ -595,7 +719,6 @@ LFSResult estimate_lfs(const TriangleMesh& mesh, const LFSParams& params)
   }
   res.lower_clamp = params.min_lfs_factor * mean_edge_length(mesh);
   res.upper_clamp = diag;
-  auto clamp = [&](double l) { return std::min(std::max(l, res.lower_clamp), res.upper_clamp); };
   const std::size_t n_vertex_samples = samples.points.size();
 
   PoleStats stats;
@@ -611,7 +734,7 @@ LFSResult estimate_lfs(const TriangleMesh& mesh, const LFSParams& params)
     std::vector<double> est(nv, 0.0);
     for (std::size_t v = 0; v < nv; ++v)
     {
-      est[v] = vertex_sample[v] != kNone ? clamp(sample_lfs[vertex_sample[v]]) : 0.0;
+      est[v] = vertex_sample[v] != kNone ? clamped(sample_lfs[vertex_sample[v]], res) : 0.0;
     }
     const Samples extra = surface_samples(mesh, est, params);
     if (extra.points.empty())
@@ -627,34 +750,8 @@ LFSResult estimate_lfs(const TriangleMesh& mesh, const LFSParams& params)
   report_progress(params.progress, 0.9, "lfs");
 
   res.n_samples = samples.points.size();
-  res.n_cells = stats.n_cells;
-  res.n_slivers = stats.n_slivers;
-  res.n_narrow_cells = stats.n_narrow;
-  res.n_filtered_poles = stats.n_filtered;
-  res.n_narrow_poles = stats.n_narrow_poles;
-  res.seconds_delaunay = stats.seconds_delaunay;
-
-  // Step 7: clamps, per mesh vertex.
-  res.lfs.assign(nv, 0.0);
-  std::vector<double> values;
-  values.reserve(nv);
-  for (std::size_t v = 0; v < nv; ++v)
-  {
-    if (vertex_sample[v] == kNone)
-    {
-      continue;
-    }
-    const double raw = sample_lfs[vertex_sample[v]];
-    res.n_clamped_low += raw < res.lower_clamp ? 1 : 0;
-    res.n_clamped_high += raw > res.upper_clamp ? 1 : 0;
-    res.lfs[v] = clamp(raw);
-    values.push_back(res.lfs[v]);
-  }
-  const auto [mn, mx] = std::minmax_element(values.begin(), values.end());
-  res.min = *mn;
-  res.max = *mx;
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  res.median = values[values.size() / 2];
+  store_pole_stats(stats, res);
+  clamp_per_vertex(vertex_sample, sample_lfs, res);
   res.seconds = seconds_since(t0);
   report_progress(params.progress, 1.0, "lfs");
   return res;

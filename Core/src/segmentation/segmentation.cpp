@@ -3,8 +3,8 @@
 
 #include "kcvt/errors.h"
 #include "kcvt/topology.h"
+#include "util/timing.h"
 
-#include <chrono>
 #include <string>
 
 namespace kcvt
@@ -13,11 +13,8 @@ namespace kcvt
 namespace
 {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0)
-{
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using detail::Clock;
+using detail::seconds_since;
 
 // Maps a step's [0,1] progress into [lo, hi] of the whole run.
 ProgressCallback sub_progress(const ProgressCallback& cb, double lo, double hi)
@@ -29,16 +26,9 @@ ProgressCallback sub_progress(const ProgressCallback& cb, double lo, double hi)
   return [cb, lo, hi](double f, const std::string& stage) { return cb(lo + (hi - lo) * f, stage); };
 }
 
-} // namespace
-
-SegmentationResult segment_curvature_dominant(const TriangleMesh& mesh,
-  const std::vector<double>& lfs,
-  const SegmentationParams& params)
+// Valid input, no face repeating a vertex, no edge with more than two faces.
+void check_segmentation_input(const TriangleMesh& mesh)
 {
-  const auto t0 = Clock::now();
-  SegmentationResult result;
-
-  // Preconditions.
   require_valid_input(mesh, "segment_curvature_dominant");
   for (std::size_t f = 0; f < mesh.n_faces(); ++f)
   {
@@ -55,6 +45,18 @@ SegmentationResult segment_curvature_dominant(const TriangleMesh& mesh,
     throw InvalidInput("segment_curvature_dominant: the mesh has " +
       std::to_string(topo.n_nonmanifold_edges) + " non-manifold edges (more than two faces)");
   }
+}
+
+} // namespace
+
+SegmentationResult segment_curvature_dominant(const TriangleMesh& mesh,
+  const std::vector<double>& lfs,
+  const SegmentationParams& params)
+{
+  const auto t0 = Clock::now();
+  SegmentationResult result;
+
+  check_segmentation_input(mesh);
   report_progress(params.progress, 0.0, "segmentation");
   const FaceAdjacency adjacency = compute_face_adjacency(mesh);
   CompatibilityParams cp = params.compatibility;
