@@ -5,9 +5,12 @@
  * Two triangles A, B are incompatible when some ball B(p, r_A), p in A, r_A = 2 ·
  * RadiusFactor · min lfs over A's corners, meets B in a part that no path inside the ball
  * joins to p: the two sheets of a thin plate are incompatible, a sheet and its rim are not.
- * Regions grow by merging neighbours until every pair inside a region is compatible
+ * Regions grow by merging neighbours while every pair inside a region stays compatible
  * (Algorithm 1 of the paper, with cannot-link sets), so each segment can later be sampled
- * by few seeds without topological errors.
+ * by few seeds without topological errors. Exception: a segment smaller than 3 predicted
+ * cells (of NumberOfSamples) is finally absorbed into the neighbour it shares the longest
+ * border with, compatible or not (no remesh could hold it), so such a merged segment may
+ * contain incompatible pairs (kcvt::MergeParams::min_segment_seeds).
  *
  * The local feature size comes from the point array selected with SetInputArrayToProcess(0)
  * (default `LFS`, from vtkLFSEstimate); without it, the filter computes it itself.
@@ -83,14 +86,15 @@ public:
   ///@}
 
   ///@{
-  /// Regions smaller than this area join a compatible neighbour (0 = off). Default 0.
+  /// Regions smaller than this area are dissolved face by face into compatible neighbours;
+  /// what cannot move stays and is counted in FlaggedSegments (0 = off). Default 0.
   vtkSetClampMacro(MinimumRegionArea, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MinimumRegionArea, double);
   ///@}
 
   ///@{
-  /// Regions that would get fewer seeds than this (by area, of NumberOfSamples) join a
-  /// compatible neighbour. Default 8.
+  /// Regions that would get fewer seeds than this (by area, of NumberOfSamples) are small
+  /// too (see MinimumRegionArea). Default 8.
   vtkSetClampMacro(MinimumRegionSeeds, double, 0.0, 1e9);
   vtkGetMacro(MinimumRegionSeeds, double);
   ///@}

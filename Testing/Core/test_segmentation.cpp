@@ -814,32 +814,160 @@ TEST(Segmentation, FlagModeIsConservativeAndSweepOrderIsValid)
   EXPECT_GE(grown.n_segments, 3u);
 }
 
+namespace
+{
+
+// A flat strip of nx by ny unit squares, each split along its diagonal into two triangles;
+// faces are numbered column by column: square (i, j) holds faces 2 (i ny + j) and
+// 2 (i ny + j) + 1.
+TriangleMesh make_strip(int nx, int ny)
+{
+  TriangleMesh mesh;
+  const auto v = [ny](int i, int j) { return static_cast<std::uint32_t>(i * (ny + 1) + j); };
+  for (int i = 0; i <= nx; ++i)
+  {
+    for (int j = 0; j <= ny; ++j)
+    {
+      mesh.points.push_back({ double(i), double(j), 0.0 });
+    }
+  }
+  for (int i = 0; i < nx; ++i)
+  {
+    for (int j = 0; j < ny; ++j)
+    {
+      mesh.triangles.push_back({ v(i, j), v(i + 1, j), v(i + 1, j + 1) });
+      mesh.triangles.push_back({ v(i, j), v(i + 1, j + 1), v(i, j + 1) });
+    }
+  }
+  return mesh;
+}
+
+// The incompatibility table of the pairs a != b for which incompatible(a, b) holds (the
+// predicate must be symmetric).
+template <class Predicate>
+IncompatibilityTable table_of(std::size_t nf, const Predicate& incompatible)
+{
+  IncompatibilityTable t;
+  t.offsets.push_back(0);
+  for (std::uint32_t a = 0; a < nf; ++a)
+  {
+    for (std::uint32_t b = 0; b < nf; ++b)
+    {
+      if (a != b && incompatible(a, b))
+      {
+        t.neighbors.push_back(b);
+      }
+    }
+    t.offsets.push_back(static_cast<std::uint32_t>(t.neighbors.size()));
+  }
+  t.n_pairs = t.neighbors.size() / 2;
+  return t;
+}
+
+} // namespace
+
+// Small regions, on a strip of three zones by column: A (columns 0-7, area 32), B (columns
+// 8-9, area 8), C (columns 10-17, area 32); every face of C is incompatible with every face
+// of A and B, so merging cannot cross the B|C line. With min_region_area = 10, B is small.
+//  1. B is also incompatible with all of A: B has no compatible neighbour. It stays whole
+//     and is the one flagged segment.
+//  2. Only one face b* of B is incompatible with A: Algorithm 1 leaves b* in a small region
+//     of B faces (all of B with SeededGrowth) that cannot join A as a whole; its other faces
+//     are dissolved into A's segment face by face, and b* alone is left, flagged.
+//  3. As 2, with n_samples = 72 and min_segment_seeds = 1 (a cell is 1, b* is 0.5): b* is
+//     absorbed into the segment it shares the longest border with (A's, 1 + sqrt(2) against
+//     1 for C) although it is incompatible with it.
+// The outcome is the same for every merge order.
 TEST(Segmentation, SmallRegionsAreAbsorbedOrFlagged)
 {
-  const double t = 0.05;
-  const TriangleMesh fold = make_folded_slab(t, t, 0.4, 0.3, 0.03);
-  const std::vector<double> lfs = constant(fold, t / 2);
-  const double total = surface_area(fold);
-  SegmentationParams p = paper_params();
-  p.merging.min_region_area = 0.05 * total;
-  const SegmentationResult r = segment_curvature_dominant(fold, lfs, p);
-  expect_valid_segmentation(fold, r);
-  std::vector<double> area(r.n_segments, 0.0);
-  for (std::uint32_t f = 0; f < fold.n_faces(); ++f)
+  const int nx = 18, ny = 4;
+  const TriangleMesh strip = make_strip(nx, ny);
+  const FaceAdjacency adj = compute_face_adjacency(strip);
+  const std::size_t nf = strip.n_faces();
+  const auto zone = [&](std::uint32_t f)
   {
-    area[r.segment[f]] += face_area(fold, f);
-  }
-  for (std::uint32_t s = 0; s < r.n_segments; ++s)
+    const int column = static_cast<int>(f) / (2 * ny);
+    return column < 8 ? 'A' : (column < 10 ? 'B' : 'C');
+  };
+  // b*: the lower triangle of square (9, 1); its edges border the upper triangle of the
+  // same square and that of square (9, 0) (both B) and square (10, 1) (C).
+  const std::uint32_t b_star = 2 * (9 * ny + 1);
+  ASSERT_EQ(zone(b_star), 'B');
+  const std::uint32_t first_b = 2 * 8 * ny, first_c = 2 * 10 * ny;
+
+  const IncompatibilityTable zones_apart =
+    table_of(nf, [&](std::uint32_t a, std::uint32_t b) { return zone(a) != zone(b); });
+  const IncompatibilityTable one_face_apart = table_of(nf,
+    [&](std::uint32_t a, std::uint32_t b)
+    {
+      const char za = zone(a), zb = zone(b);
+      return (za == 'C') != (zb == 'C') || (a == b_star && zb == 'A') || (b == b_star && za == 'A');
+    });
+
+  for (MergeOrder order :
+    { MergeOrder::BoundaryLength, MergeOrder::Sweep, MergeOrder::SeededGrowth })
   {
-    const bool flagged = std::binary_search(r.flagged.begin(), r.flagged.end(), s);
-    EXPECT_TRUE(area[s] >= p.merging.min_region_area || flagged) << "segment " << s;
+    SCOPED_TRACE(static_cast<int>(order));
+    MergeParams p;
+    p.order = order;
+    p.min_region_area = 10.0;
+
+    // 1. No compatible neighbour: kept whole and flagged.
+    const RegionMerging apart = merge_compatible_regions(strip, adj, zones_apart, p);
+    ASSERT_EQ(apart.n_segments, 3u);
+    for (std::uint32_t f = 0; f < nf; ++f)
+    {
+      EXPECT_EQ(apart.segment[f], zone(f) == 'A' ? 0u : (zone(f) == 'B' ? 1u : 2u)) << f;
+    }
+    EXPECT_EQ(apart.flagged, std::vector<std::uint32_t>{ 1u });
+
+    // 2. Dissolved into the compatible neighbour, face by face, except b*.
+    const RegionMerging one = merge_compatible_regions(strip, adj, one_face_apart, p);
+    ASSERT_EQ(one.n_segments, 3u);
+    for (std::uint32_t f = 0; f < nf; ++f)
+    {
+      const std::uint32_t expected = f == b_star ? 1u : (zone(f) == 'C' ? 2u : 0u);
+      EXPECT_EQ(one.segment[f], expected) << "face " << f << " of zone " << zone(f);
+    }
+    EXPECT_EQ(one.flagged, std::vector<std::uint32_t>{ 1u });
+    // Without the dissolution, b* keeps the B faces Algorithm 1 gave it: with SeededGrowth
+    // b* seeds first (it has the most incompatible partners) and grows over all of B; with
+    // BoundaryLength it first takes its square's other triangle (the diagonal is the
+    // longest edge); Sweep happens to leave it alone.
+    MergeParams kept = p;
+    kept.smooth_passes = 0;
+    kept.dissolve_passes = 0;
+    const RegionMerging before = merge_compatible_regions(strip, adj, one_face_apart, kept);
+    ASSERT_EQ(before.n_segments, 3u);
+    std::size_t with_b_star = 0;
+    for (std::uint32_t f = 0; f < nf; ++f)
+    {
+      with_b_star += before.segment[f] == before.segment[b_star];
+    }
+    if (order == MergeOrder::SeededGrowth)
+    {
+      EXPECT_EQ(with_b_star, 4u * ny);
+      EXPECT_EQ(one.n_moved_faces, 4u * ny - 1);
+    }
+    else if (order == MergeOrder::BoundaryLength)
+    {
+      EXPECT_GE(with_b_star, 2u);
+    }
+
+    // 3. The sub-cell b* is absorbed into A's segment regardless of compatibility.
+    p.n_samples = 72;
+    p.min_segment_seeds = 1.0;
+    const RegionMerging absorbed = merge_compatible_regions(strip, adj, one_face_apart, p);
+    ASSERT_EQ(absorbed.n_segments, 2u);
+    for (std::uint32_t f = 0; f < nf; ++f)
+    {
+      EXPECT_EQ(absorbed.segment[f], zone(f) == 'C' ? 1u : 0u) << f;
+    }
+    EXPECT_TRUE(absorbed.flagged.empty());
+    EXPECT_TRUE(one_face_apart.incompatible(b_star, 0)); // now inside one segment
+    EXPECT_EQ(absorbed.segment[b_star], absorbed.segment[0]);
+    EXPECT_NE(absorbed.segment[first_b], absorbed.segment[first_c]);
   }
-  // A threshold above the total area leaves only regions that cannot merge: all flagged.
-  p.merging.min_region_area = 2 * total;
-  const SegmentationResult all = segment_curvature_dominant(fold, lfs, p);
-  expect_valid_segmentation(fold, all);
-  EXPECT_EQ(all.flagged.size(), all.n_segments);
-  EXPECT_GE(all.n_segments, 2u);
 }
 
 TEST(Segmentation, TimingsAndProgress)

@@ -22,18 +22,20 @@ struct CurvatureClamp
 
 //! rho = sqrt(clamp(kappa_max, kappa_lo, kappa_hi)) per vertex: the kappa-CVT density.
 //! Without the floor, flat parts would get no seeds. Unreferenced vertices get 1.
-//! \pre kappa_max.size() == mesh.n_vertices(), values finite and >= 0.
+//! \pre kappa_max.size() == mesh.n_vertices(), referenced values finite and >= 0; the
+//! clamp, automatic or not, has 0 < kappa_lo <= kappa_hi < inf (InvalidInput).
 std::vector<double> sqrt_curvature_density(const TriangleMesh& mesh,
   const std::vector<double>& kappa_max,
   const CurvatureClamp& clamp = {});
 
 //! rho = 1 / lfs^2 per vertex: the lfs-CVT density (geogram's gradation 0.5).
 //! Unreferenced vertices get 1. \pre lfs.size() == mesh.n_vertices(), referenced values
-//! finite and > 0.
+//! finite and > 0 (InvalidInput).
 std::vector<double> inverse_lfs_squared_density(const TriangleMesh& mesh,
   const std::vector<double>& lfs);
 
-//! rho <- rho^exponent in place. \pre values > 0.
+//! rho <- rho^exponent in place (nothing to do for exponent 1). \pre values > 0 (not
+//! checked).
 void apply_density_exponent(std::vector<double>& rho, double exponent);
 
 //! Throws InvalidInput unless rho has one finite value > 0 per vertex used by a face.

@@ -29,19 +29,23 @@ namespace kcvt
 //! The label of the outside of the mesh, beyond its border edges.
 constexpr std::int32_t kOutside = -1;
 
-//! A vertex where the label sequence around it changes at least 3 times: >= 3 distinct
-//! labels (kOutside counts as one on border vertices), or a pinch where a region touches
-//! itself ("a b a b").
+//! A vertex where the label sequence around it changes at least 3 times (cyclically): >= 3
+//! distinct labels (kOutside counts as one on border vertices), or a pinch where a region
+//! touches itself ("a b a b"); or a non-manifold vertex (several fans of faces) around
+//! which at least 2 labels appear.
 struct Junction
 {
   std::uint32_t vertex = kNone;
   Vec3 position;
   //! Labels of the wedges around the vertex in cyclic order (consecutive repeats collapsed;
   //! on a border vertex the sequence starts right after the border, with kOutside first).
+  //! At a non-manifold vertex: the sequences of its fans one after the other, each
+  //! collapsed on its own.
   std::vector<std::int32_t> labels;
   bool on_border = false;
-  //! Junctions linked by a boundary edge with the same sorted set of labels share a
-  //! cluster id (DESIGN §4.6: "merged into one junction"); 0..n_clusters-1.
+  //! Junctions joined (transitively) by one-edge arcs and carrying the same set of labels
+  //! share a cluster id (DESIGN §4.6: "merged into one junction"); 0..n_clusters-1, in the
+  //! order of each cluster's first junction.
   std::uint32_t cluster = 0;
 };
 
@@ -70,14 +74,14 @@ struct Arc
 struct SegmentBoundaries
 {
   std::vector<Junction> junctions; //!< sorted by vertex id
-  std::vector<Arc> arcs;           //!< ordered by their first halfedge 3f+k
+  std::vector<Arc> arcs;           //!< ordered by the smallest halfedge 3f+k of each
   std::size_t n_clusters = 0;
 };
 
-//! Builds junctions and arcs for a per-face labelling (labels >= 0).
-//! \pre labels.size() == mesh.n_faces(); \p adjacency computed from \p mesh; the mesh has no
-//! non-manifold edge (non-manifold vertices are handled fan by fan as separate wedges only
-//! through their edges) (InvalidInput on size mismatch).
+//! Builds junctions and arcs for a per-face labelling.
+//! \pre labels.size() == mesh.n_faces() and every label < 2^31 (InvalidInput); \p adjacency
+//! computed from \p mesh; the mesh has no non-manifold edge (not checked; non-manifold
+//! vertices are handled fan by fan, the fans being found through their edges).
 SegmentBoundaries compute_segment_boundaries(const TriangleMesh& mesh,
   const FaceAdjacency& adjacency,
   const std::vector<std::uint32_t>& labels);

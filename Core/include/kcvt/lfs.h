@@ -27,7 +27,7 @@ struct LFSParams
   //! Add samples on triangles that are coarse relative to the local feature size: a first
   //! pass on the vertices estimates lfs, then edges and faces get extra points with
   //! spacing surface_sample_spacing * (smallest lfs of their corners), and the poles are
-  //! computed again from all samples. Costs a second, larger triangulation.
+  //! computed again from all samples. Costs one more, larger triangulation per pass.
   bool add_surface_samples = false;
   //! Target spacing of the extra samples, as a fraction of the lfs estimate. The lfs error
   //! of a sampling of spacing s is about s^2 / (4 lfs^2) (0.5 gives about 6%).
@@ -35,7 +35,8 @@ struct LFSParams
   //! Densification passes, each from the lfs of the previous one. A thin plate sampled
   //! coarser than its thickness overestimates lfs at first, so it may need 2 or 3.
   int surface_sample_passes = 1;
-  //! At most this many extra samples (the spacing is widened to fit), 0 = no limit.
+  //! At most this many extra samples (the spacing is widened until they fit, in at most 20
+  //! tries; the last try is kept), 0 = no limit.
   std::size_t max_surface_samples = 1000000;
   //! A tetrahedron with a dihedral angle below this (or above 180 minus this), in degrees,
   //! is a sliver: its circumcentre is unreliable and is not a Voronoi vertex candidate.
@@ -50,7 +51,8 @@ struct LFSParams
   //! ball. Not in geogram (0 reproduces plain Amenta-Bern poles). 0 = off.
   double min_pole_angle_deg = 30;
   //! Noise filter: a pole whose polar-ball radius |p - v| is below this factor times the
-  //! mean length of the edges at v is dropped (noise makes small balls; DESIGN §3.7).
+  //! mean length of the edges at v (for an extra surface sample: its spacing) is dropped
+  //! (noise makes small balls; DESIGN §3.7).
   //! Keep it small: a thin plate of thickness 2h has polar balls of radius h. 0 = off.
   double noise_filter_factor = 0.5;
   //! lfs is clamped below at min_lfs_factor * mean edge length (it tends to 0 at sharp
@@ -70,7 +72,8 @@ struct LFSResult
 {
   //! Per mesh point: the clamped lfs; 0 for unreferenced points.
   std::vector<double> lfs;
-  //! The distinct poles (circumcentres) the lfs is measured to.
+  //! The distinct poles (circumcentres) the lfs is measured to. This and the cell and pole
+  //! counters below are those of the last triangulation.
   std::vector<Vec3> poles;
   //! Surface samples in the triangulation (merged vertices plus extra samples).
   std::size_t n_samples = 0;

@@ -363,8 +363,9 @@ double small_region_threshold(const TriangleMesh& mesh, const MergeParams& param
 
 // Small regions, smallest first, join the compatible neighbour with the longest shared
 // border (ties: smaller root). Those without a compatible neighbour are left to
-// dissolve_small_regions(). (After a complete Algorithm 1 adjacent regions are already
-// pairwise incompatible, so this only acts on what Algorithm 1 left mergeable.)
+// dissolve_small_regions(). Each of the three orders runs Algorithm 1 until no adjacent
+// pair is compatible (cannot-link sets only grow), so after them this finds no compatible
+// neighbour; it stays as the paper's post-pass for an Algorithm 1 stopped early.
 void join_small_regions(MergeState& s)
 {
   if (!(s.threshold > 0))
