@@ -28,13 +28,14 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Degree of the fitted polynomial, 1..4. Default 3.
+  /// Degree of the fitted polynomial, 2..4 (1 makes the filter fail with an error). Default 3.
   vtkSetClampMacro(FittingDegree, int, 1, 4);
   vtkGetMacro(FittingDegree, int);
   ///@}
 
   ///@{
-  /// Degree of the Monge form, 1..FittingDegree (2 is enough for curvatures). Default 2.
+  /// Degree of the Monge form, 2..FittingDegree (2 is enough for curvatures; 1 fails:
+  /// a Monge form of degree 1 has no curvature). Default 2.
   vtkSetClampMacro(MongeDegree, int, 1, 4);
   vtkGetMacro(MongeDegree, int);
   ///@}

@@ -387,6 +387,12 @@ TEST(Curvature, BadInputThrows)
   p.monge_degree = 4;
   p.fitting_degree = 3;
   EXPECT_THROW(estimate_curvature(make_icosphere(1), p), InvalidInput);
+  // A Monge form of degree 1 carries no curvature (CGAL would read past its coefficients).
+  p = {};
+  p.monge_degree = 1;
+  EXPECT_THROW(estimate_curvature(make_icosphere(1), p), InvalidInput);
+  p.fitting_degree = 1;
+  EXPECT_THROW(estimate_curvature(make_icosphere(1), p), InvalidInput);
   p = {};
   p.max_rings = 0;
   EXPECT_THROW(estimate_curvature(make_icosphere(1), p), InvalidInput);

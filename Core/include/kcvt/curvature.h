@@ -26,9 +26,10 @@ namespace kcvt
 //! Parameters of estimate_curvature().
 struct CurvatureParams
 {
-  //! Degree of the fitted polynomial (jet), 1..4. 3 gives O(h^2) curvature error.
+  //! Degree of the fitted polynomial (jet), 2..4. 3 gives O(h^2) curvature error.
   int fitting_degree = 3;
-  //! Degree of the Monge form, 1..min(4, fitting_degree); 2 is enough for curvatures.
+  //! Degree of the Monge form, 2..fitting_degree; 2 is enough for curvatures (CGAL
+  //! computes no curvature for a Monge form of degree 1).
   int monge_degree = 2;
   //! Rings are added until the neighbourhood (vertex included) has this many points.
   //! A regular (valence-6) mesh has 7 points in 1 ring, 19 in 2 and 37 in 3, so 20 takes
@@ -52,19 +53,23 @@ enum class FitStatus : std::uint8_t
   Ok = 0,          //!< degree-d fit with at least min_points points
   FewPoints = 1,   //!< degree-d fit, but with fewer than min_points points (typical on borders)
   LowerDegree = 2, //!< too few points for degree d: fitted with degree 2 instead
-  Failed = 3,      //!< fewer than 6 points, or the fit gave a non-finite result: all zero
+  //! fewer than 6 points (a degree-2 fit needs 6), or the fit threw or gave a non-finite
+  //! result: curvatures and directions zero, normal = the vertex normal
+  Failed = 3,
   Unreferenced = 4 //!< the vertex belongs to no triangle: all zero
 };
 
 //! Output of estimate_curvature(): one entry per mesh point.
 struct CurvatureResult
 {
-  std::vector<double> kappa1;          //!< larger signed principal curvature (kappa1 >= kappa2)
-  std::vector<double> kappa2;          //!< smaller signed principal curvature
-  std::vector<double> kappa_max;       //!< max(|kappa1|, |kappa2|), the kappa of the paper
-  std::vector<Vec3> d1;                //!< unit principal direction of kappa1 (zero if no fit)
-  std::vector<Vec3> d2;                //!< unit principal direction of kappa2, d2 = normal x d1
-  std::vector<Vec3> normal;            //!< unit normal of the fit, oriented like the vertex normal
+  std::vector<double> kappa1;    //!< larger signed principal curvature (kappa1 >= kappa2)
+  std::vector<double> kappa2;    //!< smaller signed principal curvature
+  std::vector<double> kappa_max; //!< max(|kappa1|, |kappa2|), the kappa of the paper
+  std::vector<Vec3> d1;          //!< unit principal direction of kappa1 (zero if no fit)
+  std::vector<Vec3> d2;          //!< unit principal direction of kappa2, d2 = normal x d1
+  //! unit normal of the fit, oriented like the vertex normal (for a failed fit: the
+  //! area-weighted vertex normal itself; zero for unreferenced vertices)
+  std::vector<Vec3> normal;
   std::vector<FitStatus> status;       //!< how each fit went
   std::vector<std::uint32_t> n_points; //!< points used by each fit (vertex included)
   std::size_t n_few_points = 0;        //!< vertices with FitStatus::FewPoints
@@ -84,7 +89,7 @@ struct CurvatureResult
 //! \pre at least 6 referenced vertices (a degree-2 fit needs 6 points; with fewer no
 //!      vertex can be fitted at all). Smaller components of a larger mesh are not an
 //!      error: their vertices get FitStatus::Failed and zero curvature.
-//! \pre 1 <= monge_degree <= min(4, fitting_degree), fitting_degree <= 4,
+//! \pre 2 <= monge_degree <= fitting_degree <= 4,
 //!      min_points >= 1, max_rings >= 1, max_rings_fallback >= max_rings.
 //! Flat regions are legitimate input and get curvature 0 (up to round-off).
 //! Deterministic: each vertex is fitted independently, so any thread count gives

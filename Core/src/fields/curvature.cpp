@@ -57,13 +57,15 @@ std::size_t jet_coefficients(int d)
 
 void check_params(const CurvatureParams& p)
 {
-  if (p.fitting_degree < 1 || p.fitting_degree > 4)
+  // A Monge form of degree 1 has no curvature coefficients: CGAL's principal_curvatures()
+  // would read past them, so degree 1 is rejected for both.
+  if (p.fitting_degree < 2 || p.fitting_degree > 4)
   {
-    throw InvalidInput("estimate_curvature: fitting_degree must be in [1,4]");
+    throw InvalidInput("estimate_curvature: fitting_degree must be in [2,4]");
   }
-  if (p.monge_degree < 1 || p.monge_degree > p.fitting_degree)
+  if (p.monge_degree < 2 || p.monge_degree > p.fitting_degree)
   {
-    throw InvalidInput("estimate_curvature: monge_degree must be in [1, fitting_degree]");
+    throw InvalidInput("estimate_curvature: monge_degree must be in [2, fitting_degree]");
   }
   if (p.min_points < 1 || p.max_rings < 1 || p.max_rings_fallback < p.max_rings)
   {
