@@ -15,6 +15,7 @@
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -96,6 +97,19 @@ inline vtkSmartPointer<vtkDoubleArray> MakeDoubleArray(const char* name,
   const std::vector<double>& v)
 {
   auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
+  for (std::size_t i = 0; i < v.size(); ++i)
+  {
+    a->SetValue(static_cast<vtkIdType>(i), v[i]);
+  }
+  return a;
+}
+
+/// A one-component int array with these values.
+inline vtkSmartPointer<vtkIntArray> MakeIntArray(const char* name, const std::vector<int>& v)
+{
+  auto a = vtkSmartPointer<vtkIntArray>::New();
   a->SetName(name);
   a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
   for (std::size_t i = 0; i < v.size(); ++i)

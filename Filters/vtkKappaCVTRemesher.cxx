@@ -115,18 +115,6 @@ vtkSmartPointer<vtkPolyData> GatherSurface(vtkMultiProcessController* c, vtkPoly
   return whole;
 }
 
-vtkSmartPointer<vtkIntArray> LabelArray(const char* name, const std::vector<int>& labels)
-{
-  auto a = vtkSmartPointer<vtkIntArray>::New();
-  a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(labels.size()));
-  for (std::size_t i = 0; i < labels.size(); ++i)
-  {
-    a->SetValue(static_cast<vtkIdType>(i), labels[i]);
-  }
-  return a;
-}
-
 std::vector<int> ReadLabels(vtkDataArray* a)
 {
   std::vector<int> v(a ? static_cast<std::size_t>(a->GetNumberOfTuples()) : 0);
@@ -172,7 +160,7 @@ vtkSmartPointer<vtkPolyData> PiecesToPolyData(const kcvt::RemeshedPieces& pieces
 {
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   vtkKappaCVTMeshAdapter::ToPolyData(pieces.mesh, pd);
-  pd->GetCellData()->AddArray(LabelArray(names::SegmentId, pieces.face_label));
+  pd->GetCellData()->AddArray(kappacvt::MakeIntArray(names::SegmentId, pieces.face_label));
   AddReport(pd->GetFieldData(), pieces.report);
   return pd;
 }
@@ -198,7 +186,7 @@ void BroadcastPrepared(vtkMultiProcessController* ctrl,
   if (ctrl->GetLocalProcessId() == 0)
   {
     vtkKappaCVTMeshAdapter::ToPolyData(mesh, segmented);
-    segmented->GetCellData()->AddArray(LabelArray(names::SegmentId, prepared.segment));
+    segmented->GetCellData()->AddArray(kappacvt::MakeIntArray(names::SegmentId, prepared.segment));
     segmented->GetPointData()->AddArray(kappacvt::MakeDoubleArray(kDensity, prepared.density));
   }
   ctrl->Broadcast(segmented, 0);
@@ -303,7 +291,7 @@ int vtkKappaCVTRemesher::RequestData(vtkInformation*,
 
   vtkNew<vtkPolyData> remeshed;
   vtkKappaCVTMeshAdapter::ToPolyData(result.mesh, remeshed);
-  remeshed->GetCellData()->AddArray(LabelArray(names::SegmentId, result.segment));
+  remeshed->GetCellData()->AddArray(kappacvt::MakeIntArray(names::SegmentId, result.segment));
   if (!result.face_kind.empty())
   {
     vtkNew<vtkUnsignedCharArray> kind;

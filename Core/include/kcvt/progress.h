@@ -24,6 +24,18 @@ inline void report_progress(const ProgressCallback& cb, double fraction, const s
   }
 }
 
+//! A callback for one step of a longer run: the step's fraction f in [0,1] is reported as
+//! begin + (end - begin) * f of \p progress (empty when \p progress is).
+inline ProgressCallback sub_progress(const ProgressCallback& progress, double begin, double end)
+{
+  if (!progress)
+  {
+    return {};
+  }
+  return [progress, begin, end](double fraction, const std::string& stage)
+  { return progress(begin + (end - begin) * fraction, stage); };
+}
+
 } // namespace kcvt
 
 #endif

@@ -54,17 +54,6 @@ namespace
 using detail::Clock;
 using detail::seconds_since;
 
-//! Maps a phase's progress in [0,1] into [begin, end] of the caller's.
-ProgressCallback sub_progress(const ProgressCallback& progress, double begin, double end)
-{
-  if (!progress)
-  {
-    return {};
-  }
-  return [progress, begin, end](double fraction, const std::string& stage)
-  { return progress(begin + (end - begin) * fraction, stage); };
-}
-
 //! Runs one stage; its precondition failures name the stage.
 template <typename Body>
 auto run_stage(const char* stage, Body&& body)

@@ -16,16 +16,6 @@ namespace
 using detail::Clock;
 using detail::seconds_since;
 
-// Maps a step's [0,1] progress into [lo, hi] of the whole run.
-ProgressCallback sub_progress(const ProgressCallback& cb, double lo, double hi)
-{
-  if (!cb)
-  {
-    return {};
-  }
-  return [cb, lo, hi](double f, const std::string& stage) { return cb(lo + (hi - lo) * f, stage); };
-}
-
 // Valid input, no face repeating a vertex, no edge with more than two faces.
 void check_segmentation_input(const TriangleMesh& mesh)
 {
