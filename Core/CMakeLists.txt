@@ -7,12 +7,15 @@ find_package(Threads REQUIRED)
 set(kcvt_core_sources
   # util/: parallel loops and the small helpers every stage shares
   src/util/parallel.cpp
-  # mesh/: the triangle mesh, its I/O, pieces, topology and test shapes
+  # mesh/: the triangle mesh, its I/O, pieces, topology, test shapes, welding and attribute
+  # transfer
+  src/mesh/attribute_transfer.cpp
   src/mesh/mesh.cpp
   src/mesh/mesh_io.cpp
   src/mesh/primitives.cpp
   src/mesh/submesh.cpp
   src/mesh/topology.cpp
+  src/mesh/weld.cpp
   # fields/: local feature size, principal curvatures, density
   src/fields/curvature.cpp
   src/fields/density.cpp

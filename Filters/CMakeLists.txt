@@ -10,6 +10,8 @@ set(classes
   vtkSegmentStitcher)
 
 set(private_classes
+  vtkKappaCVTAttributeTransfer
+  vtkKappaCVTInputMesh
   vtkKappaCVTMeshAdapter)
 
 vtk_module_add_module(KappaCVT::Filters

@@ -47,8 +47,8 @@ int vtkCurvatureDominantSegmentation::RequestData(vtkInformation*,
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* arcsOut = vtkPolyData::GetData(outputVector, 1);
-  kcvt::TriangleMesh mesh;
-  if (!kappacvt::ConvertInput(this, input, mesh))
+  vtkKappaCVTInputMesh in;
+  if (!kappacvt::ConvertInput(this, input, in, this->WeldPoints, this->WeldTolerance))
   {
     return 0;
   }
@@ -64,13 +64,15 @@ int vtkCurvatureDominantSegmentation::RequestData(vtkInformation*,
     "Cannot segment",
     [&]
     {
+      // Computed on the welded surface; the outputs are per input point and cell.
+      const kcvt::TriangleMesh& mesh = in.Mesh();
       // lfs from the input array when there is one, else computed here.
       std::vector<double> lfs;
       vtkDataArray* lfsArray = this->GetInputArrayToProcess(0, input);
       double lfsSeconds = 0;
       if (lfsArray && lfsArray->GetNumberOfTuples() == input->GetNumberOfPoints())
       {
-        lfs = kappacvt::ToVector(lfsArray);
+        lfs = in.GatherPoints(lfsArray);
       }
       else
       {
@@ -101,12 +103,14 @@ int vtkCurvatureDominantSegmentation::RequestData(vtkInformation*,
       const kcvt::SegmentationResult s = kcvt::segment_curvature_dominant(mesh, lfs, params);
 
       output->ShallowCopy(input);
-      auto segment = IntArray(kappacvt::arrays::SegmentId, input->GetNumberOfPolys());
+      auto segment =
+        IntArray(kappacvt::arrays::SegmentId, static_cast<vtkIdType>(s.segment.size()));
       for (std::size_t f = 0; f < s.segment.size(); ++f)
       {
         segment->SetValue(static_cast<vtkIdType>(f), static_cast<int>(s.segment[f]));
       }
-      output->GetCellData()->AddArray(segment);
+      // A triangle the weld dropped (two corners merged) belongs to no segment: -1.
+      output->GetCellData()->AddArray(in.ScatterCells(segment, -1));
 
       // Distinct segments around each point.
       std::vector<std::vector<int>> around(mesh.n_vertices());
@@ -117,7 +121,8 @@ int vtkCurvatureDominantSegmentation::RequestData(vtkInformation*,
           around[v].push_back(static_cast<int>(s.segment[f]));
         }
       }
-      auto valence = IntArray(kappacvt::arrays::JunctionValence, input->GetNumberOfPoints());
+      auto valence =
+        IntArray(kappacvt::arrays::JunctionValence, static_cast<vtkIdType>(mesh.n_vertices()));
       for (std::size_t v = 0; v < around.size(); ++v)
       {
         auto& l = around[v];
@@ -125,7 +130,7 @@ int vtkCurvatureDominantSegmentation::RequestData(vtkInformation*,
         valence->SetValue(
           static_cast<vtkIdType>(v), static_cast<int>(std::unique(l.begin(), l.end()) - l.begin()));
       }
-      output->GetPointData()->AddArray(valence);
+      output->GetPointData()->AddArray(in.ScatterPoints(valence));
 
       vtkNew<vtkFieldData> fd;
       fd->ShallowCopy(input->GetFieldData());
@@ -135,9 +140,10 @@ int vtkCurvatureDominantSegmentation::RequestData(vtkInformation*,
       report.set(kappacvt::arrays::LFSSeconds, lfsSeconds);
       report.set(kappacvt::arrays::SegmentationSeconds, s.timings.total + lfsSeconds);
       kappacvt::AddReport(fd, report);
+      in.AddReport(fd);
       output->SetFieldData(fd);
 
-      // The arcs, as polylines over the input's points.
+      // The arcs, as polylines over the input's points (a welded point's representative).
       const auto& arcs = s.boundaries.arcs;
       vtkNew<vtkCellArray> lines;
       auto regionA = IntArray(kappacvt::arrays::RegionA, static_cast<vtkIdType>(arcs.size()));
@@ -145,7 +151,11 @@ int vtkCurvatureDominantSegmentation::RequestData(vtkInformation*,
       auto closed = IntArray(kappacvt::arrays::Closed, static_cast<vtkIdType>(arcs.size()));
       for (std::size_t a = 0; a < arcs.size(); ++a)
       {
-        std::vector<vtkIdType> ids(arcs[a].polyline.begin(), arcs[a].polyline.end());
+        std::vector<vtkIdType> ids;
+        for (std::uint32_t v : arcs[a].polyline)
+        {
+          ids.push_back(static_cast<vtkIdType>(in.Maps().representative[v]));
+        }
         if (arcs[a].closed && !ids.empty())
         {
           ids.push_back(ids.front());
@@ -176,5 +186,7 @@ void vtkCurvatureDominantSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumRegionArea: " << this->MinimumRegionArea << "\n";
   os << indent << "MinimumRegionSeeds: " << this->MinimumRegionSeeds << "\n";
   os << indent << "SmoothingPasses: " << this->SmoothingPasses << "\n";
+  os << indent << "WeldPoints: " << this->WeldPoints << "\n";
+  os << indent << "WeldTolerance: " << this->WeldTolerance << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -40,8 +40,8 @@ int vtkJetFittingCurvature::RequestData(vtkInformation*,
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  kcvt::TriangleMesh mesh;
-  if (!kappacvt::ConvertInput(this, input, mesh))
+  vtkKappaCVTInputMesh mesh;
+  if (!kappacvt::ConvertInput(this, input, mesh, this->WeldPoints, this->WeldTolerance))
   {
     return 0;
   }
@@ -58,19 +58,24 @@ int vtkJetFittingCurvature::RequestData(vtkInformation*,
     "Cannot estimate curvatures",
     [&]
     {
-      const kcvt::CurvatureResult c = kcvt::estimate_curvature(mesh, params);
+      // Computed on the welded surface, given back to every input point.
+      const kcvt::CurvatureResult c = kcvt::estimate_curvature(mesh.Mesh(), params);
       output->ShallowCopy(input);
       vtkPointData* pd = output->GetPointData();
-      pd->AddArray(kappacvt::MakeDoubleArray(kappacvt::arrays::Kappa1, c.kappa1));
-      pd->AddArray(kappacvt::MakeDoubleArray(kappacvt::arrays::Kappa2, c.kappa2));
-      pd->AddArray(kappacvt::MakeDoubleArray(kappacvt::arrays::KappaMax, c.kappa_max));
-      pd->AddArray(VectorArray(kappacvt::arrays::PrincipalDirection1, c.d1));
-      pd->AddArray(VectorArray(kappacvt::arrays::PrincipalDirection2, c.d2));
+      pd->AddArray(
+        mesh.ScatterPoints(kappacvt::MakeDoubleArray(kappacvt::arrays::Kappa1, c.kappa1)));
+      pd->AddArray(
+        mesh.ScatterPoints(kappacvt::MakeDoubleArray(kappacvt::arrays::Kappa2, c.kappa2)));
+      pd->AddArray(
+        mesh.ScatterPoints(kappacvt::MakeDoubleArray(kappacvt::arrays::KappaMax, c.kappa_max)));
+      pd->AddArray(mesh.ScatterPoints(VectorArray(kappacvt::arrays::PrincipalDirection1, c.d1)));
+      pd->AddArray(mesh.ScatterPoints(VectorArray(kappacvt::arrays::PrincipalDirection2, c.d2)));
       vtkNew<vtkFieldData> fd;
       fd->ShallowCopy(input->GetFieldData());
       kcvt::Report report;
       kcvt::add_to_report(report, c);
       kappacvt::AddReport(fd, report);
+      mesh.AddReport(fd);
       output->SetFieldData(fd);
     });
 }
@@ -83,5 +88,7 @@ void vtkJetFittingCurvature::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MongeDegree: " << this->MongeDegree << "\n";
   os << indent << "MinimumNeighbors: " << this->MinimumNeighbors << "\n";
   os << indent << "MaximumRings: " << this->MaximumRings << "\n";
+  os << indent << "WeldPoints: " << this->WeldPoints << "\n";
+  os << indent << "WeldTolerance: " << this->WeldTolerance << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

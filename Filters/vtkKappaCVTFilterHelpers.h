@@ -2,12 +2,13 @@
  * @file   vtkKappaCVTFilterHelpers.h
  * @brief  Private: what every KappaCVT filter does the same way around a Core call.
  *
- * Progress and abort forwarding, single-value field-data arrays, and converting the
- * input with a uniform error message.
+ * Progress and abort forwarding, single-value field-data arrays, and converting (and
+ * welding) the input with a uniform error message.
  */
 #ifndef vtkKappaCVTFilterHelpers_h
 #define vtkKappaCVTFilterHelpers_h
 
+#include "vtkKappaCVTInputMesh.h"
 #include "vtkKappaCVTMeshAdapter.h"
 
 #include "vtkAlgorithm.h"
@@ -45,14 +46,20 @@ inline kcvt::ProgressCallback ForwardProgress(vtkAlgorithm* algorithm,
   };
 }
 
-/// Converts a filter's input into \p mesh; on failure reports the reason with
-/// vtkErrorMacro (on \p self) and returns false.
-inline bool ConvertInput(vtkAlgorithm* self, vtkPolyData* input, kcvt::TriangleMesh& mesh)
+/// Converts a filter's input into \p mesh, welding its coincident points when \p weld
+/// (vtkKappaCVTInputMesh, DESIGN §18); on failure reports the reason with vtkErrorMacro
+/// (on \p self, after \p prefix) and returns false.
+inline bool ConvertInput(vtkAlgorithm* self,
+  vtkPolyData* input,
+  vtkKappaCVTInputMesh& mesh,
+  bool weld,
+  double tolerance,
+  const char* prefix = "")
 {
-  const auto conversion = vtkKappaCVTMeshAdapter::ToTriangleMesh(input, mesh);
-  if (!conversion.Error.empty())
+  const std::string error = mesh.Convert(input, weld, tolerance);
+  if (!error.empty())
   {
-    vtkErrorWithObjectMacro(self, << conversion.Error);
+    vtkErrorWithObjectMacro(self, << prefix << error);
     return false;
   }
   return true;

@@ -1,6 +1,7 @@
 #include "vtkKappaCVTRemesher.h"
 
 #include "vtkKappaCVTArrayNames.h"
+#include "vtkKappaCVTAttributeTransfer.h"
 #include "vtkKappaCVTFilterHelpers.h"
 #include "vtkRemeshQuality.h"
 
@@ -275,8 +276,9 @@ int vtkKappaCVTRemesher::RequestData(vtkInformation*,
   }
 
   const auto start = Clock::now();
-  kcvt::TriangleMesh mesh;
-  if (rank == 0 && !kappacvt::ConvertInput(this, source, mesh))
+  vtkKappaCVTInputMesh in; // welded (DESIGN §18); other ranks get the mesh from rank 0
+  kcvt::TriangleMesh& mesh = in.Mesh();
+  if (rank == 0 && !kappacvt::ConvertInput(this, source, in, this->WeldPoints, this->WeldTolerance))
   {
     if (distributed)
     {
@@ -315,7 +317,15 @@ int vtkKappaCVTRemesher::RequestData(vtkInformation*,
     }
     remeshed->GetCellData()->AddArray(kind);
   }
+  if (this->TransferAttributes &&
+    this->RunRemeshPhase([&]
+      { vtkKappaCVTAttributeTransfer::Apply(source, in, remeshed, this->NumberOfThreads); }) != 1)
+  {
+    output->Initialize();
+    return 0;
+  }
   AddReport(remeshed->GetFieldData(), result.report);
+  in.AddReport(remeshed->GetFieldData());
   if (!this->ComputeQuality)
   {
     output->ShallowCopy(remeshed);
@@ -432,6 +442,8 @@ int vtkKappaCVTRemesher::Measure(vtkPolyData* remeshed,
 {
   vtkNew<vtkRemeshQuality> quality;
   quality->SetNumberOfThreads(this->NumberOfThreads);
+  quality->SetWeldPoints(this->WeldPoints);
+  quality->SetWeldTolerance(this->WeldTolerance);
   quality->SetInputData(0, remeshed);
   quality->SetInputData(1, source);
   ProgressRelay relay{ this, begin, {} };
@@ -457,6 +469,14 @@ int vtkKappaCVTRemesher::Measure(vtkPolyData* remeshed,
   output->ShallowCopy(quality->GetOutput());
   vtkNew<vtkFieldData> fd;
   fd->ShallowCopy(quality->GetOutput()->GetFieldData());
+  // The quality filter reports the weld of the remesh (port 0); the remesher's is its input's.
+  for (const char* name : { names::WeldedPoints, names::WeldDroppedFaces })
+  {
+    if (vtkDataArray* a = remeshed->GetFieldData()->GetArray(name))
+    {
+      kappacvt::SetFieldValue(fd, name, a->GetTuple1(0));
+    }
+  }
   kappacvt::SetFieldValue(fd, names::QualitySeconds, seconds);
   kappacvt::SetFieldValue(fd, names::PipelineSeconds, SecondsSince(start));
   output->SetFieldData(fd);
@@ -483,6 +503,9 @@ void vtkKappaCVTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PaperMode: " << this->PaperMode << "\n";
   os << indent << "ComputeQuality: " << this->ComputeQuality << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  os << indent << "WeldPoints: " << this->WeldPoints << "\n";
+  os << indent << "WeldTolerance: " << this->WeldTolerance << "\n";
+  os << indent << "TransferAttributes: " << this->TransferAttributes << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
 }

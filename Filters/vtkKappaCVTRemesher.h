@@ -177,6 +177,33 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Merge the input's coincident points before remeshing (DESIGN §18): an STL soup or an
+   * OBJ split along its texture seams is one surface again. WeldTolerance is relative to the
+   * bounding-box diagonal; 0 merges equal coordinates only. Field data WeldedPoints and
+   * WeldDroppedFaces say what was merged. Default on, 0.
+   */
+  vtkSetMacro(WeldPoints, bool);
+  vtkGetMacro(WeldPoints, bool);
+  vtkBooleanMacro(WeldPoints, bool);
+  vtkSetClampMacro(WeldTolerance, double, 0.0, 1.0);
+  vtkGetMacro(WeldTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Carry the input's point and cell arrays over to the remesh (DESIGN §18): float and
+   * double point arrays are interpolated at each output point's closest input point,
+   * other point arrays take the nearest input point's value, cell arrays the value of the
+   * input triangle closest to the output triangle's centroid. Names are kept; KappaCVT's
+   * own arrays (LFS, SegmentId, ...) are not carried over. Default on.
+   */
+  vtkSetMacro(TransferAttributes, bool);
+  vtkGetMacro(TransferAttributes, bool);
+  vtkBooleanMacro(TransferAttributes, bool);
+  ///@}
+
+  ///@{
   /// Threads (0 = all cores). The output does not depend on it. Default 0.
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
@@ -234,6 +261,9 @@ protected:
   bool PaperMode = false;
   bool ComputeQuality = true;
   int RandomSeed = 1;
+  bool WeldPoints = true;
+  double WeldTolerance = 0.0;
+  bool TransferAttributes = true;
   int NumberOfThreads = 0;
 
 private:

@@ -21,8 +21,8 @@ int vtkLFSEstimate::RequestData(vtkInformation*,
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  kcvt::TriangleMesh mesh;
-  if (!kappacvt::ConvertInput(this, input, mesh))
+  vtkKappaCVTInputMesh mesh;
+  if (!kappacvt::ConvertInput(this, input, mesh, this->WeldPoints, this->WeldTolerance))
   {
     return 0;
   }
@@ -38,14 +38,17 @@ int vtkLFSEstimate::RequestData(vtkInformation*,
     "Cannot estimate the local feature size",
     [&]
     {
-      const kcvt::LFSResult lfs = kcvt::estimate_lfs(mesh, params);
+      // Computed on the welded surface, given back to every input point.
+      const kcvt::LFSResult lfs = kcvt::estimate_lfs(mesh.Mesh(), params);
       output->ShallowCopy(input);
-      output->GetPointData()->AddArray(kappacvt::MakeDoubleArray(kappacvt::arrays::LFS, lfs.lfs));
+      output->GetPointData()->AddArray(
+        mesh.ScatterPoints(kappacvt::MakeDoubleArray(kappacvt::arrays::LFS, lfs.lfs)));
       vtkNew<vtkFieldData> fd;
       fd->ShallowCopy(input->GetFieldData());
       kcvt::Report report;
       kcvt::add_to_report(report, lfs);
       kappacvt::AddReport(fd, report);
+      mesh.AddReport(fd);
       output->SetFieldData(fd);
     });
 }
@@ -58,5 +61,7 @@ void vtkLFSEstimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SliverAngle: " << this->SliverAngle << "\n";
   os << indent << "MinLFSFactor: " << this->MinLFSFactor << "\n";
   os << indent << "NoiseFilterFactor: " << this->NoiseFilterFactor << "\n";
+  os << indent << "WeldPoints: " << this->WeldPoints << "\n";
+  os << indent << "WeldTolerance: " << this->WeldTolerance << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -56,6 +56,21 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Merge the input's coincident points before computing (DESIGN §18): an STL soup or an
+   * OBJ split along its texture seams is one surface again. The output keeps the input's
+   * points, with the arrays computed on the welded surface given to every input point.
+   * WeldTolerance is relative to the bounding-box diagonal; 0 merges equal coordinates only.
+   * Field data WeldedPoints and WeldDroppedFaces say what was merged. Default on, 0.
+   */
+  vtkSetMacro(WeldPoints, bool);
+  vtkGetMacro(WeldPoints, bool);
+  vtkBooleanMacro(WeldPoints, bool);
+  vtkSetClampMacro(WeldTolerance, double, 0.0, 1.0);
+  vtkGetMacro(WeldTolerance, double);
+  ///@}
+
+  ///@{
   /// Threads (0 = all cores). The result does not depend on it. Default 0.
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
@@ -71,6 +86,8 @@ protected:
   double SliverAngle = 0.01;
   double MinLFSFactor = 0.1;
   double NoiseFilterFactor = 0.5;
+  bool WeldPoints = true;
+  double WeldTolerance = 0.0;
   int NumberOfThreads = 0;
 
 private:

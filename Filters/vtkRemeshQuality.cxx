@@ -16,8 +16,6 @@
 #include "kcvt/errors.h"
 #include "kcvt/metrics.h"
 
-#include <tuple>
-
 vtkStandardNewMacro(vtkRemeshQuality);
 
 namespace
@@ -73,17 +71,24 @@ int vtkRemeshQuality::RequestData(vtkInformation*,
     return 0;
   }
 
-  kcvt::TriangleMesh w, s;
-  for (auto [pd, mesh, port] : { std::make_tuple(result, &w, "Remeshed surface (port 0): "),
-         std::make_tuple(reference, &s, "Reference surface (port 1): ") })
+  vtkKappaCVTInputMesh resultIn, referenceIn;
+  if (!kappacvt::ConvertInput(this,
+        result,
+        resultIn,
+        this->WeldPoints,
+        this->WeldTolerance,
+        "Remeshed surface (port 0): ") ||
+    !kappacvt::ConvertInput(this,
+      reference,
+      referenceIn,
+      this->WeldPoints,
+      this->WeldTolerance,
+      "Reference surface (port 1): "))
   {
-    const auto conversion = vtkKappaCVTMeshAdapter::ToTriangleMesh(pd, *mesh);
-    if (!conversion.Error.empty())
-    {
-      vtkErrorMacro(<< port << conversion.Error);
-      return 0;
-    }
+    return 0;
   }
+  const kcvt::TriangleMesh& w = resultIn.Mesh();
+  const kcvt::TriangleMesh& s = referenceIn.Mesh();
 
   kcvt::MetricsParams params;
   params.samples_per_face = this->SamplesPerFace;
@@ -98,30 +103,26 @@ int vtkRemeshQuality::RequestData(vtkInformation*,
     {
       const kcvt::RemeshMetrics m = kcvt::evaluate_remesh(w, s, params);
       output->ShallowCopy(result);
-      const vtkIdType nPolys = result->GetNumberOfPolys();
-      // Cell data is indexed over all cells; verts and lines (ignored) come before polys.
-      const vtkIdType offset = result->GetNumberOfVerts() + result->GetNumberOfLines();
-      const vtkIdType nCells = result->GetNumberOfCells();
+      // Per (welded) face, then per input cell: verts, lines and the triangles the weld
+      // dropped get 0.
+      const auto nFaces = static_cast<vtkIdType>(w.n_faces());
       vtkNew<vtkDoubleArray> q, angle;
       vtkNew<vtkUnsignedCharArray> bad;
       q->SetName(kappacvt::arrays::Quality);
       angle->SetName(kappacvt::arrays::MinAngle);
       bad->SetName(kappacvt::arrays::NonManifold);
-      q->SetNumberOfTuples(nCells);
-      angle->SetNumberOfTuples(nCells);
-      bad->SetNumberOfTuples(nCells);
-      q->Fill(0);
-      angle->Fill(0);
-      bad->Fill(0);
-      for (vtkIdType i = 0; i < nPolys; ++i)
+      q->SetNumberOfTuples(nFaces);
+      angle->SetNumberOfTuples(nFaces);
+      bad->SetNumberOfTuples(nFaces);
+      for (vtkIdType i = 0; i < nFaces; ++i)
       {
-        q->SetValue(offset + i, m.face_quality[i]);
-        angle->SetValue(offset + i, m.face_min_angle_deg[i]);
-        bad->SetValue(offset + i, m.result_topology.error_face[i]);
+        q->SetValue(i, m.face_quality[i]);
+        angle->SetValue(i, m.face_min_angle_deg[i]);
+        bad->SetValue(i, m.result_topology.error_face[i]);
       }
-      output->GetCellData()->AddArray(q);
-      output->GetCellData()->AddArray(angle);
-      output->GetCellData()->AddArray(bad);
+      output->GetCellData()->AddArray(resultIn.ScatterCells(q, 0));
+      output->GetCellData()->AddArray(resultIn.ScatterCells(angle, 0));
+      output->GetCellData()->AddArray(resultIn.ScatterCells(bad, 0));
 
       vtkNew<vtkFieldData> fd;
       fd->ShallowCopy(result->GetFieldData());
@@ -145,6 +146,8 @@ int vtkRemeshQuality::RequestData(vtkInformation*,
       SetFieldValue(fd, kappacvt::arrays::theta_min_ave, m.theta_min_ave_deg);
       SetFieldValue(fd, kappacvt::arrays::ReferenceDiagonal, m.reference_diagonal);
       SetFieldValue(fd, kappacvt::arrays::QualitySeconds, m.seconds);
+      resultIn.AddReport(fd);
+      referenceIn.AddReport(fd, kappacvt::arrays::ReferencePrefix);
       output->SetFieldData(fd);
     });
 }
@@ -155,5 +158,7 @@ void vtkRemeshQuality::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SamplesPerFace: " << this->SamplesPerFace << "\n";
   os << indent << "ComputeReverseDistance: " << this->ComputeReverseDistance << "\n";
+  os << indent << "WeldPoints: " << this->WeldPoints << "\n";
+  os << indent << "WeldTolerance: " << this->WeldTolerance << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

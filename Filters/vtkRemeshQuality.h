@@ -51,6 +51,21 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Merge the coincident points of both inputs before measuring (DESIGN §18): a soup is
+   * measured as the surface it describes. WeldTolerance is relative to each input's
+   * bounding-box diagonal; 0 merges equal coordinates only. Field data WeldedPoints
+   * (port 0) and ReferenceWeldedPoints (port 1). The cell arrays stay per input cell.
+   * Default on, 0.
+   */
+  vtkSetMacro(WeldPoints, bool);
+  vtkGetMacro(WeldPoints, bool);
+  vtkBooleanMacro(WeldPoints, bool);
+  vtkSetClampMacro(WeldTolerance, double, 0.0, 1.0);
+  vtkGetMacro(WeldTolerance, double);
+  ///@}
+
+  ///@{
   /// Threads for the distance queries; 0 uses all cores. Results do not depend on it.
   /// Default 0.
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
@@ -66,6 +81,8 @@ protected:
 
   double SamplesPerFace = 10.0;
   bool ComputeReverseDistance = true;
+  bool WeldPoints = true;
+  double WeldTolerance = 0.0;
   int NumberOfThreads = 0;
 
 private:

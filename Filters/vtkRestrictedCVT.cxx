@@ -1,6 +1,7 @@
 #include "vtkRestrictedCVT.h"
 
 #include "vtkKappaCVTArrayNames.h"
+#include "vtkKappaCVTAttributeTransfer.h"
 #include "vtkKappaCVTFilterHelpers.h"
 
 #include "vtkCellData.h"
@@ -26,11 +27,6 @@
 
 vtkStandardNewMacro(vtkRestrictedCVT);
 
-namespace
-{
-using kappacvt::ToVector;
-}
-
 //------------------------------------------------------------------------------
 vtkRestrictedCVT::vtkRestrictedCVT()
 {
@@ -46,11 +42,12 @@ int vtkRestrictedCVT::RequestData(vtkInformation*,
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  kcvt::TriangleMesh mesh;
-  if (!kappacvt::ConvertInput(this, input, mesh))
+  vtkKappaCVTInputMesh in;
+  if (!kappacvt::ConvertInput(this, input, in, this->WeldPoints, this->WeldTolerance))
   {
     return 0;
   }
+  const kcvt::TriangleMesh& mesh = in.Mesh(); // welded: arrays are read at representatives
   const vtkIdType maxSamples = 16 * static_cast<vtkIdType>(mesh.n_faces());
   if (this->NumberOfSamples < 4 || this->NumberOfSamples > maxSamples)
   {
@@ -121,15 +118,15 @@ int vtkRestrictedCVT::RequestData(vtkInformation*,
       std::vector<double> rho;
       if (this->DensityMode == InverseLFSSquared)
       {
-        rho = kcvt::inverse_lfs_squared_density(mesh, ToVector(source));
+        rho = kcvt::inverse_lfs_squared_density(mesh, in.GatherPoints(source));
       }
       else if (this->DensityMode == SqrtCurvature)
       {
-        rho = kcvt::sqrt_curvature_density(mesh, ToVector(source));
+        rho = kcvt::sqrt_curvature_density(mesh, in.GatherPoints(source));
       }
       else if (this->DensityMode == PointArray)
       {
-        rho = ToVector(source);
+        rho = in.GatherPoints(source);
         kcvt::require_valid_density(mesh, rho);
       }
       if (!rho.empty())
@@ -142,13 +139,10 @@ int vtkRestrictedCVT::RequestData(vtkInformation*,
       std::vector<int> labels;
       if (perSegment)
       {
-        // Cell data runs over verts and lines first; the triangles are the polys.
-        const vtkIdType offset = input->GetNumberOfVerts() + input->GetNumberOfLines();
-        labels.resize(mesh.n_faces());
-        for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+        // The SegmentId of each welded face's polygon.
+        for (double label : in.GatherCells(segments))
         {
-          labels[f] =
-            static_cast<int>(segments->GetComponent(offset + static_cast<vtkIdType>(f), 0));
+          labels.push_back(static_cast<int>(label));
         }
         kcvt::PiecewiseCVTResult r = kcvt::run_piecewise_cvt(mesh, labels, rho, params);
         result = std::move(r.mesh);
@@ -190,6 +184,11 @@ int vtkRestrictedCVT::RequestData(vtkInformation*,
         }
         output->GetCellData()->AddArray(ids);
       }
+      if (this->TransferAttributes)
+      {
+        vtkKappaCVTAttributeTransfer::Apply(input, in, output, this->NumberOfThreads);
+      }
+      in.AddReport(fd);
       output->SetFieldData(fd);
     });
 }
@@ -214,5 +213,8 @@ void vtkRestrictedCVT::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "PartitionIndex: " << this->PartitionIndex << "\n";
   os << indent << "PartitionCount: " << this->PartitionCount << "\n";
+  os << indent << "WeldPoints: " << this->WeldPoints << "\n";
+  os << indent << "WeldTolerance: " << this->WeldTolerance << "\n";
+  os << indent << "TransferAttributes: " << this->TransferAttributes << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

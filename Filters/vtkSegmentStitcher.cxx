@@ -1,6 +1,7 @@
 #include "vtkSegmentStitcher.h"
 
 #include "vtkKappaCVTArrayNames.h"
+#include "vtkKappaCVTAttributeTransfer.h"
 #include "vtkKappaCVTFilterHelpers.h"
 
 #include "vtkCellData.h"
@@ -69,21 +70,30 @@ int vtkSegmentStitcher::RequestData(vtkInformation*,
       "Both inputs are required: port 0 the remeshed pieces, port 1 the segmented surface.");
     return 0;
   }
-  kcvt::TriangleMesh piecesMesh, surfaceMesh;
-  if (!kappacvt::ConvertInput(this, pieces, piecesMesh) ||
-    !kappacvt::ConvertInput(this, surface, surfaceMesh))
+  // The pieces are not welded: two pieces' borders may touch, and each piece keeps its own
+  // vertices. The surface is, as the stages before did (DESIGN §18).
+  vtkKappaCVTInputMesh piecesIn, surfaceIn;
+  if (!kappacvt::ConvertInput(this, pieces, piecesIn, false, 0.0) ||
+    !kappacvt::ConvertInput(this, surface, surfaceIn, this->WeldPoints, this->WeldTolerance))
   {
     return 0;
   }
-  std::vector<int> pieceLabels, surfaceLabels;
+  const kcvt::TriangleMesh& piecesMesh = piecesIn.Mesh();
+  const kcvt::TriangleMesh& surfaceMesh = surfaceIn.Mesh();
+  std::vector<int> pieceLabels, surfaceCellLabels;
   for (const std::string& err : { ReadLabels(pieces, pieceLabels, "The remeshed pieces (port 0)"),
-         ReadLabels(surface, surfaceLabels, "The segmented surface (port 1)") })
+         ReadLabels(surface, surfaceCellLabels, "The segmented surface (port 1)") })
   {
     if (!err.empty())
     {
       vtkErrorMacro(<< err);
       return 0;
     }
+  }
+  std::vector<int> surfaceLabels; // per welded face
+  for (std::uint32_t cell : surfaceIn.Maps().face_origin)
+  {
+    surfaceLabels.push_back(surfaceCellLabels[cell]);
   }
 
   kcvt::StitchParams params;
@@ -132,12 +142,17 @@ int vtkSegmentStitcher::RequestData(vtkInformation*,
       }
       output->GetCellData()->AddArray(seg);
       output->GetCellData()->AddArray(kind);
+      if (this->TransferAttributes)
+      {
+        vtkKappaCVTAttributeTransfer::Apply(surface, surfaceIn, output, this->NumberOfThreads);
+      }
 
       vtkNew<vtkFieldData> fd;
       fd->ShallowCopy(pieces->GetFieldData());
       kcvt::Report report;
       kcvt::add_to_report(report, r);
       kappacvt::AddReport(fd, report, kappacvt::arrays::StitchMessages);
+      surfaceIn.AddReport(fd);
       output->SetFieldData(fd);
     });
 }
@@ -154,5 +169,8 @@ void vtkSegmentStitcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FillRemainingHoles: " << this->FillRemainingHoles << "\n";
   os << indent << "RelaxIterations: " << this->RelaxIterations << "\n";
   os << indent << "FitToSurface: " << this->FitToSurface << "\n";
+  os << indent << "WeldPoints: " << this->WeldPoints << "\n";
+  os << indent << "WeldTolerance: " << this->WeldTolerance << "\n";
+  os << indent << "TransferAttributes: " << this->TransferAttributes << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -105,6 +105,32 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Merge the coincident points of the segmented surface (port 1) before stitching
+   * (DESIGN §18), as the stages before it did. WeldTolerance is relative to its
+   * bounding-box diagonal; 0 merges equal coordinates only. Default on, 0.
+   */
+  vtkSetMacro(WeldPoints, bool);
+  vtkGetMacro(WeldPoints, bool);
+  vtkBooleanMacro(WeldPoints, bool);
+  vtkSetClampMacro(WeldTolerance, double, 0.0, 1.0);
+  vtkGetMacro(WeldTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Carry the point and cell arrays of the segmented surface (port 1) over to the remesh (DESIGN
+   * §18): float and double point arrays are interpolated at each output point's closest surface
+   * point, other point arrays take the nearest surface point's value, cell arrays the value of the
+   * surface triangle closest to the output triangle's centroid. Names are kept; KappaCVT's
+   * own arrays (LFS, SegmentId, ...) are not carried over. Default on.
+   */
+  vtkSetMacro(TransferAttributes, bool);
+  vtkGetMacro(TransferAttributes, bool);
+  vtkBooleanMacro(TransferAttributes, bool);
+  ///@}
+
+  ///@{
   /// Threads of the surface fit (0 = all cores). The output does not depend on it.
   /// Default 0.
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
@@ -126,6 +152,9 @@ protected:
   bool FillRemainingHoles = true;
   int RelaxIterations = 3;
   bool FitToSurface = true;
+  bool WeldPoints = true;
+  double WeldTolerance = 0.0;
+  bool TransferAttributes = true;
   int NumberOfThreads = 0;
 
 private:

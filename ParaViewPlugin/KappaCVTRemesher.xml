@@ -129,6 +129,24 @@
         <IntRangeDomain name="range" min="0" max="2147483647"/>
         <Documentation>Seed of the initial sampling: the same value gives the same output.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="WeldPoints" command="SetWeldPoints" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Merge the input's coincident points before remeshing: an STL triangle soup or an OBJ split along its texture seams is one surface again. Field data WeldedPoints and WeldDroppedFaces (triangles that lost a corner) say what was merged.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="WeldTolerance" command="SetWeldTolerance" number_of_elements="1"
+                            default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Points closer than this fraction of the bounding-box diagonal are merged (each into the first point, in input order, within that distance of it); 0 merges points with equal coordinates only.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="WeldPoints" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="TransferAttributes" command="SetTransferAttributes" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Carry the input's point and cell arrays over to the output: float and double point arrays are interpolated (barycentric, at the closest input point), other point arrays (integers, colours) take the value of the nearest input vertex, cell arrays the value of the input triangle closest to each output triangle's centroid. Names are kept; KappaCVT's own arrays (LFS, SegmentId, ...) are not carried over.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1024"/>

@@ -43,6 +43,19 @@
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Poles whose ball is smaller than this factor times the local edge length are dropped as noise (0: off).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="WeldPoints" command="SetWeldPoints" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Merge the input's coincident points before computing: an STL triangle soup or an OBJ split along its texture seams is one surface again. The output keeps the input's points; each gets the values computed at its merged point. Field data WeldedPoints and WeldDroppedFaces (triangles that lost a corner) say what was merged.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="WeldTolerance" command="SetWeldTolerance" number_of_elements="1"
+                            default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Points closer than this fraction of the bounding-box diagonal are merged (each into the first point, in input order, within that distance of it); 0 merges points with equal coordinates only.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="WeldPoints" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1024"/>

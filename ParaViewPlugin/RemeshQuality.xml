@@ -45,6 +45,19 @@
         <BooleanDomain name="bool"/>
         <Documentation>Also measure the distance from W to S (H_mean_WS, H_RMS_WS, H_max_WS).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="WeldPoints" command="SetWeldPoints" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Merge the coincident points of both inputs before measuring: a triangle soup is measured as the surface it describes. Field data WeldedPoints (remeshed surface) and ReferenceWeldedPoints (reference). The cell arrays stay per input cell.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="WeldTolerance" command="SetWeldTolerance" number_of_elements="1"
+                            default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Points closer than this fraction of the bounding-box diagonal are merged (each into the first point, in input order, within that distance of it); 0 merges points with equal coordinates only.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="WeldPoints" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1024"/>

@@ -56,6 +56,24 @@
         <BooleanDomain name="bool"/>
         <Documentation>Finally fit the stitched surface to the input. Then offset the vertices along their normals so that the triangles straddle the input surface instead of cutting chords under it (least squares; about half the distance to the surface on smooth parts). Border vertices stay; the connectivity never changes.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="WeldPoints" command="SetWeldPoints" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Merge the coincident points of the segmented surface (Surface input) before stitching, as the stages before it did. Field data WeldedPoints and WeldDroppedFaces.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="WeldTolerance" command="SetWeldTolerance" number_of_elements="1"
+                            default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Points closer than this fraction of the bounding-box diagonal are merged (each into the first point, in input order, within that distance of it); 0 merges points with equal coordinates only.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="WeldPoints" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="TransferAttributes" command="SetTransferAttributes" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Carry the point and cell arrays of the segmented surface (Surface input) over to the output: float and double point arrays are interpolated (barycentric, at the closest surface point), other point arrays take the value of the nearest surface vertex, cell arrays the value of the closest surface triangle. Names are kept; KappaCVT's own arrays (LFS, SegmentId, ...) are not carried over.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1024"/>

@@ -87,12 +87,22 @@ void PrintTable(const std::vector<std::pair<std::string, double>>& rows);
 /// Prints one JSON object {"name": value, ...}.
 void PrintJson(const std::vector<std::pair<std::string, double>>& rows);
 
-/// Runs vtkRemeshQuality of \p result against \p reference and prints every metric.
+/// Prints "kcvt: info: PATH: welded N coincident points" on stderr (with the triangles the
+/// weld dropped, if any) when the field data of a KappaCVT filter says it welded points
+/// of PATH's surface: WeldedPoints, or with \p prefix ("Reference") its reference's.
+void PrintWeldInfo(vtkFieldData* fd, const std::string& path, const std::string& prefix = "");
+
+/// Runs vtkRemeshQuality of \p result against \p reference and prints every metric;
+/// \p weldTolerance is its WeldTolerance, and the files' names (when given) head the weld's
+/// info lines.
 void PrintMetrics(vtkPolyData* reference,
   vtkPolyData* result,
   bool json,
   double samplesPerFace = 10,
-  int threads = 0);
+  int threads = 0,
+  double weldTolerance = 0,
+  const std::string& referencePath = "",
+  const std::string& resultPath = "");
 
 /// Shows a progress bar on stderr (only when stderr is a terminal) for an algorithm's
 /// ProgressEvent, with its progress text as the stage name.

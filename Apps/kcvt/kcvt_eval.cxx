@@ -1,7 +1,10 @@
 // kcvt eval REFERENCE RESULT: the paper's Table 1 metrics of a remesh.
 #include "kcvt_cli.h"
 
+#include "kcvt/names.h"
 #include "vtkRemeshQuality.h"
+
+#include "vtkFieldData.h"
 
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -31,6 +34,8 @@ options:
   --json               print one JSON object instead of a table
   --samples-per-face X distance samples per face of the larger mesh (default 10)
   --threads N          threads (default 0 = all cores); results do not depend on it
+  --weld-tolerance T   merge the points of each file closer than T times its bounding-box
+                       diagonal (default 0: equal coordinates, as in an STL soup)
   -h, --help           this help
 
 Files: )";
@@ -40,20 +45,33 @@ void PrintMetrics(vtkPolyData* reference,
   vtkPolyData* result,
   bool json,
   double samplesPerFace,
-  int threads)
+  int threads,
+  double weldTolerance,
+  const std::string& referencePath,
+  const std::string& resultPath)
 {
   vtkNew<vtkRemeshQuality> quality;
   quality->SetInputData(0, result);
   quality->SetInputData(1, reference);
   quality->SetSamplesPerFace(samplesPerFace);
   quality->SetNumberOfThreads(threads);
+  quality->SetWeldTolerance(weldTolerance);
   quality->Update();
   const std::string err = TakeVTKError();
   if (!err.empty())
   {
     throw CliError(err);
   }
-  const auto rows = FieldValues(quality->GetOutput()->GetFieldData());
+  vtkFieldData* fd = quality->GetOutput()->GetFieldData();
+  if (!referencePath.empty())
+  {
+    PrintWeldInfo(fd, referencePath, kcvt::names::ReferencePrefix);
+  }
+  if (!resultPath.empty())
+  {
+    PrintWeldInfo(fd, resultPath);
+  }
+  const auto rows = FieldValues(fd);
   if (json)
   {
     PrintJson(rows);
@@ -68,7 +86,7 @@ int RunEval(const std::vector<std::string>& args)
 {
   std::vector<std::string> files;
   bool json = false;
-  double samples = 10;
+  double samples = 10, weldTolerance = 0;
   int threads = 0;
   Options o(args, "eval");
   while (o.Next())
@@ -90,6 +108,10 @@ int RunEval(const std::vector<std::string>& args)
     {
       threads = o.Integer(0, 1024);
     }
+    else if (o.Is("--weld-tolerance"))
+    {
+      weldTolerance = o.Number(0, 1);
+    }
     else if (o.IsPositional())
     {
       files.push_back(o.Arg());
@@ -106,7 +128,7 @@ int RunEval(const std::vector<std::string>& args)
   vtkSmartPointer<vtkPolyData> reference = ReadSurface(files[0]);
   vtkSmartPointer<vtkPolyData> result = ReadSurface(files[1]);
 
-  PrintMetrics(reference, result, json, samples, threads);
+  PrintMetrics(reference, result, json, samples, threads, weldTolerance, files[0], files[1]);
   return 0;
 }
 }

@@ -22,6 +22,7 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
   std::vector<std::string> files;
   std::string output, png;
   int threads = 0, samples = 2000;
+  double weldTolerance = 0;
   bool addSamples = false, paper = false, json = false;
   Options o(args, which);
   while (o.Next())
@@ -30,20 +31,21 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
     {
       if (which == "lfs")
       {
-        std::cout << "usage: kcvt lfs IN -o OUT.vtp [--add-samples] [--threads T]\n\n"
-                     "Writes IN with the point array LFS, the local feature size from the poles\n"
-                     "of its Voronoi diagram. --add-samples densifies coarse triangles first.\n";
+        std::cout
+          << "usage: kcvt lfs IN -o OUT.vtp [--add-samples] [--threads T] [--weld-tolerance T]\n\n"
+             "Writes IN with the point array LFS, the local feature size from the poles\n"
+             "of its Voronoi diagram. --add-samples densifies coarse triangles first.\n";
       }
       else if (which == "curvature")
       {
-        std::cout << "usage: kcvt curvature IN -o OUT.vtp [--threads T]\n\n"
+        std::cout << "usage: kcvt curvature IN -o OUT.vtp [--threads T] [--weld-tolerance T]\n\n"
                      "Writes IN with the point arrays Kappa1, Kappa2, KappaMax,\n"
                      "PrincipalDirection1 and PrincipalDirection2 from jet fitting.\n";
       }
       else
       {
         std::cout << "usage: kcvt segment IN -o OUT.vtp [-n N] [--paper] [--png FILE] [--json] "
-                     "[--threads T]\n\n"
+                     "[--threads T] [--weld-tolerance T]\n\n"
                      "Writes IN with the cell array SegmentId (curvature-dominant segments) and\n"
                      "the point array JunctionValence. -n N is the number of seeds the remesh\n"
                      "will use (default 2000): it caps the ball radius and sets the smallest\n"
@@ -60,6 +62,10 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
     else if (o.Is("--threads"))
     {
       threads = o.Integer(0, 1024);
+    }
+    else if (o.Is("--weld-tolerance"))
+    {
+      weldTolerance = o.Number(0, 1);
     }
     else if (which == "lfs" && o.Is("--add-samples"))
     {
@@ -110,18 +116,21 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
     auto lfs = vtkSmartPointer<vtkLFSEstimate>::New();
     lfs->SetAddSurfaceSamples(addSamples);
     lfs->SetNumberOfThreads(threads);
+    lfs->SetWeldTolerance(weldTolerance);
     filter = lfs;
   }
   else if (which == "curvature")
   {
     auto c = vtkSmartPointer<vtkJetFittingCurvature>::New();
     c->SetNumberOfThreads(threads);
+    c->SetWeldTolerance(weldTolerance);
     filter = c;
   }
   else
   {
     auto s = vtkSmartPointer<vtkCurvatureDominantSegmentation>::New();
     s->SetNumberOfThreads(threads);
+    s->SetWeldTolerance(weldTolerance);
     s->SetNumberOfSamples(samples);
     s->SetCapRadius(!paper);
     filter = s;
@@ -134,6 +143,7 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
   {
     throw CliError(files[0] + ": " + err);
   }
+  PrintWeldInfo(filter->GetOutput()->GetFieldData(), files[0]);
   WriteSurface(filter->GetOutput(), output);
   if (which == "segment")
   {

@@ -15,6 +15,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
+#include "vtkPolyDataWriter.h"
 #include "vtkSTLReader.h"
 #include "vtkSTLWriter.h"
 #include "vtkTriangleFilter.h"
@@ -31,7 +32,7 @@
 namespace kcvtcli
 {
 const char* const kReadExtensions = ".vtp .vtk .ply .stl .obj .off";
-const char* const kWriteExtensions = ".vtp .ply .obj .off .stl";
+const char* const kWriteExtensions = ".vtp .vtk .ply .obj .off .stl";
 
 namespace
 {
@@ -267,6 +268,14 @@ void WriteSurface(vtkPolyData* surface, const std::string& path)
   {
     vtkNew<vtkXMLPolyDataWriter> w;
     w->SetDataModeToBinary(); // appended mode cannot be read back with Debian 12's expat
+    w->SetInputData(surface);
+    w->SetFileName(tmp.c_str());
+    ok = w->Write();
+  }
+  else if (ext == ".vtk")
+  {
+    vtkNew<vtkPolyDataWriter> w; // legacy VTK: keeps every array, as .vtp does
+    w->SetFileTypeToBinary();
     w->SetInputData(surface);
     w->SetFileName(tmp.c_str());
     ok = w->Write();

@@ -20,6 +20,10 @@ commands:
 
 Run `kcvt COMMAND --help` for the options of a command.
 
+Coincident points of an input (an STL file, an OBJ split along its texture seams) are
+merged before any stage, with one info line on stderr; --weld-tolerance T merges points
+closer than T times the bounding-box diagonal.
+
   -h, --help      this help
   --version       the version
 

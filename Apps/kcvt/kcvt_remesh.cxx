@@ -26,7 +26,7 @@ sheets pass close to each other), remeshes each segment with its share of the se
 manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
 
   -n, --samples N     number of seeds = output vertices (required, >= 4)
-  -o, --output OUT    output file, format by extension (.vtp .ply .obj .off .stl)
+  -o, --output OUT    output file, format by extension (.vtp .vtk .ply .obj .off .stl)
   --method M          kcvt (the default), uniform (one CVT, density 1) or lfs (one CVT,
                       density 1/lfs^2 from the poles of IN): the paper's baselines
   --lloyd K           Lloyd iterations (default 5)
@@ -44,6 +44,9 @@ manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
   --png FILE          render the result to FILE (faces touching a non-manifold edge or
                       vertex in red, kcvt segments in colours); needs an X display (e.g.
                       run under xvfb-run)
+  --weld-tolerance T  merge the points of IN closer than T times its bounding-box diagonal
+                      (default 0: points with equal coordinates, as in an STL file or an
+                      OBJ split along its texture seams); says how many on stderr
   --seed S            random seed of the initial sampling (default 1)
   --threads T         threads (default 0 = all cores); the result does not depend on it
   --json              print the metrics as one JSON object
@@ -60,6 +63,7 @@ int RunRemesh(const std::vector<std::string>& args)
   std::vector<std::string> files;
   std::string output, method = "kcvt", png;
   int samples = 0, lloyd = 5, lbfgs = 30, seed = 1, threads = 0;
+  double weldTolerance = 0;
   bool project = true, fit = true, enforce = true, relax = true, paper = false, json = false,
        quiet = false;
   Options o(args, "remesh");
@@ -101,6 +105,10 @@ int RunRemesh(const std::vector<std::string>& args)
     else if (o.Is("--threads"))
     {
       threads = o.Integer(0, 1024);
+    }
+    else if (o.Is("--weld-tolerance"))
+    {
+      weldTolerance = o.Number(0, 1);
     }
     else if (o.Is("--no-project"))
     {
@@ -176,6 +184,7 @@ int RunRemesh(const std::vector<std::string>& args)
   remesher->SetPaperMode(paper);
   remesher->SetRandomSeed(seed);
   remesher->SetNumberOfThreads(threads);
+  remesher->SetWeldTolerance(weldTolerance);
   remesher->SetComputeQuality(!quiet || !png.empty());
   if (!quiet)
   {
@@ -188,6 +197,7 @@ int RunRemesh(const std::vector<std::string>& args)
     throw CliError(files[0] + ": " + err);
   }
   vtkPolyData* result = remesher->GetOutput();
+  PrintWeldInfo(result->GetFieldData(), files[0]);
   WriteSurface(result, output);
   if (!png.empty())
   {

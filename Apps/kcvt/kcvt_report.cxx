@@ -1,6 +1,8 @@
 // Printing field-data metrics as a table or as JSON.
 #include "kcvt_cli.h"
 
+#include "kcvt/names.h"
+
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 
@@ -22,6 +24,23 @@ std::vector<std::pair<std::string, double>> FieldValues(vtkFieldData* fd)
     }
   }
   return rows;
+}
+
+void PrintWeldInfo(vtkFieldData* fd, const std::string& path, const std::string& prefix)
+{
+  vtkDataArray* welded = fd->GetArray((prefix + kcvt::names::WeldedPoints).c_str());
+  vtkDataArray* dropped = fd->GetArray((prefix + kcvt::names::WeldDroppedFaces).c_str());
+  const auto n = static_cast<long long>(welded ? welded->GetTuple1(0) : 0);
+  const auto m = static_cast<long long>(dropped ? dropped->GetTuple1(0) : 0);
+  if (n > 0)
+  {
+    std::cerr << "kcvt: info: " << path << ": welded " << n << " coincident points";
+    if (m > 0)
+    {
+      std::cerr << " (dropped " << m << " triangles that lost a corner)";
+    }
+    std::cerr << "\n";
+  }
 }
 
 namespace

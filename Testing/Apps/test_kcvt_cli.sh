@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Tests of the kcvt command line: help, every reader and writer, every bad-input message.
+# Tests of the kcvt command line: help, every reader and writer, every bad-input message,
+# welding of triangle soups.
 # usage: test_kcvt_cli.sh KCVT WORKDIR
 set -u
 KCVT=$1
@@ -60,7 +61,7 @@ check "eval json" run 0 "$KCVT" eval octa.off octa.off --json
 check "eval json is one object" python3 -c 'import json; d = json.load(open("out.txt")); assert d["H_max"] < 1e-12 and d["errors"] == 0 and d["Homeomorphic"] == 1'
 
 # Every writer, read back: same surface (distance 0, same counts).
-for ext in vtp ply obj off stl; do
+for ext in vtp vtk ply obj off stl; do
   check "convert to .$ext" run 0 "$KCVT" convert octa.off "octa_out.$ext"
   check "no partial file left for .$ext" bash -c "! ls -a | grep -q kcvt-partial"
   check "read back .$ext" run 0 "$KCVT" eval octa.off "octa_out.$ext"
@@ -113,6 +114,27 @@ check "bad output extension" run 1 "$KCVT" convert octa.off o.xyz
 check "unknown command" run 2 "$KCVT" frobnicate
 check "unknown option" run 2 "$KCVT" eval --bogus octa.off octa.off
 check "bad number" run 2 "$KCVT" eval octa.off octa.off --threads many
+
+# Welding (DESIGN §18): a torus (640 vertices, 1280 triangles) as an STL file, a PLY soup
+# (every triangle its own vertices) and an OBJ split at every corner (a texture coordinate
+# and a normal per corner) remeshes as the torus itself, homeomorphic at N +- 2%.
+check "make the soups" run 0 python3 "$DATA/make_soup.py" torus
+for ext in stl ply obj; do
+  check "remesh the .$ext soup" run 0 "$KCVT" remesh torus.$ext -n 400 -o torus_$ext.vtp --json --threads 2
+  check ".$ext soup: homeomorphic, 400 vertices +- 2%" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Homeomorphic"] == 1 and abs(d["Vertices"] - 400) <= 8 and d["ReferenceEulerCharacteristic"] == 0 and d["ReferenceComponents"] == 1, d'
+done
+check "obj: one info line for the weld" has "kcvt: info: torus.obj: welded 3200 coincident points" err.txt
+check "obj: normals and texture coordinates carried over" bash -c 'grep -q "Name=\"Normals\"" torus_obj.vtp && grep -q "Name=\"TCoords\"" torus_obj.vtp'
+check "eval of a soup" run 0 "$KCVT" eval torus.off torus.ply
+check "eval of a soup: same surface" python3 -c 'rows = dict(l.split()[:2] for l in open("out.txt")); assert rows["Homeomorphic"] == "1" and float(rows["H_max"]) < 1e-12 and rows["WeldedPoints"] == "3200" and rows["ReferenceWeldedPoints"] == "0", rows'
+check "eval of a soup: info line" has "kcvt: info: torus.ply: welded 3200 coincident points" err.txt
+check "eval of a soup: no info line for the clean file" bash -c '! grep -q "torus.off: welded" err.txt'
+check "segment a soup" run 0 "$KCVT" segment torus.ply -n 400 -o torus_seg.vtp
+check "segment a soup: info line" has "torus.ply: welded 3200" err.txt
+check "remesh into .vtk keeps the arrays" run 0 "$KCVT" remesh torus.obj -n 300 -o torus.vtk --quiet
+check ".vtk has the normals" grep -aq "Normals" torus.vtk
+check "--weld-tolerance" run 0 "$KCVT" eval torus.off torus.stl --weld-tolerance 1e-6
+check "--weld-tolerance out of range" run 2 "$KCVT" eval torus.off torus.stl --weld-tolerance 2
 
 # The paper's case: a thin slab (1 x 1 x 0.05) with 300 samples. Uniform CVT breaks the
 # topology (cells straddle the two sheets); kappa-CVT separates the sheets and stays

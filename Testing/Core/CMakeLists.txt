@@ -15,6 +15,8 @@ function(kcvt_add_core_test name)
 endfunction()
 
 kcvt_add_core_test(test_mesh)
+kcvt_add_core_test(test_weld)
+kcvt_add_core_test(test_attribute_transfer)
 kcvt_add_core_test(test_topology)
 kcvt_add_core_test(test_metrics)
 kcvt_add_core_test(test_curvature)

@@ -1,10 +1,12 @@
 # VTK C++ tests: one TestClassName.cxx per filter, numeric checks.
 set(kcvt_cxx_tests
+  TestAttributeTransfer
   TestCurvatureDominantSegmentation
   TestKappaCVTOFFReaderWriter
   TestRemeshQuality
   TestRestrictedCVT
-  TestSizeFields)
+  TestSizeFields
+  TestWeldPoints)
 
 foreach(t IN LISTS kcvt_cxx_tests)
   add_executable(${t} ${t}.cxx)

@@ -11,6 +11,9 @@
 //! Timing fields follow one pattern: `<Stage>Seconds`, the wall time of that stage
 //! (`PipelineSeconds` for the whole remesh).
 
+#include <initializer_list>
+#include <string_view>
+
 namespace kcvt
 {
 namespace names
@@ -38,6 +41,12 @@ inline constexpr const char* NonManifold = "NonManifold";
 inline constexpr const char* RegionA = "RegionA";
 inline constexpr const char* RegionB = "RegionB";
 inline constexpr const char* Closed = "Closed";
+
+// ---- Field data: what the input conversion did (weld.h)
+//! Input points merged into another one (the reference's: ReferenceWeldedPoints).
+inline constexpr const char* WeldedPoints = "WeldedPoints";
+//! Input triangles dropped because welding made two of their corners one point.
+inline constexpr const char* WeldDroppedFaces = "WeldDroppedFaces";
 
 // ---- Field data: what the remesh did
 inline constexpr const char* Method = "Method";       //!< 0 kappa-CVT, 1 uniform CVT, 2 lfs CVT
@@ -136,6 +145,36 @@ inline constexpr const char* StitchSeconds = "StitchSeconds";
 inline constexpr const char* FitSeconds = "FitSeconds";
 inline constexpr const char* QualitySeconds = "QualitySeconds";
 inline constexpr const char* PipelineSeconds = "PipelineSeconds";
+
+//! True for the point and cell arrays the stages produce (LFS ... JunctionValence,
+//! SegmentId ... Closed; not Colors, which comes from a file): attribute transfer never
+//! carries an input array of one of these names onto a remesh, whose own arrays they
+//! would contradict (DESIGN §18).
+inline bool is_stage_array(std::string_view name)
+{
+  for (const char* n : { LFS,
+         Kappa1,
+         Kappa2,
+         KappaMax,
+         PrincipalDirection1,
+         PrincipalDirection2,
+         JunctionValence,
+         SegmentId,
+         StitchFace,
+         Quality,
+         MinAngle,
+         NonManifold,
+         RegionA,
+         RegionB,
+         Closed })
+  {
+    if (name == n)
+    {
+      return true;
+    }
+  }
+  return false;
+}
 
 } // namespace names
 } // namespace kcvt
