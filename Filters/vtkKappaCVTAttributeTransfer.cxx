@@ -42,7 +42,9 @@ vtkSmartPointer<vtkAbstractArray> NewLike(vtkAbstractArray* a, vtkIdType tuples)
 
 /// Adds \p target to \p out with the attribute roles (active scalars, normals, texture
 /// coordinates, ...) \p source has in \p in: the writers (PLY, OBJ) look for those.
-void AddWithRoles(vtkDataSetAttributes* in, vtkAbstractArray* source, vtkDataSetAttributes* out,
+void AddWithRoles(vtkDataSetAttributes* in,
+  vtkAbstractArray* source,
+  vtkDataSetAttributes* out,
   vtkAbstractArray* target)
 {
   out->AddArray(target);

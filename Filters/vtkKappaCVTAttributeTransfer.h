@@ -11,9 +11,10 @@
  * of the nearest of those three points, and cell arrays the value of the closest triangle.
  *
  * Names and attribute roles (active scalars, normals, texture coordinates) are kept;
- * interpolated normals are not renormalised. Not transferred: unnamed arrays, arrays whose tuple count does not match
- * the input, arrays of a name the output already has, and the stages' own arrays
- * (kcvt::names::is_stage_array: LFS, SegmentId, ...), which describe the input, not the remesh.
+ * interpolated normals are not renormalised. Not transferred: unnamed arrays, arrays whose tuple
+ * count does not match the input, arrays of a name the output already has, and the stages' own
+ * arrays (kcvt::names::is_stage_array: LFS, SegmentId, ...), which describe the input, not the
+ * remesh.
  */
 #ifndef vtkKappaCVTAttributeTransfer_h
 #define vtkKappaCVTAttributeTransfer_h

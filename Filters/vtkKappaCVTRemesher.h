@@ -3,7 +3,8 @@
  * @brief   The whole κCVT pipeline in one filter: a remesh into NumberOfSamples vertices that
  *          stays homeomorphic to the input where flat sheets pass close to each other.
  *
- * The filter converts its input and calls Core's kcvt::remesh() (kcvt/remesh.h), which
+ * The filter converts its input, merging its coincident points (WeldPoints), and calls
+ * Core's kcvt::remesh() (kcvt/remesh.h), which
  * holds the pipeline and its defaults: Method KappaCVT (the default) computes lfs,
  * curvature and the segmentation (what vtkLFSEstimate, vtkJetFittingCurvature and
  * vtkCurvatureDominantSegmentation do), remeshes each segment by restricted CVT with
@@ -17,8 +18,9 @@
  * the input (when ComputeQuality is on), the stage filters' own field data, and the wall
  * time of each stage: `LFSSeconds`, `CurvatureSeconds`, `SegmentationSeconds`,
  * `CVTSeconds`, `StitchSeconds`, `FitSeconds`, `QualitySeconds`, `PipelineSeconds` (the
- * names are in kcvt/names.h). Progress runs across the stages with the stage's name as
- * progress text; aborting stops the running stage.
+ * names are in kcvt/names.h), `WeldedPoints` and `WeldDroppedFaces`; with
+ * TransferAttributes, the input's own point and cell arrays too. Progress runs across the stages
+ * with the stage's name as progress text; aborting stops the running stage.
  *
  * Distributed (pvbatch or pvserver with several MPI ranks, or any Controller with more
  * than one process): the input, on one rank or partitioned across ranks, is gathered on

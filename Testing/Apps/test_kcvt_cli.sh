@@ -116,6 +116,7 @@ check "unknown option" run 2 "$KCVT" eval --bogus octa.off octa.off
 check "bad number" run 2 "$KCVT" eval octa.off octa.off --threads many
 
 # Welding (DESIGN §18): a torus (640 vertices, 1280 triangles) as an STL file, a PLY soup
+# (read in single precision: H_max ~1e-8 against the OFF)
 # (every triangle its own vertices) and an OBJ split at every corner (a texture coordinate
 # and a normal per corner) remeshes as the torus itself, homeomorphic at N +- 2%.
 check "make the soups" run 0 python3 "$DATA/make_soup.py" torus
@@ -126,7 +127,7 @@ done
 check "obj: one info line for the weld" has "kcvt: info: torus.obj: welded 3200 coincident points" err.txt
 check "obj: normals and texture coordinates carried over" bash -c 'grep -q "Name=\"Normals\"" torus_obj.vtp && grep -q "Name=\"TCoords\"" torus_obj.vtp'
 check "eval of a soup" run 0 "$KCVT" eval torus.off torus.ply
-check "eval of a soup: same surface" python3 -c 'rows = dict(l.split()[:2] for l in open("out.txt")); assert rows["Homeomorphic"] == "1" and float(rows["H_max"]) < 1e-12 and rows["WeldedPoints"] == "3200" and rows["ReferenceWeldedPoints"] == "0", rows'
+check "eval of a soup: same surface" python3 -c 'rows = dict(l.split()[:2] for l in open("out.txt")); assert rows["Homeomorphic"] == "1" and float(rows["H_max"]) < 1e-6 and rows["WeldedPoints"] == "3200" and rows["ReferenceWeldedPoints"] == "0", rows'
 check "eval of a soup: info line" has "kcvt: info: torus.ply: welded 3200 coincident points" err.txt
 check "eval of a soup: no info line for the clean file" bash -c '! grep -q "torus.off: welded" err.txt'
 check "segment a soup" run 0 "$KCVT" segment torus.ply -n 400 -o torus_seg.vtp

@@ -23,8 +23,8 @@
 
 namespace
 {
-/// The unit sphere with Elevation (float, z + 0.5 from vtkElevationFilter), Band (int,
-/// floor(4 (z + 1))), a fake LFS point array, and the cell arrays CellZ (the centroid's z)
+/// The unit sphere with Elevation (float, (z + 1) / 2 from vtkElevationFilter), Band (int,
+/// floor(4 (z + 1))), a fake Kappa1 point array, and the cell arrays CellZ (the centroid's z)
 /// and SegmentId (a fake one, all 7).
 vtkSmartPointer<vtkPolyData> MakeInput()
 {
@@ -34,27 +34,27 @@ vtkSmartPointer<vtkPolyData> MakeInput()
   sphere->SetPhiResolution(60);
   vtkNew<vtkElevationFilter> elevation;
   elevation->SetInputConnection(sphere->GetOutputPort());
-  elevation->SetLowPoint(0, 0, -0.5);
-  elevation->SetHighPoint(0, 0, 0.5);
+  elevation->SetLowPoint(0, 0, -1);
+  elevation->SetHighPoint(0, 0, 1);
   elevation->SetScalarRange(0, 1);
   elevation->Update();
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->ShallowCopy(elevation->GetOutput());
-  // vtkElevationFilter clamps to [0, 1]: z + 0.5 only for |z| <= 0.5; Elevation is its own
-  // analytic field, min(max(z + 0.5, 0), 1), checked as such.
+  // Elevation = (z + 1) / 2, clamped to [0, 1] by vtkElevationFilter (for the output
+  // points the surface fit moved slightly outside the sphere).
   vtkNew<vtkIntArray> band;
   band->SetName("Band");
-  vtkNew<vtkDoubleArray> lfs;
-  lfs->SetName("LFS");
+  vtkNew<vtkDoubleArray> kappa;
+  kappa->SetName("Kappa1");
   for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
   {
     double p[3];
     pd->GetPoint(i, p);
     band->InsertNextValue(static_cast<int>(std::floor(4 * (p[2] + 1))));
-    lfs->InsertNextValue(-1.0);
+    kappa->InsertNextValue(-1.0);
   }
   pd->GetPointData()->AddArray(band);
-  pd->GetPointData()->AddArray(lfs);
+  pd->GetPointData()->AddArray(kappa);
   vtkNew<vtkDoubleArray> cellZ;
   cellZ->SetName("CellZ");
   vtkNew<vtkIntArray> segment;
@@ -80,7 +80,7 @@ vtkSmartPointer<vtkPolyData> MakeInput()
 
 double AnalyticElevation(double z)
 {
-  return std::min(std::max(z + 0.5, 0.0), 1.0);
+  return std::min(std::max((z + 1) / 2, 0.0), 1.0);
 }
 
 /// Max |Elevation - analytic| over the output points, relative to the field's range (1).
@@ -136,8 +136,8 @@ void CheckBandAndCells(vtkPolyData* out)
     worst = std::max(worst, std::fabs(cellZ->GetTuple1(c) - z));
   }
   KCVT_CHECK(worst < 0.06); // an input triangle is about 0.05 high
-  // The stages' own names: the remesh's SegmentId is its own, the fake LFS stays behind.
-  KCVT_CHECK(out->GetPointData()->GetArray("LFS") == nullptr);
+  // The stages' own names: the remesh's SegmentId is its own, the fake Kappa1 stays behind.
+  KCVT_CHECK(out->GetPointData()->GetArray("Kappa1") == nullptr);
   vtkDataArray* seg = out->GetCellData()->GetArray("SegmentId");
   KCVT_CHECK(!seg || seg->GetRange()[1] != 7 || seg->GetRange()[0] != 7);
 }

@@ -34,6 +34,7 @@ vtkSmartPointer<vtkPolyData> Soup(vtkPolyData* pd,
   double jitter = 0)
 {
   vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble(); // the jitter is below float precision
   vtkNew<vtkCellArray> polys;
   vtkNew<vtkIdList> ids;
   origin.clear();
@@ -118,7 +119,9 @@ int main(int, char*[])
   const double lfsDiff = MaxDifference(
     soupLFS->GetPointData()->GetArray("LFS"), torusLFS->GetPointData()->GetArray("LFS"), origin);
   std::cout << "LFS soup vs torus: max difference " << lfsDiff << "\n";
-  KCVT_CHECK(lfsDiff < 1e-9);
+  // Not bit-identical: the welded points are in soup order, and the Delaunay triangulation
+  // of the poles (§3.2) inserts them in that order. LFS is about 0.35 here.
+  KCVT_CHECK(lfsDiff < 1e-5);
   vtkNew<vtkJetFittingCurvature> curvature;
   const double kDiff = MaxDifference(Run(curvature, soup)->GetPointData()->GetArray("KappaMax"),
     Run(curvature, torus)->GetPointData()->GetArray("KappaMax"),
