@@ -99,6 +99,27 @@ TEST(AttributeTransfer, WeightsAreConvexAndExactOnTheSourceVertices)
   }
 }
 
+TEST(AttributeTransfer, PointsInsideAFaceGetTheirBarycentricCoordinates)
+{
+  // One target point per source face at 0.2 a + 0.3 b + 0.5 c: on that face only.
+  const TriangleMesh source = make_torus(1.0, 0.3, 24, 12);
+  TriangleMesh target;
+  for (std::size_t f = 0; f < source.n_faces(); ++f)
+  {
+    target.points.push_back(
+      source.corner(f, 0) * 0.2 + source.corner(f, 1) * 0.3 + source.corner(f, 2) * 0.5);
+  }
+  const AttributeTransfer t = transfer_attributes(source, target);
+  for (std::size_t f = 0; f < source.n_faces(); ++f)
+  {
+    ASSERT_EQ(t.point_face[f], f);
+    EXPECT_NEAR(t.point_weights[f][0], 0.2, 1e-9);
+    EXPECT_NEAR(t.point_weights[f][1], 0.3, 1e-9);
+    EXPECT_NEAR(t.point_weights[f][2], 0.5, 1e-9);
+    EXPECT_EQ(t.nearest_corner(f), 2);
+  }
+}
+
 TEST(AttributeTransfer, FacesTakeTheClosestSourceFace)
 {
   const TriangleMesh source = make_icosphere(2);

@@ -158,7 +158,8 @@ int main(int, char*[])
   KCVT_CHECK(remeshed->GetNumberOfPoints() > 700);
   const double remesherError = ElevationError(remeshed);
   std::cout << "remesher: Elevation max error " << remesherError << " of its range\n";
-  KCVT_CHECK(remesherError < 0.02);
+  KCVT_CHECK(remesherError < 0.02);  // the target
+  KCVT_CHECK(remesherError < 0.005); // the nearest corner's value gives 1.6%
   KCVT_CHECK(remeshed->GetPointData()->GetArray("Elevation")->GetDataType() == VTK_FLOAT);
   CheckBandAndCells(remeshed);
   KCVT_CHECK(remeshed->GetCellData()->GetArray("Quality") != nullptr);
@@ -179,7 +180,8 @@ int main(int, char*[])
   const double cvtError = ElevationError(cvt->GetOutput());
   std::cout << "restricted CVT: Elevation max error " << cvtError << "\n";
   KCVT_CHECK(cvt->GetOutput()->GetNumberOfPoints() == 600);
-  KCVT_CHECK(cvtError < 0.02);
+  KCVT_CHECK(cvtError < 0.02);  // the target
+  KCVT_CHECK(cvtError < 0.005); // the nearest corner's value gives 1.6%
   CheckBandAndCells(cvt->GetOutput());
   KCVT_CHECK(cvt->GetOutput()->GetCellData()->GetArray("SegmentId") == nullptr);
 
@@ -200,7 +202,8 @@ int main(int, char*[])
   KCVT_CHECK(pieces->GetOutput()->GetPointData()->GetArray("Elevation") == nullptr);
   const double stitchError = ElevationError(stitcher->GetOutput());
   std::cout << "stitcher: Elevation max error " << stitchError << "\n";
-  KCVT_CHECK(stitchError < 0.02);
+  KCVT_CHECK(stitchError < 0.02);  // the target
+  KCVT_CHECK(stitchError < 0.005); // the nearest corner's value gives 1.6%
   CheckBandAndCells(stitcher->GetOutput());
 
   return kcvttest::Failures() == 0 ? 0 : 1;
