@@ -3,7 +3,8 @@
  * @brief   The whole κCVT pipeline in one filter: a remesh into NumberOfSamples vertices that
  *          stays homeomorphic to the input where flat sheets pass close to each other.
  *
- * The filter converts its input and calls Core's kcvt::remesh() (kcvt/remesh.h), which
+ * The filter converts its input, merging its coincident points (WeldPoints), and calls
+ * Core's kcvt::remesh() (kcvt/remesh.h), which
  * holds the pipeline and its defaults: Method KappaCVT (the default) computes lfs,
  * curvature and the segmentation (what vtkLFSEstimate, vtkJetFittingCurvature and
  * vtkCurvatureDominantSegmentation do), remeshes each segment by restricted CVT with
@@ -17,8 +18,9 @@
  * the input (when ComputeQuality is on), the stage filters' own field data, and the wall
  * time of each stage: `LFSSeconds`, `CurvatureSeconds`, `SegmentationSeconds`,
  * `CVTSeconds`, `StitchSeconds`, `FitSeconds`, `QualitySeconds`, `PipelineSeconds` (the
- * names are in kcvt/names.h). Progress runs across the stages with the stage's name as
- * progress text; aborting stops the running stage.
+ * names are in kcvt/names.h), `WeldedPoints` and `WeldDroppedFaces`; with
+ * TransferAttributes, the input's own point and cell arrays too. Progress runs across the stages
+ * with the stage's name as progress text; aborting stops the running stage.
  *
  * Distributed (pvbatch or pvserver with several MPI ranks, or any Controller with more
  * than one process): the input, on one rank or partitioned across ranks, is gathered on
@@ -177,6 +179,33 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Merge the input's coincident points before remeshing (DESIGN §18): an STL soup or an
+   * OBJ split along its texture seams is one surface again. WeldTolerance is relative to the
+   * bounding-box diagonal; 0 merges equal coordinates only. Field data WeldedPoints and
+   * WeldDroppedFaces say what was merged. Default on, 0.
+   */
+  vtkSetMacro(WeldPoints, bool);
+  vtkGetMacro(WeldPoints, bool);
+  vtkBooleanMacro(WeldPoints, bool);
+  vtkSetClampMacro(WeldTolerance, double, 0.0, 1.0);
+  vtkGetMacro(WeldTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Carry the input's point and cell arrays over to the remesh (DESIGN §18): float and
+   * double point arrays are interpolated at each output point's closest input point,
+   * other point arrays take the nearest input point's value, cell arrays the value of the
+   * input triangle closest to the output triangle's centroid. Names are kept; KappaCVT's
+   * own arrays (LFS, SegmentId, ...) are not carried over. Default on.
+   */
+  vtkSetMacro(TransferAttributes, bool);
+  vtkGetMacro(TransferAttributes, bool);
+  vtkBooleanMacro(TransferAttributes, bool);
+  ///@}
+
+  ///@{
   /// Threads (0 = all cores). The output does not depend on it. Default 0.
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
@@ -234,6 +263,9 @@ protected:
   bool PaperMode = false;
   bool ComputeQuality = true;
   int RandomSeed = 1;
+  bool WeldPoints = true;
+  double WeldTolerance = 0.0;
+  bool TransferAttributes = true;
   int NumberOfThreads = 0;
 
 private:
