@@ -2,9 +2,9 @@
 
     render_failure.py OUT.png WIDTHxHEIGHT RESULT.vtp LABEL
 
-Faces touching a non-manifold edge or vertex are red (as in Benchmarks/table1/, whose
-render_panels.py finds them; the same definition as kcvt's `errors`), boundary edges are drawn
-as thick blue lines (the defects that are not non-manifold: holes where the input has none,
+Faces touching a non-manifold edge or vertex are red, their edges drawn as thick red lines
+(as in Benchmarks/table1/, whose render_panels.py finds them; the same definition as kcvt's
+`errors`), boundary edges are drawn as thick blue lines (the defects that are not non-manifold: holes where the input has none,
 or missing loops show up as absent blue), the rest grey with its edges. The camera looks at
 the whole surface from azimuth 30 and elevation 20 degrees. Prints two lines for
 run_corpus.py: `red N` (the non-manifold face count, to check against kcvt eval) and
@@ -50,23 +50,38 @@ def read(path):
     return pts, tris, messages
 
 
-def boundary_lines(pts, tris):
+def edges_of(tris):
     count = {}
     for t in tris:
         for k in range(3):
             e = (min(t[k], t[(k + 1) % 3]), max(t[k], t[(k + 1) % 3]))
             count[e] = count.get(e, 0) + 1
+    return count
+
+
+def lines_polydata(pts, edges):
     points = vtkPoints()
     for p in pts:
         points.InsertNextPoint(p)
     lines = vtkCellArray()
-    for e, c in count.items():
-        if c == 1:
-            lines.InsertNextCell(2, e)
+    for e in edges:
+        lines.InsertNextCell(2, e)
     pd = vtkPolyData()
     pd.SetPoints(points)
     pd.SetLines(lines)
     return pd
+
+
+def line_actor(pd, rgb, width):
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputData(pd)
+    mapper.ScalarVisibilityOff()
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(*rgb)
+    actor.GetProperty().SetLineWidth(width)
+    actor.GetProperty().LightingOff()
+    return actor
 
 
 def main(argv):
@@ -92,15 +107,13 @@ def main(argv):
     prop.SetEdgeColor(0.45, 0.45, 0.5)
     prop.SetLineWidth(0.4)
     ren.AddActor(actor)
-    edges = vtkPolyDataMapper()
-    edges.SetInputData(boundary_lines(pts, tris))
-    edges.ScalarVisibilityOff()
-    eactor = vtkActor()
-    eactor.SetMapper(edges)
-    eactor.GetProperty().SetColor(0.1, 0.25, 0.95)
-    eactor.GetProperty().SetLineWidth(2.5)
-    eactor.GetProperty().LightingOff()
-    ren.AddActor(eactor)
+    # Boundary edges in blue; the edges of the non-manifold faces in red on top, so that a
+    # few red faces still show at 400x300.
+    count = edges_of(tris)
+    ren.AddActor(line_actor(lines_polydata(pts, [e for e, c in count.items() if c == 1]),
+                            (0.1, 0.25, 0.95), 2.5))
+    ren.AddActor(line_actor(lines_polydata(pts, list(edges_of(
+        [t for t, b in zip(tris, bad) if b]))), (0.9, 0.05, 0.05), 2.5))
     text = vtkTextActor()
     text.SetInput(label)
     tp = text.GetTextProperty()
@@ -115,7 +128,7 @@ def main(argv):
     camera.Elevation(20)
     camera.OrthogonalizeViewUp()
     ren.ResetCamera()
-    camera.Zoom(1.3)
+    camera.Zoom(1.0)
 
     window = vtkRenderWindow()
     window.SetOffScreenRendering(1)
