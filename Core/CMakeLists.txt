@@ -11,6 +11,8 @@ set(kcvt_core_sources
   src/mesh/mesh.cpp
   src/mesh/mesh_io.cpp
   src/mesh/primitives.cpp
+  src/mesh/refine.cpp
+  src/mesh/repair.cpp
   src/mesh/submesh.cpp
   src/mesh/topology.cpp
   # fields/: local feature size, principal curvatures, density

@@ -24,18 +24,22 @@ namespace kcvt
 //! Parameters of estimate_lfs().
 struct LFSParams
 {
-  //! Add samples on triangles that are coarse relative to the local feature size: a first
-  //! pass on the vertices estimates lfs, then edges and faces get extra points with
-  //! spacing surface_sample_spacing * (smallest lfs of their corners), and the poles are
-  //! computed again from all samples. Costs a second, larger triangulation.
-  bool add_surface_samples = false;
+  //! Add samples on triangles sampled coarser than their feature size (DESIGN §3.8): a
+  //! first pass on the vertices estimates lfs; a face whose longest edge is longer than
+  //! the estimate at each of its corners (so that estimate may be too large: a slab
+  //! sampled coarser than its thickness) gets a lattice of extra points with spacing
+  //! surface_sample_spacing * (smallest estimate of its corners), and the poles are
+  //! computed again from all samples. Default true: a fine mesh has no such face and costs
+  //! nothing more (the Toy Elk and the shared meshes get none).
+  bool add_surface_samples = true;
   //! Target spacing of the extra samples, as a fraction of the lfs estimate. The lfs error
   //! of a sampling of spacing s is about s^2 / (4 lfs^2) (0.5 gives about 6%).
   double surface_sample_spacing = 0.5;
-  //! Densification passes, each from the lfs of the previous one. A thin plate sampled
-  //! coarser than its thickness overestimates lfs at first, so it may need 2 or 3.
-  int surface_sample_passes = 1;
-  //! At most this many extra samples (the spacing is widened to fit), 0 = no limit.
+  //! At most this many densification passes, each from the lfs of the previous one and at
+  //! most twice as fine per edge as the one before; they stop when no face needs a finer
+  //! lattice. A plate sampled coarser than its thickness needs 2 or 3.
+  int surface_sample_passes = 3;
+  //! A pass that would add more extra samples than this is not made, 0 = no limit.
   std::size_t max_surface_samples = 1000000;
   //! A tetrahedron with a dihedral angle below this (or above 180 minus this), in degrees,
   //! is a sliver: its circumcentre is unreliable and is not a Voronoi vertex candidate.
@@ -75,6 +79,8 @@ struct LFSResult
   //! Surface samples in the triangulation (merged vertices plus extra samples).
   std::size_t n_samples = 0;
   std::size_t n_surface_samples = 0;   //!< extra samples added (add_surface_samples)
+  int n_surface_passes = 0;            //!< densification passes made
+  int n_capped_passes = 0;             //!< 1 when a pass was refused by max_surface_samples
   std::size_t n_merged_vertices = 0;   //!< referenced vertices merged into another one
   std::size_t n_cells = 0;             //!< finite tetrahedra of the (last) triangulation
   std::size_t n_slivers = 0;           //!< of which slivers, skipped

@@ -43,6 +43,19 @@ inline constexpr const char* Closed = "Closed";
 inline constexpr const char* Method = "Method";       //!< 0 kappa-CVT, 1 uniform CVT, 2 lfs CVT
 inline constexpr const char* PaperMode = "PaperMode"; //!< 1 when the paper's settings ran
 inline constexpr const char* Ranks = "Ranks";         //!< MPI processes of a distributed CVT
+// coarse inputs (refine.h): 1 when the stages worked on a linear subdivision of the input,
+// its vertex count and the split threshold
+inline constexpr const char* RefinedInput = "RefinedInput";
+inline constexpr const char* RefinedVertices = "RefinedVertices";
+inline constexpr const char* RefineEdgeLength = "RefineEdgeLength";
+// repair (repair.h, RepairInput): what each step changed
+inline constexpr const char* RepairDegenerateFaces = "RepairDegenerateFaces";
+inline constexpr const char* RepairNonManifoldEdges = "RepairNonManifoldEdges";
+inline constexpr const char* RepairNonManifoldVertices = "RepairNonManifoldVertices";
+inline constexpr const char* RepairDuplicatedVertices = "RepairDuplicatedVertices";
+inline constexpr const char* RepairStitchedEdges = "RepairStitchedEdges";
+inline constexpr const char* RepairReversedFaces = "RepairReversedFaces";
+inline constexpr const char* RepairReorientedComponents = "RepairReorientedComponents";
 // lfs
 inline constexpr const char* LFSMin = "LFSMin";
 inline constexpr const char* LFSMedian = "LFSMedian";
@@ -120,6 +133,8 @@ inline constexpr const char* theta_min_ave = "theta_min_ave";
 inline constexpr const char* ReferenceDiagonal = "ReferenceDiagonal";
 
 // ---- Field data: wall times, `<Stage>Seconds`
+inline constexpr const char* RefineSeconds = "RefineSeconds";
+inline constexpr const char* RepairSeconds = "RepairSeconds";
 inline constexpr const char* LFSSeconds = "LFSSeconds";
 inline constexpr const char* CurvatureSeconds = "CurvatureSeconds";
 inline constexpr const char* SegmentationSeconds = "SegmentationSeconds";

@@ -48,7 +48,8 @@ struct RemeshParams
   //! N, the number of seeds (output vertices before stitching; the piece-topology steps may
   //! add seeds, see cvt). remesh() copies it into segmentation (the radius cap and the
   //! small-segment thresholds predict the spacing from it) and into cvt.cvt.n_samples.
-  //! Default 2000. \pre 4 <= n_samples <= 16 * the input's triangles.
+  //! Default 2000. \pre 4 <= n_samples <= 10^7, for any input (a coarse one is refined,
+  //! see refine_coarse_input).
   std::size_t n_samples = 2000;
   //! Worker threads of every stage (0 = all cores); the result does not depend on it.
   //! remesh() copies it into every stage's params.
@@ -75,6 +76,15 @@ struct RemeshParams
   //! baselines: their one piece). Default true.
   bool fit_to_surface = true;
   SurfaceFitParams fit; //!< the stage's defaults
+  //! kappa-CVT and lfs CVT: an input with fewer vertices than max(N, curvature.min_points)
+  //! is linearly subdivided first (refine.h, DESIGN §19) and every stage works on the
+  //! subdivision, the same surface. Default true; the uniform CVT never needs it.
+  bool refine_coarse_input = true;
+  //! Repair the input first (repair.h: degenerate faces, non-manifold edges and vertices
+  //! cut apart, coincident borders stitched, components oriented). Default false: a
+  //! non-manifold input is then refused with its counts and this hint. The result is then
+  //! homeomorphic to the repaired input (RemeshResult::reference), not to the input.
+  bool repair_input = false;
   //! Set by set_paper_mode(); recorded in the report.
   bool paper_mode = false;
 };
@@ -85,14 +95,23 @@ struct RemeshParams
 //! Documentation/DESIGN.md §0 lists what each of these changes.
 void set_paper_mode(RemeshParams& params);
 
-//! Output of prepare_remesh(): the fields on the input and its segmentation.
+//! Output of prepare_remesh(): the fields on the input (or its refinement) and its
+//! segmentation.
 struct PreparedSurface
 {
-  std::vector<double> lfs;     //!< per input vertex (kappa-CVT, lfs CVT), else empty
-  std::vector<double> density; //!< rho per input vertex (empty = uniform)
+  std::vector<double> lfs;     //!< per vertex of working_surface() (kappa-CVT, lfs CVT)
+  std::vector<double> density; //!< rho per vertex of working_surface() (empty = uniform)
   std::vector<int> segment;    //!< per input face (kappa-CVT), else empty
+  //! The surface the fields, the segmentation and the later phases work on when it is not
+  //! the input: the repaired input (RemeshParams::repair_input) and/or its linear
+  //! subdivision (RemeshParams::refine_coarse_input). Empty when the input is used as it
+  //! is. lfs, density and segment refer to its vertices and faces.
+  TriangleMesh surface;
   Report report;
 };
+
+//! The surface the phases work on: prepared.surface when it is set, else the input.
+const TriangleMesh& working_surface(const TriangleMesh& input, const PreparedSurface& prepared);
 
 //! The remeshed pieces, side by side (not stitched).
 struct RemeshedPieces
@@ -111,6 +130,10 @@ struct RemeshResult
   //! kappa-CVT: the stitcher's check that the result is homeomorphic to the input (the
   //! baselines: not checked here, see evaluate_remesh()).
   bool homeomorphic = false;
+  //! The repaired input when RemeshParams::repair_input (its subdivision when it was also
+  //! coarse: the same surface), what the result is to be measured against; empty otherwise (measure
+  //! against the input: a refinement does not change the surface).
+  TriangleMesh reference;
   //! Everything the stages reported, with the names of names.h (`<Stage>Seconds` for the
   //! wall times, PipelineSeconds for the whole).
   Report report;

@@ -445,79 +445,89 @@ std::vector<double> nearest_pole_distance(const std::vector<Vec3>& poles,
   return d;
 }
 
-//! Extra samples on edges and faces whose spacing exceeds surface_sample_spacing times the
-//! lfs estimate at their corners (DESIGN §3 step 1). Deterministic (face order).
-Samples surface_samples(const TriangleMesh& mesh,
+//! Subdivisions per edge of the lattice of each face for the next densification pass
+//! (DESIGN §3.8): a face whose longest edge is longer than the lfs estimate at each of its
+//! corners is sampled coarser than its feature size, so that estimate may be too large; it
+//! needs spacing surface_sample_spacing * (smallest corner estimate), at most twice as fine
+//! per edge as in the previous pass. Returns false when no face needs more than it has.
+bool next_subdivisions(const TriangleMesh& mesh,
   const std::vector<double>& lfs_est,
-  const LFSParams& params)
+  const LFSParams& params,
+  std::vector<int>& subdivisions)
 {
-  // Spacing widens by 'stretch' until the count fits max_surface_samples.
-  auto generate = [&](double stretch, bool emit, Samples& out)
+  bool finer = false;
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
   {
-    std::size_t count = 0;
-    std::unordered_map<std::uint64_t, char> done_edges;
-    for (const Triangle& t : mesh.triangles)
+    const Triangle& t = mesh.triangles[f];
+    const double l_min = std::min({ lfs_est[t[0]], lfs_est[t[1]], lfs_est[t[2]] });
+    const double l_max = std::max({ lfs_est[t[0]], lfs_est[t[1]], lfs_est[t[2]] });
+    const double max_edge = std::max({ distance(mesh.corner(f, 0), mesh.corner(f, 1)),
+      distance(mesh.corner(f, 1), mesh.corner(f, 2)),
+      distance(mesh.corner(f, 2), mesh.corner(f, 0)) });
+    if (!(l_min > 0) || !(max_edge > l_max))
     {
-      const double l0 = std::min({ lfs_est[t[0]], lfs_est[t[1]], lfs_est[t[2]] });
-      const double sp = stretch * params.surface_sample_spacing * l0;
-      if (!(sp > 0))
-      {
-        continue;
-      }
-      const Vec3 &a = mesh.points[t[0]], &b = mesh.points[t[1]], &c = mesh.points[t[2]];
-      for (int k = 0; k < 3; ++k)
-      {
-        const std::uint32_t u = std::min(t[k], t[(k + 1) % 3]), w = std::max(t[k], t[(k + 1) % 3]);
-        if (!done_edges.emplace((static_cast<std::uint64_t>(u) << 32) | w, 1).second)
-        {
-          continue;
-        }
-        const double se =
-          stretch * params.surface_sample_spacing * std::min(lfs_est[u], lfs_est[w]);
-        const double len = distance(mesh.points[u], mesh.points[w]);
-        const int n = se > 0 ? static_cast<int>(std::ceil(len / se)) : 1;
-        for (int i = 1; i < n; ++i)
-        {
-          ++count;
-          if (emit)
-          {
-            out.points.push_back(
-              mesh.points[u] + (mesh.points[w] - mesh.points[u]) * (double(i) / n));
-            out.scale.push_back(len / n);
-          }
-        }
-      }
-      const double max_edge = std::max({ distance(a, b), distance(b, c), distance(c, a) });
-      const int n = static_cast<int>(std::ceil(max_edge / sp));
-      for (int i = 1; i < n; ++i)
-      {
-        for (int j = 1; i + j < n; ++j)
-        {
-          ++count;
-          if (emit)
-          {
-            out.points.push_back(a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n));
-            out.scale.push_back(max_edge / n);
-          }
-        }
-      }
+      continue;
     }
-    return count;
-  };
-  Samples out;
-  double stretch = 1.0;
-  const std::size_t cap = params.max_surface_samples;
-  for (int iter = 0; iter < 20 && cap > 0; ++iter)
-  {
-    const std::size_t n = generate(stretch, false, out);
-    if (n <= cap)
+    const double needed = std::ceil(max_edge / (params.surface_sample_spacing * l_min));
+    const int n = static_cast<int>(std::min<double>(needed, 2.0 * subdivisions[f]));
+    if (n > subdivisions[f])
     {
-      break;
+      subdivisions[f] = n;
+      finer = true;
     }
-    // In 2D the count scales as 1/stretch^2; overshoot a little to converge quickly.
-    stretch *= 1.05 * std::sqrt(static_cast<double>(n) / static_cast<double>(cap));
   }
-  generate(stretch, true, out);
+  return finer;
+}
+
+//! The extra samples of the given lattices: n - 1 even splits on each edge (the finer of
+//! its faces' lattices) and the barycentric lattice inside each face. Deterministic (face
+//! order); the noise-filter scale of a sample is its lattice spacing.
+Samples surface_samples(const TriangleMesh& mesh, const std::vector<int>& subdivisions)
+{
+  Samples out;
+  std::unordered_map<std::uint64_t, int> edge_n;
+  std::vector<std::uint64_t> edge_order;
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+  {
+    const int n = subdivisions[f];
+    if (n < 2)
+    {
+      continue;
+    }
+    const Triangle& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t u = std::min(t[k], t[(k + 1) % 3]), w = std::max(t[k], t[(k + 1) % 3]);
+      const std::uint64_t key = (static_cast<std::uint64_t>(u) << 32) | w;
+      auto [it, fresh] = edge_n.emplace(key, n);
+      if (fresh)
+      {
+        edge_order.push_back(key);
+      }
+      it->second = std::max(it->second, n);
+    }
+    const Vec3 &a = mesh.points[t[0]], &b = mesh.points[t[1]], &c = mesh.points[t[2]];
+    const double max_edge = std::max({ distance(a, b), distance(b, c), distance(c, a) });
+    for (int i = 1; i < n; ++i)
+    {
+      for (int j = 1; i + j < n; ++j)
+      {
+        out.points.push_back(a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n));
+        out.scale.push_back(max_edge / n);
+      }
+    }
+  }
+  for (std::uint64_t key : edge_order)
+  {
+    const Vec3& p = mesh.points[key >> 32];
+    const Vec3& q = mesh.points[key & 0xffffffffu];
+    const int n = edge_n[key];
+    for (int i = 1; i < n; ++i)
+    {
+      out.points.push_back(p + (q - p) * (double(i) / n));
+      out.scale.push_back(distance(p, q) / n);
+    }
+  }
   return out;
 }
 
@@ -602,9 +612,11 @@ LFSResult estimate_lfs(const TriangleMesh& mesh, const LFSParams& params)
   res.poles = compute_poles(samples, box, params, stats);
   std::vector<double> sample_lfs = nearest_pole_distance(res.poles, samples.points, params.threads);
 
-  // Densification passes: each one resamples from the latest lfs estimate (an undersampled
-  // thin plate overestimates lfs, so one pass may not be enough there).
+  // Densification passes (DESIGN §3.8): each one refines the lattices of the faces still
+  // coarser than the latest estimate (an undersampled thin plate overestimates lfs, so one
+  // pass may not be enough there) and stops when none is.
   const Samples vertex_samples = samples;
+  std::vector<int> subdivisions(params.add_surface_samples ? mesh.n_faces() : 0, 1);
   for (int pass = 0; params.add_surface_samples && pass < params.surface_sample_passes; ++pass)
   {
     report_progress(params.progress, 0.5 + 0.4 * pass / params.surface_sample_passes, "lfs");
@@ -613,13 +625,21 @@ LFSResult estimate_lfs(const TriangleMesh& mesh, const LFSParams& params)
     {
       est[v] = vertex_sample[v] != kNone ? clamp(sample_lfs[vertex_sample[v]]) : 0.0;
     }
-    const Samples extra = surface_samples(mesh, est, params);
-    if (extra.points.empty())
+    std::vector<int> next = subdivisions;
+    if (!next_subdivisions(mesh, est, params, next))
     {
       break;
     }
+    const Samples extra = surface_samples(mesh, next);
+    if (params.max_surface_samples > 0 && extra.points.size() > params.max_surface_samples)
+    {
+      ++res.n_capped_passes;
+      break;
+    }
+    subdivisions = std::move(next);
     samples = with_unique_extra(vertex_samples, extra);
     res.n_surface_samples = samples.points.size() - n_vertex_samples;
+    ++res.n_surface_passes;
     stats = PoleStats{ 0, 0, 0, 0, 0, stats.seconds_delaunay };
     res.poles = compute_poles(samples, box, params, stats);
     sample_lfs = nearest_pole_distance(res.poles, vertex_samples.points, params.threads);

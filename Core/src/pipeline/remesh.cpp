@@ -8,6 +8,8 @@
 #include "kcvt/density.h"
 #include "kcvt/errors.h"
 #include "kcvt/names.h"
+#include "kcvt/refine.h"
+#include "kcvt/repair.h"
 #include "kcvt/submesh.h"
 #include "util/timing.h"
 
@@ -78,14 +80,52 @@ auto run_stage(const char* stage, Body&& body)
   }
 }
 
-void require_sample_count(const TriangleMesh& surface, std::size_t n)
+//! The largest N accepted (memory, not the input's size, limits it).
+constexpr std::size_t kMaxSamples = 10000000;
+
+void require_sample_count(std::size_t n)
 {
-  const std::size_t max_samples = 16 * surface.n_faces();
-  if (n < 4 || n > max_samples)
+  // Any count for any input: a coarse one is refined first (DESIGN §19).
+  if (n < 4 || n > kMaxSamples)
   {
     throw InvalidInput("The cvt stage failed: NumberOfSamples is " + std::to_string(n) +
-      "; it must be at least 4 and at most " + std::to_string(max_samples) +
-      " (16 per input triangle)");
+      "; it must be at least 4 and at most " + std::to_string(kMaxSamples));
+  }
+}
+
+//! RepairInput, or the check that the input needs none (DESIGN §19).
+void repair_phase(const TriangleMesh& input, const RemeshParams& params, PreparedSurface& p)
+{
+  if (!params.repair_input)
+  {
+    require_manifold(input, "Cannot remesh");
+    return;
+  }
+  RepairResult r = run_stage("repair", [&] { return repair_mesh(input); });
+  add_to_report(p.report, r.counts);
+  p.surface = std::move(r.mesh);
+}
+
+//! The fields and the segmentation live on a linear subdivision of a coarse input
+//! (DESIGN §19); the baselines' uniform CVT needs no field and remeshes the input itself.
+void refine_phase(const TriangleMesh& input, const RemeshParams& params, PreparedSurface& p)
+{
+  if (params.method == RemeshMethod::UniformCVT || !params.refine_coarse_input)
+  {
+    return;
+  }
+  const TriangleMesh& surface = working_surface(input, p);
+  CoarseRefineParams rp;
+  rp.n_samples = params.n_samples;
+  rp.min_vertices = static_cast<std::size_t>(std::max(params.curvature.min_points, 1));
+  CoarseRefinement r = refine_coarse_input(surface, rp);
+  p.report.set(names::RefinedInput, r.refined ? 1 : 0);
+  if (r.refined)
+  {
+    p.report.set(names::RefinedVertices, static_cast<double>(r.mesh.n_vertices()));
+    p.report.set(names::RefineEdgeLength, r.max_edge_length);
+    p.report.set(names::RefineSeconds, r.seconds);
+    p.surface = std::move(r.mesh);
   }
 }
 
@@ -137,12 +177,20 @@ std::vector<int> segment_phase(const TriangleMesh& surface,
 
 } // namespace
 
-PreparedSurface prepare_remesh(const TriangleMesh& surface,
+const TriangleMesh& working_surface(const TriangleMesh& input, const PreparedSurface& prepared)
+{
+  return prepared.surface.triangles.empty() ? input : prepared.surface;
+}
+
+PreparedSurface prepare_remesh(const TriangleMesh& input,
   const RemeshParams& params,
   const ProgressCallback& progress)
 {
-  require_sample_count(surface, params.n_samples);
+  require_sample_count(params.n_samples);
   PreparedSurface p;
+  repair_phase(input, params, p);
+  refine_phase(input, params, p);
+  const TriangleMesh& surface = working_surface(input, p);
   switch (params.method)
   {
     case RemeshMethod::KappaCVT:
@@ -168,13 +216,14 @@ PreparedSurface prepare_remesh(const TriangleMesh& surface,
   return p;
 }
 
-RemeshedPieces remesh_pieces(const TriangleMesh& surface,
+RemeshedPieces remesh_pieces(const TriangleMesh& input,
   const PreparedSurface& prepared,
   const RemeshParams& params,
   const ProgressCallback& progress,
   int partition_index,
   int partition_count)
 {
+  const TriangleMesh& surface = working_surface(input, prepared);
   RemeshedPieces out;
   if (params.method == RemeshMethod::KappaCVT)
   {
@@ -306,12 +355,13 @@ RemeshResult fit_phase(const TriangleMesh& surface,
 
 } // namespace
 
-RemeshResult finish_remesh(const TriangleMesh& surface,
+RemeshResult finish_remesh(const TriangleMesh& input,
   const PreparedSurface& prepared,
   const RemeshedPieces& pieces,
   const RemeshParams& params,
   const ProgressCallback& progress)
 {
+  const TriangleMesh& surface = working_surface(input, prepared);
   RemeshResult r = params.method == RemeshMethod::KappaCVT
     ? stitch_phase(surface, prepared, pieces, params, progress)
     : fit_phase(surface, pieces, params);
@@ -319,6 +369,10 @@ RemeshResult finish_remesh(const TriangleMesh& surface,
   report.merge(pieces.report);
   report.merge(r.report);
   r.report = std::move(report);
+  if (params.repair_input)
+  {
+    r.reference = surface;
+  }
   return r;
 }
 
