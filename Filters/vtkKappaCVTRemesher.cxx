@@ -197,7 +197,8 @@ void BroadcastPrepared(vtkMultiProcessController* ctrl,
   vtkNew<vtkPolyData> segmented;
   if (ctrl->GetLocalProcessId() == 0)
   {
-    vtkKappaCVTMeshAdapter::ToPolyData(mesh, segmented);
+    // The surface the phases work on: the input, or its repair / refinement (DESIGN §19).
+    vtkKappaCVTMeshAdapter::ToPolyData(kcvt::working_surface(mesh, prepared), segmented);
     segmented->GetCellData()->AddArray(LabelArray(names::SegmentId, prepared.segment));
     segmented->GetPointData()->AddArray(kappacvt::MakeDoubleArray(kDensity, prepared.density));
   }
@@ -231,6 +232,7 @@ kcvt::RemeshParams vtkKappaCVTRemesher::MakeParams() const
   p.n_samples = static_cast<std::size_t>(std::max(0, this->NumberOfSamples));
   p.threads = this->NumberOfThreads;
   p.lfs.add_surface_samples = this->AddSurfaceSamples;
+  p.repair_input = this->RepairInput;
   p.segmentation.compatibility.radius_factor = this->RadiusFactor;
   p.segmentation.compatibility.cap_radius = this->CapRadius;
   kcvt::CVTParams& cvt = p.cvt.cvt;
@@ -321,6 +323,13 @@ int vtkKappaCVTRemesher::RequestData(vtkInformation*,
     output->ShallowCopy(remeshed);
     kappacvt::SetFieldValue(output->GetFieldData(), names::PipelineSeconds, SecondsSince(start));
     return 1;
+  }
+  if (!result.reference.triangles.empty())
+  {
+    // RepairInput: the result is homeomorphic to the repaired surface, not to the input.
+    vtkNew<vtkPolyData> repaired;
+    vtkKappaCVTMeshAdapter::ToPolyData(result.reference, repaired);
+    return this->Measure(remeshed, repaired, remeshShare, start, output);
   }
   return this->Measure(remeshed, source, remeshShare, start, output);
 }
@@ -476,6 +485,7 @@ void vtkKappaCVTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FitToSurface: " << this->FitToSurface << "\n";
   os << indent << "RepairTopology: " << this->RepairTopology << "\n";
   os << indent << "AddSurfaceSamples: " << this->AddSurfaceSamples << "\n";
+  os << indent << "RepairInput: " << this->RepairInput << "\n";
   os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";
   os << indent << "CapRadius: " << this->CapRadius << "\n";
   os << indent << "SeedAllocation: " << this->SeedAllocation << "\n";

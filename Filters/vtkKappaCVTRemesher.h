@@ -123,11 +123,23 @@ public:
   ///@}
 
   ///@{
-  /// Densify coarse triangles before computing lfs (vtkLFSEstimate::AddSurfaceSamples).
-  /// Default off.
+  /// Densify triangles coarser than their lfs before computing it
+  /// (vtkLFSEstimate::AddSurfaceSamples). A coarse input, refined first, is densified
+  /// whatever this says. Default off (DESIGN §19).
   vtkSetMacro(AddSurfaceSamples, bool);
   vtkGetMacro(AddSurfaceSamples, bool);
   vtkBooleanMacro(AddSurfaceSamples, bool);
+  ///@}
+
+  ///@{
+  /// Repair the input first with CGAL Polygon Mesh Processing (kcvt::repair_mesh: degenerate
+  /// faces removed, non-manifold edges and vertices cut apart, coincident borders stitched,
+  /// components oriented; the counts go to field data, Repair...). The result is then
+  /// measured against the repaired input. Off: a non-manifold input is an error that gives
+  /// its counts. Default off.
+  vtkSetMacro(RepairInput, bool);
+  vtkGetMacro(RepairInput, bool);
+  vtkBooleanMacro(RepairInput, bool);
   ///@}
 
   ///@{
@@ -227,6 +239,7 @@ protected:
   bool RepairTopology = false;
   bool EnforcePieceTopology = true;
   bool AddSurfaceSamples = false;
+  bool RepairInput = false;
   double RadiusFactor = 1.1;
   bool CapRadius = true;
   int SeedAllocation = 0;

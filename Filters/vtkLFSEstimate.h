@@ -27,8 +27,9 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Add samples on triangles that are coarse relative to the local feature size, then
-  /// recompute the poles (a second, larger triangulation). Default off.
+  /// Add samples on triangles sampled coarser than their local feature size (longer than
+  /// the estimate at each corner), then recompute the poles (DESIGN §3.8; a fine mesh has
+  /// few such triangles). Default on.
   vtkSetMacro(AddSurfaceSamples, bool);
   vtkGetMacro(AddSurfaceSamples, bool);
   vtkBooleanMacro(AddSurfaceSamples, bool);
@@ -67,7 +68,7 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  bool AddSurfaceSamples = false;
+  bool AddSurfaceSamples = true;
   double SliverAngle = 0.01;
   double MinLFSFactor = 0.1;
   double NoiseFilterFactor = 0.5;

@@ -51,12 +51,13 @@ int vtkRestrictedCVT::RequestData(vtkInformation*,
   {
     return 0;
   }
-  const vtkIdType maxSamples = 16 * static_cast<vtkIdType>(mesh.n_faces());
+  // Any count on any surface: the restricted Voronoi diagram clips each cell by its
+  // neighbours, however many share a triangle (DESIGN §19).
+  constexpr vtkIdType maxSamples = 10000000;
   if (this->NumberOfSamples < 4 || this->NumberOfSamples > maxSamples)
   {
     vtkErrorMacro("NumberOfSamples is " << this->NumberOfSamples
-                                        << "; it must be at least 4 and at most " << maxSamples
-                                        << " (16 per input triangle)");
+                                        << "; it must be at least 4 and at most " << maxSamples);
     return 0;
   }
 

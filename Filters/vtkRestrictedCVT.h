@@ -52,8 +52,8 @@ public:
   };
 
   ///@{
-  /// Number of seeds, i.e. output vertices (before RepairTopology). At least 4 and at most
-  /// 16 per input triangle; else an error. Default 2000.
+  /// Number of seeds, i.e. output vertices (before RepairTopology). From 4 to 10^7,
+  /// whatever the number of input triangles; else an error. Default 2000.
   vtkSetMacro(NumberOfSamples, int);
   vtkGetMacro(NumberOfSamples, int);
   ///@}

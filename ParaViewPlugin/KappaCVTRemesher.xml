@@ -103,11 +103,16 @@
       <IntVectorProperty name="AddSurfaceSamples" command="SetAddSurfaceSamples" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>KappaCVT and LFS CVT: densify coarse triangles before estimating lfs (for coarse meshes of thin parts). Uniform CVT does not use lfs.</Documentation>
+        <Documentation>KappaCVT and LFS CVT: add samples on triangles longer than the lfs estimated at each of their corners before estimating lfs again (a part sampled coarser than its thickness would get too large an lfs). A coarse input (fewer vertices than Number Of Samples), refined first, is densified whatever this says. Uniform CVT does not use lfs.</Documentation>
         <Hints>
           <!-- lfs is computed for KappaCVT (0) and LFS CVT (2) only. -->
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="0 2"/>
         </Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="RepairInput" command="SetRepairInput" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Repair the input first with CGAL Polygon Mesh Processing: remove degenerate faces, cut non-manifold edges and vertices apart, stitch coincident borders, orient the components. The counts are in field data (RepairNonManifoldEdges, ...) and the result is measured against the repaired input. Off: a non-manifold input is an error that gives its counts.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="LloydIterations" command="SetLloydIterations" number_of_elements="1"
                          default_values="5" panel_visibility="advanced">

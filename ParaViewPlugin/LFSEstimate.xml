@@ -21,11 +21,12 @@
         <Documentation>A triangle surface.</Documentation>
       </InputProperty>
       <IntVectorProperty name="AddSurfaceSamples" command="SetAddSurfaceSamples"
-                         number_of_elements="1" default_values="0">
+                         number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Add samples on triangles that are coarse relative to the local feature size and
-          recompute the poles (slower; use it on coarse meshes of thin parts).
+          Add samples on triangles longer than the lfs estimated at each of their corners
+          (sampled coarser than their feature size, so the estimate there may be too large)
+          and recompute the poles, up to twice. A fine mesh has few such triangles.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SliverAngle" command="SetSliverAngle" number_of_elements="1"

@@ -28,7 +28,7 @@
       <IntVectorProperty name="NumberOfSamples" command="SetNumberOfSamples" number_of_elements="1"
                          default_values="2000">
         <IntRangeDomain name="range" min="4" max="10000000"/>
-        <Documentation>Number of seeds, i.e. of output vertices (before topology repair). At most 16 per input triangle.</Documentation>
+        <Documentation>Number of seeds, i.e. of output vertices (before topology repair). From 4 to 10^7, whatever the number of input triangles.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="DensityMode" command="SetDensityMode" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

@@ -1,7 +1,11 @@
 // kcvt eval REFERENCE RESULT: the paper's Table 1 metrics of a remesh.
 #include "kcvt_cli.h"
 
+#include "vtkKappaCVTMeshAdapter.h"
 #include "vtkRemeshQuality.h"
+
+#include "kcvt/errors.h"
+#include "kcvt/repair.h"
 
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -30,30 +34,64 @@ paper's Table 1 does, and prints one metric per line (or one JSON object).
 options:
   --json               print one JSON object instead of a table
   --samples-per-face X distance samples per face of the larger mesh (default 10)
+  --repair             measure against REFERENCE repaired as kcvt remesh --repair does
+                       (the Repair... counts are printed first)
   --threads N          threads (default 0 = all cores); results do not depend on it
   -h, --help           this help
 
 Files: )";
 }
 
+/// The reference repaired by kcvt::repair_mesh (DESIGN §19), with the counts as rows.
+vtkSmartPointer<vtkPolyData> Repaired(vtkPolyData* reference,
+  const std::string& file,
+  std::vector<std::pair<std::string, double>>& rows)
+{
+  kcvt::TriangleMesh mesh;
+  const auto conversion = vtkKappaCVTMeshAdapter::ToTriangleMesh(reference, mesh);
+  if (!conversion.Error.empty())
+  {
+    throw CliError(file + ": " + conversion.Error);
+  }
+  kcvt::Report report;
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  try
+  {
+    const kcvt::RepairResult r = kcvt::repair_mesh(mesh);
+    kcvt::add_to_report(report, r.counts);
+    vtkKappaCVTMeshAdapter::ToPolyData(r.mesh, out);
+  }
+  catch (const kcvt::InvalidInput& e)
+  {
+    throw CliError(file + ": cannot repair the mesh (" + e.what() + ")");
+  }
+  rows.insert(rows.end(), report.values.begin(), report.values.end());
+  return out;
+}
+
 void PrintMetrics(vtkPolyData* reference,
   vtkPolyData* result,
   bool json,
   double samplesPerFace,
-  int threads)
+  int threads,
+  const std::vector<std::pair<std::string, double>>& prefix)
 {
   vtkNew<vtkRemeshQuality> quality;
+  quality->SetNumberOfThreads(threads);
   quality->SetInputData(0, result);
   quality->SetInputData(1, reference);
   quality->SetSamplesPerFace(samplesPerFace);
-  quality->SetNumberOfThreads(threads);
   quality->Update();
   const std::string err = TakeVTKError();
   if (!err.empty())
   {
     throw CliError(err);
   }
-  const auto rows = FieldValues(quality->GetOutput()->GetFieldData());
+  auto rows = prefix;
+  for (const auto& row : FieldValues(quality->GetOutput()->GetFieldData()))
+  {
+    rows.push_back(row);
+  }
   if (json)
   {
     PrintJson(rows);
@@ -67,7 +105,7 @@ void PrintMetrics(vtkPolyData* reference,
 int RunEval(const std::vector<std::string>& args)
 {
   std::vector<std::string> files;
-  bool json = false;
+  bool json = false, repair = false;
   double samples = 10;
   int threads = 0;
   Options o(args, "eval");
@@ -90,6 +128,10 @@ int RunEval(const std::vector<std::string>& args)
     {
       threads = o.Integer(0, 1024);
     }
+    else if (o.Is("--repair"))
+    {
+      repair = true;
+    }
     else if (o.IsPositional())
     {
       files.push_back(o.Arg());
@@ -106,7 +148,12 @@ int RunEval(const std::vector<std::string>& args)
   vtkSmartPointer<vtkPolyData> reference = ReadSurface(files[0]);
   vtkSmartPointer<vtkPolyData> result = ReadSurface(files[1]);
 
-  PrintMetrics(reference, result, json, samples, threads);
+  std::vector<std::pair<std::string, double>> rows;
+  if (repair)
+  {
+    reference = Repaired(reference, files[0], rows);
+  }
+  PrintMetrics(reference, result, json, samples, threads, rows);
   return 0;
 }
 }

@@ -22,7 +22,7 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
   std::vector<std::string> files;
   std::string output, png;
   int threads = 0, samples = 2000;
-  bool addSamples = false, paper = false, json = false;
+  bool addSamples = true, paper = false, json = false;
   Options o(args, which);
   while (o.Next())
   {
@@ -30,9 +30,10 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
     {
       if (which == "lfs")
       {
-        std::cout << "usage: kcvt lfs IN -o OUT.vtp [--add-samples] [--threads T]\n\n"
+        std::cout << "usage: kcvt lfs IN -o OUT.vtp [--no-add-samples] [--threads T]\n\n"
                      "Writes IN with the point array LFS, the local feature size from the poles\n"
-                     "of its Voronoi diagram. --add-samples densifies coarse triangles first.\n";
+                     "of its Voronoi diagram. Triangles sampled coarser than their lfs get extra\n"
+                     "samples first; --no-add-samples uses the vertices alone.\n";
       }
       else if (which == "curvature")
       {
@@ -63,7 +64,11 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
     }
     else if (which == "lfs" && o.Is("--add-samples"))
     {
-      addSamples = true;
+      addSamples = true; // the default; kept for older scripts
+    }
+    else if (which == "lfs" && o.Is("--no-add-samples"))
+    {
+      addSamples = false;
     }
     else if (which == "segment" && o.Is("-n", "--samples"))
     {

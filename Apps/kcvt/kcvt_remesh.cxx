@@ -35,6 +35,10 @@ manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
   --no-fit            keep the vertices where the CVT (and the stitcher) put them, instead
                       of offsetting them along their normals so that the triangles
                       straddle IN (about half the distance to IN on smooth parts)
+  --repair            repair IN first (CGAL: degenerate faces, non-manifold edges and
+                      vertices cut apart, coincident borders stitched, components
+                      oriented); the Repair... counts are printed and OUT is measured
+                      against the repaired IN. Without it a non-manifold IN is refused
   --fixed-count       kcvt: keep exactly N seeds (the paper) instead of adding seeds to
                       segments whose remesh would lose a hole or pinch a narrow band
   --no-relax          kcvt: keep the paper's stitches (no relaxation of the stitch vertices)
@@ -61,7 +65,7 @@ int RunRemesh(const std::vector<std::string>& args)
   std::string output, method = "kcvt", png;
   int samples = 0, lloyd = 5, lbfgs = 30, seed = 1, threads = 0;
   bool project = true, fit = true, enforce = true, relax = true, paper = false, json = false,
-       quiet = false;
+       repair = false, quiet = false;
   Options o(args, "remesh");
   while (o.Next())
   {
@@ -72,7 +76,7 @@ int RunRemesh(const std::vector<std::string>& args)
     }
     else if (o.Is("-n", "--samples"))
     {
-      samples = o.Integer(4, 100000000);
+      samples = o.Integer(4, 10000000);
     }
     else if (o.Is("-o", "--output"))
     {
@@ -109,6 +113,10 @@ int RunRemesh(const std::vector<std::string>& args)
     else if (o.Is("--no-fit"))
     {
       fit = false;
+    }
+    else if (o.Is("--repair"))
+    {
+      repair = true;
     }
     else if (o.Is("--fixed-count"))
     {
@@ -174,6 +182,7 @@ int RunRemesh(const std::vector<std::string>& args)
   remesher->SetEnforcePieceTopology(enforce);
   remesher->SetStitchRelaxIterations(relax ? 3 : 0);
   remesher->SetPaperMode(paper);
+  remesher->SetRepairInput(repair);
   remesher->SetRandomSeed(seed);
   remesher->SetNumberOfThreads(threads);
   remesher->SetComputeQuality(!quiet || !png.empty());

@@ -3,6 +3,7 @@
 #include "kcvt/lfs.h"
 #include "kcvt/mesh_io.h"
 #include "kcvt/primitives.h"
+#include "kcvt/refine.h"
 
 #include "test_helpers.h"
 
@@ -125,8 +126,9 @@ TEST(LFS, SurfaceSamplesFixACoarseSlab)
   const TriangleMesh m = make_box(1, 1, t, t);
   auto interior = [&](const Vec3& p)
   { return p.x > 0.2 && p.x < 0.8 && p.y > 0.2 && p.y < 0.8 && (p.z == 0 || p.z == t); };
-  const LFSResult plain = estimate_lfs(m);
   LFSParams p;
+  p.add_surface_samples = false;
+  const LFSResult plain = estimate_lfs(m, p);
   p.add_surface_samples = true;
   const LFSResult dense = estimate_lfs(m, p);
   const double w_plain = worst_relative(m, plain, t / 2, interior);
@@ -142,6 +144,74 @@ TEST(LFS, SurfaceSamplesFixACoarseSlab)
   EXPECT_LT(w_dense, 0.15);
 }
 
+TEST(LFS, DefaultsAreRightOnASlabSampledCoarserThanItsThickness)
+{
+  // Issue 11: a 1 x 1 x t slab, t = 0.02, with spacing 1/64 = 0.78 t on its sheets (the
+  // 12-triangle box subdivided 6 times). From the vertices alone the mid-plane poles are
+  // sqrt(h^2/2 + t^2/4) away: +49%. The default densification brings it within 15%.
+  const double t = 0.02;
+  const TriangleMesh m = make_box(1, 1, t, 1.0 / 64);
+  auto interior = [&](const Vec3& p)
+  { return p.x > 0.2 && p.x < 0.8 && p.y > 0.2 && p.y < 0.8 && (p.z == 0 || p.z == t); };
+  LFSParams vertices_only;
+  vertices_only.add_surface_samples = false;
+  const LFSResult plain = estimate_lfs(m, vertices_only);
+  const LFSResult r = estimate_lfs(m);
+  std::size_t n = 0;
+  const double w_plain = worst_relative(m, plain, t / 2, interior);
+  const double w = worst_relative(m, r, t / 2, interior, &n);
+  std::printf("[ measured ] slab t=0.02 h=0.78t: max |lfs/(t/2) - 1| vertices only %.3g, "
+              "default %.3g (%zu extra samples, %d passes, %.2f s)\n",
+    w_plain,
+    w,
+    r.n_surface_samples,
+    r.n_surface_passes,
+    r.seconds);
+  EXPECT_GT(n, 1000u);
+  EXPECT_GT(w_plain, 0.4);
+  EXPECT_LT(w, 0.15);
+}
+
+TEST(LFS, A12TriangleBoxIsRightOnItsRefinement)
+{
+  // A box of thickness t made of 12 triangles has its 8 corners as vertices, where lfs is
+  // 0. The pipeline refines such an input to the output's spacing (here N = 2000: spacing
+  // 1.6 t, DESIGN §19); its lfs, densified by default, is t/2 inside the sheets.
+  const double t = 0.02;
+  const TriangleMesh box = make_box(1, 1, t, 1);
+  ASSERT_EQ(box.n_faces(), 12u);
+  CoarseRefineParams rp;
+  rp.n_samples = 2000;
+  const CoarseRefinement refined = refine_coarse_input(box, rp);
+  ASSERT_TRUE(refined.refined);
+  const TriangleMesh& m = refined.mesh;
+  auto interior = [&](const Vec3& p)
+  { return p.x > 0.2 && p.x < 0.8 && p.y > 0.2 && p.y < 0.8 && (p.z == 0 || p.z == t); };
+  LFSParams vertices_only;
+  vertices_only.add_surface_samples = false;
+  const double w_plain = worst_relative(m, estimate_lfs(m, vertices_only), t / 2, interior);
+  std::size_t n = 0;
+  const LFSResult r = estimate_lfs(m);
+  const double w = worst_relative(m, r, t / 2, interior, &n);
+  std::printf("[ measured ] 12-triangle box t=0.02 refined for N=2000 (%zu vertices, edges <= "
+              "%.3g): max |lfs/(t/2) - 1| vertices only %.3g, default %.3g (%d passes)\n",
+    m.n_vertices(),
+    refined.max_edge_length,
+    w_plain,
+    w,
+    r.n_surface_passes);
+  EXPECT_GT(n, 200u);
+  EXPECT_GT(w_plain, 0.4);
+  EXPECT_LT(w, 0.15);
+}
+
+TEST(LFS, AFineMeshGetsNoExtraSamples)
+{
+  const LFSResult r = estimate_lfs(make_icosphere(4));
+  EXPECT_EQ(r.n_surface_samples, 0u);
+  EXPECT_EQ(r.n_surface_passes, 0);
+}
+
 TEST(LFS, SurfaceSampleCapIsHonoured)
 {
   const TriangleMesh m = make_box(1, 1, 0.04, 0.04);
@@ -149,8 +219,14 @@ TEST(LFS, SurfaceSampleCapIsHonoured)
   p.add_surface_samples = true;
   p.max_surface_samples = 5000;
   const LFSResult r = estimate_lfs(m, p);
-  EXPECT_GT(r.n_surface_samples, 0u);
+  // The first pass would add about 40000: it is not made.
+  EXPECT_EQ(r.n_capped_passes, 1);
+  EXPECT_EQ(r.n_surface_passes, 0);
   EXPECT_LE(r.n_surface_samples, 5000u);
+  p.max_surface_samples = 0;
+  const LFSResult free = estimate_lfs(m, p);
+  EXPECT_GT(free.n_surface_samples, 5000u);
+  EXPECT_EQ(free.n_capped_passes, 0);
 }
 
 TEST(LFS, DuplicateVerticesAreMerged)
@@ -253,6 +329,7 @@ TEST(LFS, MoreDensificationPassesForAVeryCoarseSlab)
   { return p.x > 0.2 && p.x < 0.8 && p.y > 0.2 && p.y < 0.8 && (p.z == 0 || p.z == t); };
   LFSParams p;
   p.add_surface_samples = true;
+  p.surface_sample_passes = 1;
   const LFSResult one = estimate_lfs(m, p);
   p.surface_sample_passes = 2;
   const LFSResult two = estimate_lfs(m, p);

@@ -33,12 +33,14 @@ struct LFSParams
   //! nothing more (the Toy Elk and the shared meshes get none).
   bool add_surface_samples = true;
   //! Target spacing of the extra samples, as a fraction of the lfs estimate. The lfs error
-  //! of a sampling of spacing s is about s^2 / (4 lfs^2) (0.5 gives about 6%).
-  double surface_sample_spacing = 0.5;
+  //! of a sampling of spacing s is about s^2 / (4 lfs^2): 0.7 gives at most 12% (measured
+  //! 7% on a slab; 0.5 gives 3% for 2.9 times the samples).
+  double surface_sample_spacing = 0.7;
   //! At most this many densification passes, each from the lfs of the previous one and at
-  //! most twice as fine per edge as the one before; they stop when no face needs a finer
-  //! lattice. A plate sampled coarser than its thickness needs 2 or 3.
-  int surface_sample_passes = 3;
+  //! most four times as fine per edge as the one before (a sharp crease, where lfs tends
+  //! to 0, cannot ask for more); they stop when no face needs a finer lattice. A plate
+  //! sampled coarser than its thickness needs 2.
+  int surface_sample_passes = 2;
   //! A pass that would add more extra samples than this is not made, 0 = no limit.
   std::size_t max_surface_samples = 1000000;
   //! A tetrahedron with a dihedral angle below this (or above 180 minus this), in degrees,

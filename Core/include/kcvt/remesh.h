@@ -55,7 +55,10 @@ struct RemeshParams
   //! remesh() copies it into every stage's params.
   int threads = 0;
 
-  LFSParams lfs;             //!< kappa-CVT and lfs CVT; the stage's defaults
+  //! kappa-CVT and lfs CVT. Differs from the stage's defaults: lfs.add_surface_samples =
+  //! false on an input used as it is (the segmentation's defaults were set on the
+  //! vertices' lfs), always on for a refined coarse input (DESIGN §19).
+  LFSParams lfs;
   CurvatureParams curvature; //!< kappa-CVT; the stage's defaults
   //! kappa-CVT. Differs from the stage's defaults: compatibility.cap_radius = true (r_A
   //! capped at compatibility.cap_factor = 2 spacings; the paper has no cap).

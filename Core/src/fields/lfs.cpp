@@ -448,8 +448,8 @@ std::vector<double> nearest_pole_distance(const std::vector<Vec3>& poles,
 //! Subdivisions per edge of the lattice of each face for the next densification pass
 //! (DESIGN §3.8): a face whose longest edge is longer than the lfs estimate at each of its
 //! corners is sampled coarser than its feature size, so that estimate may be too large; it
-//! needs spacing surface_sample_spacing * (smallest corner estimate), at most twice as fine
-//! per edge as in the previous pass. Returns false when no face needs more than it has.
+//! needs spacing surface_sample_spacing * (smallest corner estimate), at most four times as
+//! fine per edge as in the previous pass. Returns false when no face needs more than it has.
 bool next_subdivisions(const TriangleMesh& mesh,
   const std::vector<double>& lfs_est,
   const LFSParams& params,
@@ -469,7 +469,7 @@ bool next_subdivisions(const TriangleMesh& mesh,
       continue;
     }
     const double needed = std::ceil(max_edge / (params.surface_sample_spacing * l_min));
-    const int n = static_cast<int>(std::min<double>(needed, 2.0 * subdivisions[f]));
+    const int n = static_cast<int>(std::min<double>(needed, 4.0 * subdivisions[f]));
     if (n > subdivisions[f])
     {
       subdivisions[f] = n;
@@ -529,6 +529,34 @@ Samples surface_samples(const TriangleMesh& mesh, const std::vector<int>& subdiv
     }
   }
   return out;
+}
+
+//! The vertex samples with the noise-filter scale of the densest lattice at them: a vertex
+//! of a densified face is sampled at the lattice spacing, and with the mean input edge as
+//! its scale the filter would drop its own polar balls (radius t/2 on a slab sampled
+//! coarser than t), leaving its lfs to farther samples' poles.
+Samples with_lattice_scale(const TriangleMesh& mesh,
+  const Samples& vertex_samples,
+  const std::vector<std::uint32_t>& vertex_sample,
+  const std::vector<int>& subdivisions)
+{
+  Samples s = vertex_samples;
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+  {
+    if (subdivisions[f] < 2)
+    {
+      continue;
+    }
+    const double max_edge = std::max({ distance(mesh.corner(f, 0), mesh.corner(f, 1)),
+      distance(mesh.corner(f, 1), mesh.corner(f, 2)),
+      distance(mesh.corner(f, 2), mesh.corner(f, 0)) });
+    for (std::uint32_t v : mesh.triangles[f])
+    {
+      double& scale = s.scale[vertex_sample[v]];
+      scale = std::min(scale, max_edge / subdivisions[f]);
+    }
+  }
+  return s;
 }
 
 //! The vertex samples followed by the extra ones, without exact duplicates (an extra point
@@ -637,7 +665,8 @@ LFSResult estimate_lfs(const TriangleMesh& mesh, const LFSParams& params)
       break;
     }
     subdivisions = std::move(next);
-    samples = with_unique_extra(vertex_samples, extra);
+    samples = with_unique_extra(
+      with_lattice_scale(mesh, vertex_samples, vertex_sample, subdivisions), extra);
     res.n_surface_samples = samples.points.size() - n_vertex_samples;
     ++res.n_surface_passes;
     stats = PoleStats{ 0, 0, 0, 0, 0, stats.seconds_delaunay };

@@ -16,7 +16,10 @@
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <iterator>
+#include <memory>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -32,16 +35,28 @@ using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 using Polygon = std::vector<std::size_t>;
 
-//! Counts what orient_polygon_soup reports (PMPPolygonSoupOrientationVisitor).
+//! Counts what orient_polygon_soup reports (PMPPolygonSoupOrientationVisitor). It reports a
+//! non-manifold edge once per incident polygon, so the distinct edges and vertices are kept.
 struct CountingVisitor : PMP::Default_orientation_visitor
 {
   RepairCounts* counts;
+  std::shared_ptr<std::set<std::pair<std::size_t, std::size_t>>> edges =
+    std::make_shared<std::set<std::pair<std::size_t, std::size_t>>>();
+  std::shared_ptr<std::set<std::size_t>> vertices = std::make_shared<std::set<std::size_t>>();
   explicit CountingVisitor(RepairCounts* c)
     : counts(c)
   {
   }
-  void non_manifold_edge(std::size_t, std::size_t, std::size_t) { ++counts->nonmanifold_edges; }
-  void non_manifold_vertex(std::size_t, std::size_t) { ++counts->nonmanifold_vertices; }
+  void non_manifold_edge(std::size_t a, std::size_t b, std::size_t)
+  {
+    edges->emplace(std::min(a, b), std::max(a, b));
+    counts->nonmanifold_edges = edges->size();
+  }
+  void non_manifold_vertex(std::size_t v, std::size_t)
+  {
+    vertices->insert(v);
+    counts->nonmanifold_vertices = vertices->size();
+  }
   void duplicated_vertex(std::size_t, std::size_t) { ++counts->duplicated_vertices; }
   void polygon_orientation_reversed(std::size_t) { ++counts->reversed_faces; }
 };

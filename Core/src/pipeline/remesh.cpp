@@ -27,6 +27,10 @@ RemeshParams::RemeshParams()
   cvt.cvt.project_to_surface = true;
   cvt.refine_short_loops = true;
   cvt.topology_retries = 5;
+  // lfs from the vertices alone on a fine input (DESIGN §3.8, §19: the segmentation's
+  // defaults were set on it; densifying triples the casting's vertex count at N = 1000);
+  // a coarse input, refined, is densified regardless.
+  lfs.add_surface_samples = false;
 }
 
 void set_paper_mode(RemeshParams& p)
@@ -133,12 +137,16 @@ void refine_phase(const TriangleMesh& input, const RemeshParams& params, Prepare
 constexpr double kPrepareShare = 0.45 / 0.95, kPiecesShare = 0.40 / 0.95;
 
 std::vector<double> estimate_lfs_phase(const TriangleMesh& surface,
+  bool refined,
   const RemeshParams& params,
   const ProgressCallback& progress,
   Report& report)
 {
   LFSParams lp = params.lfs;
   lp.threads = params.threads;
+  // A refined coarse input is sampled at the output's spacing, not at its feature size
+  // (DESIGN §19): its lfs needs the surface samples.
+  lp.add_surface_samples = lp.add_surface_samples || refined;
   lp.progress = progress;
   LFSResult lfs = run_stage("lfs", [&] { return estimate_lfs(surface, lp); });
   add_to_report(report, lfs);
@@ -191,11 +199,13 @@ PreparedSurface prepare_remesh(const TriangleMesh& input,
   repair_phase(input, params, p);
   refine_phase(input, params, p);
   const TriangleMesh& surface = working_surface(input, p);
+  const bool refined = p.report.value(names::RefinedInput, 0.0) > 0;
   switch (params.method)
   {
     case RemeshMethod::KappaCVT:
     {
-      p.lfs = estimate_lfs_phase(surface, params, sub_progress(progress, 0.0, 0.2), p.report);
+      p.lfs =
+        estimate_lfs_phase(surface, refined, params, sub_progress(progress, 0.0, 0.2), p.report);
       const std::vector<double> kappa =
         estimate_curvature_phase(surface, params, sub_progress(progress, 0.2, 0.4), p.report);
       p.segment = segment_phase(surface, p.lfs, params, sub_progress(progress, 0.4, 1.0), p.report);
@@ -203,7 +213,7 @@ PreparedSurface prepare_remesh(const TriangleMesh& input,
       break;
     }
     case RemeshMethod::LFSCVT:
-      p.lfs = estimate_lfs_phase(surface, params, progress, p.report);
+      p.lfs = estimate_lfs_phase(surface, refined, params, progress, p.report);
       p.density = run_stage("cvt", [&] { return inverse_lfs_squared_density(surface, p.lfs); });
       break;
     case RemeshMethod::UniformCVT:
