@@ -168,9 +168,43 @@ if tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz data/meshes/elk.off 2>/dev/nu
   check "remesh needs -o" run 2 "$KCVT" remesh "$ELK" -n 100
   check "remesh bad method" run 2 "$KCVT" remesh "$ELK" -n 100 -o x.off --method magic
   check "remesh missing input" run 1 "$KCVT" remesh nothere.off -n 100 -o x.off
-  check "remesh too many samples" run 1 "$KCVT" remesh octa.off -n 1000 -o x.off --quiet
-  check "remesh too many samples message" has "at most 128" err.txt
+  # A coarse input takes any N (DESIGN §19): 8 triangles into 1000 vertices.
+  check "remesh a coarse input far above its size" run 0 "$KCVT" remesh octa.off -n 1000 -o octa1000.off --threads 2
+  check "coarse input refined" grep -Eq "^RefinedInput +1$" out.txt
+  check "coarse input homeomorphic" grep -Eq "^Homeomorphic +1$" out.txt
+  check "coarse input V within 5%" awk '$1=="Vertices" && $2 >= 950 && $2 <= 1050 {ok=1} END {exit !ok}' out.txt
+  check "remesh -n above 10^7" run 2 "$KCVT" remesh octa.off -n 10000001 -o x.off
+  # Two tetrahedra sharing an edge: refused with the counts and the hint, or repaired.
+  cat > two_tets.off <<'END_OF_OFF'
+OFF
+6 8 0
+0 0 0
+1 0 0
+0.5 1 0
+0.5 0.5 1
+0.5 -1 0
+0.5 -0.5 -1
+3 0 2 1
+3 0 1 3
+3 0 3 2
+3 1 2 3
+3 0 1 4
+3 0 5 1
+3 0 4 5
+3 1 5 4
+END_OF_OFF
+  check "non-manifold input refused" run 1 "$KCVT" remesh two_tets.off -n 200 -o x.off --quiet
+  check "non-manifold message has the counts" has "1 non-manifold edges, 0 non-manifold vertices" err.txt
+  check "non-manifold message has the hint" has "kcvt --repair" err.txt
   check "no output on remesh failure" bash -c '[ ! -e x.off ]'
+  check "remesh --repair" run 0 "$KCVT" remesh two_tets.off -n 200 -o tets200.off --repair --threads 2
+  check "repair counts reported" grep -Eq "^RepairNonManifoldEdges +1$" out.txt
+  check "repaired remesh homeomorphic to the repaired input" grep -Eq "^Homeomorphic +1$" out.txt
+  check "eval against the broken input is not homeomorphic" run 0 "$KCVT" eval two_tets.off tets200.off
+  check "eval broken: Homeomorphic 0" grep -Eq "^Homeomorphic +0$" out.txt
+  check "eval --repair" run 0 "$KCVT" eval two_tets.off tets200.off --repair
+  check "eval --repair: Homeomorphic 1" grep -Eq "^Homeomorphic +1$" out.txt
+  check "eval --repair prints the counts" grep -Eq "^RepairDuplicatedVertices +2$" out.txt
   check "lfs" run 0 "$KCVT" lfs "$ELK" -o elk_lfs_field.vtp
   check "lfs output has the LFS array" grep -q 'Name="LFS"' elk_lfs_field.vtp
   check "lfs wants .vtp" run 2 "$KCVT" lfs "$ELK" -o elk.off
