@@ -28,8 +28,8 @@ public:
 
   ///@{
   /// Add samples on triangles sampled coarser than their local feature size (longer than
-  /// the estimate at each corner), then recompute the poles (DESIGN §3.8; a fine mesh has
-  /// few such triangles). Default on.
+  /// the estimate at each corner), then recompute the poles (DESIGN §3.8; it costs more
+  /// where parts are thinner than their sampling). Default on.
   vtkSetMacro(AddSurfaceSamples, bool);
   vtkGetMacro(AddSurfaceSamples, bool);
   vtkBooleanMacro(AddSurfaceSamples, bool);

@@ -26,7 +26,8 @@
         <Documentation>
           Add samples on triangles longer than the lfs estimated at each of their corners
           (sampled coarser than their feature size, so the estimate there may be too large)
-          and recompute the poles, up to twice. A fine mesh has few such triangles.
+          and recompute the poles, up to twice. Costs more where parts are thinner than
+          their sampling (the Toy Elk: 1.4 s instead of 0.3 s).
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SliverAngle" command="SetSliverAngle" number_of_elements="1"

@@ -189,8 +189,9 @@ TEST(Remesh, BaselinesAreOneUnstitchedPiece)
 
 TEST(Remesh, ASampleCountOutOfRangeNamesTheStage)
 {
-  const TriangleMesh s = make_icosphere(1); // 80 faces: at most 1280 samples
-  for (std::size_t n : { std::size_t(3), std::size_t(1281) })
+  // Any N in [4, 10^7] is accepted whatever the input's size (DESIGN §19).
+  const TriangleMesh s = make_icosphere(1);
+  for (std::size_t n : { std::size_t(3), std::size_t(10000001) })
   {
     try
     {

@@ -172,9 +172,9 @@ TEST(Repair, ACleanMeshIsLeftAsItIs)
 {
   const TriangleMesh m = make_icosphere(2);
   const RepairResult r = repair_mesh(m);
-  EXPECT_EQ(r.counts.degenerate_faces + r.counts.nonmanifold_edges +
-      r.counts.nonmanifold_vertices + r.counts.duplicated_vertices + r.counts.stitched_edges +
-      r.counts.reversed_faces + r.counts.reoriented_components,
+  EXPECT_EQ(r.counts.degenerate_faces + r.counts.nonmanifold_edges + r.counts.nonmanifold_vertices +
+      r.counts.duplicated_vertices + r.counts.stitched_edges + r.counts.reversed_faces +
+      r.counts.reoriented_components,
     0u);
   EXPECT_EQ(r.mesh.n_vertices(), m.n_vertices());
   EXPECT_EQ(r.mesh.n_faces(), m.n_faces());

@@ -29,8 +29,10 @@ struct LFSParams
   //! the estimate at each of its corners (so that estimate may be too large: a slab
   //! sampled coarser than its thickness) gets a lattice of extra points with spacing
   //! surface_sample_spacing * (smallest estimate of its corners), and the poles are
-  //! computed again from all samples. Default true: a fine mesh has no such face and costs
-  //! nothing more (the Toy Elk and the shared meshes get none).
+  //! computed again from all samples. Default true. It fires where a part is thinner
+  //! than its sampling: a sphere gets nothing, the Toy Elk 49k extra samples (lfs 0.28 s ->
+  //! 1.4 s), the casting 130k (0.06 s -> 2.2 s, median lfs -37%). remesh() keeps it off
+  //! on an input used as it is (RemeshParams).
   bool add_surface_samples = true;
   //! Target spacing of the extra samples, as a fraction of the lfs estimate. The lfs error
   //! of a sampling of spacing s is about s^2 / (4 lfs^2): 0.7 gives at most 12% (measured
