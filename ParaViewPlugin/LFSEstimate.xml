@@ -21,11 +21,13 @@
         <Documentation>A triangle surface.</Documentation>
       </InputProperty>
       <IntVectorProperty name="AddSurfaceSamples" command="SetAddSurfaceSamples"
-                         number_of_elements="1" default_values="0">
+                         number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Add samples on triangles that are coarse relative to the local feature size and
-          recompute the poles (slower; use it on coarse meshes of thin parts).
+          Add samples on triangles longer than the lfs estimated at each of their corners
+          (sampled coarser than their feature size, so the estimate there may be too large)
+          and recompute the poles, up to twice. Costs more where parts are thinner than
+          their sampling (the Toy Elk: 1.4 s instead of 0.3 s).
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SliverAngle" command="SetSliverAngle" number_of_elements="1"

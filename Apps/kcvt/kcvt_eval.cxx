@@ -2,8 +2,11 @@
 #include "kcvt_cli.h"
 
 #include "kcvt/names.h"
+#include "vtkKappaCVTMeshAdapter.h"
 #include "vtkRemeshQuality.h"
 
+#include "kcvt/errors.h"
+#include "kcvt/repair.h"
 #include "vtkFieldData.h"
 
 #include "vtkNew.h"
@@ -33,12 +36,41 @@ paper's Table 1 does, and prints one metric per line (or one JSON object).
 options:
   --json               print one JSON object instead of a table
   --samples-per-face X distance samples per face of the larger mesh (default 10)
+  --repair             measure against REFERENCE repaired as kcvt remesh --repair does
+                       (the Repair... counts are printed first)
   --threads N          threads (default 0 = all cores); results do not depend on it
   --weld-tolerance T   merge the points of each file closer than T times its bounding-box
                        diagonal (default 0: equal coordinates, as in an STL soup)
   -h, --help           this help
 
 Files: )";
+}
+
+/// The reference repaired by kcvt::repair_mesh (DESIGN §19), with the counts as rows.
+vtkSmartPointer<vtkPolyData> Repaired(vtkPolyData* reference,
+  const std::string& file,
+  std::vector<std::pair<std::string, double>>& rows)
+{
+  kcvt::TriangleMesh mesh;
+  const auto conversion = vtkKappaCVTMeshAdapter::ToTriangleMesh(reference, mesh);
+  if (!conversion.Error.empty())
+  {
+    throw CliError(file + ": " + conversion.Error);
+  }
+  kcvt::Report report;
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  try
+  {
+    const kcvt::RepairResult r = kcvt::repair_mesh(mesh);
+    kcvt::add_to_report(report, r.counts);
+    vtkKappaCVTMeshAdapter::ToPolyData(r.mesh, out);
+  }
+  catch (const kcvt::InvalidInput& e)
+  {
+    throw CliError(file + ": cannot repair the mesh (" + e.what() + ")");
+  }
+  rows.insert(rows.end(), report.values.begin(), report.values.end());
+  return out;
 }
 
 void PrintMetrics(vtkPolyData* reference,
@@ -48,14 +80,19 @@ void PrintMetrics(vtkPolyData* reference,
   int threads,
   double weldTolerance,
   const std::string& referencePath,
-  const std::string& resultPath)
+  const std::string& resultPath,
+  const std::vector<std::pair<std::string, double>>& prefix)
 {
   vtkNew<vtkRemeshQuality> quality;
+  quality->SetNumberOfThreads(threads);
   quality->SetInputData(0, result);
   quality->SetInputData(1, reference);
   quality->SetSamplesPerFace(samplesPerFace);
   quality->SetNumberOfThreads(threads);
   quality->SetWeldTolerance(weldTolerance);
+  // A repaired reference (prefix holds the repair counts: non-empty exactly then) keeps the
+  // points the repair duplicated apart: welding them would undo the repair.
+  quality->SetWeldPoints(prefix.empty());
   quality->Update();
   const std::string err = TakeVTKError();
   if (!err.empty())
@@ -71,7 +108,11 @@ void PrintMetrics(vtkPolyData* reference,
   {
     PrintWeldInfo(fd, resultPath);
   }
-  const auto rows = FieldValues(fd);
+  auto rows = prefix;
+  for (const auto& row : FieldValues(fd))
+  {
+    rows.push_back(row);
+  }
   if (json)
   {
     PrintJson(rows);
@@ -85,7 +126,7 @@ void PrintMetrics(vtkPolyData* reference,
 int RunEval(const std::vector<std::string>& args)
 {
   std::vector<std::string> files;
-  bool json = false;
+  bool json = false, repair = false;
   double samples = 10, weldTolerance = 0;
   int threads = 0;
   Options o(args, "eval");
@@ -112,6 +153,10 @@ int RunEval(const std::vector<std::string>& args)
     {
       weldTolerance = o.Number(0, 1);
     }
+    else if (o.Is("--repair"))
+    {
+      repair = true;
+    }
     else if (o.IsPositional())
     {
       files.push_back(o.Arg());
@@ -128,7 +173,12 @@ int RunEval(const std::vector<std::string>& args)
   vtkSmartPointer<vtkPolyData> reference = ReadSurface(files[0]);
   vtkSmartPointer<vtkPolyData> result = ReadSurface(files[1]);
 
-  PrintMetrics(reference, result, json, samples, threads, weldTolerance, files[0], files[1]);
+  std::vector<std::pair<std::string, double>> rows;
+  if (repair)
+  {
+    reference = Repaired(reference, files[0], rows);
+  }
+  PrintMetrics(reference, result, json, samples, threads, weldTolerance, files[0], files[1], rows);
   return 0;
 }
 }

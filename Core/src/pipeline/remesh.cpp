@@ -8,6 +8,8 @@
 #include "kcvt/density.h"
 #include "kcvt/errors.h"
 #include "kcvt/names.h"
+#include "kcvt/refine.h"
+#include "kcvt/repair.h"
 #include "kcvt/submesh.h"
 #include "kcvt/topology.h"
 #include "util/timing.h"
@@ -26,6 +28,10 @@ RemeshParams::RemeshParams()
   cvt.cvt.project_to_surface = true;
   cvt.refine_short_loops = true;
   cvt.topology_retries = 5;
+  // lfs from the vertices alone on a fine input (DESIGN §3.8, §19: the segmentation's
+  // defaults were set on it; densifying triples the casting's vertex count at N = 1000);
+  // a coarse input, refined, is densified regardless.
+  lfs.add_surface_samples = false;
 }
 
 void set_paper_mode(RemeshParams& p)
@@ -68,14 +74,52 @@ auto run_stage(const char* stage, Body&& body)
   }
 }
 
-void require_sample_count(const TriangleMesh& surface, std::size_t n)
+//! The largest N accepted (memory, not the input's size, limits it).
+constexpr std::size_t kMaxSamples = 10000000;
+
+void require_sample_count(std::size_t n)
 {
-  const std::size_t max_samples = 16 * surface.n_faces();
-  if (n < 4 || n > max_samples)
+  // Any count for any input: a coarse one is refined first (DESIGN §19).
+  if (n < 4 || n > kMaxSamples)
   {
     throw InvalidInput("The cvt stage failed: NumberOfSamples is " + std::to_string(n) +
-      "; it must be at least 4 and at most " + std::to_string(max_samples) +
-      " (16 per input triangle)");
+      "; it must be at least 4 and at most " + std::to_string(kMaxSamples));
+  }
+}
+
+//! RepairInput, or the check that the input needs none (DESIGN §19).
+void repair_phase(const TriangleMesh& input, const RemeshParams& params, PreparedSurface& p)
+{
+  if (!params.repair_input)
+  {
+    require_manifold(input, "Cannot remesh");
+    return;
+  }
+  RepairResult r = run_stage("repair", [&] { return repair_mesh(input); });
+  add_to_report(p.report, r.counts);
+  p.surface = std::move(r.mesh);
+}
+
+//! The fields and the segmentation live on a linear subdivision of a coarse input
+//! (DESIGN §19); the baselines' uniform CVT needs no field and remeshes the input itself.
+void refine_phase(const TriangleMesh& input, const RemeshParams& params, PreparedSurface& p)
+{
+  if (params.method == RemeshMethod::UniformCVT || !params.refine_coarse_input)
+  {
+    return;
+  }
+  const TriangleMesh& surface = working_surface(input, p);
+  CoarseRefineParams rp;
+  rp.n_samples = params.n_samples;
+  rp.min_vertices = static_cast<std::size_t>(std::max(params.curvature.min_points, 1));
+  CoarseRefinement r = refine_coarse_input(surface, rp);
+  p.report.set(names::RefinedInput, r.refined ? 1 : 0);
+  if (r.refined)
+  {
+    p.report.set(names::RefinedVertices, static_cast<double>(r.mesh.n_vertices()));
+    p.report.set(names::RefineEdgeLength, r.max_edge_length);
+    p.report.set(names::RefineSeconds, r.seconds);
+    p.surface = std::move(r.mesh);
   }
 }
 
@@ -83,12 +127,16 @@ void require_sample_count(const TriangleMesh& surface, std::size_t n)
 constexpr double kPrepareShare = 0.45 / 0.95, kPiecesShare = 0.40 / 0.95;
 
 std::vector<double> estimate_lfs_phase(const TriangleMesh& surface,
+  bool refined,
   const RemeshParams& params,
   const ProgressCallback& progress,
   Report& report)
 {
   LFSParams lp = params.lfs;
   lp.threads = params.threads;
+  // A refined coarse input is sampled at the output's spacing, not at its feature size
+  // (DESIGN §19): its lfs needs the surface samples.
+  lp.add_surface_samples = lp.add_surface_samples || refined;
   lp.progress = progress;
   LFSResult lfs = run_stage("lfs", [&] { return estimate_lfs(surface, lp); });
   add_to_report(report, lfs);
@@ -127,17 +175,27 @@ std::vector<int> segment_phase(const TriangleMesh& surface,
 
 } // namespace
 
-PreparedSurface prepare_remesh(const TriangleMesh& surface,
+const TriangleMesh& working_surface(const TriangleMesh& input, const PreparedSurface& prepared)
+{
+  return prepared.surface.triangles.empty() ? input : prepared.surface;
+}
+
+PreparedSurface prepare_remesh(const TriangleMesh& input,
   const RemeshParams& params,
   const ProgressCallback& progress)
 {
-  require_sample_count(surface, params.n_samples);
+  require_sample_count(params.n_samples);
   PreparedSurface p;
+  repair_phase(input, params, p);
+  refine_phase(input, params, p);
+  const TriangleMesh& surface = working_surface(input, p);
+  const bool refined = p.report.value(names::RefinedInput, 0.0) > 0;
   switch (params.method)
   {
     case RemeshMethod::KappaCVT:
     {
-      p.lfs = estimate_lfs_phase(surface, params, sub_progress(progress, 0.0, 0.2), p.report);
+      p.lfs =
+        estimate_lfs_phase(surface, refined, params, sub_progress(progress, 0.0, 0.2), p.report);
       const std::vector<double> kappa =
         estimate_curvature_phase(surface, params, sub_progress(progress, 0.2, 0.4), p.report);
       p.segment = segment_phase(surface, p.lfs, params, sub_progress(progress, 0.4, 1.0), p.report);
@@ -145,7 +203,7 @@ PreparedSurface prepare_remesh(const TriangleMesh& surface,
       break;
     }
     case RemeshMethod::LFSCVT:
-      p.lfs = estimate_lfs_phase(surface, params, progress, p.report);
+      p.lfs = estimate_lfs_phase(surface, refined, params, progress, p.report);
       p.density = run_stage("cvt", [&] { return inverse_lfs_squared_density(surface, p.lfs); });
       break;
     case RemeshMethod::UniformCVT:
@@ -158,13 +216,14 @@ PreparedSurface prepare_remesh(const TriangleMesh& surface,
   return p;
 }
 
-RemeshedPieces remesh_pieces(const TriangleMesh& surface,
+RemeshedPieces remesh_pieces(const TriangleMesh& input,
   const PreparedSurface& prepared,
   const RemeshParams& params,
   const ProgressCallback& progress,
   int partition_index,
   int partition_count)
 {
+  const TriangleMesh& surface = working_surface(input, prepared);
   RemeshedPieces out;
   if (params.method == RemeshMethod::KappaCVT)
   {
@@ -352,12 +411,13 @@ void check_topology(const TriangleMesh& surface, RemeshResult& r)
 
 } // namespace
 
-RemeshResult finish_remesh(const TriangleMesh& surface,
+RemeshResult finish_remesh(const TriangleMesh& input,
   const PreparedSurface& prepared,
   const RemeshedPieces& pieces,
   const RemeshParams& params,
   const ProgressCallback& progress)
 {
+  const TriangleMesh& surface = working_surface(input, prepared);
   RemeshResult r = params.method == RemeshMethod::KappaCVT
     ? stitch_phase(surface, prepared, pieces, params, progress)
     : fit_phase(surface, pieces, params);
@@ -366,6 +426,10 @@ RemeshResult finish_remesh(const TriangleMesh& surface,
   report.merge(r.report);
   r.report = std::move(report);
   check_topology(surface, r);
+  if (params.repair_input)
+  {
+    r.reference = surface;
+  }
   return r;
 }
 
