@@ -41,6 +41,9 @@ set(kcvt_core_sources
   src/stitching/stitch_collapse.cpp
   src/stitching/stitch_connectors.cpp
   src/stitching/stitch_fill.cpp
+  src/stitching/dual_assembly.cpp
+  src/stitching/dual_partition.cpp
+  src/stitching/dual_piece.cpp
   src/stitching/stitch_flip.cpp
   src/stitching/stitch_relax.cpp
   src/stitching/stitch_strips.cpp

@@ -162,6 +162,7 @@ vtkSmartPointer<vtkPolyData> PiecesToPolyData(const kcvt::RemeshedPieces& pieces
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   vtkKappaCVTMeshAdapter::ToPolyData(pieces.mesh, pd);
   pd->GetCellData()->AddArray(kappacvt::MakeIntArray(names::SegmentId, pieces.face_label));
+  pd->GetPointData()->AddArray(kappacvt::MakeIntArray(names::SegmentId, pieces.vertex_label));
   AddReport(pd->GetFieldData(), pieces.report);
   return pd;
 }
@@ -171,6 +172,7 @@ kcvt::RemeshedPieces PiecesFromPolyData(vtkPolyData* pd)
   kcvt::RemeshedPieces pieces;
   vtkKappaCVTMeshAdapter::ToTriangleMesh(pd, pieces.mesh);
   pieces.face_label = ReadLabels(pd->GetCellData()->GetArray(names::SegmentId));
+  pieces.vertex_label = ReadLabels(pd->GetPointData()->GetArray(names::SegmentId));
   pieces.report = ReadReport(pd->GetFieldData());
   return pieces;
 }

@@ -109,6 +109,18 @@ inline constexpr const char* StitchTheta_minBeforeRelax = "StitchTheta_minBefore
 inline constexpr const char* StitchFlips = "StitchFlips";
 inline constexpr const char* StitchCollapses = "StitchCollapses";
 inline constexpr const char* StitchMessages = "StitchMessages"; //!< string array
+// dual assembly (dual_assembly.h, DESIGN §20)
+inline constexpr const char* DualCertified = "DualCertified"; //!< the closed-ball property held
+inline constexpr const char* DualRounds = "DualRounds";
+inline constexpr const char* DualInsertedSeeds = "DualInsertedSeeds";
+inline constexpr const char* DualNonDiskCells = "DualNonDiskCells";
+inline constexpr const char* DualBorderArcs = "DualBorderArcs";
+inline constexpr const char* DualNonManifoldEdges = "DualNonManifoldEdges";
+inline constexpr const char* DualNonManifoldVertices = "DualNonManifoldVertices";
+inline constexpr const char* DualOpenCells = "DualOpenCells";
+inline constexpr const char* DualDegenerateJunctions = "DualDegenerateJunctions";
+inline constexpr const char* DualFlips = "DualFlips";
+inline constexpr const char* DualCollapses = "DualCollapses";
 //! String array: what differs between the result's topology and the input's (remesh.h).
 inline constexpr const char* TopologyDefects = "TopologyDefects";
 inline constexpr const char* ConsistentlyOriented = "ConsistentlyOriented";
@@ -159,6 +171,8 @@ inline constexpr const char* LloydSeconds = "LloydSeconds";
 inline constexpr const char* LBFGSSeconds = "LBFGSSeconds";
 inline constexpr const char* RDTSeconds = "RDTSeconds";
 inline constexpr const char* StitchSeconds = "StitchSeconds";
+inline constexpr const char* DualSeconds = "DualSeconds";
+inline constexpr const char* DualRefinementSeconds = "DualRefinementSeconds";
 inline constexpr const char* FitSeconds = "FitSeconds";
 inline constexpr const char* QualitySeconds = "QualitySeconds";
 inline constexpr const char* PipelineSeconds = "PipelineSeconds";

@@ -13,6 +13,7 @@
 //! Documentation/DESIGN.md §12 describes the phases.
 
 #include "kcvt/curvature.h"
+#include "kcvt/dual_assembly.h"
 #include "kcvt/lfs.h"
 #include "kcvt/mesh.h"
 #include "kcvt/piecewise_cvt.h"
@@ -35,6 +36,16 @@ enum class RemeshMethod
   KappaCVT = 0,   //!< the paper's method: segment, remesh each piece, stitch
   UniformCVT = 1, //!< baseline: one restricted CVT of the whole surface, density 1
   LFSCVT = 2      //!< baseline: one restricted CVT of the whole surface, density 1/lfs^2
+};
+
+//! How kappa-CVT puts its remeshed pieces together.
+enum class PieceAssembly
+{
+  //! The dual of the piece-restricted Voronoi partition, refined to the closed-ball
+  //! property (dual_assembly.h, DESIGN §20): homeomorphic by construction when certified.
+  Dual = 0,
+  //! The paper's: each piece's RDT on its own, stitched along the borders (stitching.h).
+  Stitch = 1
 };
 
 //! Every parameter of the pipeline. The constructor sets the pipeline's defaults, which are
@@ -74,7 +85,14 @@ struct RemeshParams
   //! the pieces need them). cvt.cvt.repair_topology (Yan et al.) applies to kappa-CVT only:
   //! the baselines are never repaired, Table 1 counts their errors.
   PiecewiseCVTParams cvt;
-  //! kappa-CVT: the stitcher. Its fit_to_surface is overridden by fit_to_surface below.
+  //! kappa-CVT: how the pieces become one surface. Default Dual; set_paper_mode() sets
+  //! Stitch. With Dual the pieces' CVT runs without its piece-topology steps
+  //! (refine_short_loops, topology_retries and the Yan repair are ignored, every piece gets
+  //! at least one seed): the closed-ball refinement of the dual replaces them.
+  PieceAssembly assembly = PieceAssembly::Dual;
+  DualAssemblyParams dual; //!< assembly == Dual; the stage's defaults
+  //! kappa-CVT with assembly == Stitch: the stitcher. Its fit_to_surface is overridden by
+  //! fit_to_surface below.
   StitchParams stitch;
   //! Fit the output to the input at the end (kappa-CVT: once, after the stitching; the
   //! baselines: their one piece). Default true.
@@ -120,8 +138,11 @@ const TriangleMesh& working_surface(const TriangleMesh& input, const PreparedSur
 //! The remeshed pieces, side by side (not stitched).
 struct RemeshedPieces
 {
+  //! Each piece's RDT; its vertices are all the piece's seeds (projected to S when
+  //! cvt.cvt.project_to_surface), also those without a triangle.
   TriangleMesh mesh;
-  std::vector<int> face_label; //!< segment of each face (0 for the baselines)
+  std::vector<int> face_label;   //!< segment of each face (0 for the baselines)
+  std::vector<int> vertex_label; //!< kappa-CVT: segment of each vertex (its piece)
   Report report;
 };
 

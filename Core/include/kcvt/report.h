@@ -17,6 +17,7 @@ struct SegmentationResult;
 struct PiecewiseCVTResult;
 struct CVTResult;
 struct StitchResult;
+struct DualAssemblyResult;
 struct SurfaceFitReport;
 
 //! Named values in the order they were first set.
@@ -44,6 +45,7 @@ void add_to_report(Report& report, const SegmentationResult& segmentation);
 void add_to_report(Report& report, const PiecewiseCVTResult& cvt);
 void add_to_report(Report& report, const CVTResult& cvt);
 void add_to_report(Report& report, const StitchResult& stitch);
+void add_to_report(Report& report, const DualAssemblyResult& dual);
 //! FitSeconds (\p seconds), FitMaxDisplacement, FitRevertedVertices.
 void add_to_report(Report& report, const SurfaceFitReport& fit, double seconds);
 

@@ -48,6 +48,7 @@ void set_paper_mode(RemeshParams& p)
   p.segmentation.merging.min_segment_seeds = 0;
   p.segmentation.merging.smooth_passes = 0;
   // The paper's stitches: greedy zipping, left as they are.
+  p.assembly = PieceAssembly::Stitch;
   p.stitch.zip = ZipMethod::Greedy;
   p.stitch.relax_iterations = 0;
   p.stitch.flip_edges = false;
@@ -228,6 +229,13 @@ RemeshedPieces remesh_pieces(const TriangleMesh& input,
   if (params.method == RemeshMethod::KappaCVT)
   {
     PiecewiseCVTParams pp = params.cvt;
+    if (params.assembly == PieceAssembly::Dual)
+    { // the dual's closed-ball refinement replaces the piece-topology steps
+      pp.refine_short_loops = false;
+      pp.topology_retries = 0;
+      pp.cvt.repair_topology = false;
+      pp.min_seeds_per_piece = 1;
+    }
     pp.cvt.n_samples = params.n_samples;
     pp.cvt.threads = params.threads;
     pp.cvt.progress = progress;
@@ -238,6 +246,10 @@ RemeshedPieces remesh_pieces(const TriangleMesh& input,
     add_to_report(out.report, r);
     out.mesh = std::move(r.mesh);
     out.face_label = std::move(r.face_label);
+    for (const PieceResult& piece : r.pieces) // gather() puts the pieces' points in this order
+    {
+      out.vertex_label.insert(out.vertex_label.end(), piece.cvt.mesh.n_vertices(), piece.label);
+    }
     return out;
   }
   if (partition_index != 0)
@@ -270,6 +282,8 @@ RemeshedPieces merge_remeshed_pieces(const std::vector<RemeshedPieces>& parts)
       all.mesh.triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
     }
     all.face_label.insert(all.face_label.end(), part.face_label.begin(), part.face_label.end());
+    all.vertex_label.insert(
+      all.vertex_label.end(), part.vertex_label.begin(), part.vertex_label.end());
     for (const auto& [name, value] : part.report.values)
     {
       const bool is_sum = std::find(summed.begin(), summed.end(), name) != summed.end();
@@ -331,6 +345,53 @@ RemeshResult stitch_phase(const TriangleMesh& surface,
   r.segment = std::move(s.face_label);
   r.face_kind = std::move(s.face_kind);
   r.homeomorphic = s.validation.homeomorphic;
+  return r;
+}
+
+//! The dual of the pieces' partition (DESIGN §20), then the surface fit.
+RemeshResult dual_phase(const TriangleMesh& surface,
+  const PreparedSurface& prepared,
+  const RemeshedPieces& pieces,
+  const RemeshParams& params,
+  const ProgressCallback& progress)
+{
+  const int n_labels = prepared.segment.empty()
+    ? 0
+    : *std::max_element(prepared.segment.begin(), prepared.segment.end()) + 1;
+  std::vector<std::vector<Vec3>> seeds(static_cast<std::size_t>(n_labels));
+  for (std::size_t v = 0; v < pieces.mesh.n_vertices() && v < pieces.vertex_label.size(); ++v)
+  {
+    const int l = pieces.vertex_label[v];
+    if (l >= 0 && l < n_labels)
+    {
+      seeds[static_cast<std::size_t>(l)].push_back(pieces.mesh.points[v]);
+    }
+  }
+  DualAssemblyParams dp = params.dual;
+  dp.threads = params.threads;
+  dp.progress = sub_progress(progress, 0.0, 0.8);
+  DualAssemblyResult d = run_stage("dual assembly",
+    [&]
+    { return assemble_dual(surface, prepared.segment, prepared.density, std::move(seeds), dp); });
+  RemeshResult r;
+  add_to_report(r.report, d);
+  r.mesh = std::move(d.mesh);
+  r.segment = std::move(d.face_label);
+  for (DualFaceKind k : d.face_kind)
+  {
+    r.face_kind.push_back(k == DualFaceKind::VoronoiVertex ? StitchFaceKind::Piece
+        : k == DualFaceKind::Border                        ? StitchFaceKind::Strip
+                                                           : StitchFaceKind::Connector);
+  }
+  if (params.fit_to_surface)
+  {
+    const auto t0 = Clock::now();
+    SurfaceFitParams fp = params.fit;
+    fp.threads = params.threads;
+    const SurfaceFitReport fit =
+      run_stage("dual assembly", [&] { return fit_to_surface(r.mesh, surface, fp); });
+    add_to_report(r.report, fit, seconds_since(t0));
+  }
   return r;
 }
 
@@ -418,9 +479,10 @@ RemeshResult finish_remesh(const TriangleMesh& input,
   const ProgressCallback& progress)
 {
   const TriangleMesh& surface = working_surface(input, prepared);
-  RemeshResult r = params.method == RemeshMethod::KappaCVT
-    ? stitch_phase(surface, prepared, pieces, params, progress)
-    : fit_phase(surface, pieces, params);
+  RemeshResult r = params.method != RemeshMethod::KappaCVT ? fit_phase(surface, pieces, params)
+    : params.assembly == PieceAssembly::Dual
+    ? dual_phase(surface, prepared, pieces, params, progress)
+    : stitch_phase(surface, prepared, pieces, params, progress);
   Report report = prepared.report;
   report.merge(pieces.report);
   report.merge(r.report);

@@ -2,6 +2,7 @@
 
 #include "kcvt/curvature.h"
 #include "kcvt/cvt.h"
+#include "kcvt/dual_assembly.h"
 #include "kcvt/lfs.h"
 #include "kcvt/names.h"
 #include "kcvt/piecewise_cvt.h"
@@ -198,6 +199,27 @@ void add_to_report(Report& r, const StitchResult& s)
   r.set(names::StitchCollapses, d(s.n_collapses));
   add_to_report(r, s.fit, s.seconds_fit);
   r.messages.insert(r.messages.end(), v.messages.begin(), v.messages.end());
+}
+
+void add_to_report(Report& r, const DualAssemblyResult& a)
+{
+  r.set(names::DualCertified, a.certified ? 1 : 0);
+  r.set(names::DualRounds, a.n_rounds);
+  r.set(names::DualInsertedSeeds, d(a.n_inserted_seeds));
+  r.set(names::DualNonDiskCells, d(a.n_nondisk_cells));
+  r.set(names::DualBorderArcs, d(a.n_border_arcs));
+  r.set(names::DualNonManifoldEdges, d(a.n_nonmanifold_edges));
+  r.set(names::DualNonManifoldVertices, d(a.n_nonmanifold_vertices));
+  r.set(names::DualOpenCells, d(a.n_open_cells));
+  r.set(names::DualDegenerateJunctions, d(a.n_degenerate_polygons));
+  r.set(names::DualFlips, d(a.n_flips));
+  r.set(names::DualCollapses, d(a.n_collapses));
+  r.set(names::DualSeconds, a.seconds);
+  r.set(names::DualRefinementSeconds, a.seconds_refinement);
+  for (const std::string& m : a.messages)
+  {
+    r.messages.push_back("dual assembly: " + m);
+  }
 }
 
 void add_to_report(Report& r, const SurfaceFitReport& fit, double seconds)

@@ -1,0 +1,97 @@
+#ifndef KCVT_DUAL_ASSEMBLY_H
+#define KCVT_DUAL_ASSEMBLY_H
+//! \file dual_assembly.h
+//! \brief The remeshed pieces as one surface without stitching: the dual of the
+//! piece-restricted Voronoi partition of S, refined until it has the closed-ball property
+//! (DESIGN §20).
+//!
+//! Every seed belongs to one piece M_i and owns the points of M_i nearer to it than to the
+//! other seeds of M_i. These cells partition the whole surface S. Their dual has a vertex
+//! per seed, a triangle per point where three cells meet (a Voronoi vertex inside a piece,
+//! a bisector of one piece crossing its border with another piece) and a polygon per mesh
+//! vertex where more cells meet (a junction of pieces). When the partition has the
+//! closed-ball property (every cell a closed disk, two cells meet in one arc or not at all,
+//! a cell meets the border of S in one arc or not at all: Edelsbrunner and Shah 1997, in
+//! its cell-complex form), this dual is homeomorphic to S. Where the property fails, a seed
+//! is inserted at the failure, the piece is relaxed (Lloyd) and the dual is rebuilt, until
+//! it holds or the round budget is spent; the result says which.
+
+#include "kcvt/mesh.h"
+#include "kcvt/progress.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace kcvt
+{
+
+//! Parameters of assemble_dual().
+struct DualAssemblyParams
+{
+  //! Refinement rounds at most (each inserts seeds at every failure found, then relaxes the
+  //! pieces it touched). Default 12. \pre >= 0.
+  int max_rounds = 12;
+  //! The refinement only inserts seeds (nothing moves, so the cells only shrink and it
+  //! converges); once certified, the pieces that got seeds are relaxed by this many Lloyd
+  //! iterations, kept only if the dual stays certified. Default 3. \pre >= 0.
+  int lloyd_iterations = 3;
+  //! Improve the triangles after the partition is certified: flip edges of poor triangles
+  //! and collapse needles, topology kept (the stitcher's flip and collapse passes). Default
+  //! true.
+  bool improve_triangles = true;
+  int threads = 0; //!< Worker threads (0 = all); the result does not depend on it.
+  ProgressCallback progress;
+};
+
+//! What kind of point of the partition a dual triangle stands for.
+enum class DualFaceKind : std::uint8_t
+{
+  VoronoiVertex = 0, //!< three cells of one piece meet inside it
+  Border = 1,        //!< a bisector of one piece meets the border with another piece
+  Junction = 2       //!< a mesh vertex where pieces meet (a polygon, triangulated)
+};
+
+//! Result of assemble_dual().
+struct DualAssemblyResult
+{
+  //! The dual, its vertices the seeds projected to S (seeds whose cell is empty left out).
+  TriangleMesh mesh;
+  std::vector<int> face_label;         //!< a piece of each face (its first cell's)
+  std::vector<DualFaceKind> face_kind; //!< per face
+  std::vector<int> vertex_label;       //!< the piece of each vertex
+  bool certified = false;              //!< the closed-ball property held in the last round
+  int n_rounds = 0;                    //!< refinement rounds that inserted seeds
+  bool relaxed = false;                //!< the relaxation after the refinement was kept
+  std::size_t n_input_seeds = 0;       //!< seeds given
+  std::size_t n_inserted_seeds = 0;    //!< seeds the refinement inserted
+  //! Failures of the last round (all 0 when certified).
+  std::size_t n_nondisk_cells = 0;     //!< cells that are not disks (in their piece)
+  std::size_t n_border_arcs = 0;       //!< extra arcs of cells along the border of S
+  std::size_t n_nonmanifold_edges = 0; //!< dual edges with more than two triangles
+  std::size_t n_nonmanifold_vertices = 0;
+  std::size_t n_duplicate_triangles = 0;
+  std::size_t n_degenerate_polygons = 0; //!< junctions where a cell appears twice
+  //! Cells without a triangle, or on a dual edge of one triangle away from S's border.
+  std::size_t n_open_cells = 0;
+  bool topology_matches = false;            //!< the dual's invariants equal S's
+  std::size_t n_flips = 0, n_collapses = 0; //!< improve_triangles
+  std::vector<std::string> messages;        //!< what the last round found, one line each
+  double seconds = 0, seconds_refinement = 0;
+};
+
+//! The dual of the piece-restricted Voronoi partition of \p surface (pieces by
+//! \p face_label, 0..n-1), with seeds[l] the seeds of piece l (the pieces' CVT result),
+//! refined to the closed-ball property. \p density: rho per vertex of S (empty = uniform),
+//! used by the relaxation. A piece without seeds gets one (at its face nearest to its
+//! centroid). \pre surface valid and manifold, face_label one label >= 0 per face,
+//! seeds.size() > max label; InvalidInput otherwise.
+DualAssemblyResult assemble_dual(const TriangleMesh& surface,
+  const std::vector<int>& face_label,
+  const std::vector<double>& density,
+  std::vector<std::vector<Vec3>> seeds,
+  const DualAssemblyParams& params = {});
+
+} // namespace kcvt
+
+#endif

@@ -1,0 +1,605 @@
+// The dual of the piece-restricted Voronoi partition of S and its closed-ball check
+// (DESIGN §20). Inside a piece the dual is the piece's RDT; along a border between two
+// pieces every change of cell on one side is a triangle with the cell across; at a mesh
+// vertex where pieces meet, the cells around it in counter-clockwise order are a polygon.
+#include "stitching/dual_partition.h"
+
+#include "kcvt/topology.h"
+
+#include "util/edge_key.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <unordered_map>
+
+namespace kcvt::dual_detail
+{
+
+namespace
+{
+
+// Corner k of facet f is at which position of T[f] the vertex v sits.
+int corner_of(const Triangle& t, std::uint32_t v)
+{
+  return t[0] == v ? 0 : t[1] == v ? 1 : 2;
+}
+
+// The faces around v in counter-clockwise order (face f = (v, a, b) is followed by the face
+// that starts at b); open when v is on the border (then the fan starts at a border edge).
+void order_fan(const TriangleMesh& s,
+  const VertexFaces& vf,
+  std::uint32_t v,
+  std::vector<std::uint32_t>& fan,
+  bool& open)
+{
+  const std::uint32_t b0 = vf.offsets[v], b1 = vf.offsets[v + 1];
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> next_of; // (a, face)
+  std::vector<std::uint32_t> prev_vertex;                       // b of each face
+  for (std::uint32_t i = b0; i < b1; ++i)
+  {
+    const Triangle& t = s.triangles[vf.faces[i]];
+    const int k = corner_of(t, v);
+    next_of.push_back({ t[(k + 1) % 3], vf.faces[i] });
+    prev_vertex.push_back(t[(k + 2) % 3]);
+  }
+  std::sort(next_of.begin(), next_of.end());
+  // The start: a face whose a is no face's b (an open fan), else the first face.
+  std::vector<std::uint32_t> bs = prev_vertex;
+  std::sort(bs.begin(), bs.end());
+  std::uint32_t start = vf.faces[b0];
+  open = false;
+  for (const auto& [a, f] : next_of)
+  {
+    if (!std::binary_search(bs.begin(), bs.end(), a))
+    {
+      start = f;
+      open = true;
+      break;
+    }
+  }
+  fan.clear();
+  std::uint32_t f = start;
+  for (std::uint32_t guard = 0; guard < b1 - b0; ++guard)
+  {
+    fan.push_back(f);
+    const Triangle& t = s.triangles[f];
+    const std::uint32_t b = t[(corner_of(t, v) + 2) % 3];
+    auto it = std::lower_bound(next_of.begin(), next_of.end(), std::make_pair(b, std::uint32_t(0)));
+    if (it == next_of.end() || it->first != b || it->second == start)
+    {
+      break;
+    }
+    f = it->second;
+  }
+}
+
+} // namespace
+
+SurfaceIndex index_surface(const TriangleMesh& surface)
+{
+  SurfaceIndex index;
+  const VertexFaces vf = compute_vertex_faces(surface);
+  index.fan_offsets.push_back(0);
+  index.fan_is_open.assign(surface.n_vertices(), 0);
+  std::vector<std::uint32_t> fan;
+  for (std::uint32_t v = 0; v < surface.n_vertices(); ++v)
+  {
+    bool open = false;
+    if (vf.offsets[v + 1] > vf.offsets[v])
+    {
+      order_fan(surface, vf, v, fan, open);
+      index.fan.insert(index.fan.end(), fan.begin(), fan.end());
+    }
+    index.fan_is_open[v] = open ? 1 : 0;
+    index.fan_offsets.push_back(static_cast<std::uint32_t>(index.fan.size()));
+  }
+  // The border loops: each border edge a -> b (as its facet runs it) is followed by the
+  // border edge that starts at b.
+  const FaceAdjacency adj = compute_face_adjacency(surface);
+  std::unordered_map<std::uint32_t, std::pair<std::uint32_t, int>> from; // a -> (facet, k)
+  std::vector<std::pair<std::uint32_t, int>> edges;
+  for (std::uint32_t f = 0; f < surface.n_faces(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (adj.across(f, k) == kNone)
+      {
+        from[surface.triangles[f][k]] = { f, k };
+        edges.push_back({ f, k });
+      }
+    }
+  }
+  std::unordered_map<std::uint64_t, std::uint8_t> done;
+  index.border_loop_offsets.push_back(0);
+  for (const auto& [f0, k0] : edges)
+  {
+    std::uint32_t f = f0;
+    int k = k0;
+    while (true)
+    {
+      const Triangle& t = surface.triangles[f];
+      const std::uint64_t key = detail::edge_key(t[k], t[(k + 1) % 3]);
+      if (done[key]++)
+      {
+        break;
+      }
+      index.border_loop_edges.push_back(key);
+      index.border_loop_facets.push_back(f);
+      auto it = from.find(t[(k + 1) % 3]);
+      if (it == from.end())
+      {
+        break;
+      }
+      f = it->second.first;
+      k = it->second.second;
+    }
+    if (index.border_loop_edges.size() > index.border_loop_offsets.back())
+    {
+      index.border_loop_offsets.push_back(
+        static_cast<std::uint32_t>(index.border_loop_edges.size()));
+    }
+  }
+  return index;
+}
+
+namespace
+{
+
+// The partition being assembled.
+struct Builder
+{
+  const TriangleMesh& s;
+  const std::vector<int>& face_label;
+  const SurfaceIndex& index;
+  const std::vector<std::uint32_t>& first_seed;
+  std::vector<BorderInterval> border;     // all pieces', global cells, sorted
+  std::vector<std::uint32_t> corner_cell; // 3 per facet
+  std::vector<std::uint8_t> on_border;    // per global cell: it meets the border of S
+  std::vector<std::uint8_t> empty;        // per global cell: it misses its piece
+  std::vector<int> cell_label;            // per global cell: its piece
+  DualMesh d;
+
+  void add(const Triangle& t, DualFaceKind kind, int label, int label2, const Vec3& at)
+  {
+    d.triangles.push_back(t);
+    d.kind.push_back(kind);
+    d.label.push_back(label);
+    d.label2.push_back(label2);
+    d.at.push_back(at);
+  }
+  Vec3 on_edge(std::uint64_t key, double t) const
+  {
+    const Vec3& a = s.points[detail::edge_key_first(key)];
+    const Vec3& b = s.points[detail::edge_key_second(key)];
+    return a + t * (b - a);
+  }
+  // The facet edge {lo, hi} runs lo -> hi in facet f.
+  bool forward(std::uint32_t f, std::uint64_t key) const
+  {
+    const Triangle& t = s.triangles[f];
+    const std::uint32_t lo = detail::edge_key_first(key);
+    const int k = corner_of(t, lo);
+    return t[(k + 1) % 3] == detail::edge_key_second(key);
+  }
+};
+
+void gather_pieces(Builder& B, const std::vector<PiecePartition>& pieces)
+{
+  B.corner_cell.assign(3 * B.s.n_faces(), kNone);
+  for (const PiecePartition& p : pieces)
+  {
+    if (p.label < 0)
+    {
+      continue;
+    }
+    const std::uint32_t off = B.first_seed[static_cast<std::size_t>(p.label)];
+    for (std::size_t i = 0; i < p.triangles.size(); ++i)
+    {
+      const Triangle& t = p.triangles[i];
+      B.add({ t[0] + off, t[1] + off, t[2] + off },
+        DualFaceKind::VoronoiVertex,
+        p.label,
+        -1,
+        p.triangle_at[i]);
+    }
+    for (BorderInterval b : p.border)
+    {
+      b.cell += off;
+      B.border.push_back(b);
+    }
+    for (const CornerCell& c : p.corners)
+    {
+      B.corner_cell[3 * c.facet + static_cast<std::uint32_t>(c.corner)] = c.cell + off;
+    }
+    B.d.failures.insert(B.d.failures.end(), p.failures.begin(), p.failures.end());
+    B.d.n_nondisk += p.n_nondisk;
+  }
+  std::sort(B.border.begin(),
+    B.border.end(),
+    [](const BorderInterval& a, const BorderInterval& b)
+    {
+      return a.edge != b.edge ? a.edge < b.edge
+        : a.facet != b.facet  ? a.facet < b.facet
+                              : a.t0 < b.t0;
+    });
+}
+
+// The cells along one side of an edge in the direction of traversal, with the parameter s
+// (in that direction) where each begins.
+std::vector<std::pair<double, std::uint32_t>> side_sequence(const BorderInterval* b,
+  const BorderInterval* e,
+  bool ascending)
+{
+  std::vector<std::pair<double, std::uint32_t>> seq;
+  for (const BorderInterval* it = b; it != e; ++it)
+  {
+    seq.push_back({ ascending ? it->t0 : 1.0 - it->t1, it->cell });
+  }
+  std::sort(seq.begin(), seq.end());
+  return seq;
+}
+
+// Edge {lo, hi} between facet fa (piece la) and fb (piece lb): walking it the way fa runs
+// it, a change a -> b of fa's cell with c across is the triangle (b, a, c); a change
+// c -> d across with a on fa's side is (c, d, a).
+void zip_edge(Builder& B,
+  std::uint64_t key,
+  const BorderInterval* a0,
+  const BorderInterval* a1,
+  const BorderInterval* b1)
+{
+  const std::uint32_t fa = a0->facet;
+  const int la = B.face_label[fa], lb = B.face_label[a1->facet];
+  const bool asc = B.forward(fa, key);
+  const auto A = side_sequence(a0, a1, asc);
+  const auto C = side_sequence(a1, b1, asc);
+  std::size_t i = 1, j = 1;
+  std::uint32_t ca = A.front().second, cc = C.front().second;
+  while (i < A.size() || j < C.size())
+  {
+    const bool take_a = j >= C.size() || (i < A.size() && A[i].first <= C[j].first);
+    const double s = take_a ? A[i].first : C[j].first;
+    const Vec3 at = B.on_edge(key, asc ? s : 1.0 - s);
+    if (take_a)
+    {
+      const std::uint32_t nb = A[i++].second;
+      B.add({ nb, ca, cc }, DualFaceKind::Border, la, lb, at);
+      ca = nb;
+    }
+    else
+    {
+      const std::uint32_t nd = C[j++].second;
+      B.add({ cc, nd, ca }, DualFaceKind::Border, lb, la, at);
+      cc = nd;
+    }
+  }
+}
+
+void zip_borders(Builder& B)
+{
+  const std::vector<BorderInterval>& all = B.border;
+  for (std::size_t b = 0; b < all.size();)
+  {
+    std::size_t e = b;
+    while (e < all.size() && all[e].edge == all[b].edge)
+    {
+      ++e;
+    }
+    std::size_t m = b;
+    while (m < e && all[m].facet == all[b].facet)
+    {
+      ++m;
+    }
+    // Two sides of different pieces: a border between pieces (one side: S's border).
+    if (m < e && B.face_label[all[b].facet] != B.face_label[all[m].facet])
+    {
+      zip_edge(B, all[b].edge, &all[b], &all[m], &all[e]);
+    }
+    b = e;
+  }
+}
+
+// Where pieces meet at a mesh vertex, the cells around it (counter-clockwise, runs merged)
+// are a polygon of the dual; a cell twice in it breaks the closed-ball property.
+void junction_polygons(Builder& B)
+{
+  std::vector<std::uint32_t> cells;
+  std::vector<int> labels;
+  for (std::uint32_t v = 0; v < B.s.n_vertices(); ++v)
+  {
+    const std::uint32_t f0 = B.index.fan_offsets[v], f1 = B.index.fan_offsets[v + 1];
+    cells.clear();
+    labels.clear();
+    bool several = false, missing = false;
+    for (std::uint32_t i = f0; i < f1; ++i)
+    {
+      const std::uint32_t f = B.index.fan[i];
+      const std::uint32_t c =
+        B.corner_cell[3 * f + static_cast<std::uint32_t>(corner_of(B.s.triangles[f], v))];
+      several = several || B.face_label[f] != B.face_label[B.index.fan[f0]];
+      missing = missing || c == kNone;
+      if (cells.empty() || cells.back() != c)
+      {
+        cells.push_back(c);
+        labels.push_back(B.face_label[f]);
+      }
+    }
+    if (!several)
+    {
+      continue;
+    }
+    if (!B.index.fan_is_open[v] && cells.size() > 1 && cells.front() == cells.back())
+    {
+      cells.pop_back();
+      labels.pop_back();
+    }
+    if (missing)
+    {
+      for (int l : labels)
+      {
+        B.d.failures.push_back({ l, B.s.points[v] });
+      }
+      continue;
+    }
+    if (cells.size() < 3)
+    {
+      continue;
+    }
+    std::vector<std::uint32_t> sorted = cells;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    {
+      ++B.d.n_degenerate;
+      for (int l : labels)
+      {
+        B.d.failures.push_back({ l, B.s.points[v] });
+      }
+      continue;
+    }
+    for (std::size_t k = 1; k + 1 < cells.size(); ++k)
+    {
+      B.add({ cells[0], cells[k], cells[k + 1] },
+        DualFaceKind::Junction,
+        labels[0],
+        labels[k],
+        B.s.points[v]);
+    }
+  }
+}
+
+// Along every border loop of S a cell must appear in one run: a cell that touches the
+// border twice spans a strip of S and its dual misses the triangles between.
+void border_runs(Builder& B)
+{
+  const SurfaceIndex& I = B.index;
+  for (std::size_t l = 0; l + 1 < I.border_loop_offsets.size(); ++l)
+  {
+    std::vector<std::pair<std::uint32_t, Vec3>> runs; // cell, a point of the run
+    std::vector<int> run_label;
+    for (std::uint32_t e = I.border_loop_offsets[l]; e < I.border_loop_offsets[l + 1]; ++e)
+    {
+      const std::uint64_t key = I.border_loop_edges[e];
+      const std::uint32_t f = I.border_loop_facets[e];
+      BorderInterval probe;
+      probe.edge = key;
+      probe.facet = f;
+      auto lo = std::lower_bound(B.border.begin(),
+        B.border.end(),
+        probe,
+        [](const BorderInterval& a, const BorderInterval& b)
+        { return a.edge != b.edge ? a.edge < b.edge : a.facet < b.facet; });
+      auto hi = lo;
+      while (hi != B.border.end() && hi->edge == key && hi->facet == f)
+      {
+        ++hi;
+      }
+      const bool asc = B.forward(f, key);
+      for (const auto& [s, cell] : side_sequence(&*lo, &*lo + (hi - lo), asc))
+      {
+        B.on_border[cell] = 1;
+        if (runs.empty() || runs.back().first != cell)
+        {
+          runs.push_back({ cell, B.on_edge(key, asc ? s : 1.0 - s) });
+          run_label.push_back(B.face_label[f]);
+        }
+      }
+    }
+    if (runs.size() > 1 && runs.front().first == runs.back().first)
+    {
+      runs.pop_back();
+    }
+    std::vector<std::uint32_t> seen;
+    for (std::size_t r = 0; r < runs.size(); ++r)
+    {
+      if (std::find(seen.begin(), seen.end(), runs[r].first) != seen.end())
+      {
+        ++B.d.n_border_arcs;
+        B.d.failures.push_back({ run_label[r], runs[r].second });
+      }
+      seen.push_back(runs[r].first);
+    }
+  }
+}
+
+// A triangle and its reverse are a fold of the dual, not a defect of the partition: where a
+// border between pieces zigzags through the bisector of two cells of one side, the cells
+// alternate along it (a, b, a, b with c across) and every second triangle undoes the one
+// before. Removes such pairs (the earliest of each orientation first), keeping the order.
+void cancel_folds(Builder& B)
+{
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> by_key; // sorted triple
+  std::vector<std::size_t> order;
+  for (std::size_t f = 0; f < B.d.triangles.size(); ++f)
+  {
+    Triangle t = B.d.triangles[f];
+    std::sort(t.begin(), t.end());
+    const std::uint64_t key = (static_cast<std::uint64_t>(t[0]) * 0x9E3779B97F4A7C15ull) ^
+      (static_cast<std::uint64_t>(t[1]) << 21) ^ t[2];
+    by_key[key].push_back(f);
+  }
+  std::vector<std::uint8_t> drop(B.d.triangles.size(), 0);
+  const auto is_even = [](const Triangle& t) { // the rotation class of t: (a, b, c) with a the
+                                               // smallest, b < c means even
+    const int k = t[0] < t[1] ? (t[0] < t[2] ? 0 : 2) : (t[1] < t[2] ? 1 : 2);
+    return t[(k + 1) % 3] < t[(k + 2) % 3];
+  };
+  for (auto& [key, faces] : by_key)
+  {
+    if (faces.size() < 2)
+    {
+      continue;
+    }
+    std::sort(faces.begin(), faces.end());
+    std::vector<std::size_t> even, odd;
+    for (std::size_t f : faces)
+    {
+      Triangle s = B.d.triangles[f];
+      Triangle t0 = B.d.triangles[faces[0]];
+      std::sort(s.begin(), s.end());
+      std::sort(t0.begin(), t0.end());
+      if (s != t0)
+      {
+        continue; // a hash collision: different triples
+      }
+      (is_even(B.d.triangles[f]) ? even : odd).push_back(f);
+    }
+    for (std::size_t k = 0; k < std::min(even.size(), odd.size()); ++k)
+    {
+      drop[even[k]] = drop[odd[k]] = 1;
+      ++B.d.n_folds;
+    }
+  }
+  std::size_t w = 0;
+  for (std::size_t f = 0; f < B.d.triangles.size(); ++f)
+  {
+    if (!drop[f])
+    {
+      B.d.triangles[w] = B.d.triangles[f];
+      B.d.kind[w] = B.d.kind[f];
+      B.d.label[w] = B.d.label[f];
+      B.d.label2[w] = B.d.label2[f];
+      B.d.at[w] = B.d.at[f];
+      ++w;
+    }
+  }
+  B.d.triangles.resize(w);
+  B.d.kind.resize(w);
+  B.d.label.resize(w);
+  B.d.label2.resize(w);
+  B.d.at.resize(w);
+}
+
+// A cell is a vertex of the dual with a closed fan around it, or an open one when it meets
+// the border of S. A cell with no triangle (it meets its neighbours along a closed curve,
+// or not at all) or on an edge of one triangle away from S's border (its neighbours are not
+// all zipped to it) takes a seed at the point of its cell farthest from it.
+void isolated_and_open_vertices(Builder& B, const std::vector<Vec3>& far_point)
+{
+  std::vector<std::uint32_t> n_tris(far_point.size(), 0);
+  std::unordered_map<std::uint64_t, int> edge_count;
+  for (const Triangle& t : B.d.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ++n_tris[t[k]];
+      ++edge_count[detail::edge_key(t[k], t[(k + 1) % 3])];
+    }
+  }
+  std::vector<std::uint8_t> open(far_point.size(), 0);
+  for (const auto& [key, n] : edge_count)
+  {
+    if (n == 1)
+    {
+      open[detail::edge_key_first(key)] = open[detail::edge_key_second(key)] = 1;
+    }
+  }
+  for (std::size_t c = 0; c < far_point.size(); ++c)
+  {
+    if (!B.empty[c] && (n_tris[c] == 0 || (open[c] && !B.on_border[c])))
+    {
+      ++B.d.n_open_cells;
+      B.d.failures.push_back({ B.cell_label[c], far_point[c] });
+    }
+  }
+}
+
+// The dual's own defects: edges with more than two triangles and vertices whose triangles
+// form more than one fan (analyse_topology's error faces) take a seed at their points.
+void check_dual(Builder& B, const std::vector<Vec3>& far_point)
+{
+  const std::size_t n_seeds = far_point.size();
+  TriangleMesh m;
+  m.points.assign(n_seeds, Vec3{});
+  m.triangles = B.d.triangles;
+  const TopologyReport t = analyse_topology(m);
+  B.d.n_nonmanifold_edges = t.n_nonmanifold_edges;
+  B.d.n_nonmanifold_vertices = t.n_nonmanifold_vertices;
+  B.d.n_duplicates = t.n_duplicate_faces;
+  for (std::size_t f = 0; f < t.error_face.size(); ++f)
+  {
+    if (t.error_face[f])
+    {
+      if (std::getenv("KCVT_DUAL_DEBUG2"))
+      {
+        const Triangle& tr = B.d.triangles[f];
+        std::fprintf(stderr,
+          "  err face %zu kind %d labels %d %d cells %u %u %u at %g %g %g\n",
+          f,
+          static_cast<int>(B.d.kind[f]),
+          B.d.label[f],
+          B.d.label2[f],
+          tr[0],
+          tr[1],
+          tr[2],
+          B.d.at[f].x,
+          B.d.at[f].y,
+          B.d.at[f].z);
+      }
+      B.d.failures.push_back({ B.d.label[f], B.d.at[f] });
+      if (B.d.label2[f] >= 0)
+      {
+        B.d.failures.push_back({ B.d.label2[f], B.d.at[f] });
+      }
+    }
+  }
+  isolated_and_open_vertices(B, far_point);
+}
+
+} // namespace
+
+DualMesh build_dual(const TriangleMesh& surface,
+  const std::vector<int>& face_label,
+  const SurfaceIndex& index,
+  const std::vector<PiecePartition>& pieces,
+  const std::vector<std::uint32_t>& first_seed)
+{
+  Builder B{ surface, face_label, index, first_seed, {}, {}, {}, {}, {}, {} };
+  const std::size_t n_seeds = first_seed.empty() ? 0 : first_seed.back();
+  std::vector<Vec3> far_point(n_seeds);
+  B.on_border.assign(n_seeds, 0);
+  B.empty.assign(n_seeds, 1);
+  B.cell_label.assign(n_seeds, -1);
+  for (const PiecePartition& p : pieces)
+  {
+    if (p.label >= 0)
+    {
+      const std::uint32_t off = first_seed[static_cast<std::size_t>(p.label)];
+      for (std::size_t i = 0; i < p.far_point.size(); ++i)
+      {
+        far_point[off + i] = p.far_point[i];
+        B.empty[off + i] = p.empty[i];
+        B.cell_label[off + i] = p.label;
+      }
+    }
+  }
+  gather_pieces(B, pieces);
+  zip_borders(B);
+  junction_polygons(B);
+  border_runs(B);
+  cancel_folds(B);
+  check_dual(B, far_point);
+  return std::move(B.d);
+}
+
+} // namespace kcvt::dual_detail

@@ -1,0 +1,104 @@
+// Private interface of the dual assembly (DESIGN §20): one piece's restricted Voronoi
+// partition (dual_piece.cpp), the dual of the whole partition and its closed-ball check
+// (dual_partition.cpp); assemble_dual() (dual_assembly.cpp) refines until the check holds.
+#ifndef KCVT_DUAL_PARTITION_H
+#define KCVT_DUAL_PARTITION_H
+
+#include "kcvt/dual_assembly.h"
+#include "kcvt/submesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace kcvt::dual_detail
+{
+
+//! A stretch [t0, t1] of an edge of S that is a border of a piece, owned by one cell; t
+//! runs from the edge's lower S vertex to its higher one.
+struct BorderInterval
+{
+  std::uint64_t edge = 0;  //!< edge_key of the S vertices
+  std::uint32_t facet = 0; //!< the S facet the cell lies on
+  std::uint32_t cell = 0;  //!< global seed index
+  double t0 = 0, t1 = 0;
+};
+
+//! The cell holding corner k of an S facet.
+struct CornerCell
+{
+  std::uint32_t facet = 0;
+  int corner = 0;
+  std::uint32_t cell = 0;
+};
+
+//! A point where the closed-ball property fails, and the piece a seed goes into there.
+struct Failure
+{
+  int label = 0;
+  Vec3 at;
+};
+
+//! What one piece's partition contributes, in the piece's own seed indices.
+struct PiecePartition
+{
+  int label = -1;
+  std::vector<Triangle> triangles;    //!< the piece's RDT (Voronoi vertices inside it)
+  std::vector<Vec3> triangle_at;      //!< the Voronoi vertex of each
+  std::vector<BorderInterval> border; //!< intervals on the piece's border edges
+  std::vector<CornerCell> corners;
+  std::vector<Vec3> far_point;     //!< per seed: its cell's polygon farthest from it
+  std::vector<std::uint8_t> empty; //!< per seed: its cell misses the piece
+  std::vector<Failure> failures;   //!< non-disk cells, duplicated triples, split edges
+  std::size_t n_nondisk = 0;
+};
+
+//! The restricted Voronoi partition of one piece by its seeds. \p density per piece
+//! vertex (empty = uniform).
+PiecePartition partition_piece(const SubMesh& piece,
+  int label,
+  const std::vector<Vec3>& seeds,
+  const std::vector<double>& density,
+  int threads);
+
+//! Lloyd iterations of a piece's seeds (exact cells).
+void relax_piece(const SubMesh& piece,
+  const std::vector<double>& density,
+  std::vector<Vec3>& seeds,
+  int iterations,
+  int threads);
+
+//! What the whole partition's check needs of S, computed once.
+struct SurfaceIndex
+{
+  std::vector<std::uint32_t> fan_offsets, fan;   //!< per vertex: its faces, counter-clockwise
+  std::vector<std::uint8_t> fan_is_open;         //!< the vertex is on the border of S
+  std::vector<std::uint64_t> border_loop_edges;  //!< S's border edges, loop by loop, in order
+  std::vector<std::uint32_t> border_loop_facets; //!< the facet of each
+  std::vector<std::uint32_t> border_loop_offsets;
+};
+SurfaceIndex index_surface(const TriangleMesh& surface);
+
+//! The dual of the partition and what is wrong with it.
+struct DualMesh
+{
+  std::vector<Triangle> triangles;
+  std::vector<DualFaceKind> kind;
+  std::vector<int> label;  //!< the piece of the point a triangle stands for
+  std::vector<int> label2; //!< the other piece at a border point (-1: none)
+  std::vector<Vec3> at;    //!< that point
+  std::vector<Failure> failures;
+  std::size_t n_nondisk = 0, n_border_arcs = 0, n_nonmanifold_edges = 0, n_nonmanifold_vertices = 0,
+              n_duplicates = 0, n_degenerate = 0, n_open_cells = 0, n_folds = 0;
+};
+
+//! Assembles the pieces' partitions (pieces[l] of label l, its seeds numbered from
+//! first_seed[l] in the dual) into the dual of the partition of S, and checks it.
+DualMesh build_dual(const TriangleMesh& surface,
+  const std::vector<int>& face_label,
+  const SurfaceIndex& index,
+  const std::vector<PiecePartition>& pieces,
+  const std::vector<std::uint32_t>& first_seed);
+
+} // namespace kcvt::dual_detail
+
+#endif

@@ -1,0 +1,173 @@
+// One piece's share of the dual assembly (DESIGN §20): its restricted Voronoi partition
+// read off the exact RVD, as RDT triangles, the cells along its border edges and at the
+// corners of its facets, and its cells that are not disks.
+#include "stitching/dual_partition.h"
+
+#include "kcvt/cvt.h"
+#include "kcvt/rdt.h"
+#include "kcvt/rvd.h"
+
+#include "util/edge_key.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kcvt::dual_detail
+{
+
+namespace
+{
+
+// Per-chunk records of the polygon pass.
+struct ChunkRecords
+{
+  std::vector<BorderInterval> border;
+  std::vector<CornerCell> corners;
+  // (seed, squared distance, polygon centroid) of the polygons, to keep the farthest.
+  std::vector<std::pair<std::uint32_t, std::pair<double, Vec3>>> far;
+};
+
+Vec3 polygon_centroid(const RVDPolygon& P)
+{
+  Vec3 c;
+  for (int k = 0; k < P.size; ++k)
+  {
+    c += P.vertices[k].point;
+  }
+  return c / static_cast<double>(std::max(P.size, 1));
+}
+
+// The parameter of x along the S edge {a, b}, from the lower index to the higher.
+double edge_parameter(const Vec3& x, const Vec3& pa, const Vec3& pb, bool reversed)
+{
+  const Vec3 d = pb - pa;
+  const double l2 = dot(d, d);
+  double t = l2 > 0 ? dot(x - pa, d) / l2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return reversed ? 1.0 - t : t;
+}
+
+void record_polygon(const SubMesh& piece,
+  const RestrictedVoronoiDiagram& rvd,
+  std::uint32_t first_seed,
+  const RVDPolygon& P,
+  ChunkRecords& out)
+{
+  const TriangleMesh& m = piece.mesh;
+  const Triangle& T = m.triangles[P.facet];
+  const std::uint32_t sf = piece.face_to_parent[P.facet];
+  const std::uint32_t cell = first_seed + P.seed;
+  for (int k = 0; k < P.size; ++k)
+  {
+    const RVDVertex& v = P.vertices[k];
+    if (v.bisectors[0] == kNone && v.on_edge < 0 && v.facet_edge >= 0)
+    { // a corner of the facet (its outgoing edge runs along facet edge facet_edge)
+      out.corners.push_back({ sf, v.facet_edge, cell });
+    }
+    if (v.facet_edge >= 0 && v.adj_seed == kNone &&
+      rvd.facet_across(P.facet, v.facet_edge) == kNone)
+    { // this edge of the polygon lies on a border edge of the piece
+      const std::uint32_t a = piece.vertex_to_parent[T[v.facet_edge]];
+      const std::uint32_t b = piece.vertex_to_parent[T[(v.facet_edge + 1) % 3]];
+      const Vec3& pa = m.points[T[v.facet_edge]];
+      const Vec3& pb = m.points[T[(v.facet_edge + 1) % 3]];
+      const double s0 = edge_parameter(v.point, pa, pb, a > b);
+      const double s1 = edge_parameter(P.vertices[(k + 1) % P.size].point, pa, pb, a > b);
+      if (s0 != s1)
+      {
+        out.border.push_back(
+          { detail::edge_key(a, b), sf, cell, std::min(s0, s1), std::max(s0, s1) });
+      }
+    }
+  }
+  const Vec3 c = polygon_centroid(P);
+  out.far.push_back({ cell, { squared_distance(c, rvd.seeds()[P.seed]), c } });
+}
+
+} // namespace
+
+PiecePartition partition_piece(const SubMesh& piece,
+  int label,
+  const std::vector<Vec3>& seeds,
+  const std::vector<double>& density,
+  int threads)
+{
+  constexpr std::uint32_t first_seed = 0; // local indices; build_dual() offsets them
+  PiecePartition out;
+  out.label = label;
+  RestrictedVoronoiDiagram rvd(piece.mesh, density);
+  rvd.set_seeds(seeds, threads);
+  const RDTResult rdt = compute_rdt(rvd, RDTParams{ false, threads });
+  for (const Triangle& t : rdt.mesh.triangles)
+  {
+    out.triangles.push_back({ first_seed + t[0], first_seed + t[1], first_seed + t[2] });
+    out.triangle_at.push_back((seeds[t[0]] + seeds[t[1]] + seeds[t[2]]) / 3.0);
+  }
+  out.empty.assign(seeds.size(), 0);
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+  {
+    const CellTopology& c = rdt.cells[i];
+    out.empty[i] = c.area > 0 ? 0 : 1;
+    out.n_nondisk += (c.area > 0 && !c.is_disk()) ? 1 : 0;
+  }
+  for (const auto* points : { &rdt.extra_component_centroids,
+         &rdt.non_disk_split_points,
+         &rdt.duplicate_voronoi_vertices,
+         &rdt.nonmanifold_edge_points })
+  {
+    for (const Vec3& p : *points)
+    {
+      out.failures.push_back({ label, p });
+    }
+  }
+
+  std::vector<ChunkRecords> chunks(rvd.n_chunks());
+  rvd.for_each_polygon([&](std::size_t c, const RVDPolygon& P)
+    { record_polygon(piece, rvd, first_seed, P, chunks[c]); },
+    threads);
+  std::vector<double> far_d2(seeds.size(), -1.0);
+  out.far_point = seeds;
+  for (const ChunkRecords& r : chunks)
+  {
+    out.border.insert(out.border.end(), r.border.begin(), r.border.end());
+    out.corners.insert(out.corners.end(), r.corners.begin(), r.corners.end());
+    for (const auto& [cell, f] : r.far)
+    {
+      const std::size_t i = cell - first_seed;
+      if (f.first > far_d2[i])
+      {
+        far_d2[i] = f.first;
+        out.far_point[i] = f.second;
+      }
+    }
+  }
+  return out;
+}
+
+void relax_piece(const SubMesh& piece,
+  const std::vector<double>& density,
+  std::vector<Vec3>& seeds,
+  int iterations,
+  int threads)
+{
+  if (iterations <= 0 || seeds.size() < 2)
+  {
+    return;
+  }
+  RestrictedVoronoiDiagram rvd(piece.mesh, density);
+  RVDIntegrals I;
+  for (int it = 0; it < iterations; ++it)
+  {
+    rvd.set_seeds(seeds, threads);
+    rvd.integrate(I, true, threads);
+    for (std::size_t i = 0; i < seeds.size(); ++i)
+    {
+      if (I.mass[i] > 0)
+      {
+        seeds[i] = I.moment[i] / I.mass[i];
+      }
+    }
+  }
+}
+
+} // namespace kcvt::dual_detail

@@ -1,0 +1,187 @@
+// The dual of the piece-restricted Voronoi partition (dual_assembly.h, DESIGN §20): on
+// generated shapes split into pieces, the certified dual is homeomorphic to the shape, and
+// the closed-ball refinement converges where the first seeds break the property.
+#include "kcvt/dual_assembly.h"
+
+#include "kcvt/cvt.h"
+#include "kcvt/errors.h"
+#include "kcvt/primitives.h"
+#include "kcvt/sampling.h"
+#include "kcvt/submesh.h"
+#include "kcvt/topology.h"
+
+#include "test_helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace kcvt;
+
+namespace
+{
+
+// n CVT seeds per piece (sample, then a few Lloyd iterations on the piece alone), as the
+// piecewise CVT gives them.
+std::vector<std::vector<Vec3>> piece_seeds(const TriangleMesh& m,
+  const std::vector<int>& label,
+  int n_labels,
+  std::size_t n_per_piece)
+{
+  std::vector<SubMesh> pieces = split_by_label(m, label, n_labels);
+  std::vector<std::vector<Vec3>> seeds(static_cast<std::size_t>(n_labels));
+  for (int l = 0; l < n_labels; ++l)
+  {
+    if (n_per_piece == 0)
+    {
+      continue;
+    }
+    CVTParams p;
+    p.n_samples = std::max<std::size_t>(n_per_piece, 4);
+    p.lbfgs_iterations = 0;
+    p.lloyd_iterations = 10;
+    p.random_seed = 7 + static_cast<std::uint64_t>(l);
+    std::vector<Vec3> s = run_cvt(pieces[l].mesh, p).seeds;
+    s.resize(n_per_piece);
+    seeds[l] = s;
+  }
+  return seeds;
+}
+
+void expect_homeomorphic(const DualAssemblyResult& r, const TriangleMesh& s)
+{
+  const TopologyReport w = analyse_topology(r.mesh), t = analyse_topology(s);
+  EXPECT_TRUE(r.certified);
+  for (const std::string& m : r.messages)
+  {
+    ADD_FAILURE() << m;
+  }
+  EXPECT_TRUE(homeomorphic(w, t)) << "chi " << w.euler_characteristic << "/"
+                                  << t.euler_characteristic << ", components " << w.n_components
+                                  << ", loops " << w.n_boundary_loops;
+  EXPECT_TRUE(w.consistently_oriented);
+  EXPECT_EQ(r.face_label.size(), r.mesh.n_faces());
+  EXPECT_EQ(r.vertex_label.size(), r.mesh.n_vertices());
+}
+
+// Labels by the sign of x (two pieces).
+std::vector<int> halves(const TriangleMesh& m)
+{
+  std::vector<int> label(m.n_faces());
+  for (std::size_t f = 0; f < m.n_faces(); ++f)
+  {
+    label[f] = (m.corner(f, 0).x + m.corner(f, 1).x + m.corner(f, 2).x) > 0 ? 1 : 0;
+  }
+  return label;
+}
+
+} // namespace
+
+TEST(DualAssembly, BoxOfSixPiecesIsASphere)
+{
+  const TriangleMesh box = make_box(1, 1, 1, 0.05);
+  const std::vector<int> label = kcvt_test::label_by_normal(box);
+  const DualAssemblyResult r = assemble_dual(box, label, {}, piece_seeds(box, label, 6, 40));
+  expect_homeomorphic(r, box);
+  EXPECT_EQ(r.n_input_seeds, 240u);
+  // Every junction (the 8 corners, where three faces meet) is one triangle of three pieces.
+  std::size_t junctions = 0;
+  for (DualFaceKind k : r.face_kind)
+  {
+    junctions += k == DualFaceKind::Junction ? 1 : 0;
+  }
+  EXPECT_GE(junctions, 8u);
+}
+
+TEST(DualAssembly, ThinSlabKeepsBothSheetsApart)
+{
+  // Top and bottom 0.02 apart, seeds 0.1 apart: one CVT would merge the sheets; the
+  // pieces keep them apart and the dual closes the rim.
+  const TriangleMesh slab = make_box(1, 1, 0.02, 0.02);
+  const std::vector<int> label = kcvt_test::label_by_normal(slab);
+  const DualAssemblyResult r = assemble_dual(slab, label, {}, piece_seeds(slab, label, 6, 50));
+  expect_homeomorphic(r, slab);
+}
+
+TEST(DualAssembly, OneSeedPerHemisphereIsRefined)
+{
+  // Two cells meeting along a circle: no triangle at all. The refinement must add seeds.
+  const TriangleMesh sphere = make_icosphere(3);
+  const std::vector<int> label = halves(sphere);
+  const DualAssemblyResult r = assemble_dual(sphere, label, {}, piece_seeds(sphere, label, 2, 1));
+  expect_homeomorphic(r, sphere);
+  EXPECT_GT(r.n_inserted_seeds, 0u);
+  EXPECT_GT(r.n_rounds, 0);
+}
+
+TEST(DualAssembly, EmptyPieceGetsASeed)
+{
+  const TriangleMesh sphere = make_icosphere(3);
+  const std::vector<int> label = halves(sphere);
+  std::vector<std::vector<Vec3>> seeds = piece_seeds(sphere, label, 2, 30);
+  seeds[1].clear();
+  const DualAssemblyResult r = assemble_dual(sphere, label, {}, seeds);
+  expect_homeomorphic(r, sphere);
+}
+
+TEST(DualAssembly, OpenGridInTwoPieces)
+{
+  const TriangleMesh grid = make_grid(30);
+  std::vector<int> label(grid.n_faces());
+  for (std::size_t f = 0; f < grid.n_faces(); ++f)
+  {
+    label[f] = (grid.corner(f, 0).x + grid.corner(f, 1).x + grid.corner(f, 2).x) > 1.5 ? 1 : 0;
+  }
+  const DualAssemblyResult r = assemble_dual(grid, label, {}, piece_seeds(grid, label, 2, 30));
+  expect_homeomorphic(r, grid);
+}
+
+TEST(DualAssembly, CellsAroundAThinTubeAreSplit)
+{
+  // A torus whose tube (radius 0.05) is far thinner than the seed spacing: the first cells
+  // wrap around the tube (annuli, not disks). The closed-ball refinement splits them until
+  // the dual is a torus.
+  const TriangleMesh torus = make_torus(1.0, 0.05, 120, 12);
+  const std::vector<int> label(torus.n_faces(), 0);
+  const DualAssemblyResult r = assemble_dual(torus, label, {}, piece_seeds(torus, label, 1, 12));
+  expect_homeomorphic(r, torus);
+  EXPECT_GT(r.n_inserted_seeds, 0u);
+}
+
+TEST(DualAssembly, TorusInFourPieces)
+{
+  const TriangleMesh torus = make_torus(1.0, 0.3, 64, 24);
+  std::vector<int> label(torus.n_faces());
+  for (std::size_t f = 0; f < torus.n_faces(); ++f)
+  {
+    const Vec3 c = (torus.corner(f, 0) + torus.corner(f, 1) + torus.corner(f, 2)) / 3.0;
+    label[f] = (c.x > 0 ? 1 : 0) + (c.y > 0 ? 2 : 0);
+  }
+  const DualAssemblyResult r = assemble_dual(torus, label, {}, piece_seeds(torus, label, 4, 40));
+  expect_homeomorphic(r, torus);
+}
+
+TEST(DualAssembly, SameResultOnOneAndTwoThreads)
+{
+  const TriangleMesh box = make_box(1, 1, 0.1, 0.05);
+  const std::vector<int> label = kcvt_test::label_by_normal(box);
+  const auto seeds = piece_seeds(box, label, 6, 30);
+  DualAssemblyParams p1, p2;
+  p1.threads = 1;
+  p2.threads = 2;
+  const DualAssemblyResult a = assemble_dual(box, label, {}, seeds, p1);
+  const DualAssemblyResult b = assemble_dual(box, label, {}, seeds, p2);
+  ASSERT_EQ(a.mesh.points.size(), b.mesh.points.size());
+  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+  for (std::size_t i = 0; i < a.mesh.points.size(); ++i)
+  {
+    EXPECT_EQ(a.mesh.points[i], b.mesh.points[i]);
+  }
+}
+
+TEST(DualAssembly, RefusesLabelsWithoutSeedLists)
+{
+  const TriangleMesh sphere = make_icosphere(2);
+  const std::vector<int> label = halves(sphere);
+  EXPECT_THROW(assemble_dual(sphere, label, {}, { { Vec3{ 0, 0, 1 } } }), InvalidInput);
+}
