@@ -44,6 +44,7 @@ set(kcvt_core_sources
   src/stitching/dual_assembly.cpp
   src/stitching/dual_partition.cpp
   src/stitching/dual_piece.cpp
+  src/stitching/dual_split.cpp
   src/stitching/stitch_flip.cpp
   src/stitching/stitch_relax.cpp
   src/stitching/stitch_strips.cpp

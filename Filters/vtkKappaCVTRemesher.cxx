@@ -232,10 +232,12 @@ kcvt::RemeshParams vtkKappaCVTRemesher::MakeParams() const
   cvt.project_to_surface = this->ProjectToSurface;
   cvt.repair_topology = this->RepairTopology;
   cvt.random_seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
+  p.assembly = this->PieceAssembly == 1 ? kcvt::PieceAssembly::Stitch : kcvt::PieceAssembly::Dual;
   if (!this->EnforcePieceTopology)
   {
     p.cvt.refine_short_loops = false;
     p.cvt.topology_retries = 0;
+    p.dual.max_rounds = 0;
   }
   p.cvt.allocation =
     this->SeedAllocation == 1 ? kcvt::SeedAllocation::SqrtDensity : kcvt::SeedAllocation::Density;
@@ -508,6 +510,7 @@ void vtkKappaCVTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CapRadius: " << this->CapRadius << "\n";
   os << indent << "SeedAllocation: " << this->SeedAllocation << "\n";
   os << indent << "StitchRelaxIterations: " << this->StitchRelaxIterations << "\n";
+  os << indent << "PieceAssembly: " << this->PieceAssembly << "\n";
   os << indent << "PaperMode: " << this->PaperMode << "\n";
   os << indent << "ComputeQuality: " << this->ComputeQuality << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";

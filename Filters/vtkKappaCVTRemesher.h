@@ -114,7 +114,20 @@ public:
   ///@}
 
   ///@{
-  /// κCVT: make each segment's remesh keep the segment's topology before stitching: refine
+  /// κCVT: how the remeshed segments become one surface. 0 (Dual, the default): the dual of
+  /// the segment-restricted Voronoi partition, refined by inserting seeds until the
+  /// partition has the closed-ball property, which makes the result homeomorphic to the
+  /// input (field data DualCertified 1; DESIGN §20). 1 (Stitch): the paper's, each
+  /// segment's restricted Delaunay triangulation stitched to its neighbours (PaperMode
+  /// uses it).
+  vtkSetClampMacro(PieceAssembly, int, 0, 1);
+  vtkGetMacro(PieceAssembly, int);
+  ///@}
+
+  ///@{
+  /// κCVT: make each segment's remesh keep the segment's topology: with PieceAssembly Dual,
+  /// the closed-ball refinement (off: the N seeds as they are, exactly the paper's count);
+  /// with Stitch, before stitching: refine
   /// around short boundary loops and retry pinched segments with more seeds
   /// (vtkRestrictedCVT::RefineShortLoops and TopologyRetries 5). The result then has more
   /// vertices than NumberOfSamples where the segments need them. Off = the paper's fixed
@@ -270,6 +283,7 @@ protected:
   bool FitToSurface = true;
   bool RepairTopology = false;
   bool EnforcePieceTopology = true;
+  int PieceAssembly = 0;
   bool AddSurfaceSamples = false;
   bool RepairInput = false;
   double RadiusFactor = 1.1;

@@ -92,10 +92,21 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="PieceAssembly" command="SetPieceAssembly" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Dual"/>
+          <Entry value="1" text="Stitch"/>
+        </EnumerationDomain>
+        <Documentation>KappaCVT: how the remeshed segments become one surface. Dual: the dual of the segment-restricted Voronoi partition, refined by inserting seeds until the partition has the closed-ball property, which makes the result homeomorphic to the input (DualCertified 1 in field data). Stitch: the paper's, each segment's restricted Delaunay triangulation stitched to its neighbours.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
+        </Hints>
+      </IntVectorProperty>
       <IntVectorProperty name="EnforcePieceTopology" command="SetEnforcePieceTopology" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>KappaCVT: make each segment's remesh keep the segment's topology before stitching (refine around short boundary loops, retry pinched segments with more seeds). Adds vertices where the segments need them; off: the paper's fixed seed count.</Documentation>
+        <Documentation>KappaCVT: make each segment's remesh keep the segment's topology (Dual: the closed-ball refinement; Stitch: refine around short boundary loops, retry pinched segments with more seeds). Adds vertices where the segments need them; off: the paper's fixed seed count.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
         </Hints>

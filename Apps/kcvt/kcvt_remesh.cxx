@@ -40,8 +40,12 @@ manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
                       vertices cut apart, coincident borders stitched, components
                       oriented); the Repair... counts are printed and OUT is measured
                       against the repaired IN. Without it a non-manifold IN is refused
-  --fixed-count       kcvt: keep exactly N seeds (the paper) instead of adding seeds to
-                      segments whose remesh would lose a hole or pinch a narrow band
+  --assembly A        kcvt: dual (the default: the dual of the segments' Voronoi
+                      partition, seeds inserted until it has the closed-ball property,
+                      which makes OUT homeomorphic to IN) or stitch (the paper's: each
+                      segment's remesh stitched to its neighbours)
+  --fixed-count       kcvt: keep exactly N seeds (the paper) instead of adding seeds where
+                      the topology needs them
   --no-relax          kcvt: keep the paper's stitches (no relaxation of the stitch vertices)
   --strict            exit with status 3 when the result is not homeomorphic to IN (it is
                       still written; a warning names what differs either way)
@@ -68,7 +72,7 @@ sparse for the surface's thin parts it has non-manifold faces (the metric `error
 int RunRemesh(const std::vector<std::string>& args)
 {
   std::vector<std::string> files;
-  std::string output, method = "kcvt", png;
+  std::string output, method = "kcvt", png, assembly = "dual";
   int samples = 0, lloyd = 5, lbfgs = 30, seed = 1, threads = 0;
   double weldTolerance = 0;
   bool project = true, fit = true, enforce = true, relax = true, paper = false, strict = false,
@@ -128,6 +132,14 @@ int RunRemesh(const std::vector<std::string>& args)
     else if (o.Is("--repair"))
     {
       repair = true;
+    }
+    else if (o.Is("--assembly"))
+    {
+      assembly = o.Value();
+      if (assembly != "dual" && assembly != "stitch")
+      {
+        throw UsageError("--assembly must be dual or stitch, not '" + assembly + "'");
+      }
     }
     else if (o.Is("--fixed-count"))
     {
@@ -195,6 +207,7 @@ int RunRemesh(const std::vector<std::string>& args)
   remesher->SetProjectToSurface(project);
   remesher->SetFitToSurface(fit);
   remesher->SetEnforcePieceTopology(enforce);
+  remesher->SetPieceAssembly(assembly == "stitch" ? 1 : 0);
   remesher->SetStitchRelaxIterations(relax ? 3 : 0);
   remesher->SetPaperMode(paper);
   remesher->SetRepairInput(repair);

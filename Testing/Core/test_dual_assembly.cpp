@@ -138,14 +138,17 @@ TEST(DualAssembly, OpenGridInTwoPieces)
 
 TEST(DualAssembly, CellsAroundAThinTubeAreSplit)
 {
-  // A torus whose tube (radius 0.05) is far thinner than the seed spacing: the first cells
+  // A torus whose tube (radius 0.1) is far thinner than the seed spacing: the first cells
   // wrap around the tube (annuli, not disks). The closed-ball refinement splits them until
   // the dual is a torus.
-  const TriangleMesh torus = make_torus(1.0, 0.05, 120, 12);
+  const TriangleMesh torus = make_torus(1.0, 0.1, 120, 24);
   const std::vector<int> label(torus.n_faces(), 0);
-  const DualAssemblyResult r = assemble_dual(torus, label, {}, piece_seeds(torus, label, 1, 12));
+  DualAssemblyParams p;
+  p.max_inserted_fraction = 20; // 12 seeds cannot cover the tube: the refinement needs more
+  p.max_rounds = 40;
+  const DualAssemblyResult r = assemble_dual(torus, label, {}, piece_seeds(torus, label, 1, 12), p);
   expect_homeomorphic(r, torus);
-  EXPECT_GT(r.n_inserted_seeds, 0u);
+  EXPECT_GT(r.n_inserted_seeds, 12u);
 }
 
 TEST(DualAssembly, TorusInFourPieces)
@@ -177,6 +180,48 @@ TEST(DualAssembly, SameResultOnOneAndTwoThreads)
   {
     EXPECT_EQ(a.mesh.points[i], b.mesh.points[i]);
   }
+}
+
+TEST(DualAssembly, ThinnerTubeConvergesWithBudget)
+{
+  // Half as thick, coarser around: 12 seeds become about 390 before every cell is a disk
+  // and the dual a torus (each round only inserts, so the cells only shrink).
+  const TriangleMesh torus = make_torus(1.0, 0.05, 120, 12);
+  const std::vector<int> label(torus.n_faces(), 0);
+  DualAssemblyParams p;
+  p.max_inserted_fraction = 40;
+  p.max_rounds = 40;
+  const DualAssemblyResult r = assemble_dual(torus, label, {}, piece_seeds(torus, label, 1, 12), p);
+  expect_homeomorphic(r, torus);
+  EXPECT_GT(r.n_rounds, 3);
+}
+
+TEST(DualAssembly, OnePieceOfTwoCloseSheetsIsCut)
+{
+  // The whole slab as one piece: its cells reach from the top to the bottom 0.02 below.
+  // Cutting it into geodesic clusters keeps each cell on its sheet.
+  const TriangleMesh slab = make_box(1, 1, 0.02, 0.02);
+  const std::vector<int> label(slab.n_faces(), 0);
+  DualAssemblyParams p;
+  p.seeds_per_cluster = 8;
+  p.max_rounds = 30;
+  p.max_inserted_fraction = 4;
+  const DualAssemblyResult r = assemble_dual(slab, label, {}, piece_seeds(slab, label, 1, 100), p);
+  expect_homeomorphic(r, slab);
+  EXPECT_GT(r.n_split_pieces, 0u);
+}
+
+TEST(DualAssembly, SaysWhenItsBudgetIsSpent)
+{
+  const TriangleMesh torus = make_torus(1.0, 0.05, 120, 12);
+  const std::vector<int> label(torus.n_faces(), 0);
+  DualAssemblyParams p;
+  p.max_inserted_fraction = 0.5;
+  const DualAssemblyResult r = assemble_dual(torus, label, {}, piece_seeds(torus, label, 1, 12), p);
+  EXPECT_FALSE(r.certified);
+  EXPECT_LE(r.n_inserted_seeds, 12u);
+  ASSERT_FALSE(r.messages.empty());
+  EXPECT_NE(r.messages.back().find("budget"), std::string::npos);
 }
 
 TEST(DualAssembly, RefusesLabelsWithoutSeedLists)

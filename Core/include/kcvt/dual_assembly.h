@@ -32,10 +32,22 @@ struct DualAssemblyParams
   //! Refinement rounds at most (each inserts seeds at every failure found, then relaxes the
   //! pieces it touched). Default 12. \pre >= 0.
   int max_rounds = 12;
+  //! A piece where a cell has a component apart from its main one (two sheets of the piece
+  //! are closer than its cells: a seed inserted there would reach across again) is cut, in
+  //! place of inserting seeds there, into geodesic clusters
+  //! of about this many seeds, each then a piece of its own: no cell can reach a sheet that
+  //! is near in space but far along the surface. 0 = never cut. Default 8.
+  std::size_t seeds_per_cluster = 8;
+  //! The refinement stops (uncertified, and says so) before it inserts more than this
+  //! fraction of the seeds given. Default 1. \pre >= 0.
+  double max_inserted_fraction = 1.0;
   //! The refinement only inserts seeds (nothing moves, so the cells only shrink and it
   //! converges); once certified, the pieces that got seeds are relaxed by this many Lloyd
   //! iterations, kept only if the dual stays certified. Default 3. \pre >= 0.
   int lloyd_iterations = 3;
+  //! One Lloyd iteration of the pieces that got seeds after each round (the refinement may
+  //! then oscillate; without it, inserted seeds can sit in awkward places). Default false.
+  bool relax_during_refinement = false;
   //! Improve the triangles after the partition is certified: flip edges of poor triangles
   //! and collapse needles, topology kept (the stitcher's flip and collapse passes). Default
   //! true.
@@ -65,6 +77,7 @@ struct DualAssemblyResult
   bool relaxed = false;                //!< the relaxation after the refinement was kept
   std::size_t n_input_seeds = 0;       //!< seeds given
   std::size_t n_inserted_seeds = 0;    //!< seeds the refinement inserted
+  std::size_t n_split_pieces = 0;      //!< pieces the refinement cut into clusters
   //! Failures of the last round (all 0 when certified).
   std::size_t n_nondisk_cells = 0;     //!< cells that are not disks (in their piece)
   std::size_t n_border_arcs = 0;       //!< extra arcs of cells along the border of S

@@ -110,9 +110,18 @@ inline constexpr const char* StitchFlips = "StitchFlips";
 inline constexpr const char* StitchCollapses = "StitchCollapses";
 inline constexpr const char* StitchMessages = "StitchMessages"; //!< string array
 // dual assembly (dual_assembly.h, DESIGN §20)
+//! kappa-CVT: the vertex count the topology took when it is above N (1 + 2%) after the
+//! seeds it needs were taken out of the rest (remesh.h); absent otherwise.
+inline constexpr const char* MinimumSamples = "MinimumSamples";
+//! kappa-CVT: the N the pieces were remeshed with to end near N (remesh.h).
+inline constexpr const char* SeedBudget = "SeedBudget";
+//! 1 when the dual assembly was not certified and the stitcher's result, homeomorphic, was
+//! taken instead (remesh.h).
+inline constexpr const char* AssemblyFallback = "AssemblyFallback";
 inline constexpr const char* DualCertified = "DualCertified"; //!< the closed-ball property held
 inline constexpr const char* DualRounds = "DualRounds";
 inline constexpr const char* DualInsertedSeeds = "DualInsertedSeeds";
+inline constexpr const char* DualSplitPieces = "DualSplitPieces";
 inline constexpr const char* DualNonDiskCells = "DualNonDiskCells";
 inline constexpr const char* DualBorderArcs = "DualBorderArcs";
 inline constexpr const char* DualNonManifoldEdges = "DualNonManifoldEdges";

@@ -46,6 +46,8 @@ struct RDTResult
   //! repair at all, so its errors are the RDT's own (DESIGN §0.7). On an open surface the
   //! Voronoi vertices on the mesh border yield no triangle, so the output is open too.
   TriangleMesh mesh;
+  //! The Voronoi vertex (a point of the surface) each triangle of mesh stands for.
+  std::vector<Vec3> triangle_voronoi_vertex;
   std::size_t n_voronoi_vertices = 0; //!< Voronoi vertices inside facets (triangles found)
   //! Triples found at more than one Voronoi vertex (the extra copies, left out of mesh).
   std::size_t n_duplicate_triangles = 0;

@@ -541,9 +541,11 @@ RDTResult compute_rdt(const RestrictedVoronoiDiagram& rvd, const RDTParams& para
   crowded_edges(C.tris, kept, R);
   R.mesh.points = params.project_to_surface ? project_to_surface(m, x, params.threads) : x;
   R.mesh.triangles.reserve(kept.size());
+  R.triangle_voronoi_vertex.reserve(kept.size());
   for (std::uint32_t t : kept)
   {
     R.mesh.triangles.push_back(C.tris[t].oriented);
+    R.triangle_voronoi_vertex.push_back(C.tris[t].voronoi_vertex);
   }
   return R;
 }

@@ -15,6 +15,7 @@
 #include "util/timing.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -234,7 +235,6 @@ RemeshedPieces remesh_pieces(const TriangleMesh& input,
       pp.refine_short_loops = false;
       pp.topology_retries = 0;
       pp.cvt.repair_topology = false;
-      pp.min_seeds_per_piece = 1;
     }
     pp.cvt.n_samples = params.n_samples;
     pp.cvt.threads = params.threads;
@@ -495,6 +495,68 @@ RemeshResult finish_remesh(const TriangleMesh& input,
   return r;
 }
 
+namespace
+{
+
+//! |V - N| > 2% of N.
+bool off_target(const RemeshResult& r, std::size_t n)
+{
+  const double v = static_cast<double>(r.mesh.n_vertices());
+  return std::fabs(v - static_cast<double>(n)) > 0.02 * static_cast<double>(n);
+}
+
+//! kappa-CVT with the dual assembly: the seeds the closed-ball refinement inserted come out
+//! of the rest of the surface. While the result has more than N (1 + 2%) vertices, the
+//! pieces are remeshed again with the budget moved by the miss (the segmentation stays), up
+//! to three times; the homeomorphic result nearest to N is kept. When it is still above,
+//! MinimumSamples says how many vertices the topology took.
+RemeshResult aim_at_n(const TriangleMesh& surface,
+  const PreparedSurface& prepared,
+  const RemeshParams& params,
+  RemeshResult r)
+{
+  const std::size_t n = params.n_samples;
+  if (params.method != RemeshMethod::KappaCVT || params.assembly != PieceAssembly::Dual ||
+    params.dual.max_rounds == 0 || !r.homeomorphic || r.mesh.n_vertices() <= n || !off_target(r, n))
+  {
+    return r;
+  }
+  RemeshParams p = params;
+  const auto gap = [n](const RemeshResult& x)
+  { return std::fabs(static_cast<double>(x.mesh.n_vertices()) - static_cast<double>(n)); };
+  std::size_t budget = n, best_budget = n;
+  double v = static_cast<double>(r.mesh.n_vertices());
+  for (int attempt = 0; attempt < 3 && off_target(r, n); ++attempt)
+  {
+    // The seeds the topology takes barely depend on the budget: move it by the miss.
+    const double next = static_cast<double>(budget) + static_cast<double>(n) - v;
+    const std::size_t b = static_cast<std::size_t>(std::max(4.0, std::round(next)));
+    if (b == budget)
+    {
+      break;
+    }
+    budget = b;
+    p.n_samples = budget;
+    const RemeshedPieces pieces = remesh_pieces(surface, prepared, p);
+    RemeshResult again = finish_remesh(surface, prepared, pieces, p);
+    v = static_cast<double>(again.mesh.n_vertices());
+    if (again.homeomorphic && gap(again) < gap(r))
+    {
+      r = std::move(again);
+      best_budget = budget;
+    }
+  }
+  p.n_samples = best_budget;
+  r.report.set(names::SeedBudget, static_cast<double>(p.n_samples));
+  if (off_target(r, n) && r.mesh.n_vertices() > n)
+  {
+    r.report.set(names::MinimumSamples, static_cast<double>(r.mesh.n_vertices()));
+  }
+  return r;
+}
+
+} // namespace
+
 RemeshResult remesh(const TriangleMesh& surface,
   const RemeshParams& params,
   const ProgressCallback& progress)
@@ -506,8 +568,10 @@ RemeshResult remesh(const TriangleMesh& surface,
   const PreparedSurface prepared = prepare_remesh(surface, params, sub_progress(progress, 0.0, b1));
   const RemeshedPieces pieces =
     remesh_pieces(surface, prepared, params, sub_progress(progress, b1, b2));
-  RemeshResult r =
-    finish_remesh(surface, prepared, pieces, params, sub_progress(progress, b2, 1.0));
+  RemeshResult r = aim_at_n(surface,
+    prepared,
+    params,
+    finish_remesh(surface, prepared, pieces, params, sub_progress(progress, b2, 1.0)));
   r.report.set(names::PipelineSeconds, seconds_since(t0));
   r.report.set(names::Method, static_cast<double>(static_cast<int>(params.method)));
   r.report.set(names::PaperMode, params.paper_mode ? 1 : 0);

@@ -13,8 +13,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 namespace kcvt
@@ -30,15 +28,18 @@ namespace
 struct DualRun
 {
   const TriangleMesh& surface;
-  const std::vector<int>& face_label;
+  std::vector<int> labels; // per face of S: its piece (pieces are split as needed)
   const DualAssemblyParams& params;
   std::vector<SubMesh> pieces;
   std::vector<std::vector<double>> density; // per piece vertex (empty = uniform)
   std::vector<std::vector<Vec3>> seeds;
-  std::vector<double> spacing; // per piece: sqrt(area / seeds)
+  std::vector<double> full_density; // per vertex of S (empty = uniform)
+  std::vector<double> spacing;      // per piece: sqrt(area / seeds)
   std::vector<PiecePartition> parts;
   std::vector<std::uint8_t> dirty;
   dual_detail::SurfaceIndex index;
+  std::vector<int> segment_of;             // per piece: the segment it was cut from
+  std::vector<std::uint8_t> failed_before; // per piece: rounds in a row with components apart
 };
 
 void validate(const TriangleMesh& surface,
@@ -66,9 +67,10 @@ void validate(const TriangleMesh& surface,
     throw InvalidInput("dual assembly: the density has " + std::to_string(density.size()) +
       " values for " + std::to_string(surface.n_vertices()) + " vertices");
   }
-  if (params.max_rounds < 0 || params.lloyd_iterations < 0)
+  if (params.max_rounds < 0 || params.lloyd_iterations < 0 || !(params.max_inserted_fraction >= 0))
   {
-    throw InvalidInput("dual assembly: max_rounds and lloyd_iterations must be >= 0");
+    throw InvalidInput(
+      "dual assembly: max_rounds, lloyd_iterations and max_inserted_fraction must be >= 0");
   }
 }
 
@@ -153,8 +155,8 @@ std::size_t insert_seeds(DualRun& run,
   for (const Failure& f : failures)
   {
     const auto l = static_cast<std::size_t>(f.label);
-    const double r2 = std::pow(0.05 * run.spacing[l], 2);
-    const auto near = [&](const Vec3& p) { return squared_distance(p, f.at) < r2; };
+    const double r2 = f.exact ? 0.0 : std::pow(0.05 * run.spacing[l], 2);
+    const auto near = [&](const Vec3& p) { return squared_distance(p, f.at) <= r2; };
     if (std::none_of(added[l].begin(), added[l].end(), near) &&
       std::none_of(run.seeds[l].begin(), run.seeds[l].end(), near))
     {
@@ -238,21 +240,34 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
       {
         renumber[v] = static_cast<std::uint32_t>(A.points.size());
         A.points.push_back(projected[v]);
-        A.vertex_piece.push_back(label[v]);
+        A.vertex_piece.push_back(run.segment_of[static_cast<std::size_t>(label[v])]);
       }
       v = renumber[v];
     }
     A.add_face(t,
-      d.label[f],
+      run.segment_of[static_cast<std::size_t>(d.label[f])],
       d.kind[f] == DualFaceKind::VoronoiVertex ? StitchFaceKind::Piece
         : d.kind[f] == DualFaceKind::Border    ? StitchFaceKind::Strip
                                                : StitchFaceKind::Connector);
   }
   if (run.params.improve_triangles && r.certified)
   {
+    // Every vertex may move (the stitcher's relaxation moves those of stitch faces only): a
+    // move is kept only where it raises the worst angle around and keeps Q.
+    const std::vector<StitchFaceKind> kind = A.face_kind;
+    std::fill(A.face_kind.begin(), A.face_kind.end(), StitchFaceKind::Strip);
+    stitch_detail::relax_stitch_vertices(A, run.surface, 3);
+    A.face_kind = kind;
     StitchParams sp;
     r.n_collapses = stitch_detail::collapse_needles(A, sp);
     r.n_flips = stitch_detail::flip_stitch_edges(A, sp);
+    if (r.n_collapses + r.n_flips > 0)
+    {
+      const std::vector<StitchFaceKind> after = A.face_kind;
+      std::fill(A.face_kind.begin(), A.face_kind.end(), StitchFaceKind::Strip);
+      stitch_detail::relax_stitch_vertices(A, run.surface, 3);
+      A.face_kind = after;
+    }
   }
   r.mesh.points = std::move(A.points);
   r.mesh.triangles = std::move(A.triangles);
@@ -266,35 +281,105 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
   }
 }
 
+// A piece whose cells have components apart has two
+// sheets closer than its cells (each new cell reaches across again): it is cut into geodesic
+// clusters (split_piece), each a piece of its own with the seeds on it, and its failures of this
+// round are dropped (the cut is its refinement). Returns the pieces cut.
+std::size_t split_failing_pieces(DualRun& run,
+  std::vector<Failure>& failures,
+  std::vector<std::uint8_t>& touched)
+{
+  const std::size_t n_pieces = run.pieces.size();
+  std::vector<std::uint8_t> failing(n_pieces, 0);
+  for (const Failure& f : failures)
+  {
+    failing[static_cast<std::size_t>(f.label)] |= f.apart ? 1 : 0;
+  }
+  std::vector<std::uint8_t> cut(n_pieces, 0);
+  std::size_t n_cut = 0;
+  for (std::size_t l = 0; l < n_pieces; ++l)
+  {
+    if (!failing[l] || run.pieces[l].mesh.n_faces() < 2 || run.params.seeds_per_cluster == 0)
+    {
+      continue;
+    }
+    const dual_detail::PieceSplit split =
+      dual_detail::split_piece(run.pieces[l], run.seeds[l], run.params.seeds_per_cluster);
+    if (split.n_clusters < 2)
+    {
+      continue;
+    }
+    cut[l] = 1;
+    ++n_cut;
+    const SubMesh old = std::move(run.pieces[l]);
+    const std::vector<Vec3> old_seeds = std::move(run.seeds[l]);
+    std::vector<int> label(static_cast<std::size_t>(split.n_clusters));
+    label[0] = static_cast<int>(l);
+    for (int k = 1; k < split.n_clusters; ++k)
+    {
+      label[static_cast<std::size_t>(k)] = static_cast<int>(run.pieces.size());
+      run.pieces.emplace_back();
+      run.seeds.emplace_back();
+      run.density.emplace_back();
+      run.parts.emplace_back();
+      run.dirty.push_back(1);
+      touched.push_back(1);
+      run.segment_of.push_back(run.segment_of[l]);
+    }
+    std::vector<std::vector<std::uint32_t>> faces(label.size());
+    for (std::size_t f = 0; f < old.mesh.n_faces(); ++f)
+    {
+      const auto k = static_cast<std::size_t>(split.face_cluster[f]);
+      faces[k].push_back(old.face_to_parent[f]);
+      run.labels[old.face_to_parent[f]] = label[k];
+    }
+    for (std::size_t i = 0; i < old_seeds.size(); ++i)
+    {
+      run.seeds[static_cast<std::size_t>(label[static_cast<std::size_t>(split.seed_cluster[i])])]
+        .push_back(old_seeds[i]);
+    }
+    for (std::size_t k = 0; k < label.size(); ++k)
+    {
+      const auto nl = static_cast<std::size_t>(label[k]);
+      run.pieces[nl] = extract_faces(run.surface, faces[k]);
+      run.density[nl] = run.full_density.empty() ? std::vector<double>{}
+                                                 : restrict_to(run.pieces[nl], run.full_density);
+      run.dirty[nl] = touched[nl] = 1;
+    }
+  }
+  // Rounds in a row with components apart, per piece (a cut piece starts again).
+  run.failed_before.resize(run.pieces.size(), 0);
+  for (std::size_t l = 0; l < run.pieces.size(); ++l)
+  {
+    const bool apart_now = l < n_pieces && failing[l] && !cut[l];
+    run.failed_before[l] =
+      apart_now ? static_cast<std::uint8_t>(std::min(run.failed_before[l] + 1, 100)) : 0;
+  }
+  failures.erase(std::remove_if(failures.begin(),
+                   failures.end(),
+                   [&](const Failure& f)
+                   { return static_cast<std::size_t>(f.label) < n_pieces && cut[f.label]; }),
+    failures.end());
+  if (n_cut > 0)
+  {
+    seed_empty_pieces(run);
+  }
+  return n_cut;
+}
+
 // Partitions the pieces whose seeds changed, builds the dual and checks it into r.
 dual_detail::DualMesh check(DualRun& run, const TopologyReport& s_topology, DualAssemblyResult& r)
 {
   update_spacing(run);
   partition_dirty_pieces(run);
   dual_detail::DualMesh d =
-    dual_detail::build_dual(run.surface, run.face_label, run.index, run.parts, seed_offsets(run));
+    dual_detail::build_dual(run.surface, run.labels, run.index, run.parts, seed_offsets(run));
   const bool topology_ok = homeomorphic(analyse_topology(dual_mesh(run, d)), s_topology);
   record_failures(r, d, topology_ok);
   r.certified = topology_ok && d.failures.empty();
-  if (std::getenv("KCVT_DUAL_DEBUG2"))
-  {
-    for (const Failure& f : d.failures)
-    {
-      std::fprintf(stderr, "  failure piece %d at %g %g %g\n", f.label, f.at.x, f.at.y, f.at.z);
-    }
-  }
-  if (std::getenv("KCVT_DUAL_DEBUG"))
-  {
-    std::fprintf(stderr,
-      "check: %zu failures, nondisk %zu arcs %zu nme %zu nmv %zu open %zu deg %zu topo %d\n",
-      d.failures.size(),
-      d.n_nondisk,
-      d.n_border_arcs,
-      d.n_nonmanifold_edges,
-      d.n_nonmanifold_vertices,
-      d.n_open_cells,
-      d.n_degenerate,
-      topology_ok ? 1 : 0);
+  if (!topology_ok && d.failures.empty())
+  { // nothing local failed: suspect the folds (a handle thinner than the cells around it)
+    d.failures = d.fold_failures;
   }
   return d;
 }
@@ -312,32 +397,27 @@ void polish(DualRun& run,
   {
     return;
   }
-  const std::vector<std::vector<Vec3>> before = run.seeds;
+  // One piece at a time, so that a piece whose relaxation breaks the property does not
+  // keep the others from being relaxed.
   for (std::size_t l = 0; l < run.pieces.size(); ++l)
   {
-    if (touched[l])
+    if (!touched[l])
     {
-      dual_detail::relax_piece(run.pieces[l],
-        run.density[l],
-        run.seeds[l],
-        run.params.lloyd_iterations,
-        run.params.threads);
-      run.dirty[l] = 1;
+      continue;
     }
-  }
-  d = check(run, s_topology, r);
-  if (!r.certified)
-  {
-    run.seeds = before;
-    for (std::size_t l = 0; l < run.pieces.size(); ++l)
-    {
-      run.dirty[l] = run.dirty[l] || touched[l];
-    }
+    const std::vector<Vec3> before = run.seeds[l];
+    dual_detail::relax_piece(
+      run.pieces[l], run.density[l], run.seeds[l], run.params.lloyd_iterations, run.params.threads);
+    run.dirty[l] = 1;
     d = check(run, s_topology, r);
-  }
-  else
-  {
-    r.relaxed = true;
+    if (r.certified)
+    {
+      r.relaxed = true;
+      continue;
+    }
+    run.seeds[l] = before;
+    run.dirty[l] = 1;
+    d = check(run, s_topology, r);
   }
 }
 
@@ -352,8 +432,9 @@ DualAssemblyResult assemble_dual(const TriangleMesh& surface,
   const auto t0 = detail::Clock::now();
   validate(surface, face_label, density, seeds, params);
   require_manifold(surface, "dual assembly");
-  DualRun run{ surface, face_label, params, {}, {}, std::move(seeds), {}, {}, {}, {} };
+  DualRun run{ surface, face_label, params, {}, {}, std::move(seeds), {}, {}, {}, {}, {}, {}, {} };
   const int n_labels = static_cast<int>(run.seeds.size());
+  run.full_density = density;
   run.pieces = split_by_label(surface, face_label, n_labels);
   for (const SubMesh& p : run.pieces)
   {
@@ -366,23 +447,14 @@ DualAssemblyResult assemble_dual(const TriangleMesh& surface,
   }
   seed_empty_pieces(run);
   run.index = dual_detail::index_surface(surface);
-  if (std::getenv("KCVT_DUAL_DEBUG"))
-  {
-    for (std::size_t l = 0; l < run.pieces.size(); ++l)
-    {
-      const TopologyReport t = analyse_topology(run.pieces[l].mesh);
-      std::fprintf(stderr,
-        "piece %zu: %zu faces, %zu seeds, chi %lld, loops %zu, nmv %zu\n",
-        l,
-        run.pieces[l].mesh.n_faces(),
-        run.seeds[l].size(),
-        t.euler_characteristic,
-        t.n_boundary_loops,
-        t.n_nonmanifold_vertices);
-    }
-  }
   run.parts.resize(run.pieces.size());
   run.dirty.assign(run.pieces.size(), 1);
+  run.segment_of.resize(run.pieces.size());
+  for (std::size_t l = 0; l < run.pieces.size(); ++l)
+  {
+    run.segment_of[l] = static_cast<int>(l);
+  }
+  run.failed_before.assign(run.pieces.size(), 0);
   const TopologyReport s_topology = analyse_topology(surface);
   const auto t_refine = detail::Clock::now();
   std::vector<std::uint8_t> touched(run.pieces.size(), 0);
@@ -390,13 +462,45 @@ DualAssemblyResult assemble_dual(const TriangleMesh& surface,
   for (int round = 0; !r.certified && round < params.max_rounds && !d.failures.empty(); ++round)
   {
     report_progress(params.progress, 0.1 + 0.05 * round, "dual assembly: closed-ball refinement");
-    const std::size_t n = insert_seeds(run, d.failures, touched);
-    if (n == 0)
+    if (static_cast<double>(r.n_inserted_seeds) >
+      params.max_inserted_fraction * static_cast<double>(r.n_input_seeds))
     {
+      r.messages.push_back("the refinement stopped at its budget of " +
+        std::to_string(r.n_inserted_seeds) + " inserted seeds (max_inserted_fraction)");
       break;
+    }
+    std::vector<Failure> failures = d.failures;
+    const std::size_t n_split = split_failing_pieces(run, failures, touched);
+    r.n_split_pieces += n_split;
+    const std::size_t n = insert_seeds(run, failures, touched);
+    if (n == 0 && n_split == 0)
+    { // every failure sits on a seed already: move the seeds of those pieces instead
+      if (params.lloyd_iterations == 0)
+      {
+        break;
+      }
+      for (const Failure& f : d.failures)
+      {
+        const auto l = static_cast<std::size_t>(f.label);
+        if (!run.dirty[l])
+        {
+          dual_detail::relax_piece(run.pieces[l], run.density[l], run.seeds[l], 1, params.threads);
+          run.dirty[l] = touched[l] = 1;
+        }
+      }
     }
     r.n_inserted_seeds += n;
     ++r.n_rounds;
+    if (params.relax_during_refinement)
+    {
+      for (std::size_t l = 0; l < run.pieces.size(); ++l)
+      {
+        if (run.dirty[l])
+        {
+          dual_detail::relax_piece(run.pieces[l], run.density[l], run.seeds[l], 1, params.threads);
+        }
+      }
+    }
     d = check(run, s_topology, r);
   }
   if (r.certified && r.n_inserted_seeds > 0)

@@ -9,8 +9,6 @@
 #include "util/edge_key.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <unordered_map>
 
 namespace kcvt::dual_detail
@@ -409,6 +407,21 @@ void border_runs(Builder& B)
     {
       runs.pop_back();
     }
+    // A border loop of the dual needs three cells at least: fewer swallow the hole (a cell
+    // around all of it is an annulus, two make a loop of two edges). Seeds at its thirds.
+    const std::uint32_t e0 = I.border_loop_offsets[l], ne = I.border_loop_offsets[l + 1] - e0;
+    if (runs.size() < 3 && ne > 0)
+    {
+      ++B.d.n_border_arcs;
+      for (std::uint32_t k = 0; k < 3; ++k)
+      {
+        const std::uint32_t e = e0 + k * ne / 3;
+        B.d.failures.push_back({ B.face_label[I.border_loop_facets[e]],
+          B.on_edge(I.border_loop_edges[e], 0.5),
+          false,
+          true });
+      }
+    }
     std::vector<std::uint32_t> seen;
     for (std::size_t r = 0; r < runs.size(); ++r)
     {
@@ -468,6 +481,14 @@ void cancel_folds(Builder& B)
     {
       drop[even[k]] = drop[odd[k]] = 1;
       ++B.d.n_folds;
+      for (std::size_t f : { even[k], odd[k] })
+      {
+        B.d.fold_failures.push_back({ B.d.label[f], B.d.at[f] });
+        if (B.d.label2[f] >= 0)
+        {
+          B.d.fold_failures.push_back({ B.d.label2[f], B.d.at[f] });
+        }
+      }
     }
   }
   std::size_t w = 0;
@@ -540,22 +561,6 @@ void check_dual(Builder& B, const std::vector<Vec3>& far_point)
   {
     if (t.error_face[f])
     {
-      if (std::getenv("KCVT_DUAL_DEBUG2"))
-      {
-        const Triangle& tr = B.d.triangles[f];
-        std::fprintf(stderr,
-          "  err face %zu kind %d labels %d %d cells %u %u %u at %g %g %g\n",
-          f,
-          static_cast<int>(B.d.kind[f]),
-          B.d.label[f],
-          B.d.label2[f],
-          tr[0],
-          tr[1],
-          tr[2],
-          B.d.at[f].x,
-          B.d.at[f].y,
-          B.d.at[f].z);
-      }
       B.d.failures.push_back({ B.d.label[f], B.d.at[f] });
       if (B.d.label2[f] >= 0)
       {

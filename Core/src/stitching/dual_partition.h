@@ -36,6 +36,12 @@ struct Failure
 {
   int label = 0;
   Vec3 at;
+  //! A component of a cell apart from its main one: the piece holds two sheets closer than
+  //! its cells (what cutting the piece cures; inserting seeds only cures it slowly).
+  bool apart = false;
+  //! Needed where it is however close to other seeds (a hole smaller than the spacing
+  //! needs three cells around it).
+  bool exact = false;
 };
 
 //! What one piece's partition contributes, in the piece's own seed indices.
@@ -67,6 +73,19 @@ void relax_piece(const SubMesh& piece,
   int iterations,
   int threads);
 
+//! A piece cut into geodesic clusters (dual_split.cpp).
+struct PieceSplit
+{
+  int n_clusters = 1;
+  std::vector<int> face_cluster; //!< per face of the piece
+  std::vector<int> seed_cluster; //!< per seed: the cluster of its nearest face
+};
+//! Cuts \p piece into about seeds / seeds_per_cluster clusters (at least 2 when it has two
+//! faces): farthest-point centres, each face to its nearest centre along the surface.
+PieceSplit split_piece(const SubMesh& piece,
+  const std::vector<Vec3>& seeds,
+  std::size_t seeds_per_cluster);
+
 //! What the whole partition's check needs of S, computed once.
 struct SurfaceIndex
 {
@@ -87,6 +106,10 @@ struct DualMesh
   std::vector<int> label2; //!< the other piece at a border point (-1: none)
   std::vector<Vec3> at;    //!< that point
   std::vector<Failure> failures;
+  //! Where folds were cancelled: a fold can also be two arcs of one pair of cells around a
+  //! handle thinner than a cell, so when the dual's topology differs from S's and nothing
+  //! else failed, seeds go there.
+  std::vector<Failure> fold_failures;
   std::size_t n_nondisk = 0, n_border_arcs = 0, n_nonmanifold_edges = 0, n_nonmanifold_vertices = 0,
               n_duplicates = 0, n_degenerate = 0, n_open_cells = 0, n_folds = 0;
 };

@@ -98,10 +98,11 @@ PiecePartition partition_piece(const SubMesh& piece,
   RestrictedVoronoiDiagram rvd(piece.mesh, density);
   rvd.set_seeds(seeds, threads);
   const RDTResult rdt = compute_rdt(rvd, RDTParams{ false, threads });
-  for (const Triangle& t : rdt.mesh.triangles)
+  for (std::size_t k = 0; k < rdt.mesh.n_faces(); ++k)
   {
+    const Triangle& t = rdt.mesh.triangles[k];
     out.triangles.push_back({ first_seed + t[0], first_seed + t[1], first_seed + t[2] });
-    out.triangle_at.push_back((seeds[t[0]] + seeds[t[1]] + seeds[t[2]]) / 3.0);
+    out.triangle_at.push_back(rdt.triangle_voronoi_vertex[k]);
   }
   out.empty.assign(seeds.size(), 0);
   for (std::size_t i = 0; i < seeds.size(); ++i)
@@ -110,14 +111,16 @@ PiecePartition partition_piece(const SubMesh& piece,
     out.empty[i] = c.area > 0 ? 0 : 1;
     out.n_nondisk += (c.area > 0 && !c.is_disk()) ? 1 : 0;
   }
-  for (const auto* points : { &rdt.extra_component_centroids,
-         &rdt.non_disk_split_points,
-         &rdt.duplicate_voronoi_vertices,
-         &rdt.nonmanifold_edge_points })
+  for (const Vec3& p : rdt.extra_component_centroids)
+  {
+    out.failures.push_back({ label, p, true });
+  }
+  for (const auto* points :
+    { &rdt.non_disk_split_points, &rdt.duplicate_voronoi_vertices, &rdt.nonmanifold_edge_points })
   {
     for (const Vec3& p : *points)
     {
-      out.failures.push_back({ label, p });
+      out.failures.push_back({ label, p, false });
     }
   }
 
