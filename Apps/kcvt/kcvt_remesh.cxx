@@ -250,6 +250,12 @@ int RunRemesh(const std::vector<std::string>& args)
       PrintTable(rows);
     }
   }
+  // More vertices than asked is never silent either.
+  if (vtkDataArray* minimum = result->GetFieldData()->GetArray(kcvt::names::MinimumSamples))
+  {
+    std::cerr << "warning: " << output << " needs " << static_cast<long long>(minimum->GetTuple1(0))
+              << " vertices for its topology (" << samples << " asked)\n";
+  }
   // A wrong result is never silent.
   auto* defects = vtkStringArray::SafeDownCast(
     result->GetFieldData()->GetAbstractArray(kcvt::names::TopologyDefects));

@@ -56,7 +56,10 @@ void expect_homeomorphic_and_well_shaped(const RemeshResult& r,
   {
     std::printf("  stitcher: %s\n", m.c_str());
   }
-  EXPECT_EQ(r.report.value(names::PieceTopologyMismatches, -1), 0.0);
+  if (!r.report.has(names::DualCertified))
+  { // the stitcher needs every piece's remesh right; the dual needs the partition right
+    EXPECT_EQ(r.report.value(names::PieceTopologyMismatches, -1), 0.0);
+  }
   const TopologyReport t = analyse_topology(r.mesh);
   EXPECT_EQ(t.n_error_faces, 0u);
   EXPECT_EQ(t.euler_characteristic, analyse_topology(s).euler_characteristic);
@@ -94,7 +97,7 @@ TEST(Remesh, KappaCVTCutsAThinSlabAndStitchesItBackHomeomorphic)
          names::CurvatureSeconds,
          names::SegmentationSeconds,
          names::CVTSeconds,
-         names::StitchSeconds,
+         names::DualSeconds,
          names::FitSeconds })
   {
     EXPECT_TRUE(r.report.has(stage)) << stage;
@@ -247,19 +250,34 @@ TEST(Remesh, AnAbortStopsThePipeline)
 TEST(KappaCVTPipeline, CastingAt1000KeepsItsNineHandles)
 {
   KCVT_READ_SHARED_MESH_OR_SKIP(casting, "casting_vhacd.off");
+  // The stitcher: the paper's fixed seed count fails, the piece-topology steps fix it.
   RemeshParams fixed = params_with(1000, 0);
+  fixed.assembly = PieceAssembly::Stitch;
   fixed.cvt.refine_short_loops = false; // kcvt --fixed-count: the paper's seed count
   fixed.cvt.topology_retries = 0;
-  EXPECT_FALSE(remesh(casting, fixed).homeomorphic); // the paper's fixed seed count fails
+  EXPECT_FALSE(remesh(casting, fixed).homeomorphic);
+  RemeshParams stitch = params_with(1000, 0);
+  stitch.assembly = PieceAssembly::Stitch;
+  const RemeshResult s = remesh(casting, stitch);
+  expect_homeomorphic_and_well_shaped(s, casting, 1000);
+  EXPECT_GT(s.report.value(names::RetriedPieces) + s.report.value(names::NarrowBandPoints), 0.0);
+  // The default, the dual: certified, at N within 2%.
   const RemeshResult r = remesh(casting, params_with(1000, 0));
   expect_homeomorphic_and_well_shaped(r, casting, 1000);
-  EXPECT_GT(r.report.value(names::RetriedPieces) + r.report.value(names::NarrowBandPoints), 0.0);
+  EXPECT_EQ(r.report.value(names::DualCertified), 1.0);
+  EXPECT_NEAR(static_cast<double>(r.mesh.n_vertices()), 1000.0, 20.0);
 }
 
 TEST(KappaCVTPipeline, TurbineAt800KeepsItsHoles)
 {
   KCVT_READ_SHARED_MESH_OR_SKIP(turbine, "turbine_cgal.off");
+  RemeshParams stitch = params_with(800, 0);
+  stitch.assembly = PieceAssembly::Stitch;
+  const RemeshResult s = remesh(turbine, stitch);
+  expect_homeomorphic_and_well_shaped(s, turbine, 800);
+  EXPECT_GT(s.report.value(names::ShortLoops), 0.0); // the small holes were refined
   const RemeshResult r = remesh(turbine, params_with(800, 0));
   expect_homeomorphic_and_well_shaped(r, turbine, 800);
-  EXPECT_GT(r.report.value(names::ShortLoops), 0.0); // the small holes were refined
+  EXPECT_EQ(r.report.value(names::DualCertified), 1.0);
+  EXPECT_NEAR(static_cast<double>(r.mesh.n_vertices()), 800.0, 16.0);
 }

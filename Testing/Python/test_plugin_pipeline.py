@@ -51,7 +51,7 @@ assert q.GetArray("H_mean").GetValue(0) < 0.01
 k = KappaCVTRemesh(Input=slab, NumberOfSamples=300)  # noqa: F821
 kfd = servermanager.Fetch(k).GetFieldData()
 assert kfd.GetArray("Homeomorphic").GetValue(0) == 1 and kfd.GetArray("errors").GetValue(0) == 0
-for stage in ("LFSSeconds", "CurvatureSeconds", "SegmentationSeconds", "CVTSeconds", "StitchSeconds"):
+for stage in ("LFSSeconds", "CurvatureSeconds", "SegmentationSeconds", "CVTSeconds", "DualSeconds"):
     assert kfd.GetArray(stage).GetValue(0) > 0, stage
 u = KappaCVTRemesh(Input=slab, NumberOfSamples=300, Method="Uniform CVT")  # noqa: F821
 assert servermanager.Fetch(u).GetFieldData().GetArray("Homeomorphic").GetValue(0) == 0

@@ -250,7 +250,7 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
         : d.kind[f] == DualFaceKind::Border    ? StitchFaceKind::Strip
                                                : StitchFaceKind::Connector);
   }
-  if (run.params.improve_triangles && r.certified)
+  if (run.params.improve_triangles)
   {
     // Every vertex may move (the stitcher's relaxation moves those of stitch faces only): a
     // move is kept only where it raises the worst angle around and keeps Q.
@@ -421,18 +421,19 @@ void polish(DualRun& run,
   }
 }
 
-} // namespace
-
-DualAssemblyResult assemble_dual(const TriangleMesh& surface,
+// One refinement from the given seeds; split: cut pieces whose cells reach another sheet
+// (§20.4) instead of inserting seeds there.
+DualAssemblyResult refine(const TriangleMesh& surface,
   const std::vector<int>& face_label,
   const std::vector<double>& density,
   std::vector<std::vector<Vec3>> seeds,
-  const DualAssemblyParams& params)
+  const DualAssemblyParams& params,
+  const TopologyReport& s_topology,
+  const dual_detail::SurfaceIndex& index)
 {
-  const auto t0 = detail::Clock::now();
-  validate(surface, face_label, density, seeds, params);
-  require_manifold(surface, "dual assembly");
-  DualRun run{ surface, face_label, params, {}, {}, std::move(seeds), {}, {}, {}, {}, {}, {}, {} };
+  DualRun run{
+    surface, face_label, params, {}, {}, std::move(seeds), {}, {}, {}, {}, index, {}, {}
+  };
   const int n_labels = static_cast<int>(run.seeds.size());
   run.full_density = density;
   run.pieces = split_by_label(surface, face_label, n_labels);
@@ -446,7 +447,6 @@ DualAssemblyResult assemble_dual(const TriangleMesh& surface,
     r.n_input_seeds += s.size();
   }
   seed_empty_pieces(run);
-  run.index = dual_detail::index_surface(surface);
   run.parts.resize(run.pieces.size());
   run.dirty.assign(run.pieces.size(), 1);
   run.segment_of.resize(run.pieces.size());
@@ -455,7 +455,6 @@ DualAssemblyResult assemble_dual(const TriangleMesh& surface,
     run.segment_of[l] = static_cast<int>(l);
   }
   run.failed_before.assign(run.pieces.size(), 0);
-  const TopologyReport s_topology = analyse_topology(surface);
   const auto t_refine = detail::Clock::now();
   std::vector<std::uint8_t> touched(run.pieces.size(), 0);
   dual_detail::DualMesh d = check(run, s_topology, r);
@@ -509,6 +508,40 @@ DualAssemblyResult assemble_dual(const TriangleMesh& surface,
   }
   r.seconds_refinement = detail::seconds_since(t_refine);
   finish(run, d, r);
+  return r;
+}
+
+} // namespace
+
+DualAssemblyResult assemble_dual(const TriangleMesh& surface,
+  const std::vector<int>& face_label,
+  const std::vector<double>& density,
+  std::vector<std::vector<Vec3>> seeds,
+  const DualAssemblyParams& params)
+{
+  const auto t0 = detail::Clock::now();
+  validate(surface, face_label, density, seeds, params);
+  require_manifold(surface, "dual assembly");
+  const TopologyReport s_topology = analyse_topology(surface);
+  const dual_detail::SurfaceIndex index = dual_detail::index_surface(surface);
+  // Inserting seeds first; where that is not certified and cutting is on, again from the
+  // same seeds with the cuts of §20.4, and the better of the two (certified, else
+  // homeomorphic, else the first).
+  DualAssemblyParams no_cut = params;
+  no_cut.seeds_per_cluster = 0;
+  DualAssemblyResult r = refine(surface, face_label, density, seeds, no_cut, s_topology, index);
+  if (!r.certified && params.seeds_per_cluster > 0)
+  {
+    DualAssemblyResult cut =
+      refine(surface, face_label, density, std::move(seeds), params, s_topology, index);
+    const bool cut_homeo = homeomorphic(analyse_topology(cut.mesh), s_topology);
+    const bool r_homeo = homeomorphic(analyse_topology(r.mesh), s_topology);
+    if (cut.certified || (cut_homeo && !r_homeo))
+    {
+      cut.seconds_refinement += r.seconds_refinement;
+      r = std::move(cut);
+    }
+  }
   r.seconds = detail::seconds_since(t0);
   return r;
 }
