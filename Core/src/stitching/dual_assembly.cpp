@@ -372,8 +372,13 @@ dual_detail::DualMesh check(DualRun& run, const TopologyReport& s_topology, Dual
 {
   update_spacing(run);
   partition_dirty_pieces(run);
-  dual_detail::DualMesh d =
-    dual_detail::build_dual(run.surface, run.labels, run.index, run.parts, seed_offsets(run));
+  std::vector<Vec3> all_seeds;
+  for (const std::vector<Vec3>& x : run.seeds)
+  {
+    all_seeds.insert(all_seeds.end(), x.begin(), x.end());
+  }
+  dual_detail::DualMesh d = dual_detail::build_dual(
+    run.surface, run.labels, run.index, run.parts, seed_offsets(run), all_seeds);
   const bool topology_ok = homeomorphic(analyse_topology(dual_mesh(run, d)), s_topology);
   record_failures(r, d, topology_ok);
   r.certified = topology_ok && d.failures.empty();

@@ -4,6 +4,7 @@
 // vertex where pieces meet, the cells around it in counter-clockwise order are a polygon.
 #include "stitching/dual_partition.h"
 
+#include "kcvt/stitching.h"
 #include "kcvt/topology.h"
 
 #include "util/edge_key.h"
@@ -151,11 +152,12 @@ struct Builder
   const std::vector<int>& face_label;
   const SurfaceIndex& index;
   const std::vector<std::uint32_t>& first_seed;
-  std::vector<BorderInterval> border;     // all pieces', global cells, sorted
-  std::vector<std::uint32_t> corner_cell; // 3 per facet
-  std::vector<std::uint8_t> on_border;    // per global cell: it meets the border of S
-  std::vector<std::uint8_t> empty;        // per global cell: it misses its piece
-  std::vector<int> cell_label;            // per global cell: its piece
+  std::vector<BorderInterval> border;        // all pieces', global cells, sorted
+  std::vector<std::uint32_t> corner_cell;    // 3 per facet
+  std::vector<std::uint8_t> on_border;       // per global cell: it meets the border of S
+  std::vector<std::uint8_t> empty;           // per global cell: it misses its piece
+  std::vector<int> cell_label;               // per global cell: its piece
+  const std::vector<Vec3>* points = nullptr; // per global cell: its seed
   DualMesh d;
 
   void add(const Triangle& t, DualFaceKind kind, int label, int label2, const Vec3& at)
@@ -484,10 +486,6 @@ void cancel_folds(Builder& B)
       for (std::size_t f : { even[k], odd[k] })
       {
         B.d.fold_failures.push_back({ B.d.label[f], B.d.at[f] });
-        if (B.d.label2[f] >= 0)
-        {
-          B.d.fold_failures.push_back({ B.d.label2[f], B.d.at[f] });
-        }
       }
     }
   }
@@ -561,11 +559,9 @@ void check_dual(Builder& B, const std::vector<Vec3>& far_point)
   {
     if (t.error_face[f])
     {
+      // One seed, on the side whose cell changes there: a seed on each side, at the same
+      // point of their border, would be two vertices at one place.
       B.d.failures.push_back({ B.d.label[f], B.d.at[f] });
-      if (B.d.label2[f] >= 0)
-      {
-        B.d.failures.push_back({ B.d.label2[f], B.d.at[f] });
-      }
     }
   }
   isolated_and_open_vertices(B, far_point);
@@ -577,10 +573,12 @@ DualMesh build_dual(const TriangleMesh& surface,
   const std::vector<int>& face_label,
   const SurfaceIndex& index,
   const std::vector<PiecePartition>& pieces,
-  const std::vector<std::uint32_t>& first_seed)
+  const std::vector<std::uint32_t>& first_seed,
+  const std::vector<Vec3>& seeds)
 {
   Builder B{ surface, face_label, index, first_seed, {}, {}, {}, {}, {}, {} };
   const std::size_t n_seeds = first_seed.empty() ? 0 : first_seed.back();
+  B.points = seeds.size() == n_seeds ? &seeds : nullptr;
   std::vector<Vec3> far_point(n_seeds);
   B.on_border.assign(n_seeds, 0);
   B.empty.assign(n_seeds, 1);

@@ -115,12 +115,13 @@ struct DualMesh
 };
 
 //! Assembles the pieces' partitions (pieces[l] of label l, its seeds numbered from
-//! first_seed[l] in the dual) into the dual of the partition of S, and checks it.
+//! first_seed[l] in the dual, at \p seeds) into the dual of the partition of S, and checks it.
 DualMesh build_dual(const TriangleMesh& surface,
   const std::vector<int>& face_label,
   const SurfaceIndex& index,
   const std::vector<PiecePartition>& pieces,
-  const std::vector<std::uint32_t>& first_seed);
+  const std::vector<std::uint32_t>& first_seed,
+  const std::vector<Vec3>& seeds);
 
 } // namespace kcvt::dual_detail
 
