@@ -29,9 +29,9 @@ namespace kcvt
 //! Parameters of assemble_dual().
 struct DualAssemblyParams
 {
-  //! Refinement rounds at most (each inserts seeds at every failure found, then relaxes the
-  //! pieces it touched). Default 12. \pre >= 0.
-  int max_rounds = 12;
+  //! Refinement rounds at most (each inserts a seed at every failure found, or cuts the
+  //! piece, see seeds_per_cluster). Default 30. \pre >= 0.
+  int max_rounds = 30;
   //! A piece where a cell has a component apart from its main one (two sheets of the piece
   //! are closer than its cells: a seed inserted there would reach across again) is cut, in
   //! place of inserting seeds there, into geodesic clusters
