@@ -410,19 +410,32 @@ void polish(DualRun& run,
     {
       continue;
     }
+    // The full relaxation, else a single iteration, else none.
     const std::vector<Vec3> before = run.seeds[l];
-    dual_detail::relax_piece(
-      run.pieces[l], run.density[l], run.seeds[l], run.params.lloyd_iterations, run.params.threads);
-    run.dirty[l] = 1;
-    d = check(run, s_topology, r);
-    if (r.certified)
+    bool kept = false;
+    for (int iterations : { run.params.lloyd_iterations, 1 })
     {
-      r.relaxed = true;
-      continue;
+      run.seeds[l] = before;
+      dual_detail::relax_piece(
+        run.pieces[l], run.density[l], run.seeds[l], iterations, run.params.threads);
+      run.dirty[l] = 1;
+      d = check(run, s_topology, r);
+      if (r.certified)
+      {
+        kept = r.relaxed = true;
+        break;
+      }
+      if (iterations == 1)
+      {
+        break;
+      }
     }
-    run.seeds[l] = before;
-    run.dirty[l] = 1;
-    d = check(run, s_topology, r);
+    if (!kept)
+    {
+      run.seeds[l] = before;
+      run.dirty[l] = 1;
+      d = check(run, s_topology, r);
+    }
   }
 }
 
