@@ -19,7 +19,8 @@ namespace
 const char* const kRemeshHelp = R"(usage: kcvt remesh IN -n N -o OUT [options]
 
 Remeshes the surface IN into about N vertices by a centroidal Voronoi tessellation
-restricted to it, writes OUT and prints the Table 1 metrics of OUT against IN.
+restricted to it, writes OUT and prints the Table 1 metrics of OUT against IN (unless
+--no-eval).
 
 The default method, kcvt, first cuts IN into curvature-dominant segments (where flat
 sheets pass close to each other), remeshes each segment with its share of the seeds
@@ -56,6 +57,10 @@ manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
                       OBJ split along its texture seams); says how many on stderr
   --seed S            random seed of the initial sampling (default 1)
   --threads T         threads (default 0 = all cores); the result does not depend on it
+  --no-eval           do not measure OUT against IN: no H_*, Q_*, theta_*, errors lines and
+                      no Quality, MinAngle, NonManifold arrays (--png shows no face in red).
+                      The stage timings and counters and the remesher's own topology check
+                      (Homeomorphic, the warning, --strict) stay; OUT is the same
   --json              print the metrics as one JSON object
   --quiet             no progress bar and no metrics
   -h, --help          this help
@@ -72,7 +77,7 @@ int RunRemesh(const std::vector<std::string>& args)
   int samples = 0, lloyd = 5, lbfgs = 30, seed = 1, threads = 0;
   double weldTolerance = 0;
   bool project = true, fit = true, enforce = true, relax = true, paper = false, strict = false,
-       json = false, repair = false, quiet = false;
+       json = false, repair = false, quiet = false, eval = true;
   Options o(args, "remesh");
   while (o.Next())
   {
@@ -153,6 +158,10 @@ int RunRemesh(const std::vector<std::string>& args)
     {
       json = true;
     }
+    else if (o.Is("--no-eval"))
+    {
+      eval = false;
+    }
     else if (o.Is("--quiet"))
     {
       quiet = true;
@@ -201,7 +210,7 @@ int RunRemesh(const std::vector<std::string>& args)
   remesher->SetRandomSeed(seed);
   remesher->SetNumberOfThreads(threads);
   remesher->SetWeldTolerance(weldTolerance);
-  remesher->SetComputeQuality(!quiet || !png.empty());
+  remesher->SetComputeQuality(eval && (!quiet || !png.empty()));
   if (!quiet)
   {
     ShowProgress(remesher, method);

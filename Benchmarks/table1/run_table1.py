@@ -31,6 +31,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.dirname(HERE))
+from common import cpu_model, git_commit  # noqa: E402
 
 # (name shown, file, sample counts, camera azimuth, elevation and zoom of the pictures)
 MODELS = [
@@ -239,28 +241,6 @@ def plot(args, table):
     png = os.path.join(args.out, "h_mean_vs_n.png")
     fig.savefig(png, dpi=100)
     return png
-
-
-def git_commit():
-    try:
-        sha = subprocess.check_output(["git", "-C", REPO, "rev-parse", "--short", "HEAD"],
-                                      universal_newlines=True).strip()
-        dirty = subprocess.check_output(["git", "-C", REPO, "status", "--porcelain",
-                                         "--untracked-files=no"], universal_newlines=True)
-        return sha + (" (with uncommitted changes)" if dirty.strip() else "")
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
-
-
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def main():

@@ -49,6 +49,8 @@ check "help lists eval" has "eval REFERENCE RESULT" out.txt
 check "no arguments is a usage error" run 2 "$KCVT"
 check "eval help" run 0 "$KCVT" eval --help
 check "eval help documents --json" has "--json" out.txt
+check "remesh help" run 0 "$KCVT" remesh --help
+check "remesh help documents --no-eval" has "--no-eval" out.txt
 check "version" run 0 "$KCVT" --version
 
 # Against itself: no error, homeomorphic, zero distance.
@@ -155,6 +157,23 @@ for n in 300 1000; do
   check "kcvt at $n: no warning" bash -c '! grep -q "warning" err.txt'
   check "kcvt keeps the slab's topology at $n" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["Homeomorphic"] == 1 and d["errors"] == 0 and d["EulerCharacteristic"] == 2 and d["Q_min"] > 0.3, d'
 done
+# --no-eval: the same remesh (on another thread count too), without the metrics of
+# vtkRemeshQuality; the stage timings and the remesher's own topology check stay.
+check "kcvt on the slab, measured" run 0 "$KCVT" remesh slab.off -n 300 -o slab_eval.off --json --threads 2
+tail -n 1 out.txt > eval.json
+check "--no-eval" run 0 "$KCVT" remesh slab.off -n 300 -o slab_noeval.off --json --no-eval --threads 1
+check "--no-eval: the same remesh" cmp -s slab_eval.off slab_noeval.off
+check "--no-eval: no metric in the JSON" python3 -c 'import json
+d = json.loads(open("out.txt").read().splitlines()[-1])
+e = json.loads(open("eval.json").read())
+metrics = ["H_mean", "H_RMS", "H_max", "H_mean_WS", "Q_min", "Q_ave", "theta_min", "theta_min_ave", "errors", "QualitySeconds", "ReferenceDiagonal"]
+assert all(k in e for k in metrics), e
+assert not any(k in d for k in metrics), d
+assert d["Homeomorphic"] == 1 and d["SegmentationSeconds"] > 0 and d["CVTSeconds"] > 0 and d["PipelineSeconds"] > 0, d
+assert d["NumberOfSegments"] == e["NumberOfSegments"] and d["EulerCharacteristic"] == e["EulerCharacteristic"], (d, e)'
+check "--no-eval: table" run 0 "$KCVT" remesh slab.off -n 300 -o slab_noeval.vtp --no-eval
+check "--no-eval: no metric line" bash -c '! grep -Eq "^(H_mean|Q_min|theta_min|errors) " out.txt && grep -Eq "^SegmentationSeconds " out.txt'
+check "--no-eval: no quality arrays" bash -c 'grep -q "Name=\"SegmentId\"" slab_noeval.vtp && ! grep -Eq "Name=\"(Quality|MinAngle|NonManifold)\"" slab_noeval.vtp'
 # The surface fit (the default) gives a lower H_mean than --no-fit with the same number of
 # faces; --fixed-count keeps the paper's seed count (no loop or retry seeds).
 check "uniform CVT without the surface fit" run 0 "$KCVT" remesh slab.off -n 300 -o slab_nofit.off --method uniform --json --no-fit

@@ -2,6 +2,7 @@
 // (DESIGN §4.1-§4.3).
 #include "kcvt/segmentation.h"
 
+#include "cvt/rvd_morton.h"
 #include "kcvt/errors.h"
 #include "kcvt/parallel.h"
 #include "segmentation/segmentation_detail.h"
@@ -48,6 +49,18 @@ constexpr int kMinLattice = 2;
 constexpr double kLatticePerRadius = 4.0;
 // Faces per chunk of the parallel loop (one progress call per chunk).
 constexpr std::size_t kFacesPerChunk = 128;
+
+// The inner-vertex shortcut (DESIGN §4.2): a vertex v with |v - c| < (r - R)(1 - kInnerSlack)
+// (c, R: centre and radius of the source's samples) lies within r of every sample, so a
+// face or edge through v gets the full mask without a distance per sample. The slack keeps
+// that true of the rounded distances the per-sample test computes, and the shortcut is
+// only taken where their rounding error is far below it: sources with R <= r / 2, faces
+// whose smallest angle has a sine of at least kMinShortcutSine and edges between
+// kMinShortcutLength and kMaxShortcutLength times r (the masks are the same bits as the
+// per-sample test's; elsewhere that test runs).
+constexpr double kInnerSlack = 1e-6;
+constexpr double kMinShortcutSine = 0.05;
+constexpr double kMinShortcutLength = 1e-4, kMaxShortcutLength = 100.0;
 
 // One source of samples: A itself or a sub-triangle of A after 1->4 splits.
 struct Source
@@ -135,12 +148,34 @@ std::uint64_t sample_mask(const Samples& smp, const Source& src, double r, const
   return m;
 }
 
-// Per-thread scratch arrays, indexed by face or edge and validated by a stamp, so nothing is
-// cleared between sources (DESIGN §4.2: "timestamped dense array").
+// Per-thread scratch arrays, indexed by face, edge or vertex and validated by a stamp, so
+// nothing is cleared between sources (DESIGN §4.2: "timestamped dense array"). What one
+// face, edge or vertex needs sits in one slot (one cache line).
+struct FaceSlot
+{
+  std::uint32_t stamp = 0;  // active for the source of this stamp
+  std::uint32_t queued = 0; // in the BFS queue (PerSample), compatible (Flags)
+  std::uint64_t mask = 0;   // P_{A,B}: the samples within r of the face
+  std::uint64_t reach = 0;  // see follow_components()
+};
+struct EdgeSlot
+{
+  std::uint32_t seen = 0;     // met by the BFS of the source of this stamp
+  std::uint32_t computed = 0; // mask computed for the source of this stamp
+  std::uint32_t from = 0;     // 3 C + k of the face side that met it first
+  std::uint64_t mask = 0;
+};
+struct VertexSlot
+{
+  std::uint32_t stamp = 0;
+  std::uint32_t inner = 0;
+};
 struct Workspace
 {
-  std::vector<std::uint32_t> face_stamp, queued, edge_stamp, inc_stamp;
-  std::vector<std::uint64_t> face_mask, reach, edge_mask;
+  std::vector<FaceSlot> face;
+  std::vector<EdgeSlot> edge;
+  std::vector<VertexSlot> vertex;
+  std::vector<std::uint32_t> inc_stamp;
   std::uint32_t stamp = 0;
   std::vector<RValue> hits;
   std::vector<std::uint32_t> active, queue;
@@ -148,19 +183,16 @@ struct Workspace
   Samples smp; // of the current source
   double t_candidates = 0, t_raster = 0;
 
-  void init(std::size_t nf, std::size_t ne)
+  void init(std::size_t nv, std::size_t nf, std::size_t ne)
   {
-    if (face_stamp.size() == nf && edge_stamp.size() == ne)
+    if (face.size() == nf && edge.size() == ne && vertex.size() == nv)
     {
       return;
     }
-    face_stamp.assign(nf, 0);
-    queued.assign(nf, 0);
+    face.assign(nf, FaceSlot{});
+    edge.assign(ne, EdgeSlot{});
+    vertex.assign(nv, VertexSlot{});
     inc_stamp.assign(nf, 0);
-    face_mask.assign(nf, 0);
-    reach.assign(nf, 0);
-    edge_stamp.assign(ne, 0);
-    edge_mask.assign(ne, 0);
   }
 };
 
@@ -262,6 +294,11 @@ struct Context
   const detail::EdgeIds& edges;
   const std::vector<RValue>& boxes;
   const RTree& tree;
+  //! Per face: its longest edge when its smallest angle allows the inner-vertex shortcut,
+  //! else 0 (never).
+  const std::vector<double>& shortcut_edge;
+  //! The input's id of each (renumbered) face: the pairs are reported with these.
+  const std::vector<std::uint32_t>& original;
   bool flags; // CompatibilityMode::Flags
 };
 
@@ -272,7 +309,56 @@ struct SourceTest
   std::uint32_t A;
   double r;
   std::uint32_t stamp;
+  //! Squared inner radius of the shortcut (0: no shortcut for this source).
+  double inner2;
 };
+
+// The inner radius of a source's shortcut (squared; 0 when R > r / 2).
+double inner_radius2(const Samples& smp, double r)
+{
+  if (!(smp.radius <= 0.5 * r))
+  {
+    return 0.0;
+  }
+  const double ri = (r - smp.radius) * (1.0 - kInnerSlack);
+  return ri * ri;
+}
+
+// Whether vertex v is inner for the current source (computed once per source).
+bool is_inner(const Context& c, Workspace& ws, const SourceTest& t, std::uint32_t v)
+{
+  VertexSlot& slot = ws.vertex[v];
+  if (slot.stamp != t.stamp)
+  {
+    slot.stamp = t.stamp;
+    slot.inner = squared_distance(c.mesh.points[v], ws.smp.center) < t.inner2 ? 1 : 0;
+  }
+  return slot.inner != 0;
+}
+
+// Length within the shortcut's range for radius r.
+bool shortcut_length(double l, double r)
+{
+  return l >= kMinShortcutLength * r && l <= kMaxShortcutLength * r;
+}
+
+// The same for a squared length.
+bool shortcut_length2(double l2, double r)
+{
+  const double lo = kMinShortcutLength * r, hi = kMaxShortcutLength * r;
+  return l2 >= lo * lo && l2 <= hi * hi;
+}
+
+// Face B within r of every sample by the inner-vertex shortcut.
+bool face_is_full(const Context& c, Workspace& ws, const SourceTest& t, std::uint32_t B)
+{
+  if (t.inner2 <= 0 || !shortcut_length(c.shortcut_edge[B], t.r))
+  {
+    return false;
+  }
+  const Triangle& tri = c.mesh.triangles[B];
+  return is_inner(c, ws, t, tri[0]) || is_inner(c, ws, t, tri[1]) || is_inner(c, ws, t, tri[2]);
+}
 
 // Counters of one chunk of faces (stored once per chunk: no false sharing).
 struct ChunkCounts
@@ -318,6 +404,23 @@ std::vector<RValue> face_boxes(const TriangleMesh& mesh)
       static_cast<std::uint32_t>(f));
   }
   return boxes;
+}
+
+// Per face: its longest edge when the sine of its smallest angle is at least
+// kMinShortcutSine (2 area >= sine * longest^2 bounds it from below), else 0.
+std::vector<double> shortcut_edges(const TriangleMesh& mesh)
+{
+  std::vector<double> out(mesh.n_faces(), 0.0);
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+  {
+    const Vec3 &a = mesh.corner(f, 0), &b = mesh.corner(f, 1), &c = mesh.corner(f, 2);
+    const double l = max_edge(a, b, c);
+    if (norm(cross(b - a, c - a)) >= kMinShortcutSine * l * l)
+    {
+      out[f] = l;
+    }
+  }
+  return out;
 }
 
 // Candidates of face A (into ws.hits): the faces whose boxes meet A's box inflated by r.
@@ -366,37 +469,59 @@ void sample_candidates(const Context& c, Workspace& ws, const SourceTest& t)
   {
     const std::uint32_t B = h.second;
     const Vec3 &b0 = c.mesh.corner(B, 0), &b1 = c.mesh.corner(B, 1), &b2 = c.mesh.corner(B, 2);
-    const std::uint64_t m = sample_mask(ws.smp,
-      t.src,
-      t.r,
-      [&](const Vec3& p) { return detail::sq_dist_point_triangle(p, b0, b1, b2); });
+    const std::uint64_t m = face_is_full(c, ws, t, B)
+      ? ws.smp.full
+      : sample_mask(ws.smp,
+          t.src,
+          t.r,
+          [&](const Vec3& p) { return detail::sq_dist_point_triangle(p, b0, b1, b2); });
     if (m != 0)
     {
-      ws.face_stamp[B] = t.stamp;
-      ws.face_mask[B] = m;
-      ws.reach[B] = 0;
+      ws.face[B] = FaceSlot{ t.stamp, 0, m, 0 };
       ws.active.push_back(B);
     }
   }
 }
 
-// The samples within r of edge k of face C, computed once per source (edges are shared).
+// Edge k of face C met by the BFS: the first face side that meets an edge in a source
+// orients it for edge_mask() (as if its mask were computed then: the BFS may skip it).
+void meet_edge(const Context& c, Workspace& ws, const SourceTest& t, std::uint32_t C, int k)
+{
+  EdgeSlot& e = ws.edge[c.edges.edge_of[3 * C + k]];
+  if (e.seen != t.stamp)
+  {
+    e.seen = t.stamp;
+    e.from = 3 * C + static_cast<std::uint32_t>(k);
+  }
+}
+
+// The samples within r of edge k of face C, computed once per source (edges are shared),
+// from the side that met it first.
 std::uint64_t edge_mask(const Context& c,
   Workspace& ws,
   const SourceTest& t,
   std::uint32_t C,
   int k)
 {
-  const std::uint32_t eid = c.edges.edge_of[3 * C + k];
-  if (ws.edge_stamp[eid] != t.stamp)
+  meet_edge(c, ws, t, C, k);
+  EdgeSlot& e = ws.edge[c.edges.edge_of[3 * C + k]];
+  if (e.computed != t.stamp)
   {
-    const Vec3& u = c.mesh.corner(C, k);
-    const Vec3& v = c.mesh.corner(C, (k + 1) % 3);
-    ws.edge_stamp[eid] = t.stamp;
-    ws.edge_mask[eid] = sample_mask(
-      ws.smp, t.src, t.r, [&](const Vec3& p) { return detail::sq_dist_point_segment(p, u, v); });
+    const std::uint32_t F = e.from / 3;
+    const int j = static_cast<int>(e.from % 3);
+    const Triangle& tri = c.mesh.triangles[F];
+    const Vec3& u = c.mesh.points[tri[j]];
+    const Vec3& v = c.mesh.points[tri[(j + 1) % 3]];
+    e.computed = t.stamp;
+    const bool full = t.inner2 > 0 && shortcut_length2(squared_distance(u, v), t.r) &&
+      (is_inner(c, ws, t, tri[j]) || is_inner(c, ws, t, tri[(j + 1) % 3]));
+    e.mask = full ? ws.smp.full
+                  : sample_mask(ws.smp,
+                      t.src,
+                      t.r,
+                      [&](const Vec3& p) { return detail::sq_dist_point_segment(p, u, v); });
   }
-  return ws.edge_mask[eid];
+  return e.mask;
 }
 
 // BFS from A over the candidates through shared edges (DESIGN §4.3). reach[] holds, per
@@ -407,44 +532,51 @@ void follow_components(const Context& c, Workspace& ws, const SourceTest& t)
   const std::uint32_t st = t.stamp;
   ws.queue.clear();
   ws.queue.push_back(t.A);
-  ws.queued[t.A] = st;
-  ws.reach[t.A] = ws.smp.full; // A's own face: p lies in it, its piece is convex
+  ws.face[t.A].queued = st;
+  ws.face[t.A].reach = ws.smp.full; // A's own face: p lies in it, its piece is convex
   for (std::size_t qi = 0; qi < ws.queue.size(); ++qi)
   {
     const std::uint32_t C = ws.queue[qi];
+    FaceSlot& fc = ws.face[C];
     if (!c.flags)
     {
-      ws.queued[C] = 0; // may be re-queued when its mask grows
+      fc.queued = 0; // may be re-queued when its mask grows
     }
     for (int k = 0; k < 3; ++k)
     {
       const std::uint32_t B = c.adjacency.adjacent[3 * C + k];
-      if (B == kNone || ws.face_stamp[B] != st)
+      if (B == kNone || ws.face[B].stamp != st)
       {
         continue;
       }
+      FaceSlot& fb = ws.face[B];
       if (c.flags)
       {
-        if (ws.queued[B] == st)
+        if (fb.queued == st)
         {
           continue; // already compatible
         }
-        ws.reach[B] |= edge_mask(c, ws, t, C, k);
-        if ((ws.face_mask[B] & ~ws.reach[B]) == 0)
+        fb.reach |= edge_mask(c, ws, t, C, k);
+        if ((fb.mask & ~fb.reach) == 0)
         {
-          ws.queued[B] = st;
+          fb.queued = st;
           ws.queue.push_back(B);
         }
       }
       else
       {
-        const std::uint64_t m = ws.reach[C] & edge_mask(c, ws, t, C, k);
-        if ((m & ~ws.reach[B]) != 0)
+        if ((fc.reach & ~fb.reach) == 0)
         {
-          ws.reach[B] |= m;
-          if (ws.queued[B] != st)
+          meet_edge(c, ws, t, C, k);
+          continue; // nothing C reaches is new to B, whatever the edge's mask
+        }
+        const std::uint64_t m = fc.reach & edge_mask(c, ws, t, C, k);
+        if ((m & ~fb.reach) != 0)
+        {
+          fb.reach |= m;
+          if (fb.queued != st)
           {
-            ws.queued[B] = st;
+            fb.queued = st;
             ws.queue.push_back(B);
           }
         }
@@ -462,12 +594,12 @@ void report_incompatible(const Context& c,
 {
   for (std::uint32_t B : ws.active)
   {
-    const bool bad =
-      c.flags ? (ws.queued[B] != t.stamp && B != t.A) : (ws.face_mask[B] & ~ws.reach[B]) != 0;
+    const FaceSlot& fb = ws.face[B];
+    const bool bad = c.flags ? (fb.queued != t.stamp && B != t.A) : (fb.mask & ~fb.reach) != 0;
     if (bad && ws.inc_stamp[B] != t.A + 1)
     {
       ws.inc_stamp[B] = t.A + 1;
-      out.push_back(detail::directed_edge_key(t.A, B));
+      out.push_back(detail::directed_edge_key(c.original[t.A], c.original[B]));
     }
   }
 }
@@ -495,7 +627,7 @@ void test_face(const Context& c,
   for (const Source& src : ws.sources)
   {
     make_samples(src, lattice.n, ws.smp);
-    const SourceTest t{ src, A, r, ++ws.stamp };
+    const SourceTest t{ src, A, r, ++ws.stamp, inner_radius2(ws.smp, r) };
     sample_candidates(c, ws, t);
     follow_components(c, ws, t);
     report_incompatible(c, ws, t, out);
@@ -582,7 +714,7 @@ void test_all_faces(const Context& c, FaceLoop& loop)
         return;
       }
       Workspace& ws = loop.workspaces.local();
-      ws.init(nf, c.edges.n_edges);
+      ws.init(c.mesh.n_vertices(), nf, c.edges.n_edges);
       ChunkCounts counts;
       for (std::size_t fa = b; fa < e; ++fa)
       {
@@ -629,6 +761,58 @@ void add_statistics(const FaceLoop& loop,
   table.seconds_raster_bfs = (1.0 - share) * t_parallel + t_total - t_build - t_parallel;
 }
 
+// The mesh, its adjacency and the radii with the faces in Morton order of their centroids
+// and the vertices in order of first use, for memory locality: the loop reads the slots of
+// a neighbourhood of A, which the input's numbering may scatter. Exact: a face keeps its
+// corners in their order, and neither the masks nor the BFS order depend on the ids.
+struct Renumbered
+{
+  TriangleMesh mesh;
+  FaceAdjacency adjacency;
+  std::vector<double> radius;
+  std::vector<std::uint32_t> original; // input id of each face
+};
+
+Renumbered renumber_faces(const TriangleMesh& mesh,
+  const FaceAdjacency& adjacency,
+  const std::vector<double>& face_radius)
+{
+  const std::size_t nf = mesh.n_faces();
+  std::vector<Vec3> centroids(nf);
+  for (std::size_t f = 0; f < nf; ++f)
+  {
+    centroids[f] = (mesh.corner(f, 0) + mesh.corner(f, 1) + mesh.corner(f, 2)) / 3.0;
+  }
+  Renumbered r;
+  r.original = detail::morton_order(centroids);
+  std::vector<std::uint32_t> rank(nf), vertex(mesh.n_vertices(), kNone);
+  r.mesh.triangles.resize(nf);
+  r.adjacency.adjacent.resize(3 * nf);
+  r.radius.resize(nf);
+  for (std::uint32_t i = 0; i < nf; ++i)
+  {
+    rank[r.original[i]] = i;
+  }
+  for (std::uint32_t i = 0; i < nf; ++i)
+  {
+    const std::uint32_t f = r.original[i];
+    r.radius[i] = face_radius[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t v = mesh.triangles[f][k];
+      if (vertex[v] == kNone)
+      {
+        vertex[v] = static_cast<std::uint32_t>(r.mesh.points.size());
+        r.mesh.points.push_back(mesh.points[v]);
+      }
+      r.mesh.triangles[i][k] = vertex[v];
+      const std::uint32_t g = adjacency.adjacent[3 * f + k];
+      r.adjacency.adjacent[3 * i + k] = g == kNone ? kNone : rank[g];
+    }
+  }
+  return r;
+}
+
 } // namespace
 
 IncompatibilityTable compute_incompatibility(const TriangleMesh& mesh,
@@ -638,18 +822,22 @@ IncompatibilityTable compute_incompatibility(const TriangleMesh& mesh,
 {
   check_incompatibility_inputs(mesh, adjacency, face_radius);
   const auto t_start = Clock::now();
-  const detail::EdgeIds edges = detail::compute_edge_ids(mesh, adjacency);
-  const std::vector<RValue> boxes = face_boxes(mesh);
+  const Renumbered r = renumber_faces(mesh, adjacency, face_radius);
+  const detail::EdgeIds edges = detail::compute_edge_ids(r.mesh, r.adjacency);
+  const std::vector<RValue> boxes = face_boxes(r.mesh);
   const RTree tree(boxes.begin(), boxes.end());
+  const std::vector<double> shortcut = shortcut_edges(r.mesh);
   const double t_build = seconds_since(t_start);
 
-  const Context context{ mesh,
-    adjacency,
-    face_radius,
+  const Context context{ r.mesh,
+    r.adjacency,
+    r.radius,
     params,
     edges,
     boxes,
     tree,
+    shortcut,
+    r.original,
     params.compat_mode == CompatibilityMode::Flags };
   FaceLoop loop(mesh.n_faces());
   const auto t_loop = Clock::now();
