@@ -182,6 +182,9 @@ struct MergeParams
   //! At most this many face-by-face passes dissolve the small regions (see
   //! min_region_area); the loop also stops after a pass that moves no face.
   int dissolve_passes = 8;
+  //! Worker threads of the set-up of the regions (0 = all); the merging itself is
+  //! sequential and the result is the same for any count.
+  int threads = 0;
   ProgressCallback progress;
 };
 
@@ -205,9 +208,10 @@ struct RegionMerging
 //! face-by-face dissolution of small regions, the split into edge-connected segments and
 //! the absorption of sub-cell segments (MergeParams). Output segments are edge-connected;
 //! they contain no incompatible pair unless a sub-cell segment was absorbed into them
-//! (min_segment_seeds with n_samples > 0). Sequential (deterministic).
-//! \pre adjacency from \p mesh; table empty (no constraints) or with n_faces + 1 offsets;
-//! min_region_area >= 0, min_region_seeds >= 0 (InvalidInput).
+//! (min_segment_seeds with n_samples > 0). Deterministic (the regions are set up on
+//! MergeParams::threads, the merging is sequential). \pre adjacency from \p mesh; table empty (no
+//! constraints) or with n_faces + 1 offsets; min_region_area >= 0, min_region_seeds >= 0
+//! (InvalidInput).
 RegionMerging merge_compatible_regions(const TriangleMesh& mesh,
   const FaceAdjacency& adjacency,
   const IncompatibilityTable& table,

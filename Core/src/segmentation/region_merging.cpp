@@ -2,6 +2,7 @@
 #include "kcvt/segmentation.h"
 
 #include "kcvt/errors.h"
+#include "kcvt/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,36 +26,18 @@ namespace
 class Regions
 {
 public:
+  // One region per face; each face's sets are built by one thread.
   Regions(const TriangleMesh& mesh,
     const FaceAdjacency& adjacency,
-    const IncompatibilityTable& table)
+    const IncompatibilityTable& table,
+    int threads)
     : parent_(mesh.n_faces())
     , area_(mesh.n_faces())
     , cl_(mesh.n_faces())
     , adj_(mesh.n_faces())
   {
-    const std::size_t nf = mesh.n_faces();
-    for (std::size_t f = 0; f < nf; ++f)
-    {
-      parent_[f] = static_cast<std::uint32_t>(f);
-      area_[f] = face_area(mesh, f);
-      for (int k = 0; k < 3; ++k)
-      {
-        const std::uint32_t g = adjacency.adjacent[3 * f + k];
-        if (g != kNone && g != f)
-        {
-          adj_[f][g] += distance(mesh.corner(f, k), mesh.corner(f, (k + 1) % 3));
-        }
-      }
-      if (!table.offsets.empty() && table.offsets[f + 1] > table.offsets[f])
-      {
-        cl_[f].reserve(table.offsets[f + 1] - table.offsets[f]);
-        for (std::uint32_t i = table.offsets[f]; i < table.offsets[f + 1]; ++i)
-        {
-          cl_[f].insert(table.neighbors[i]);
-        }
-      }
-    }
+    parallel_for(
+      mesh.n_faces(), threads, [&](std::size_t f) { init_face(mesh, adjacency, table, f); });
   }
 
   std::uint32_t find(std::uint32_t x)
@@ -116,6 +99,31 @@ public:
   }
 
 private:
+  void init_face(const TriangleMesh& mesh,
+    const FaceAdjacency& adjacency,
+    const IncompatibilityTable& table,
+    std::size_t f)
+  {
+    parent_[f] = static_cast<std::uint32_t>(f);
+    area_[f] = face_area(mesh, f);
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t g = adjacency.adjacent[3 * f + k];
+      if (g != kNone && g != f)
+      {
+        adj_[f][g] += distance(mesh.corner(f, k), mesh.corner(f, (k + 1) % 3));
+      }
+    }
+    if (!table.offsets.empty() && table.offsets[f + 1] > table.offsets[f])
+    {
+      cl_[f].reserve(table.offsets[f + 1] - table.offsets[f]);
+      for (std::uint32_t i = table.offsets[f]; i < table.offsets[f + 1]; ++i)
+      {
+        cl_[f].insert(table.neighbors[i]);
+      }
+    }
+  }
+
   std::vector<std::uint32_t> parent_;
   std::vector<double> area_;
   std::vector<std::unordered_set<std::uint32_t>> cl_;
@@ -150,7 +158,7 @@ struct MergeState
     , adjacency(a)
     , table(t)
     , params(p)
-    , regions(m, a, t)
+    , regions(m, a, t, p.threads)
   {
   }
 

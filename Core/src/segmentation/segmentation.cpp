@@ -67,6 +67,7 @@ SegmentationResult segment_curvature_dominant(const TriangleMesh& mesh,
   // Region merging.
   const auto tm = Clock::now();
   MergeParams mp = params.merging;
+  mp.threads = params.threads;
   if (params.progress)
   {
     mp.progress = sub_progress(params.progress, 0.9, 0.97);
