@@ -52,7 +52,8 @@ constexpr std::size_t kFacesPerChunk = 128;
 
 // The inner-vertex shortcut (DESIGN §4.2): a vertex v with |v - c| < (r - R)(1 - kInnerSlack)
 // (c, R: centre and radius of the source's samples) lies within r of every sample, so a
-// face or edge through v gets the full mask without a distance per sample. The slack keeps
+// face or edge through v gets the full mask without a distance per sample; a face whose box
+// is at least (r + R)(1 + kInnerSlack) from c gets the empty mask. The slack keeps
 // that true of the rounded distances the per-sample test computes, and the shortcut is
 // only taken where their rounding error is far below it: sources with R <= r / 2, faces
 // whose smallest angle has a sine of at least kMinShortcutSine and edges between
@@ -311,6 +312,9 @@ struct SourceTest
   std::uint32_t stamp;
   //! Squared inner radius of the shortcut (0: no shortcut for this source).
   double inner2;
+  //! Squared outer radius: a face (within the shortcut's conditions) whose box is at least
+  //! this far from the samples' centre has the empty mask.
+  double outer2;
 };
 
 // The inner radius of a source's shortcut (squared; 0 when R > r / 2).
@@ -322,6 +326,31 @@ double inner_radius2(const Samples& smp, double r)
   }
   const double ri = (r - smp.radius) * (1.0 - kInnerSlack);
   return ri * ri;
+}
+
+// The outer radius of a source's shortcut (squared): (r + R)(1 + slack).
+double outer_radius2(const Samples& smp, double r)
+{
+  const double ro = (r + smp.radius) * (1.0 + kInnerSlack);
+  return ro * ro;
+}
+
+// Squared distance from p to a box (0 inside).
+double box_squared_distance(const Vec3& p, const BBox& b)
+{
+  const double lo[3] = {
+    b.min_corner().get<0>(), b.min_corner().get<1>(), b.min_corner().get<2>()
+  };
+  const double hi[3] = {
+    b.max_corner().get<0>(), b.max_corner().get<1>(), b.max_corner().get<2>()
+  };
+  double d2 = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double g = p[i] < lo[i] ? lo[i] - p[i] : p[i] > hi[i] ? p[i] - hi[i] : 0.0;
+    d2 += g * g;
+  }
+  return d2;
 }
 
 // Whether vertex v is inner for the current source (computed once per source).
@@ -468,6 +497,11 @@ void sample_candidates(const Context& c, Workspace& ws, const SourceTest& t)
   for (const RValue& h : ws.hits)
   {
     const std::uint32_t B = h.second;
+    if (t.inner2 > 0 && box_squared_distance(ws.smp.center, h.first) >= t.outer2 &&
+      shortcut_length(c.shortcut_edge[B], t.r))
+    {
+      continue; // farther than r + R from c: sample_mask() would return 0 at once
+    }
     const Vec3 &b0 = c.mesh.corner(B, 0), &b1 = c.mesh.corner(B, 1), &b2 = c.mesh.corner(B, 2);
     const std::uint64_t m = face_is_full(c, ws, t, B)
       ? ws.smp.full
@@ -627,7 +661,7 @@ void test_face(const Context& c,
   for (const Source& src : ws.sources)
   {
     make_samples(src, lattice.n, ws.smp);
-    const SourceTest t{ src, A, r, ++ws.stamp, inner_radius2(ws.smp, r) };
+    const SourceTest t{ src, A, r, ++ws.stamp, inner_radius2(ws.smp, r), outer_radius2(ws.smp, r) };
     sample_candidates(c, ws, t);
     follow_components(c, ws, t);
     report_incompatible(c, ws, t, out);
