@@ -13,6 +13,8 @@ option(KAPPACVT_BUILD_PARAVIEW_PLUGIN
   "Build against ParaView and build the KappaCVT plugin (OFF: plain VTK, set VTK_DIR)" ON)
 option(KAPPACVT_BUILD_TESTING "Build the tests" ON)
 option(KAPPACVT_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
+option(KAPPACVT_SANITIZE
+  "Build with AddressSanitizer and UndefinedBehaviorSanitizer (any finding is fatal)" OFF)
 
 include(GNUInstallDirs)
 set(BUILD_SHARED_LIBS ON)
@@ -29,6 +31,16 @@ set(KAPPACVT_SHARED_MESHES "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/meshes"
 
 if(KAPPACVT_BUILD_TESTING)
   enable_testing()
+endif()
+
+# The sanitized build (DESIGN §17): our code instrumented, VTK/ParaView/CGAL's compiled parts
+# not. Every executable gets the default sanitizer options of cmake/sanitizer_options.cpp.
+if(KAPPACVT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  add_library(kcvt_sanitizer_options OBJECT cmake/sanitizer_options.cpp)
+  link_libraries(kcvt_sanitizer_options)
 endif()
 
 add_subdirectory(Core)

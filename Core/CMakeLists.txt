@@ -10,6 +10,7 @@ set(kcvt_core_sources
   # mesh/: the triangle mesh, its I/O, pieces, topology and test shapes
   src/mesh/mesh.cpp
   src/mesh/mesh_io.cpp
+  src/mesh/off_reader.cpp
   src/mesh/primitives.cpp
   src/mesh/submesh.cpp
   src/mesh/topology.cpp

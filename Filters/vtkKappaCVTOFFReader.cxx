@@ -5,15 +5,45 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
 
 #include "kcvt/errors.h"
 #include "kcvt/mesh_io.h"
+#include "kcvt/names.h"
 
+#include <cmath>
 #include <fstream>
 
 vtkStandardNewMacro(vtkKappaCVTOFFReader);
+
+namespace
+{
+// The file's vertex colours as unsigned char RGB(A) (what ParaView maps directly).
+void AddColors(const kcvt::OFFContents& contents, vtkPolyData* output)
+{
+  if (contents.colors.empty())
+  {
+    return;
+  }
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetName(kcvt::names::Colors);
+  colors->SetNumberOfComponents(contents.color_components);
+  colors->SetNumberOfTuples(static_cast<vtkIdType>(contents.colors.size()));
+  for (std::size_t i = 0; i < contents.colors.size(); ++i)
+  {
+    for (int k = 0; k < contents.color_components; ++k)
+    {
+      colors->SetTypedComponent(static_cast<vtkIdType>(i),
+        k,
+        static_cast<unsigned char>(std::lround(255 * contents.colors[i][k])));
+    }
+  }
+  output->GetPointData()->AddArray(colors);
+}
+}
 
 //------------------------------------------------------------------------------
 vtkKappaCVTOFFReader::vtkKappaCVTOFFReader()
@@ -24,9 +54,14 @@ vtkKappaCVTOFFReader::vtkKappaCVTOFFReader()
 //------------------------------------------------------------------------------
 int vtkKappaCVTOFFReader::CanReadFile(const char* filename)
 {
+  // The first word that is not a comment holds "OFF" ([ST][C][N][4][n]OFF).
   std::ifstream in(filename ? filename : "");
-  std::string header;
-  return (in >> header) && header.compare(0, 3, "OFF") == 0 ? 1 : 0;
+  std::string word;
+  while (in >> word && word[0] == '#')
+  {
+    in.ignore(1 << 20, '\n');
+  }
+  return in && word.find("OFF") != std::string::npos ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -57,14 +92,14 @@ int vtkKappaCVTOFFReader::RequestData(vtkInformation*,
   }
   try
   {
-    std::size_t split = 0;
-    const kcvt::TriangleMesh mesh = kcvt::read_off(this->FileName, &split);
-    if (split > 0)
+    const kcvt::OFFContents contents = kcvt::read_off_contents(this->FileName);
+    if (contents.polygons_split > 0)
     {
-      vtkWarningMacro(<< this->FileName << ": " << split
+      vtkWarningMacro(<< this->FileName << ": " << contents.polygons_split
                       << " polygons with more than three corners were triangulated.");
     }
-    vtkKappaCVTMeshAdapter::ToPolyData(mesh, output);
+    vtkKappaCVTMeshAdapter::ToPolyData(contents.mesh, output);
+    AddColors(contents, output);
   }
   catch (const kcvt::Error& e)
   {

@@ -2,9 +2,12 @@
  * @class   vtkKappaCVTOFFReader
  * @brief   Reads Object File Format (.off) surfaces, the format of the CGAL test meshes.
  *
- * VTK and ParaView 5.11 have no OFF reader. This one reads ASCII OFF (comments allowed);
- * polygons with more than three corners are fan-triangulated with a warning. COFF/NOFF and
- * binary OFF are reported as errors.
+ * VTK and ParaView 5.11 have no OFF reader. This one reads the whole OFF family through
+ * kcvt::read_off_contents (DESIGN §17): `[ST][C][N][4][n]OFF` headers, ASCII or `OFF BINARY`,
+ * `#` comments. Vertex colours (COFF) become the unsigned char RGB(A) point array `Colors`;
+ * normals, texture coordinates and face colours are skipped; polygons with more than three
+ * corners are fan-triangulated with a warning. A header whose counts the file cannot hold is
+ * an error before anything is allocated.
  *
  * In a parallel pipeline (pvbatch, pvserver with several ranks) the whole surface goes to
  * piece 0 and the other pieces are empty, so that the data is not duplicated on every rank.
@@ -30,7 +33,8 @@ public:
   vtkGetCharFromStdStringMacro(FileName);
   ///@}
 
-  /// 1 when the file starts with an OFF header (ParaView's reader factory uses this).
+  /// 1 when the first word after the comments names an OFF variant (ParaView's reader
+  /// factory uses this).
   int CanReadFile(const char* filename);
 
 protected:

@@ -77,8 +77,16 @@ void WriteSurface(vtkPolyData* surface, const std::string& path);
 
 /// Routes VTK's error and warning text to kcvt's one-line messages.
 void InstallOutputWindow();
-/// The last VTK error text since the previous call (then cleared).
+/// The first VTK error since the previous call, as one sentence (then cleared).
 std::string TakeVTKError();
+/// From now on VTK's warnings are kept, not printed ...
+void CaptureVTKWarnings();
+/// ... until this call returns them (first sentences, each once) and printing resumes.
+std::vector<std::string> TakeVTKWarnings();
+
+/// Throws CliError when a PLY or legacy VTK header declares more elements than the file
+/// can hold, or (PLY) a list or line that VTK's reader would read past (DESIGN §17).
+void CheckDeclaredSizes(const std::string& path, const std::string& ext);
 
 /// Field-data scalars in insertion order.
 std::vector<std::pair<std::string, double>> FieldValues(vtkFieldData* fd);
@@ -103,6 +111,10 @@ void CheckCanRender(const std::string& png);
 /// Renders the surface offscreen to a PNG: faces with NonManifold = 1 in red, others by
 /// SegmentId (pastel colours) or grey, edges drawn; \p title in a corner.
 void RenderToPNG(vtkPolyData* surface, const std::string& png, const std::string& title);
+
+/// The whole command line (arguments after the program name): the exit status, with one
+/// line on stderr for an error (kcvt_main.cxx).
+int RunCommandLine(std::vector<std::string> args);
 
 /// Subcommands: each returns the exit status.
 int RunEval(const std::vector<std::string>& args);

@@ -5,11 +5,9 @@
 #include "vtkKappaCVTOFFWriter.h"
 
 #include "vtkCellArray.h"
-#include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkOBJWriter.h"
-#include "vtkOutputWindow.h"
 #include "vtkPLYReader.h"
 #include "vtkPLYWriter.h"
 #include "vtkPoints.h"
@@ -26,6 +24,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <new>
 #include <sys/stat.h>
 
 namespace kcvtcli
@@ -35,63 +34,6 @@ const char* const kWriteExtensions = ".vtp .ply .obj .off .stl";
 
 namespace
 {
-/// Keeps the last error text and prints warnings as "kcvt: warning: ...".
-class CliOutputWindow : public vtkOutputWindow
-{
-public:
-  static CliOutputWindow* New();
-  vtkTypeMacro(CliOutputWindow, vtkOutputWindow);
-  void DisplayText(const char* text) override { std::cerr << text; }
-  // The first error is the cause; the executive's "returned failure for request" only
-  // echoes a failure that its algorithm has already explained.
-  void DisplayErrorText(const char* text) override
-  {
-    const std::string message = Clean(text);
-    if (message.find("returned failure for request") != std::string::npos)
-    {
-      this->EchoedFailure = message;
-      return;
-    }
-    if (this->LastError.empty())
-    {
-      this->LastError = message;
-    }
-  }
-  std::string EchoedFailure;
-  void DisplayWarningText(const char* text) override
-  {
-    std::cerr << "kcvt: warning: " << Clean(text) << "\n";
-  }
-  void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
-  void DisplayDebugText(const char*) override {}
-  std::string LastError;
-
-private:
-  // VTK messages are "ERROR: In file, line N\nclass (0x..): message\n\n": keep the message.
-  static std::string Clean(const char* text)
-  {
-    std::string s = text ? text : "";
-    const auto colon = s.find("): ");
-    if (colon != std::string::npos)
-    {
-      s = s.substr(colon + 3);
-    }
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back())))
-    {
-      s.pop_back();
-    }
-    std::replace(s.begin(), s.end(), '\n', ' ');
-    return s;
-  }
-};
-vtkStandardNewMacro(CliOutputWindow);
-
-CliOutputWindow* Window()
-{
-  static vtkSmartPointer<CliOutputWindow> window = vtkSmartPointer<CliOutputWindow>::New();
-  return window;
-}
-
 /// True when \p ext is one of the space-separated extensions of \p list.
 bool Listed(const char* list, const std::string& ext)
 {
@@ -104,41 +46,69 @@ bool IsRegularFile(const std::string& path)
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
+/// Runs a VTK reader. Its warnings are kept while it runs: when it fails, the first error
+/// (or else the first warning) is the reason, in one line; when it succeeds, they are printed.
 template <typename Reader>
 vtkSmartPointer<vtkPolyData> RunReader(const std::string& path)
 {
   vtkNew<Reader> reader;
   reader->SetFileName(path.c_str());
-  reader->Update();
-  const std::string err = TakeVTKError();
+  CaptureVTKWarnings();
+  try
+  {
+    reader->Update();
+  }
+  catch (const std::bad_alloc&)
+  {
+    TakeVTKWarnings();
+    TakeVTKError();
+    throw CliError(path + ": cannot read the file (out of memory)");
+  }
+  const std::vector<std::string> warnings = TakeVTKWarnings();
+  std::string err = TakeVTKError();
   if (!err.empty() || reader->GetErrorCode() != 0)
   {
+    if (!warnings.empty() && (err.empty() || err.find(" failed") != std::string::npos))
+    {
+      err = warnings.front(); // the executive's echo explains less than the warning
+    }
     throw CliError(path + ": cannot read the file" + (err.empty() ? "" : " (" + err + ")"));
+  }
+  for (const std::string& w : warnings)
+  {
+    std::cerr << "kcvt: warning: " << w << "\n";
   }
   vtkSmartPointer<vtkPolyData> out = vtkSmartPointer<vtkPolyData>::New();
   out->ShallowCopy(reader->GetOutput());
   return out;
 }
-}
 
-void InstallOutputWindow()
+/// Every cell's point ids are points of the surface (VTK's readers do not all check).
+void CheckPointIds(const std::string& path, vtkPolyData* surface)
 {
-  // VTK also logs every error to stderr through vtkLogger: kcvt prints its own one line.
-  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  vtkOutputWindow::SetInstance(Window());
-}
-
-std::string TakeVTKError()
-{
-  std::string e;
-  std::swap(e, Window()->LastError);
-  if (e.empty())
+  const vtkIdType n = surface->GetNumberOfPoints();
+  vtkCellArray* arrays[4] = {
+    surface->GetVerts(), surface->GetLines(), surface->GetPolys(), surface->GetStrips()
+  };
+  for (vtkCellArray* cells : arrays)
   {
-    // A failure nobody explained: better the echo than nothing.
-    std::swap(e, Window()->EchoedFailure);
+    const vtkIdType count = cells ? cells->GetNumberOfCells() : 0;
+    for (vtkIdType c = 0; c < count; ++c)
+    {
+      vtkIdType size = 0;
+      const vtkIdType* ids = nullptr;
+      cells->GetCellAtId(c, size, ids);
+      for (vtkIdType k = 0; k < size; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= n)
+        {
+          throw CliError(path + ": cell " + std::to_string(c) + " refers to point " +
+            std::to_string(ids[k]) + " of " + std::to_string(n));
+        }
+      }
+    }
   }
-  Window()->EchoedFailure.clear();
-  return e;
+}
 }
 
 std::string Extension(const std::string& path)
@@ -165,6 +135,7 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
   {
     throw CliError(path + ": no such file");
   }
+  CheckDeclaredSizes(path, ext);
   vtkSmartPointer<vtkPolyData> surface;
   if (ext == ".vtp")
   {
@@ -201,6 +172,7 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
   {
     throw CliError(path + ": the mesh is empty (no points)");
   }
+  CheckPointIds(path, surface);
   vtkPoints* points = surface->GetPoints();
   for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
   {

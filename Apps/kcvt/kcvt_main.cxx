@@ -1,4 +1,5 @@
-// kcvt: the KappaCVT command line.
+// kcvt: the KappaCVT command line: help, dispatch and exit statuses (main() is in kcvt.cxx,
+// so that the fuzz test runs the same code in-process).
 #include "kcvt_cli.h"
 
 #include <iostream>
@@ -28,10 +29,8 @@ names the file and the problem), 2 for a wrong command line.
 )";
 }
 
-int main(int argc, char* argv[])
+int kcvtcli::RunCommandLine(std::vector<std::string> args)
 {
-  kcvtcli::InstallOutputWindow();
-  std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "-h" || args[0] == "--help")
   {
     std::cout << kHelp;

@@ -10,11 +10,12 @@ function(kcvt_add_core_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE KappaCVT::Core GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
-    KCVT_SHARED_MESHES="${KAPPACVT_SHARED_MESHES}")
+    KCVT_SHARED_MESHES="${KAPPACVT_SHARED_MESHES}" KCVT_CGAL_DATA="${KAPPACVT_CGAL_DATA}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 endfunction()
 
 kcvt_add_core_test(test_mesh)
+kcvt_add_core_test(test_mesh_io)
 kcvt_add_core_test(test_topology)
 kcvt_add_core_test(test_metrics)
 kcvt_add_core_test(test_curvature)
