@@ -34,14 +34,19 @@ if(KAPPACVT_BUILD_TESTING)
 endif()
 
 # The sanitized build (DESIGN §17): our code instrumented, VTK/ParaView/CGAL's compiled parts
-# not. Every executable gets the default sanitizer options of cmake/sanitizer_options.cpp.
+# not. kcvt_sanitizer_defaults(TARGET) gives an executable the default sanitizer options of
+# cmake/sanitizer_options.cpp (nothing without KAPPACVT_SANITIZE).
 if(KAPPACVT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   add_library(kcvt_sanitizer_options OBJECT cmake/sanitizer_options.cpp)
-  link_libraries(kcvt_sanitizer_options)
 endif()
+function(kcvt_sanitizer_defaults target)
+  if(KAPPACVT_SANITIZE)
+    target_sources(${target} PRIVATE $<TARGET_OBJECTS:kcvt_sanitizer_options>)
+  endif()
+endfunction()
 
 add_subdirectory(Core)
 

@@ -22,6 +22,7 @@ target_compile_definitions(kcvt_cli PRIVATE KAPPACVT_VERSION="${PROJECT_VERSION}
 target_include_directories(kcvt_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/kcvt")
 add_executable(kcvt kcvt/kcvt.cxx)
 target_link_libraries(kcvt PRIVATE kcvt_cli)
+kcvt_sanitizer_defaults(kcvt)
 vtk_module_autoinit(TARGETS kcvt_cli kcvt MODULES KappaCVT::Filters VTK::IOXML VTK::IOPLY
   VTK::RenderingOpenGL2 VTK::RenderingFreeType)
 install(TARGETS kcvt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

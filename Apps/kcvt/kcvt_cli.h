@@ -77,6 +77,9 @@ void WriteSurface(vtkPolyData* surface, const std::string& path);
 
 /// Routes VTK's error and warning text to kcvt's one-line messages.
 void InstallOutputWindow();
+/// \p text with control characters (a file's bytes quoted in a message) shown as '?', so
+/// that an error stays one line.
+std::string Printable(std::string text);
 /// The first VTK error since the previous call, as one sentence (then cleared).
 std::string TakeVTKError();
 /// From now on VTK's warnings are kept, not printed ...

@@ -26,6 +26,8 @@
 #include <iostream>
 #include <new>
 #include <sys/stat.h>
+#include <unistd.h>
+#include <vector>
 
 namespace kcvtcli
 {
@@ -46,37 +48,111 @@ bool IsRegularFile(const std::string& path)
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-/// Runs a VTK reader. Its warnings are kept while it runs: when it fails, the first error
-/// (or else the first warning) is the reason, in one line; when it succeeds, they are printed.
+/// Sends what is written to stderr's file descriptor (VTK's PLY code writes there with
+/// fprintf) to a temporary file while it lives; Take() returns the lines.
+class StderrCapture
+{
+public:
+  StderrCapture()
+  {
+    std::fflush(stderr);
+    this->File = std::tmpfile();
+    this->Saved = this->File ? ::dup(2) : -1;
+    if (this->Saved >= 0)
+    {
+      ::dup2(::fileno(this->File), 2);
+    }
+  }
+  ~StderrCapture() { this->Take(); }
+  std::vector<std::string> Take()
+  {
+    std::vector<std::string> lines;
+    if (this->Saved < 0)
+    {
+      return lines;
+    }
+    std::fflush(stderr);
+    ::dup2(this->Saved, 2);
+    ::close(this->Saved);
+    this->Saved = -1;
+    std::rewind(this->File);
+    char buffer[512];
+    while (lines.size() < 20 && std::fgets(buffer, sizeof buffer, this->File))
+    {
+      std::string line = buffer;
+      line.erase(line.find_last_not_of(" \r\n") + 1);
+      line.erase(0, std::min(line.size(), line.find_first_not_of(" ")));
+      if (!line.empty() && std::find(lines.begin(), lines.end(), line) == lines.end())
+      {
+        lines.push_back(line);
+      }
+    }
+    std::fclose(this->File);
+    return lines;
+  }
+
+private:
+  std::FILE* File = nullptr;
+  int Saved = -1;
+};
+
+/// Messages of a reader's warnings that mean the data is wrong, not just unusual.
+bool IsReadFailure(const std::string& warning)
+{
+  for (const char* sign : { "rror reading", "Premature EOF", "mismatch", "nable to", "Cannot" })
+  {
+    if (warning.find(sign) != std::string::npos)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Runs a VTK reader. Its warnings (and what it prints on stderr) are kept while it runs:
+/// when it fails, the first error (or else the first warning) is the reason, in one line;
+/// when it succeeds they are added to \p warnings (DESIGN §17).
 template <typename Reader>
-vtkSmartPointer<vtkPolyData> RunReader(const std::string& path)
+vtkSmartPointer<vtkPolyData> RunReader(const std::string& path, std::vector<std::string>& warnings)
 {
   vtkNew<Reader> reader;
   reader->SetFileName(path.c_str());
   CaptureVTKWarnings();
+  StderrCapture printed;
   try
   {
     reader->Update();
   }
   catch (const std::bad_alloc&)
   {
+    printed.Take();
     TakeVTKWarnings();
     TakeVTKError();
     throw CliError(path + ": cannot read the file (out of memory)");
   }
-  const std::vector<std::string> warnings = TakeVTKWarnings();
-  std::string err = TakeVTKError();
-  if (!err.empty() || reader->GetErrorCode() != 0)
+  std::vector<std::string> said = TakeVTKWarnings();
+  for (const std::string& line : printed.Take())
   {
-    if (!warnings.empty() && (err.empty() || err.find(" failed") != std::string::npos))
+    said.push_back(
+      line.compare(0, 8, "Warning:") == 0 ? line.substr(line.find_first_not_of(" ", 8)) : line);
+  }
+  std::string err = TakeVTKError();
+  const auto failure = std::find_if(said.begin(), said.end(), IsReadFailure);
+  if (!err.empty() || reader->GetErrorCode() != 0 || failure != said.end())
+  {
+    if (err.compare(0, path.size() + 2, path + ": ") == 0)
     {
-      err = warnings.front(); // the executive's echo explains less than the warning
+      throw CliError(err); // KappaCVT's own reader names the file and the problem
+    }
+    if (!said.empty() && (err.empty() || err.find(" failed") != std::string::npos))
+    {
+      err = failure != said.end() ? *failure : said.front(); // more than the executive's echo
     }
     throw CliError(path + ": cannot read the file" + (err.empty() ? "" : " (" + err + ")"));
   }
-  for (const std::string& w : warnings)
+  for (const std::string& w : said)
   {
-    std::cerr << "kcvt: warning: " << w << "\n";
+    warnings.push_back(w.compare(0, path.size() + 2, path + ": ") == 0 ? w : path + ": " + w);
   }
   vtkSmartPointer<vtkPolyData> out = vtkSmartPointer<vtkPolyData>::New();
   out->ShallowCopy(reader->GetOutput());
@@ -136,36 +212,42 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
     throw CliError(path + ": no such file");
   }
   CheckDeclaredSizes(path, ext);
+  // Warnings are printed once the surface is read: a file that fails gets one line only.
+  std::vector<std::string> warnings;
   vtkSmartPointer<vtkPolyData> surface;
   if (ext == ".vtp")
   {
-    surface = RunReader<vtkXMLPolyDataReader>(path);
+    surface = RunReader<vtkXMLPolyDataReader>(path, warnings);
   }
   else if (ext == ".vtk")
   {
     vtkNew<vtkPolyDataReader> probe;
     probe->SetFileName(path.c_str());
-    if (!probe->IsFilePolyData())
+    CaptureVTKWarnings(); // the reader below says the same
+    const bool polydata = probe->IsFilePolyData() != 0;
+    TakeVTKWarnings();
+    TakeVTKError();
+    if (!polydata)
     {
       throw CliError(path + ": not a legacy VTK polydata file (extract its surface first)");
     }
-    surface = RunReader<vtkPolyDataReader>(path);
+    surface = RunReader<vtkPolyDataReader>(path, warnings);
   }
   else if (ext == ".ply")
   {
-    surface = RunReader<vtkPLYReader>(path);
+    surface = RunReader<vtkPLYReader>(path, warnings);
   }
   else if (ext == ".stl")
   {
-    surface = RunReader<vtkSTLReader>(path);
+    surface = RunReader<vtkSTLReader>(path, warnings);
   }
   else if (ext == ".obj")
   {
-    surface = RunReader<vtkOBJReader>(path);
+    surface = RunReader<vtkOBJReader>(path, warnings);
   }
   else
   {
-    surface = RunReader<vtkKappaCVTOFFReader>(path);
+    surface = RunReader<vtkKappaCVTOFFReader>(path, warnings);
   }
 
   if (surface->GetNumberOfPoints() == 0)
@@ -186,8 +268,8 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
   const vtkIdType verts = surface->GetNumberOfVerts(), lines = surface->GetNumberOfLines();
   if (verts > 0 || lines > 0)
   {
-    std::cerr << "kcvt: warning: " << path << ": dropped " << verts << " vertex and " << lines
-              << " line cells (only triangles are remeshed)\n";
+    warnings.push_back(path + ": dropped " + std::to_string(verts) + " vertex and " +
+      std::to_string(lines) + " line cells (only triangles are remeshed)");
     surface->SetVerts(nullptr);
     surface->SetLines(nullptr);
   }
@@ -204,8 +286,8 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
   needsTriangulation = needsTriangulation || nonTriangles > 0;
   if (needsTriangulation)
   {
-    std::cerr << "kcvt: warning: " << path << ": triangulated " << nonTriangles << " polygons"
-              << (surface->GetNumberOfStrips() > 0 ? " and the triangle strips" : "") << "\n";
+    warnings.push_back(path + ": triangulated " + std::to_string(nonTriangles) + " polygons" +
+      (surface->GetNumberOfStrips() > 0 ? " and the triangle strips" : ""));
     vtkNew<vtkTriangleFilter> tri;
     tri->SetInputData(surface);
     tri->PassVertsOff();
@@ -217,6 +299,10 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
   if (surface->GetNumberOfPolys() == 0)
   {
     throw CliError(path + ": the mesh has no triangles");
+  }
+  for (const std::string& w : warnings)
+  {
+    std::cerr << "kcvt: warning: " << w << "\n";
   }
   return surface;
 }

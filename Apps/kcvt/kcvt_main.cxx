@@ -65,12 +65,12 @@ int kcvtcli::RunCommandLine(std::vector<std::string> args)
   }
   catch (const kcvtcli::UsageError& e)
   {
-    std::cerr << "kcvt: " << e.what() << " (see kcvt --help)\n";
+    std::cerr << "kcvt: " << kcvtcli::Printable(e.what()) << " (see kcvt --help)\n";
     return 2;
   }
   catch (const kcvtcli::CliError& e)
   {
-    std::cerr << "kcvt: error: " << e.what() << "\n";
+    std::cerr << "kcvt: error: " << kcvtcli::Printable(e.what()) << "\n";
     return 1;
   }
   catch (const std::invalid_argument&)
@@ -80,7 +80,7 @@ int kcvtcli::RunCommandLine(std::vector<std::string> args)
   }
   catch (const std::exception& e)
   {
-    std::cerr << "kcvt: error: " << e.what() << "\n";
+    std::cerr << "kcvt: error: " << kcvtcli::Printable(e.what()) << "\n";
     return 1;
   }
 }

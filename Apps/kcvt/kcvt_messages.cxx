@@ -112,6 +112,16 @@ CliOutputWindow* Window()
 }
 }
 
+std::string Printable(std::string text)
+{
+  for (char& c : text)
+  {
+    const auto u = static_cast<unsigned char>(c);
+    c = u < 0x20 || u == 0x7f ? '?' : c;
+  }
+  return text;
+}
+
 void InstallOutputWindow()
 {
   // VTK also logs every error to stderr through vtkLogger: kcvt prints its own one line.

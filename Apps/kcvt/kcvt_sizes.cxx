@@ -1,9 +1,14 @@
-// Counts declared in PLY and legacy VTK headers, checked against the file before VTK's
+// Counts declared in PLY, binary STL and legacy VTK headers, checked against the file before VTK's
 // readers allocate from them or walk past the data (DESIGN §17).
 #include "kcvt_cli.h"
 
+#include "vtksys/SystemTools.hxx"
+
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -44,6 +49,9 @@ struct PlyProperty
   int Size = 0;      // bytes of a value (of an item, for a list)
   int CountSize = 0; // bytes of a list's count; 0 for a scalar
   bool CountSigned = false;
+  bool ItemSigned = false, ItemFloat = false;
+  bool Indices = false; // a list of vertex indices: each must name a vertex
+  std::string Name;
 };
 struct PlyElement
 {
@@ -78,11 +86,12 @@ struct PlyHeader
 {
   std::string Format;
   std::vector<PlyElement> Elements;
+  long long Vertices = 0;
 };
 
 void ParsePlyProperty(const std::string& path, std::istringstream& words, PlyHeader& h)
 {
-  std::string type, countType, itemType;
+  std::string type, countType, itemType, name;
   words >> type;
   if (h.Elements.empty())
   {
@@ -91,9 +100,11 @@ void ParsePlyProperty(const std::string& path, std::istringstream& words, PlyHea
   PlyProperty p;
   if (type == "list")
   {
-    words >> countType >> itemType;
+    words >> countType >> itemType >> name;
     p.CountSize = PlyTypeSize(countType, &p.CountSigned);
-    p.Size = PlyTypeSize(itemType);
+    p.Size = PlyTypeSize(itemType, &p.ItemSigned);
+    p.ItemFloat = itemType.find("float") == 0 || itemType == "double";
+    p.Indices = name == "vertex_indices" || name == "vertex_index";
     if (p.CountSize == 0 || p.CountSize == 8 || p.Size == 0)
     {
       Fail(path, "bad PLY header (list of '" + countType + "' '" + itemType + "')");
@@ -103,7 +114,46 @@ void ParsePlyProperty(const std::string& path, std::istringstream& words, PlyHea
   {
     Fail(path, "bad PLY header (unknown property type '" + type + "')");
   }
+  else
+  {
+    words >> name;
+  }
+  p.Name = name;
   h.Elements.back().Properties.push_back(p);
+}
+
+bool HasProperty(const PlyElement& e, const std::string& name, bool list)
+{
+  return std::any_of(e.Properties.begin(),
+    e.Properties.end(),
+    [&](const PlyProperty& p) { return p.Name == name && (p.CountSize > 0) == list; });
+}
+
+// What VTK's PLY reader needs and does not check: vertices with x, y, z, and faces (if any)
+// with a vertex_indices list (without one it frees an unset pointer).
+void CheckPlyElements(const std::string& path, const PlyHeader& h)
+{
+  bool vertex = false;
+  for (const PlyElement& e : h.Elements)
+  {
+    if (e.Name == "vertex")
+    {
+      vertex =
+        HasProperty(e, "x", false) && HasProperty(e, "y", false) && HasProperty(e, "z", false);
+      if (!vertex)
+      {
+        Fail(path, "bad PLY header (the vertex element needs the properties x, y and z)");
+      }
+    }
+    if (e.Name == "face" && !HasProperty(e, "vertex_indices", true))
+    {
+      Fail(path, "bad PLY header (the face element has no vertex_indices list)");
+    }
+  }
+  if (!vertex)
+  {
+    Fail(path, "bad PLY header (no vertex element)");
+  }
 }
 
 PlyHeader ReadPlyHeader(const std::string& path, std::ifstream& in)
@@ -130,6 +180,7 @@ PlyHeader ReadPlyHeader(const std::string& path, std::ifstream& in)
       {
         Fail(path, "bad PLY header (no format line)");
       }
+      CheckPlyElements(path, h);
       return h;
     }
     if (key == "format")
@@ -145,13 +196,63 @@ PlyHeader ReadPlyHeader(const std::string& path, std::ifstream& in)
         Fail(path, "bad PLY header (element '" + a + "' has count '" + b + "')");
       }
       h.Elements.push_back(e);
+      h.Vertices = a == "vertex" ? e.Count : h.Vertices;
     }
     else if (key == "property")
     {
       ParsePlyProperty(path, words, h);
     }
+    else if (key != "comment" && key != "obj_info" && !key.empty())
+    {
+      Fail(path,
+        "bad PLY header (line " + std::to_string(n + 2) + " starts with '" + key.substr(0, 20) +
+          "')");
+    }
   }
   Fail(path, "truncated PLY file (no end_header)");
+}
+
+void CheckPlyIndex(const std::string& path,
+  const PlyElement& e,
+  long long i,
+  double index,
+  long long vertices)
+{
+  if (!(index >= 0 && index < static_cast<double>(vertices)))
+  {
+    Fail(path,
+      "bad PLY file (" + e.Name + " " + std::to_string(i) + " refers to vertex " +
+        std::to_string(static_cast<long long>(index)) + " of " + std::to_string(vertices) + ")");
+  }
+}
+
+/// A binary value of \p size bytes.
+double Decode(const unsigned char* b, int size, bool isSigned, bool isFloat, bool little)
+{
+  std::uint64_t u = 0;
+  for (int k = 0; k < size; ++k)
+  {
+    u |= std::uint64_t(b[k]) << (8 * (little ? k : size - 1 - k));
+  }
+  if (isFloat)
+  {
+    if (size == 4)
+    {
+      float f = 0;
+      const auto w = static_cast<std::uint32_t>(u);
+      std::memcpy(&f, &w, 4);
+      return f;
+    }
+    double d = 0;
+    std::memcpy(&d, &u, 8);
+    return d;
+  }
+  const int bits = 8 * size;
+  if (isSigned && bits < 64 && ((u >> (bits - 1)) & 1) != 0)
+  {
+    return static_cast<double>(static_cast<long long>(u) - (1LL << bits));
+  }
+  return static_cast<double>(u);
 }
 
 void CheckPlyRoom(const std::string& path, const PlyElement& e, long long minBytes, long long room)
@@ -183,29 +284,36 @@ void WalkBinaryPly(const std::string& path, std::ifstream& in, long long size, c
       {
         if (p.CountSize == 0)
         {
+          if (left < p.Size)
+          {
+            Fail(path,
+              "truncated PLY file (in " + e.Name.substr(0, 40) + " " + std::to_string(i) + ")");
+          }
           in.seekg(p.Size, std::ios::cur);
           left -= p.Size;
           continue;
         }
-        unsigned char b[4] = { 0, 0, 0, 0 };
+        unsigned char b[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
         in.read(reinterpret_cast<char*>(b), p.CountSize);
         left -= p.CountSize;
-        std::uint32_t u = 0;
-        for (int k = 0; k < p.CountSize; ++k)
-        {
-          u |= std::uint32_t(b[k]) << (8 * (little ? k : p.CountSize - 1 - k));
-        }
-        const int bits = 8 * p.CountSize;
-        long long count = u;
-        if (p.CountSigned && bits < 64 && (u >> (bits - 1)) != 0)
-        {
-          count -= 1LL << bits;
-        }
+        const auto count =
+          static_cast<long long>(Decode(b, p.CountSize, p.CountSigned, false, little));
         if (!in || count < 0 || count > left / p.Size)
         {
           Fail(path,
-            "truncated PLY file (" + Plural(e.Name).substr(0, 40) + " " + std::to_string(i) +
+            "truncated PLY file (" + e.Name.substr(0, 40) + " " + std::to_string(i) +
               " has a list of " + std::to_string(count) + " items)");
+        }
+        if (p.Indices)
+        {
+          for (long long k = 0; k < count; ++k)
+          {
+            in.read(reinterpret_cast<char*>(b), p.Size);
+            CheckPlyIndex(
+              path, e, i, Decode(b, p.Size, p.ItemSigned, p.ItemFloat, little), h.Vertices);
+          }
+          left -= count * p.Size;
+          continue;
         }
         in.seekg(count * p.Size, std::ios::cur);
         left -= count * p.Size;
@@ -219,7 +327,8 @@ void WalkBinaryPly(const std::string& path, std::ifstream& in, long long size, c
 void CheckPlyLine(const std::string& path,
   const PlyElement& e,
   long long i,
-  const std::string& line)
+  const std::string& line,
+  long long vertices)
 {
   std::vector<std::string> words;
   std::istringstream split(line);
@@ -237,6 +346,16 @@ void CheckPlyLine(const std::string& path,
       Fail(path,
         "bad PLY file (" + e.Name + " " + std::to_string(i) + " has a list of '" + words[at] +
           "' items)");
+    }
+    for (long long k = 0; p.Indices && k < count && at + 1 + k < words.size(); ++k)
+    {
+      // As VTK reads them: atoi for integer types, atof for floating ones.
+      const char* w = words[at + 1 + static_cast<std::size_t>(k)].c_str();
+      CheckPlyIndex(path,
+        e,
+        i,
+        p.ItemFloat ? std::trunc(std::strtod(w, nullptr)) : double(std::strtoll(w, nullptr, 10)),
+        vertices);
     }
     at += p.CountSize > 0 ? static_cast<std::size_t>(count) + 1 : 1;
   }
@@ -266,7 +385,7 @@ void WalkAsciiPly(const std::string& path, std::ifstream& in, long long size, co
             Plural(e.Name) + ")");
       }
       left -= static_cast<long long>(line.size()) + 1;
-      CheckPlyLine(path, e, i, line);
+      CheckPlyLine(path, e, i, line, h.Vertices);
     }
   }
 }
@@ -301,57 +420,221 @@ std::string VtkToPlyType(const std::string& t)
                                                                                     : "char";
 }
 
+// The numbers of a legacy VTK data section, ASCII or big-endian binary.
+class LegacyValues
+{
+public:
+  LegacyValues(std::ifstream& in, bool ascii, int size)
+    : In(in)
+    , Ascii(ascii)
+    , Size(size)
+  {
+  }
+  bool Next(long long& v)
+  {
+    if (this->Ascii)
+    {
+      std::string word;
+      if (!(this->In >> word))
+      {
+        return false;
+      }
+      char* end = nullptr;
+      v = std::strtoll(word.c_str(), &end, 10);
+      return *end == '\0';
+    }
+    unsigned char b[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
+    this->In.read(reinterpret_cast<char*>(b), this->Size);
+    v = static_cast<long long>(Decode(b, this->Size, true, false, false));
+    return static_cast<bool>(this->In);
+  }
+
+private:
+  std::ifstream& In;
+  bool Ascii;
+  int Size;
+};
+
+// The legacy (version < 5) cell list "n id0 .. id(n-1)" of a cell section, walked: sizes and
+// point ids must fit (vtkCellArray::ImportLegacyFormat trusts them).
+void CheckLegacyCells(const std::string& path,
+  const std::string& key,
+  LegacyValues values,
+  long long cells,
+  long long size,
+  long long points)
+{
+  long long used = 0, v = 0;
+  for (long long c = 0; c < cells; ++c)
+  {
+    if (!values.Next(v) || v < 0 || used + 1 + v > size)
+    {
+      Fail(path,
+        "bad VTK file (cell " + std::to_string(c) + " of " + key + " does not fit its list of " +
+          std::to_string(size) + " numbers)");
+    }
+    used += 1 + v;
+    for (long long k = 0, n = v; k < n; ++k)
+    {
+      if (!values.Next(v) || v < 0 || v >= points)
+      {
+        Fail(path,
+          "bad VTK file (cell " + std::to_string(c) + " of " + key + " refers to point " +
+            std::to_string(v) + " of " + std::to_string(points) + ")");
+      }
+    }
+  }
+  if (used != size)
+  {
+    Fail(path,
+      "bad VTK file (the " + key + " list holds " + std::to_string(used) + " numbers, not " +
+        std::to_string(size) + ")");
+  }
+}
+
+// Version 5 cells: OFFSETS (first 0, increasing, last = the connectivity size), then
+// CONNECTIVITY (point ids).
+void CheckLegacyOffsets(const std::string& path, LegacyValues values, long long n, long long size)
+{
+  long long previous = 0, v = 0;
+  for (long long k = 0; k < n; ++k)
+  {
+    if (!values.Next(v) || v < previous || (k == 0 && v != 0) || v > size ||
+      (k == n - 1 && v != size))
+    {
+      Fail(path, "bad VTK file (offset " + std::to_string(k) + " is " + std::to_string(v) + ")");
+    }
+    previous = v;
+  }
+}
+
+void CheckLegacyConnectivity(const std::string& path,
+  LegacyValues values,
+  long long size,
+  long long points)
+{
+  long long v = 0;
+  for (long long k = 0; k < size; ++k)
+  {
+    if (!values.Next(v) || v < 0 || v >= points)
+    {
+      Fail(path,
+        "bad VTK file (connectivity entry " + std::to_string(k) + " is point " + std::to_string(v) +
+          " of " + std::to_string(points) + ")");
+    }
+  }
+}
+
 // Each declaration's count against the bytes after it: ASCII numbers take 2 bytes (a digit
 // and a separator); binary ones their type's size (cell ids at least 4, data values 1);
-// POINTS declares 3 numbers per point.
+// POINTS declares 3 numbers per point. Then the cell lists are walked.
 void CheckLegacyVtk(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   const long long size = FileSize(in);
   std::string line;
-  bool ascii = true;
+  bool ascii = true, version5 = false;
+  long long points = 0, cells = 0, connectivity = 0;
   for (int n = 0; std::getline(in, line); ++n)
   {
-    if (n == 2)
-    {
-      ascii = line.compare(0, 5, "ASCII") == 0;
-    }
+    version5 = n == 0 ? line.find("Version 5") != std::string::npos : version5;
+    ascii = n == 2 ? line.compare(0, 5, "ASCII") == 0 : ascii;
     std::istringstream words(line);
     std::string key, count, type;
     words >> key >> count >> type;
-    const bool cells =
+    const bool cellKey =
       key == "POLYGONS" || key == "VERTICES" || key == "LINES" || key == "TRIANGLE_STRIPS";
-    const int perItem = key == "POINTS" ? 3 : 1;
-    if (!cells && key != "POINTS" && key != "POINT_DATA" && key != "CELL_DATA")
+    const int idBytes = count == "vtktypeint64" ? 8 : 4;
+    if (key == "OFFSETS" && version5)
+    {
+      CheckLegacyOffsets(path, LegacyValues(in, ascii, idBytes), cells, connectivity);
+      continue;
+    }
+    if (key == "CONNECTIVITY" && version5)
+    {
+      CheckLegacyConnectivity(path, LegacyValues(in, ascii, idBytes), connectivity, points);
+      continue;
+    }
+    if (!cellKey && key != "POINTS" && key != "POINT_DATA" && key != "CELL_DATA")
     {
       continue;
     }
-    if (cells)
-    {
-      count = type; // the size of the connectivity list
-    }
+    const std::string counted = cellKey ? type : count; // cells: the size of the list
     long long declared = 0;
     const long long at = in.tellg() < 0 ? size : static_cast<long long>(in.tellg());
     const long long room = size - at + 1;
-    const int binaryBytes = key == "POINTS" ? std::max(1, PlyTypeSize(VtkToPlyType(type)))
-      : cells                               ? 4
-                                            : 1;
-    const long long bytes = perItem * (ascii ? 2 : binaryBytes);
-    if (!ToCount(count, declared) || declared > room / bytes)
+    const int valueBytes = key == "POINTS" ? std::max(1, PlyTypeSize(VtkToPlyType(type)))
+      : cellKey                            ? 4
+                                           : 1;
+    const long long bytes = (key == "POINTS" ? 3 : 1) * (ascii ? 2 : valueBytes);
+    if (!ToCount(counted, declared) || declared > room / bytes)
     {
       Fail(path,
-        "truncated VTK file (the header says " + count + " " +
-          (key == "POINTS"                                ? "points"
-              : key == "POINT_DATA" || key == "CELL_DATA" ? "values"
-                                                          : "cell ids") +
+        "truncated VTK file (the header says " + counted + " " +
+          (key == "POINTS" ? "points"
+              : cellKey    ? "cell ids"
+                           : "values") +
           " in " + key + "; the file holds at most " + std::to_string(room / bytes) + ")");
     }
+    if (key == "POINTS")
+    {
+      points = declared;
+      if (!ascii)
+      {
+        in.seekg(3 * declared * valueBytes, std::ios::cur); // not scanned as lines
+      }
+    }
+    else if (cellKey && ToCount(count, cells))
+    {
+      connectivity = declared;
+      if (!version5)
+      {
+        CheckLegacyCells(path, key, LegacyValues(in, ascii, 4), cells, declared, points);
+      }
+    }
+    else if (cellKey)
+    {
+      Fail(path, "bad VTK file (" + key + " " + count + ")");
+    }
+  }
+}
+}
+
+namespace
+{
+// Binary STL (as vtkSTLReader tells it from ASCII): it allocates 3 points per triangle of
+// the header's count.
+void CheckStl(const std::string& path)
+{
+  if (vtksys::SystemTools::DetectFileType(path.c_str()) != vtksys::SystemTools::FileTypeBinary)
+  {
+    return;
+  }
+  std::ifstream in(path, std::ios::binary);
+  const long long size = FileSize(in);
+  unsigned char b[84];
+  if (!in.read(reinterpret_cast<char*>(b), 84))
+  {
+    Fail(path,
+      "truncated STL file (" + std::to_string(size) +
+        " bytes; a binary STL has 84 before its triangles)");
+  }
+  const auto count = static_cast<long long>(Decode(b + 80, 4, false, false, true));
+  if (count > (size - 84) / 50)
+  {
+    Fail(path,
+      "truncated STL file (the header says " + std::to_string(count) +
+        " triangles; the file holds at most " + std::to_string((size - 84) / 50) + ")");
   }
 }
 }
 
 void CheckDeclaredSizes(const std::string& path, const std::string& ext)
 {
+  if (ext == ".stl")
+  {
+    CheckStl(path);
+  }
   if (ext == ".ply")
   {
     CheckPly(path);

@@ -9,6 +9,7 @@ set(KAPPACVT_CGAL_DATA "/usr/share/doc/libcgal-dev/data.tar.gz")
 function(kcvt_add_core_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE KappaCVT::Core GTest::gtest GTest::gtest_main)
+  kcvt_sanitizer_defaults(${name})
   target_compile_definitions(${name} PRIVATE
     KCVT_SHARED_MESHES="${KAPPACVT_SHARED_MESHES}" KCVT_CGAL_DATA="${KAPPACVT_CGAL_DATA}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

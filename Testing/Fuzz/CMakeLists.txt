@@ -2,6 +2,7 @@
 # child per case.
 add_executable(kcvt_fuzz kcvt_fuzz.cxx)
 target_link_libraries(kcvt_fuzz PRIVATE kcvt_cli)
+kcvt_sanitizer_defaults(kcvt_fuzz)
 add_test(NAME Fuzz.Readers
   COMMAND kcvt_fuzz "${CMAKE_CURRENT_BINARY_DIR}/fuzz" --cases 3000 --seed 1 --jobs 2
           --timeout 5 --memory-mb 1024)
