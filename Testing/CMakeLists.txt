@@ -10,3 +10,10 @@ if(KAPPACVT_BUILD_VTK)
   endif()
   add_subdirectory(Examples)
 endif()
+
+# What the sanitized CI step builds (Utilities/quickstart.sh, DESIGN §17).
+get_property(kcvt_core_test_targets GLOBAL PROPERTY KAPPACVT_CORE_TEST_TARGETS)
+add_custom_target(kcvt_sanitized_tests DEPENDS ${kcvt_core_test_targets})
+if(KAPPACVT_BUILD_VTK)
+  add_dependencies(kcvt_sanitized_tests kcvt kcvt_fuzz)
+endif()

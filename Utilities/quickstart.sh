@@ -3,11 +3,14 @@
 #   Utilities/quickstart.sh demo   install what is missing, build, run the main job
 #   Utilities/quickstart.sh test   install what is missing, build, run every test
 #   Utilities/quickstart.sh build  install what is missing, build
-# Environment: KAPPACVT_BUILD_DIR (default build/), KAPPACVT_JOBS (default: all cores).
+# Environment: KAPPACVT_BUILD_DIR (default build/), KAPPACVT_JOBS (default: all cores),
+#   KAPPACVT_ASAN_BUILD_DIR (default build-asan/), KAPPACVT_SKIP_SANITIZED=1 (test: no
+#   sanitized build).
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD=${KAPPACVT_BUILD_DIR:-$ROOT/build}
+ASAN_BUILD=${KAPPACVT_ASAN_BUILD_DIR:-$ROOT/build-asan}
 JOBS=${KAPPACVT_JOBS:-$(nproc)}
 MESHES=${KAPPACVT_MESHES:-$ROOT/../shared/data/meshes}
 
@@ -87,8 +90,25 @@ demo() {
 run_tests() {
   build
   say "running the tests"
-  cd "$BUILD"
-  ctest --output-on-failure -j "$JOBS"
+  (cd "$BUILD" && ctest --output-on-failure -j "$JOBS")
+  [ "${KAPPACVT_SKIP_SANITIZED:-0}" = 1 ] || sanitized_tests
+}
+
+# The Core library, its tests, kcvt and the fuzz test under AddressSanitizer and UBSan
+# (DESIGN §17): no ParaView plugin, Python wrapping or benchmarks. Tests labelled asan-slow
+# are left out there (they run in the normal build).
+sanitized_tests() {
+  if [ ! -f "$ASAN_BUILD/CMakeCache.txt" ]; then
+    say "configuring the sanitized build into $ASAN_BUILD"
+    cmake -S "$ROOT" -B "$ASAN_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DKAPPACVT_SANITIZE=ON -DKAPPACVT_BUILD_PARAVIEW_PLUGIN=OFF -DKAPPACVT_BUILD_BENCHMARKS=OFF \
+      -DKAPPACVT_WRAP_PYTHON=OFF -DKAPPACVT_SHARED_MESHES="$MESHES" \
+      -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk
+  fi
+  say "building the sanitized Core tests, kcvt and the fuzz test ($JOBS jobs)"
+  cmake --build "$ASAN_BUILD" -j "$JOBS" --target kcvt_sanitized_tests
+  say "running the Core, CLI and fuzz tests under AddressSanitizer + UBSan"
+  (cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS" -L 'core|cli|fuzz' -LE asan-slow)
 }
 
 case "${1:-}" in

@@ -107,6 +107,53 @@ printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n' > truncated.off
 check "truncated off" run 1 "$KCVT" convert truncated.off t.vtp
 check "truncated message" has "truncated" err.txt
 check "no output on failure" bash -c '[ ! -e t.vtp ]'
+# The OFF family (DESIGN §17): COFF keeps its colours as the point array Colors, binary OFF,
+# comments glued to numbers.
+sed '1s/OFF/COFF/' octa.off | awk 'NR>=3 && NR<=8 {print $0, "255 128 0 255"; next} {print}' > octa_coff.off
+check "COFF is read" run 0 "$KCVT" convert octa_coff.off octa_coff.vtp
+check "COFF colours are the point array Colors (RGBA bytes)" grep -q 'type="UInt8" Name="Colors" NumberOfComponents="4"' octa_coff.vtp
+python3 -c '
+import struct
+P = [(1,0,0),(-1,0,0),(0,1,0),(0,-1,0),(0,0,1),(0,0,-1)]
+F = [(0,2,4),(2,1,4),(1,3,4),(3,0,4),(2,0,5),(1,2,5),(3,1,5),(0,3,5)]
+b = b"OFF BINARY\n" + struct.pack(">3i", 6, 8, 0) + b"".join(struct.pack(">3f", *p) for p in P)
+b += b"".join(struct.pack(">5i", 3, *f, 0) for f in F)
+open("octa_bin.off", "wb").write(b)'
+check "binary OFF is read" run 0 "$KCVT" eval octa.off octa_bin.off
+check "binary OFF is the same surface" awk '$1=="H_max" && $2 < 1e-7 {ok=1} END {exit !ok}' out.txt
+printf '# colours\nCOFF\n3 1 0\n0 0 0 1 0 0#red\n1 0 0 0 1 0 # green\n0 1 0 0 0 1\n3 0 1 2 #face\n' > glued.off
+check "comments glued to numbers" run 0 "$KCVT" convert glued.off glued_out.off
+
+# Lying headers fail at once with one line, whatever the format (DESIGN §17).
+printf 'OFF\n999999999 1 0\n0 0 0\n1 0 0\n\n' > lie.off
+check "lying OFF header" run 1 "$KCVT" eval lie.off lie.off
+check "lying OFF header message" bash -c '[ "$(cat err.txt)" = "kcvt: error: lie.off: truncated OFF file (the header says 999999999 vertices; the file holds at most 2)" ]'
+printf 'ply\nformat ascii 1.0\nelement vertex 999999999\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n' > lie.ply
+check "lying PLY header" run 1 "$KCVT" convert lie.ply lie_out.off
+check "lying PLY header message" has "lie.ply: truncated PLY file (the header says 999999999 vertices; the file holds at most 1)" err.txt
+check "one line for the PLY header" bash -c '[ "$(wc -l < err.txt)" = 1 ]'
+printf '# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 999999999 float\n0 0 0\n' > lie.vtk
+check "lying VTK header" run 1 "$KCVT" convert lie.vtk lie_out.off
+check "lying VTK header message" has "lie.vtk: truncated VTK file (the header says 999999999 points in POINTS" err.txt
+python3 -c 'import struct; open("lie.stl", "wb").write(bytes(80) + struct.pack("<I", 999999999) + bytes(50))'
+check "lying STL header" run 1 "$KCVT" convert lie.stl lie_out.off
+check "lying STL header message" has "lie.stl: truncated STL file (the header says 999999999 triangles; the file holds at most 1)" err.txt
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n' > badindex.ply
+check "PLY index out of range" run 1 "$KCVT" convert badindex.ply bad_out.off
+check "PLY index message" has "badindex.ply: bad PLY file (face 0 refers to vertex 7 of 3)" err.txt
+
+# VTK's reasons in one line: the first sentence, no object dump (DESIGN §17).
+printf 'garbage\n' > garbage.ply
+check "garbage ply" run 1 "$KCVT" eval octa.off garbage.ply
+check "garbage ply message" has "garbage.ply: not a PLY file" err.txt
+check "garbage ply: one line" bash -c '[ "$(wc -l < err.txt)" = 1 ]'
+check "garbage vtp: one line" run 1 "$KCVT" convert garbage.vtp g_out.off
+check "garbage vtp: VTK's reason" has "garbage.vtp: cannot read the file (Error parsing XML in stream at line 1" err.txt
+check "garbage vtp: no object dump" bash -c '[ "$(wc -l < err.txt)" = 1 ] && ! grep -q "0x\|vtkInformation\|Modified Time" err.txt'
+printf '# vtk DataFile Version 9.9\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n' > badversion.vtk
+check "bad legacy version" run 1 "$KCVT" convert badversion.vtk bv_out.off
+check "bad legacy version: one line" bash -c '[ "$(wc -l < err.txt)" = 1 ]'
+
 check "unwritable output" run 1 "$KCVT" convert octa.off /nonexistent-dir/o.vtp
 check "unwritable output message" has "cannot write" err.txt
 check "bad output extension" run 1 "$KCVT" convert octa.off o.xyz

@@ -10,6 +10,7 @@ function(kcvt_add_core_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE KappaCVT::Core GTest::gtest GTest::gtest_main)
   kcvt_sanitizer_defaults(${name})
+  set_property(GLOBAL APPEND PROPERTY KAPPACVT_CORE_TEST_TARGETS ${name})
   target_compile_definitions(${name} PRIVATE
     KCVT_SHARED_MESHES="${KAPPACVT_SHARED_MESHES}" KCVT_CGAL_DATA="${KAPPACVT_CGAL_DATA}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
