@@ -467,7 +467,7 @@ void CheckLegacyCells(const std::string& path,
   long long used = 0, v = 0;
   for (long long c = 0; c < cells; ++c)
   {
-    if (!values.Next(v) || v < 0 || used + 1 + v > size)
+    if (!values.Next(v) || v < 0 || v > size - used - 1) // no overflow for v near 2^63
     {
       Fail(path,
         "bad VTK file (cell " + std::to_string(c) + " of " + key + " does not fit its list of " +
