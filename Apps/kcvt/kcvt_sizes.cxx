@@ -1,5 +1,5 @@
-// Counts declared in PLY, binary STL and legacy VTK headers, checked against the file before VTK's
-// readers allocate from them or walk past the data (DESIGN §17).
+// Counts declared in PLY, binary STL, legacy VTK and .vtp headers, checked against the file before
+// VTK's readers allocate from them or walk past the data (DESIGN §17).
 #include "kcvt_cli.h"
 
 #include "vtksys/SystemTools.hxx"
@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -629,8 +630,79 @@ void CheckStl(const std::string& path)
 }
 }
 
+namespace
+{
+// The value of attribute \p name in the tag \p tag ("" when absent).
+std::string Attribute(const std::string& tag, const std::string& name)
+{
+  const auto at = tag.find(" " + name + "=\"");
+  if (at == std::string::npos)
+  {
+    return "";
+  }
+  const auto start = at + name.size() + 3;
+  return tag.substr(start, tag.find('"', start) - start);
+}
+
+// .vtp: vtkXMLPolyDataReader reserves NumberOfPoints points and, for each cell section, as
+// many ids as the last offset says, before reading them (and aborts when that fails). The
+// data may be zlib-compressed (at most 1032:1), so a count is bounded by 1032 bytes per byte
+// of the file (ASCII data: 2 bytes per number); ASCII offsets are read and checked.
+void CheckVtp(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  const long long size = FileSize(in);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const long long compressedBound = 1032 * size;
+  bool asciiConnectivity = false;
+  for (auto at = text.find('<'); at != std::string::npos; at = text.find('<', at + 1))
+  {
+    const auto end = text.find('>', at);
+    if (end == std::string::npos)
+    {
+      return; // the XML parser reports it
+    }
+    const std::string tag = text.substr(at, end - at);
+    long long n = 0;
+    const std::string points = Attribute(tag, "NumberOfPoints");
+    if (tag.compare(0, 6, "<Piece") == 0 && !points.empty() &&
+      (!ToCount(points, n) || n > compressedBound / 3))
+    {
+      Fail(path,
+        "truncated VTP file (the header says " + points + " points; the file holds at most " +
+          std::to_string(compressedBound / 3) + ")");
+    }
+    if (tag.compare(0, 10, "<DataArray") != 0)
+    {
+      continue;
+    }
+    const std::string name = Attribute(tag, "Name"), format = Attribute(tag, "format");
+    asciiConnectivity = name == "connectivity" ? format == "ascii" : asciiConnectivity;
+    if (name != "offsets" || format != "ascii")
+    {
+      continue;
+    }
+    const long long bound = asciiConnectivity ? (size + 1) / 2 : compressedBound;
+    std::istringstream numbers(text.substr(end + 1, text.find('<', end) - end - 1));
+    for (long long v = 0; numbers >> v;)
+    {
+      if (v < 0 || v > bound)
+      {
+        Fail(path,
+          "truncated VTP file (an offset says " + std::to_string(v) +
+            " cell ids; the file holds at most " + std::to_string(bound) + ")");
+      }
+    }
+  }
+}
+}
+
 void CheckDeclaredSizes(const std::string& path, const std::string& ext)
 {
+  if (ext == ".vtp")
+  {
+    CheckVtp(path);
+  }
   if (ext == ".stl")
   {
     CheckStl(path);
