@@ -12,6 +12,7 @@ set(kcvt_core_sources
   src/mesh/attribute_transfer.cpp
   src/mesh/mesh.cpp
   src/mesh/mesh_io.cpp
+  src/mesh/off_reader.cpp
   src/mesh/primitives.cpp
   src/mesh/refine.cpp
   src/mesh/repair.cpp
