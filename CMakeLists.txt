@@ -13,6 +13,8 @@ option(KAPPACVT_BUILD_PARAVIEW_PLUGIN
   "Build against ParaView and build the KappaCVT plugin (OFF: plain VTK, set VTK_DIR)" ON)
 option(KAPPACVT_BUILD_TESTING "Build the tests" ON)
 option(KAPPACVT_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
+option(KAPPACVT_SANITIZE
+  "Build with AddressSanitizer and UndefinedBehaviorSanitizer (any finding is fatal)" OFF)
 
 include(GNUInstallDirs)
 set(BUILD_SHARED_LIBS ON)
@@ -30,6 +32,21 @@ set(KAPPACVT_SHARED_MESHES "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/meshes"
 if(KAPPACVT_BUILD_TESTING)
   enable_testing()
 endif()
+
+# The sanitized build (DESIGN §17): our code instrumented, VTK/ParaView/CGAL's compiled parts
+# not. kcvt_sanitizer_defaults(TARGET) gives an executable the default sanitizer options of
+# cmake/sanitizer_options.cpp (nothing without KAPPACVT_SANITIZE).
+if(KAPPACVT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  add_library(kcvt_sanitizer_options OBJECT cmake/sanitizer_options.cpp)
+endif()
+function(kcvt_sanitizer_defaults target)
+  if(KAPPACVT_SANITIZE)
+    target_sources(${target} PRIVATE $<TARGET_OBJECTS:kcvt_sanitizer_options>)
+  endif()
+endfunction()
 
 add_subdirectory(Core)
 

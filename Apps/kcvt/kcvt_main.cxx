@@ -1,4 +1,5 @@
-// kcvt: the KappaCVT command line.
+// kcvt: the KappaCVT command line: help, dispatch and exit statuses (main() is in kcvt.cxx,
+// so that the fuzz test runs the same code in-process).
 #include "kcvt_cli.h"
 
 #include <iostream>
@@ -32,10 +33,8 @@ names the file and the problem), 2 for a wrong command line.
 )";
 }
 
-int main(int argc, char* argv[])
+int kcvtcli::RunCommandLine(std::vector<std::string> args)
 {
-  kcvtcli::InstallOutputWindow();
-  std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "-h" || args[0] == "--help")
   {
     std::cout << kHelp;
@@ -70,12 +69,12 @@ int main(int argc, char* argv[])
   }
   catch (const kcvtcli::UsageError& e)
   {
-    std::cerr << "kcvt: " << e.what() << " (see kcvt --help)\n";
+    std::cerr << "kcvt: " << kcvtcli::Printable(e.what()) << " (see kcvt --help)\n";
     return 2;
   }
   catch (const kcvtcli::CliError& e)
   {
-    std::cerr << "kcvt: error: " << e.what() << "\n";
+    std::cerr << "kcvt: error: " << kcvtcli::Printable(e.what()) << "\n";
     return 1;
   }
   catch (const std::invalid_argument&)
@@ -85,7 +84,7 @@ int main(int argc, char* argv[])
   }
   catch (const std::exception& e)
   {
-    std::cerr << "kcvt: error: " << e.what() << "\n";
+    std::cerr << "kcvt: error: " << kcvtcli::Printable(e.what()) << "\n";
     return 1;
   }
 }
