@@ -629,6 +629,54 @@ TEST(Segmentation, SphereAndThickTorusAreOneSegment)
   EXPECT_EQ(worst_over_segments(torus, t, 3, 11).within_segment, 1);
 }
 
+// Without incompatible pairs the regions are the edge-connected components (the merging then
+// skips Algorithm 1's sets): the same segments, merges and flags as a table whose only pair
+// joins two faces of different components (which Algorithm 1 never has to separate), for
+// every merge order.
+TEST(Segmentation, UnconstrainedMergingGivesTheComponents)
+{
+  TriangleMesh two = make_icosphere(2, 1.0);
+  const TriangleMesh torus = make_torus(3.0, 0.4, 24, 10);
+  const auto offset = static_cast<std::uint32_t>(two.n_vertices());
+  const std::size_t sphere_faces = two.n_faces();
+  two.points.insert(two.points.end(), torus.points.begin(), torus.points.end());
+  for (Triangle t : torus.triangles)
+  {
+    two.triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+  }
+  const FaceAdjacency adj = compute_face_adjacency(two);
+  const std::size_t nf = two.n_faces();
+  IncompatibilityTable far; // faces 0 (sphere) and nf - 1 (torus)
+  far.offsets.assign(nf + 1, 0);
+  for (std::size_t f = 1; f <= nf; ++f)
+  {
+    far.offsets[f] = 1u + (f == nf ? 1u : 0u);
+  }
+  far.neighbors = { static_cast<std::uint32_t>(nf - 1), 0u };
+  far.n_pairs = 1;
+  for (MergeOrder order :
+    { MergeOrder::BoundaryLength, MergeOrder::Sweep, MergeOrder::SeededGrowth })
+  {
+    MergeParams p;
+    p.order = order;
+    p.n_samples = 40; // the sphere's share is small enough to be flagged
+    p.min_region_seeds = 30.0;
+    const RegionMerging none = merge_compatible_regions(two, adj, IncompatibilityTable{}, p);
+    const RegionMerging one = merge_compatible_regions(two, adj, far, p);
+    ASSERT_EQ(none.n_segments, 2u);
+    EXPECT_EQ(none.segment, one.segment);
+    EXPECT_EQ(none.n_merges, nf - 2);
+    EXPECT_EQ(none.n_merges, one.n_merges);
+    EXPECT_EQ(none.n_moved_faces, 0u);
+    EXPECT_EQ(none.flagged, one.flagged);
+    EXPECT_EQ(none.flagged, std::vector<std::uint32_t>{ 0u }); // the sphere
+    for (std::size_t f = 0; f < nf; ++f)
+    {
+      EXPECT_EQ(none.segment[f], f < sphere_faces ? 0u : 1u);
+    }
+  }
+}
+
 TEST(Segmentation, RadiusCapShrinksRadiiAndKeepsSphereWhole)
 {
   const TriangleMesh sphere = make_icosphere(3, 1.0);

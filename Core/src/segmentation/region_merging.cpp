@@ -26,16 +26,22 @@ namespace
 class Regions
 {
 public:
-  // One region per face; each face's sets are built by one thread.
+  // One region per face; each face's sets are built by one thread. Nothing when \p build
+  // is false (see unconstrained()).
   Regions(const TriangleMesh& mesh,
     const FaceAdjacency& adjacency,
     const IncompatibilityTable& table,
-    int threads)
-    : parent_(mesh.n_faces())
-    , area_(mesh.n_faces())
-    , cl_(mesh.n_faces())
-    , adj_(mesh.n_faces())
+    int threads,
+    bool build)
+    : parent_(build ? mesh.n_faces() : 0)
+    , area_(parent_.size())
+    , cl_(parent_.size())
+    , adj_(parent_.size())
   {
+    if (!build)
+    {
+      return;
+    }
     parallel_for(
       mesh.n_faces(), threads, [&](std::size_t f) { init_face(mesh, adjacency, table, f); });
   }
@@ -147,6 +153,14 @@ struct IgnoreTouched
   void operator()(std::uint32_t, std::uint32_t, double) const {}
 };
 
+// An empty table constrains nothing: Algorithm 1 (any order) then merges every edge-connected
+// set of faces into one region, the small-region joins find no neighbour, and the regions
+// need not be built (label_components()).
+bool unconstrained(const IncompatibilityTable& table)
+{
+  return table.neighbors.empty();
+}
+
 // The state of one merge_compatible_regions() run, handed from phase to phase.
 struct MergeState
 {
@@ -158,7 +172,7 @@ struct MergeState
     , adjacency(a)
     , table(t)
     , params(p)
-    , regions(m, a, t, p.threads)
+    , regions(m, a, t, p.threads, !unconstrained(t))
   {
   }
 
@@ -419,6 +433,40 @@ void join_small_regions(MergeState& s)
     if (regions.area(r) < s.threshold)
     {
       small.push({ regions.area(r), r });
+    }
+  }
+}
+
+// Per-face labels without constraints: the edge-connected components, each labelled by its
+// smallest face (what Algorithm 1 and label_faces() give then, up to the label values,
+// which only split_into_segments() and the post-passes compare).
+void label_components(MergeState& s)
+{
+  const auto nf = static_cast<std::uint32_t>(s.mesh.n_faces());
+  s.label.assign(nf, kNone);
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t f = 0; f < nf; ++f)
+  {
+    if (s.label[f] != kNone)
+    {
+      continue;
+    }
+    s.label[f] = f;
+    stack.assign(1, f);
+    while (!stack.empty())
+    {
+      const std::uint32_t c = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::uint32_t g = s.adjacency.adjacent[3 * c + k];
+        if (g != kNone && s.label[g] == kNone)
+        {
+          s.label[g] = f;
+          stack.push_back(g);
+          ++s.result.n_merges;
+        }
+      }
     }
   }
 }
@@ -748,25 +796,33 @@ RegionMerging merge_compatible_regions(const TriangleMesh& mesh,
   report_progress(params.progress, 0.0, "region merging");
   MergeState s(mesh, adjacency, table, params);
 
-  // Algorithm 1.
-  if (params.order == MergeOrder::SeededGrowth)
+  s.threshold = small_region_threshold(mesh, params);
+  if (unconstrained(table))
   {
-    grow_seeded_regions(s);
-  }
-  if (params.order == MergeOrder::BoundaryLength || params.order == MergeOrder::SeededGrowth)
-  {
-    merge_by_boundary_length(s);
+    label_components(s);
   }
   else
   {
-    merge_by_sweeps(s);
+    // Algorithm 1.
+    if (params.order == MergeOrder::SeededGrowth)
+    {
+      grow_seeded_regions(s);
+    }
+    if (params.order == MergeOrder::BoundaryLength || params.order == MergeOrder::SeededGrowth)
+    {
+      merge_by_boundary_length(s);
+    }
+    else
+    {
+      merge_by_sweeps(s);
+    }
+    // The small-region joins, then per-face labels.
+    join_small_regions(s);
+    label_faces(s);
   }
   report_progress(params.progress, 0.8, "region merging");
 
-  // Post-passes: small regions, boundary smoothing, final segments.
-  s.threshold = small_region_threshold(mesh, params);
-  join_small_regions(s);
-  label_faces(s);
+  // Post-passes: boundary smoothing, final segments.
   smooth_boundaries(s);
   dissolve_small_regions(s);
   split_into_segments(s);
