@@ -537,8 +537,20 @@ RemeshResult aim_at_n(const TriangleMesh& surface,
     }
     budget = b;
     p.n_samples = budget;
-    const RemeshedPieces pieces = remesh_pieces(surface, prepared, p);
-    RemeshResult again = finish_remesh(surface, prepared, pieces, p);
+    RemeshResult again;
+    try
+    {
+      const RemeshedPieces pieces = remesh_pieces(surface, prepared, p);
+      again = finish_remesh(surface, prepared, pieces, p);
+    }
+    catch (const Aborted&)
+    {
+      throw;
+    }
+    catch (const Error&)
+    { // a budget the pieces cannot take: keep what there is
+      break;
+    }
     v = static_cast<double>(again.mesh.n_vertices());
     if (again.homeomorphic && gap(again) < gap(r))
     {

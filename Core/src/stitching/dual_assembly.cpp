@@ -155,7 +155,7 @@ std::size_t insert_seeds(DualRun& run,
   for (const Failure& f : failures)
   {
     const auto l = static_cast<std::size_t>(f.label);
-    const double r2 = f.exact ? 0.0 : std::pow(0.05 * run.spacing[l], 2);
+    const double r2 = std::pow((f.exact ? 1e-4 : 0.05) * run.spacing[l], 2);
     const auto near = [&](const Vec3& p) { return squared_distance(p, f.at) <= r2; };
     if (std::none_of(added[l].begin(), added[l].end(), near) &&
       std::none_of(run.seeds[l].begin(), run.seeds[l].end(), near))
@@ -486,6 +486,9 @@ DualAssemblyResult refine(const TriangleMesh& surface,
         std::to_string(r.n_inserted_seeds) + " inserted seeds (max_inserted_fraction)");
       break;
     }
+    // What finish() needs of the last checked state, should the next check fail.
+    const std::vector<std::vector<Vec3>> checked_seeds = run.seeds;
+    const std::vector<int> checked_segment_of = run.segment_of;
     std::vector<Failure> failures = d.failures;
     const std::size_t n_split = split_failing_pieces(run, failures, touched);
     r.n_split_pieces += n_split;
@@ -518,7 +521,22 @@ DualAssemblyResult refine(const TriangleMesh& surface,
         }
       }
     }
-    d = check(run, s_topology, r);
+    try
+    {
+      d = check(run, s_topology, r);
+    }
+    catch (const Aborted&)
+    {
+      throw;
+    }
+    catch (const Error& e)
+    { // seeds so close that a cell's polygon overflows: keep the last checked state
+      run.seeds = checked_seeds;
+      run.segment_of = checked_segment_of;
+      r.certified = false;
+      r.messages.push_back(std::string("the refinement stopped: ") + e.what());
+      break;
+    }
   }
   if (r.certified && r.n_inserted_seeds > 0)
   {
