@@ -43,11 +43,13 @@ set(kcvt_core_sources
   src/stitching/stitch_connectors.cpp
   src/stitching/stitch_fill.cpp
   src/stitching/dual_assembly.cpp
+  src/stitching/dual_junction.cpp
   src/stitching/dual_partition.cpp
   src/stitching/dual_piece.cpp
   src/stitching/dual_split.cpp
   src/stitching/stitch_flip.cpp
   src/stitching/stitch_relax.cpp
+  src/stitching/stitch_split.cpp
   src/stitching/stitch_strips.cpp
   src/stitching/stitch_triangulate.cpp
   src/stitching/stitching.cpp

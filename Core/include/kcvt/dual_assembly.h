@@ -48,10 +48,14 @@ struct DualAssemblyParams
   //! One Lloyd iteration of the pieces that got seeds after each round (the refinement may
   //! then oscillate; without it, inserted seeds can sit in awkward places). Default false.
   bool relax_during_refinement = false;
-  //! Improve the triangles after the partition is certified: flip edges of poor triangles
-  //! and collapse needles, topology kept (the stitcher's flip and collapse passes). Default
-  //! true.
+  //! Improve the triangles of the dual, topology kept (DESIGN §20.8): rounds of relaxation,
+  //! needle collapses, splits up to target_vertices and edge flips, judged against S's
+  //! normals (folded pairs are undone). Default true.
   bool improve_triangles = true;
+  //! With improve_triangles, a certified dual with fewer vertices than this has its longest
+  //! edges split (midpoints projected onto S; the topology does not change) until it has
+  //! this many. 0 = off (the default); remesh() sets it to N.
+  std::size_t target_vertices = 0;
   int threads = 0; //!< Worker threads (0 = all); the result does not depend on it.
   ProgressCallback progress;
 };
@@ -78,6 +82,7 @@ struct DualAssemblyResult
   std::size_t n_input_seeds = 0;       //!< seeds given
   std::size_t n_inserted_seeds = 0;    //!< seeds the refinement inserted
   std::size_t n_split_pieces = 0;      //!< pieces the refinement cut into clusters
+  std::size_t n_splits = 0;            //!< edges split to reach target_vertices
   //! Failures of the last round (all 0 when certified).
   std::size_t n_nondisk_cells = 0;     //!< cells that are not disks (in their piece)
   std::size_t n_border_arcs = 0;       //!< extra arcs of cells along the border of S
@@ -88,7 +93,7 @@ struct DualAssemblyResult
   //! Cells without a triangle, or on a dual edge of one triangle away from S's border.
   std::size_t n_open_cells = 0;
   bool topology_matches = false;            //!< the dual's invariants equal S's
-  std::size_t n_flips = 0, n_collapses = 0; //!< improve_triangles
+  std::size_t n_flips = 0, n_collapses = 0; //!< improve_triangles (see also n_splits)
   std::vector<std::string> messages;        //!< what the last round found, one line each
   double seconds = 0, seconds_refinement = 0;
 };

@@ -122,6 +122,7 @@ inline constexpr const char* DualCertified = "DualCertified"; //!< the closed-ba
 inline constexpr const char* DualRounds = "DualRounds";
 inline constexpr const char* DualInsertedSeeds = "DualInsertedSeeds";
 inline constexpr const char* DualSplitPieces = "DualSplitPieces";
+inline constexpr const char* DualSplits = "DualSplits"; //!< edges split to reach N
 inline constexpr const char* DualNonDiskCells = "DualNonDiskCells";
 inline constexpr const char* DualBorderArcs = "DualBorderArcs";
 inline constexpr const char* DualNonManifoldEdges = "DualNonManifoldEdges";

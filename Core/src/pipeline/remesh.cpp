@@ -369,6 +369,10 @@ RemeshResult dual_phase(const TriangleMesh& surface,
   }
   DualAssemblyParams dp = params.dual;
   dp.threads = params.threads;
+  if (dp.target_vertices == 0 && dp.max_rounds > 0)
+  {
+    dp.target_vertices = params.n_samples; // aim_at_n() sets the user's N when it moves the budget
+  }
   dp.progress = sub_progress(progress, 0.0, 0.8);
   DualAssemblyResult d = run_stage("dual assembly",
     [&]
@@ -525,11 +529,26 @@ RemeshResult aim_at_n(const TriangleMesh& surface,
   const auto gap = [n](const RemeshResult& x)
   { return std::fabs(static_cast<double>(x.mesh.n_vertices()) - static_cast<double>(n)); };
   std::size_t budget = n, best_budget = n;
+  p.dual.target_vertices = n;
   double v = static_cast<double>(r.mesh.n_vertices());
+  double previous_budget = 0, previous_v = 0;
   for (int attempt = 0; attempt < 3 && off_target(r, n); ++attempt)
   {
-    // The seeds the topology takes barely depend on the budget: move it by the miss.
-    const double next = static_cast<double>(budget) + static_cast<double>(n) - v;
+    // The seeds the topology takes barely depend on the budget: move it by the miss at
+    // first, then by the secant through the last two tries (its slope dV/dbudget kept
+    // within [1/4, 4]). The seeds the refinement inserts vary from one budget to the next
+    // by a few percent, so the aim is 5% under N: the dual assembly tops a certified
+    // result up to N (DualAssemblyParams::target_vertices).
+    double slope = 1;
+    if (attempt > 0 && static_cast<double>(budget) != previous_budget)
+    {
+      slope =
+        std::clamp((v - previous_v) / (static_cast<double>(budget) - previous_budget), 0.25, 4.0);
+    }
+    previous_budget = static_cast<double>(budget);
+    previous_v = v;
+    const double aim = 0.95 * static_cast<double>(n);
+    const double next = static_cast<double>(budget) + (aim - v) / slope;
     const std::size_t b = static_cast<std::size_t>(std::max(4.0, std::round(next)));
     if (b == budget)
     {

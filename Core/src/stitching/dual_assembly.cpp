@@ -9,6 +9,7 @@
 
 #include "stitching/dual_partition.h"
 #include "stitching/stitch_detail.h"
+#include "stitching/surface_normals.h"
 #include "util/timing.h"
 
 #include <algorithm>
@@ -217,6 +218,42 @@ void record_failures(DualAssemblyResult& r, const dual_detail::DualMesh& d, bool
   }
 }
 
+// Topology-keeping clean-up of the dual's triangles (DESIGN §20.8), in rounds until nothing
+// changes: a relaxation of every vertex (a move is kept where it raises the worst angle
+// around and keeps Q, or leaves fewer triangles facing away from S), needle collapses, then
+// flips, judged against S's normals so that pairs folded onto each other are undone.
+void improve_triangles(stitch_detail::Assembly& A,
+  const TriangleMesh& surface,
+  std::size_t target_vertices,
+  DualAssemblyResult& r)
+{
+  constexpr int kRounds = 4;
+  const stitch_detail::SurfaceNormals normals(surface);
+  const StitchParams sp;
+  for (int round = 0; round < kRounds; ++round)
+  {
+    // Every vertex may move (the stitcher's relaxation moves those of stitch faces only).
+    const std::vector<StitchFaceKind> before = A.face_kind;
+    std::fill(A.face_kind.begin(), A.face_kind.end(), StitchFaceKind::Strip);
+    stitch_detail::relax_stitch_vertices(A, surface, 3, &normals);
+    A.face_kind = before;
+    const std::size_t collapses = stitch_detail::collapse_needles(A, sp);
+    // Below the count asked for (the refinement took fewer seeds than the budget loop
+    // expected, or needles were collapsed): split the longest edges.
+    const std::size_t splits = A.points.size() < target_vertices
+      ? stitch_detail::split_long_edges(A, surface, target_vertices - A.points.size())
+      : 0;
+    const std::size_t flips = stitch_detail::flip_stitch_edges(A, sp, &normals);
+    r.n_collapses += collapses;
+    r.n_splits += splits;
+    r.n_flips += flips;
+    if (collapses + splits + flips == 0)
+    {
+      break;
+    }
+  }
+}
+
 // The certified (or last) dual as the output: vertices projected to S, seeds without a
 // triangle dropped, then flips and collapses of poor triangles (the topology is kept).
 void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
@@ -252,22 +289,7 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
   }
   if (run.params.improve_triangles)
   {
-    // Every vertex may move (the stitcher's relaxation moves those of stitch faces only): a
-    // move is kept only where it raises the worst angle around and keeps Q.
-    const std::vector<StitchFaceKind> kind = A.face_kind;
-    std::fill(A.face_kind.begin(), A.face_kind.end(), StitchFaceKind::Strip);
-    stitch_detail::relax_stitch_vertices(A, run.surface, 3);
-    A.face_kind = kind;
-    StitchParams sp;
-    r.n_collapses = stitch_detail::collapse_needles(A, sp);
-    r.n_flips = stitch_detail::flip_stitch_edges(A, sp);
-    if (r.n_collapses + r.n_flips > 0)
-    {
-      const std::vector<StitchFaceKind> after = A.face_kind;
-      std::fill(A.face_kind.begin(), A.face_kind.end(), StitchFaceKind::Strip);
-      stitch_detail::relax_stitch_vertices(A, run.surface, 3);
-      A.face_kind = after;
-    }
+    improve_triangles(A, run.surface, r.certified ? run.params.target_vertices : 0, r);
   }
   r.mesh.points = std::move(A.points);
   r.mesh.triangles = std::move(A.triangles);

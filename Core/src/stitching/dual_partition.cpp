@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace kcvt::dual_detail
 {
@@ -301,9 +302,23 @@ void zip_borders(Builder& B)
 }
 
 // Where pieces meet at a mesh vertex, the cells around it (counter-clockwise, runs merged)
-// are a polygon of the dual; a cell twice in it breaks the closed-ball property.
+// are a polygon of the dual; a cell twice in it breaks the closed-ball property. The polygon
+// is triangulated by triangulate_junction() against S's normal at the vertex.
 void junction_polygons(Builder& B)
 {
+  std::unordered_set<std::uint64_t> edges;
+  const auto add_edges = [&edges](const Triangle& t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.insert(detail::edge_key(t[k], t[(k + 1) % 3]));
+    }
+  };
+  for (const Triangle& t : B.d.triangles)
+  {
+    add_edges(t);
+  }
+  std::vector<Vec3> corners;
   std::vector<std::uint32_t> cells;
   std::vector<int> labels;
   for (std::uint32_t v = 0; v < B.s.n_vertices(); ++v)
@@ -357,13 +372,25 @@ void junction_polygons(Builder& B)
       }
       continue;
     }
-    for (std::size_t k = 1; k + 1 < cells.size(); ++k)
+    Vec3 normal{};
+    corners.clear();
+    for (std::uint32_t i = f0; i < f1; ++i)
     {
-      B.add({ cells[0], cells[k], cells[k + 1] },
-        DualFaceKind::Junction,
-        labels[0],
-        labels[k],
-        B.s.points[v]);
+      const Triangle& t = B.s.triangles[B.index.fan[i]];
+      normal += cross(B.s.points[t[1]] - B.s.points[t[0]], B.s.points[t[2]] - B.s.points[t[0]]);
+    }
+    for (std::uint32_t c : cells)
+    {
+      // Without the seeds' positions every corner is v: the first fan of best quality.
+      corners.push_back(B.points ? (*B.points)[c] : B.s.points[v]);
+    }
+    const auto exists = [&](std::size_t i, std::size_t j)
+    { return edges.count(detail::edge_key(cells[i], cells[j])) > 0; };
+    for (const auto& [i, k, j] : triangulate_junction(corners, normal, exists))
+    {
+      const Triangle t{ cells[i], cells[k], cells[j] };
+      B.add(t, DualFaceKind::Junction, labels[i], labels[k], B.s.points[v]);
+      add_edges(t);
     }
   }
 }

@@ -7,7 +7,9 @@
 #include "kcvt/dual_assembly.h"
 #include "kcvt/submesh.h"
 
+#include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace kcvt::dual_detail
@@ -72,6 +74,14 @@ void relax_piece(const SubMesh& piece,
   std::vector<Vec3>& seeds,
   int iterations,
   int threads);
+
+//! The triangles (corner indices, counter-clockwise) of the junction polygon \p corners
+//! (counter-clockwise about \p normal, S's normal at the junction) that maximise the worst
+//! triangle's quality, triangles facing away from \p normal and diagonals for which
+//! \p edge_exists holds counting as worse than any other (dual_junction.cpp).
+std::vector<std::array<std::size_t, 3>> triangulate_junction(const std::vector<Vec3>& corners,
+  const Vec3& normal,
+  const std::function<bool(std::size_t, std::size_t)>& edge_exists);
 
 //! A piece cut into geodesic clusters (dual_split.cpp).
 struct PieceSplit

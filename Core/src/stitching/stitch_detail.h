@@ -19,6 +19,8 @@
 namespace kcvt::stitch_detail
 {
 
+class SurfaceNormals; // surface_normals.h
+
 //! A move, flip or collapse is refused when it turns a face by 60 degrees or more: the
 //! cosine between its old and its new normal must stay above this.
 constexpr double kMinNormalCos = 0.5;
@@ -265,16 +267,26 @@ void fill_remaining_gaps(StitchState& s);
 //! Gauss-Seidel tangential Laplacian sweeps of the vertices of stitch faces that are on no
 //! border or non-manifold edge, each move projected onto \p surface and kept only if it
 //! raises the smallest angle of the vertex's fan, does not lower its smallest Q and turns
-//! no face by 60 degrees or more (kMinNormalCos). Only points move.
-void relax_stitch_vertices(Assembly& out, const TriangleMesh& surface, int iterations);
+//! no face by 60 degrees or more (kMinNormalCos). Only points move. With \p normals (the
+//! dual's clean-up, DESIGN §20.8), a move that leaves fewer triangles of the fan facing away
+//! from S is kept whatever it does to the angles, and no move adds one.
+void relax_stitch_vertices(Assembly& out,
+  const TriangleMesh& surface,
+  int iterations,
+  const SurfaceNormals* normals = nullptr);
 
 // stitch_flip.cpp (DESIGN §8.9).
 //! Flips interior edges of the triangles (piece or stitch) with Q < flip_candidate_quality
 //! where that raises the worse Q of the pair, in sweeps (at most flip_max_sweeps). A
 //! flipped pair takes the stitch kind of either face (Piece only if both were piece faces),
 //! so piece faces can become stitch faces; face labels stay. Returns the number of flips.
-//! V, E and F do not change.
-std::size_t flip_stitch_edges(Assembly& out, const StitchParams& params);
+//! V, E and F do not change. With \p normals (the dual's clean-up, DESIGN §20.8), S's normals
+//! are the reference instead of the pair's mean normal: the new pair must agree with S
+//! (normals within 60 degrees), and a pair with a triangle facing away from S is flipped
+//! even without a quality gain.
+std::size_t flip_stitch_edges(Assembly& out,
+  const StitchParams& params,
+  const SurfaceNormals* normals = nullptr);
 
 // stitch_collapse.cpp (DESIGN §8.9).
 //! Collapses the shortest edge of needle triangles (piece or stitch) where that keeps the
@@ -282,6 +294,12 @@ std::size_t flip_stitch_edges(Assembly& out, const StitchParams& params);
 //! collapse_max_sweeps); removes the faces and the vertices it frees (vertices renumbered).
 //! Returns the number of collapses.
 std::size_t collapse_needles(Assembly& out, const StitchParams& params);
+
+// stitch_split.cpp (DESIGN §20.8).
+//! Splits up to \p count of the longest edges with two faces and no border vertex, at most
+//! one per face, at their midpoints projected onto \p surface; returns the splits made.
+//! The topology does not change.
+std::size_t split_long_edges(Assembly& out, const TriangleMesh& surface, std::size_t count);
 
 // stitching.cpp (DESIGN §8.7).
 //! Fills result.validation from result.mesh (moved in) and the counters, with messages.

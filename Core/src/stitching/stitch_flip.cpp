@@ -9,6 +9,7 @@
 // (optimal for their own cost, eq. 6), so the best diagonal of a quad that straddles a strip
 // and its neighbour is often the other one. Sequential sweeps in edge order: deterministic.
 #include "stitching/stitch_detail.h"
+#include "stitching/surface_normals.h"
 #include "util/constants.h"
 #include "util/edge_key.h"
 
@@ -84,9 +85,10 @@ std::uint32_t opposite_vertex(const Assembly& out,
 class Flipper
 {
 public:
-  Flipper(Assembly& out, const StitchParams& params)
+  Flipper(Assembly& out, const StitchParams& params, const SurfaceNormals* normals)
     : out_(out)
     , params_(params)
+    , normals_(normals)
     , cos_limit_(std::cos(params.flip_max_fold_deg * detail::kPi / 180.0))
     , directed_(directed_faces(out))
   {
@@ -118,11 +120,27 @@ private:
     const Triangle& t = out_.triangles[f];
     return triangle_quality(out_.points[t[0]], out_.points[t[1]], out_.points[t[2]]);
   }
+  //! Whether the triangle (a, b, c) faces away from S (its normal against S's normal at the
+  //! point of S nearest its centroid); never without S.
+  bool inverted(const Vec3& a, const Vec3& b, const Vec3& c) const
+  {
+    return normals_ && dot(unit_normal(a, b, c), normals_->at((a + b + c) / 3.0)) < 0;
+  }
+  //! Whether the triangle (a, b, c) agrees with S: its normal within 60 degrees of S's.
+  bool agrees(const Vec3& a, const Vec3& b, const Vec3& c) const
+  {
+    return dot(unit_normal(a, b, c), normals_->at((a + b + c) / 3.0)) > kMinNormalCos;
+  }
+  bool inverted(std::uint32_t f) const
+  {
+    const Triangle& t = out_.triangles[f];
+    return inverted(out_.points[t[0]], out_.points[t[1]], out_.points[t[2]]);
+  }
   //! The edges of f become candidates when f is worse than flip_candidate_quality (better
-  //! pairs gain little).
+  //! pairs gain little) or faces away from S.
   void add_edges(std::uint32_t f)
   {
-    if (quality(f) < params_.flip_candidate_quality)
+    if (quality(f) < params_.flip_candidate_quality || inverted(f))
     {
       const Triangle& t = out_.triangles[f];
       for (int k = 0; k < 3; ++k)
@@ -132,9 +150,16 @@ private:
     }
   }
   bool try_flip(std::uint32_t a, std::uint32_t b);
+  bool flip(std::uint32_t a,
+    std::uint32_t b,
+    std::uint32_t cv,
+    std::uint32_t dv,
+    std::uint32_t f0,
+    std::uint32_t f1);
 
   Assembly& out_;
   const StitchParams& params_;
+  const SurfaceNormals* normals_; //!< S's normals, or null: the pair's mean normal is the reference
   const double cos_limit_; //!< the new pair may fold by this much (or as much as the old did)
   DirectedFaces directed_;
   std::vector<std::uint64_t> candidates_;
@@ -161,19 +186,36 @@ bool Flipper::try_flip(std::uint32_t a, std::uint32_t b)
              &pd = out_.points[dv];
   const double old_q = worst_quality(pa, pb, pc, pb, pa, pd);
   const double new_q = worst_quality(pa, pd, pc, pd, pb, pc);
-  if (!(new_q > old_q + kMinQualityGain))
-  {
-    return false;
-  }
-  // No turnover, and no fold sharper than the old pair's or than flip_max_fold_deg.
   const Vec3 n0 = unit_normal(pa, pb, pc), n1 = unit_normal(pb, pa, pd);
   const Vec3 m0 = unit_normal(pa, pd, pc), m1 = unit_normal(pd, pb, pc);
-  const Vec3 mean = normalized(n0 + n1);
-  if (!(dot(m0, mean) > kMinNormalCos) || !(dot(m1, mean) > kMinNormalCos) ||
-    !(dot(m0, m1) >= std::min(dot(n0, n1), cos_limit_)))
+  // No fold sharper than the old pair's or than flip_max_fold_deg.
+  if (!(dot(m0, m1) >= std::min(dot(n0, n1), cos_limit_)))
   {
+
     return false;
   }
+  if (normals_)
+  {
+    // Against S: the new pair must agree with S; it must be better, or undo a triangle
+    // that faces away from S (a pair folded onto itself, whose quality may look fine).
+    const bool unfolds = inverted(pa, pb, pc) || inverted(pb, pa, pd);
+    return (new_q > old_q + kMinQualityGain || unfolds) && agrees(pa, pd, pc) &&
+      agrees(pd, pb, pc) && flip(a, b, cv, dv, f0, f1);
+  }
+  // No turnover against the pair's own mean normal.
+  const Vec3 mean = normalized(n0 + n1);
+  return new_q > old_q + kMinQualityGain && dot(m0, mean) > kMinNormalCos &&
+    dot(m1, mean) > kMinNormalCos && flip(a, b, cv, dv, f0, f1);
+}
+
+//! Replaces f0 = (a, b, c), f1 = (b, a, d) by (a, d, c), (d, b, c).
+bool Flipper::flip(std::uint32_t a,
+  std::uint32_t b,
+  std::uint32_t cv,
+  std::uint32_t dv,
+  std::uint32_t f0,
+  std::uint32_t f1)
+{
   const StitchFaceKind kind =
     out_.face_kind[f0] != StitchFaceKind::Piece ? out_.face_kind[f0] : out_.face_kind[f1];
   out_.triangles[f0] = { a, dv, cv };
@@ -193,9 +235,11 @@ bool Flipper::try_flip(std::uint32_t a, std::uint32_t b)
 
 } // namespace
 
-std::size_t flip_stitch_edges(Assembly& out, const StitchParams& params)
+std::size_t flip_stitch_edges(Assembly& out,
+  const StitchParams& params,
+  const SurfaceNormals* normals)
 {
-  Flipper flipper(out, params);
+  Flipper flipper(out, params, normals);
   std::size_t n_flips = 0;
   for (int sweep = 0; sweep < params.flip_max_sweeps && !flipper.done(); ++sweep)
   {

@@ -5,6 +5,7 @@
 // changes. Sequential on purpose: the sweeps touch a few thousand vertices, and a fixed
 // order keeps the result deterministic.
 #include "stitching/stitch_detail.h"
+#include "stitching/surface_normals.h"
 #include "util/edge_key.h"
 
 #include "kcvt/metrics.h"
@@ -72,6 +73,20 @@ struct RelaxMesh
   VertexFaces vf;
   VertexNeighbors vn;
   const Tree& tree;
+  const SurfaceNormals* normals;
+
+  //! Triangles of the fan of v that face away from S (0 without S's normals).
+  int fan_inverted(std::size_t v) const
+  {
+    int n = 0;
+    for (std::uint32_t i = vf.offsets[v]; normals && i < vf.offsets[v + 1]; ++i)
+    {
+      const Triangle& t = m.triangles[vf.faces[i]];
+      const Vec3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
+      n += dot(cross(b - a, c - a), normals->at((a + b + c) / 3.0)) < 0 ? 1 : 0;
+    }
+    return n;
+  }
 
   //! Smallest angle and smallest Q of the fan of v.
   std::pair<double, double> fan_quality(std::size_t v) const
@@ -120,8 +135,19 @@ void relax_vertex(RelaxMesh& r, std::size_t v, std::vector<Vec3>& old_normals)
   const Vec3 target{ q.x(), q.y(), q.z() };
   const Vec3 saved = m.points[v];
   const auto before = r.fan_quality(v);
+  const int inverted_before = r.fan_inverted(v);
   m.points[v] = target;
   const auto after = r.fan_quality(v);
+  const int inverted_after = r.fan_inverted(v);
+  if (inverted_after != inverted_before)
+  {
+    // Untangling comes first: fewer triangles facing away from S, whatever the angles.
+    if (inverted_after > inverted_before)
+    {
+      m.points[v] = saved;
+    }
+    return;
+  }
   bool ok = after.first > before.first && after.second >= before.second;
   for (std::uint32_t i = vf.offsets[v]; ok && i < vf.offsets[v + 1]; ++i)
   {
@@ -137,12 +163,15 @@ void relax_vertex(RelaxMesh& r, std::size_t v, std::vector<Vec3>& old_normals)
 
 } // namespace
 
-void relax_stitch_vertices(Assembly& out, const TriangleMesh& surface, int iterations)
+void relax_stitch_vertices(Assembly& out,
+  const TriangleMesh& surface,
+  int iterations,
+  const SurfaceNormals* normals)
 {
   const std::vector<detail::CgalTriangle> tris = detail::cgal_triangles(surface);
   Tree tree(tris.cbegin(), tris.cend());
   tree.accelerate_distance_queries();
-  RelaxMesh r{ TriangleMesh{ out.points, out.triangles }, {}, {}, tree };
+  RelaxMesh r{ TriangleMesh{ out.points, out.triangles }, {}, {}, tree, normals };
   r.vf = compute_vertex_faces(r.m);
   r.vn = compute_vertex_neighbors(r.m);
   const std::vector<std::uint8_t> movable = movable_vertices(r.m, out.face_kind);

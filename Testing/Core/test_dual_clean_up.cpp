@@ -1,0 +1,119 @@
+// The clean-up of the dual's triangles against S's normals (DESIGN §20.8): a pair of
+// triangles folded onto each other is flipped apart, and a vertex dragged across its fan
+// is moved back, on a flat S whose normal is +z. These use the private kernels of
+// Core/src/stitching directly.
+#include "stitching/stitch_detail.h"
+#include "stitching/surface_normals.h"
+
+#include "kcvt/primitives.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace kcvt;
+using namespace kcvt::stitch_detail;
+
+namespace
+{
+
+// S: a 4 x 4 square at z = 0, centred at the origin.
+TriangleMesh flat_surface()
+{
+  TriangleMesh s = make_grid(8, 4.0);
+  for (Vec3& p : s.points)
+  {
+    p = p - Vec3{ 2.0, 2.0, 0.0 };
+  }
+  return s;
+}
+
+int inverted_faces(const Assembly& a)
+{
+  int n = 0;
+  for (const Triangle& t : a.triangles)
+  {
+    const Vec3 &p = a.points[t[0]], &q = a.points[t[1]], &r = a.points[t[2]];
+    n += cross(q - p, r - p).z < 0 ? 1 : 0;
+  }
+  return n;
+}
+
+// Two triangles on edge (a, b) with their third corners on the same side of it: the second
+// faces -z, folded onto the first.
+Assembly folded_pair()
+{
+  Assembly a;
+  a.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0.5, 1, 0 }, { 0.5, 0.3, 0 } };
+  a.add_face({ 0, 1, 2 }, 0, StitchFaceKind::Piece);
+  a.add_face({ 1, 0, 3 }, 0, StitchFaceKind::Piece);
+  a.vertex_piece.assign(4, 0);
+  return a;
+}
+
+} // namespace
+
+TEST(DualCleanUp, SurfaceNormalIsTheNearestTrianglesNormal)
+{
+  const TriangleMesh s = flat_surface();
+  const SurfaceNormals normals(s);
+  const Vec3 n = normals.at({ 0.3, -0.2, 0.7 });
+  EXPECT_NEAR(std::abs(n.z), 1.0, 1e-12);
+  EXPECT_NEAR(n.x, 0.0, 1e-12);
+  EXPECT_NEAR(n.y, 0.0, 1e-12);
+}
+
+TEST(DualCleanUp, FoldedPairIsFlippedApartOnlyAgainstS)
+{
+  const TriangleMesh s = flat_surface();
+  const SurfaceNormals normals(s);
+  ASSERT_GT(normals.at({ 0, 0, 0 }).z, 0); // make_grid's faces face +z
+  const StitchParams params;
+
+  // The pair's own mean normal is meaningless (the normals cancel): no flip without S.
+  Assembly alone = folded_pair();
+  EXPECT_EQ(flip_stitch_edges(alone, params), 0u);
+  EXPECT_EQ(inverted_faces(alone), 1);
+
+  Assembly against_s = folded_pair();
+  EXPECT_EQ(flip_stitch_edges(against_s, params, &normals), 1u);
+  EXPECT_EQ(inverted_faces(against_s), 0);
+  ASSERT_EQ(against_s.triangles.size(), 2u);
+  // The new edge joins the two third corners; V, E and F are unchanged.
+  for (const Triangle& t : against_s.triangles)
+  {
+    EXPECT_TRUE((t[0] == 2 || t[1] == 2 || t[2] == 2) && (t[0] == 3 || t[1] == 3 || t[2] == 3));
+  }
+}
+
+TEST(DualCleanUp, VertexDraggedAcrossItsFanIsUntangled)
+{
+  const TriangleMesh s = flat_surface();
+  const SurfaceNormals normals(s);
+  // A hexagon fan around vertex 0, with vertex 0 dragged outside the hexagon: the fan
+  // triangles on the far side face -z.
+  Assembly a;
+  a.points.push_back({ 1.3, 0.1, 0 });
+  for (int k = 0; k < 6; ++k)
+  {
+    const double t = k * M_PI / 3.0;
+    a.points.push_back({ std::cos(t), std::sin(t), 0 });
+  }
+  for (std::uint32_t k = 0; k < 6; ++k)
+  {
+    a.add_face({ 0, 1 + k, 1 + (k + 1) % 6 }, 0, StitchFaceKind::Strip);
+  }
+  a.vertex_piece.assign(a.points.size(), 0);
+  ASSERT_GT(inverted_faces(a), 0);
+
+  // Without S's normals the relaxation only accepts moves that raise the worst angle and
+  // turn no face by 60 degrees: the tangle stays.
+  Assembly alone = a;
+  relax_stitch_vertices(alone, s, 3);
+  EXPECT_GT(inverted_faces(alone), 0);
+
+  relax_stitch_vertices(a, s, 3, &normals);
+  EXPECT_EQ(inverted_faces(a), 0);
+  EXPECT_LT(norm(a.points[0]), 0.2); // near the hexagon's centre, on S
+  EXPECT_NEAR(a.points[0].z, 0.0, 1e-12);
+}
