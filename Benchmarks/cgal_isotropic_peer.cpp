@@ -1,8 +1,18 @@
-// cgal_isotropic_peer IN.off N OUT.off: the CGAL peer of Table 1 (Benchmarks/table1/).
+// cgal_isotropic_peer IN.off N OUT.off [--protect-sharp ANGLE]: the CGAL peer of Table 1
+// (Benchmarks/table1/) and of the feature benchmark (Benchmarks/features/).
 //
 // CGAL 5.5 Polygon_mesh_processing::isotropic_remeshing on a Surface_mesh, 5 iterations,
 // nothing protected (no feature edges, no constrained vertices), the library's defaults
 // otherwise (1 tangential relaxation step per iteration, projection onto the input).
+// With --protect-sharp ANGLE, the edges PMP::detect_sharp_edges finds at ANGLE degrees
+// (the angle between the two face normals above ANGLE, as kcvt/features.h; border edges
+// are constrained by CGAL anyway) are passed as edge_is_constrained_map: they may be split
+// and collapsed along their polylines (protect_constraints stays false: protecting them
+// would forbid collapsing edges shorter than the target, and CGAL refuses constraints
+// longer than 4/3 of it), never flipped, and their vertices are not moved by the
+// smoothing (relax_constraints stays false: with it true, the 1D relaxation along the
+// polylines left fandisk's creases 9x farther, FeatureDistance_mean 1.67e-3 against
+// 0.18e-3 at N = 1000).
 // isotropic_remeshing takes a target edge length, not a vertex count, so the length is
 // tuned by a few full runs until the output has N vertices within 2%:
 //   1. start from the length of an equilateral mesh with N vertices and the input's area,
@@ -20,6 +30,7 @@
 #include "kcvt/mesh_io.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -94,18 +105,34 @@ struct Run
 {
   double length = 0;
   std::size_t vertices = 0;
+  std::size_t protected_edges = 0; // sharp edges of the input given as constraints
   double seconds = 0;
   Mesh mesh;
 };
 
-Run remesh(const Mesh& input, double length)
+// protect_angle < 0: nothing protected.
+Run remesh(const Mesh& input, double length, double protect_angle)
 {
   Run r;
   r.length = length;
   r.mesh = input;
   const auto t0 = std::chrono::steady_clock::now();
-  PMP::isotropic_remeshing(
-    faces(r.mesh), length, r.mesh, CGAL::parameters::number_of_iterations(kIterations));
+  if (protect_angle < 0)
+  {
+    PMP::isotropic_remeshing(
+      faces(r.mesh), length, r.mesh, CGAL::parameters::number_of_iterations(kIterations));
+  }
+  else
+  {
+    auto constrained = r.mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+    PMP::detect_sharp_edges(r.mesh, protect_angle, constrained);
+    for (Mesh::Edge_index e : r.mesh.edges())
+      r.protected_edges += (constrained[e] && !r.mesh.is_border(e)) ? 1 : 0;
+    PMP::isotropic_remeshing(faces(r.mesh),
+      length,
+      r.mesh,
+      CGAL::parameters::number_of_iterations(kIterations).edge_is_constrained_map(constrained));
+  }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.vertices = r.mesh.number_of_vertices();
   return r;
@@ -120,12 +147,25 @@ double relative_miss(const Run& r, double n)
 
 int main(int argc, char** argv)
 {
-  if (argc != 4)
+  const bool protect = argc == 6 && std::string(argv[4]) == "--protect-sharp";
+  double protect_angle = -1;
+  if (argc != 4 && !protect)
   {
-    std::cerr << "usage: cgal_isotropic_peer IN.off N OUT.off\n"
-                 "CGAL isotropic_remeshing (5 iterations, nothing protected) with the target\n"
-                 "edge length tuned so that OUT has about N vertices (within 2%).\n";
+    std::cerr << "usage: cgal_isotropic_peer IN.off N OUT.off [--protect-sharp ANGLE]\n"
+                 "CGAL isotropic_remeshing (5 iterations, nothing protected, or the edges\n"
+                 "sharper than ANGLE degrees as constraints) with the target edge length\n"
+                 "tuned so that OUT has about N vertices (within 2%).\n";
     return 2;
+  }
+  if (protect)
+  {
+    char* end = nullptr;
+    protect_angle = std::strtod(argv[5], &end);
+    if (!end || *end != '\0' || !(protect_angle > 0 && protect_angle < 180))
+    {
+      std::cerr << "ANGLE must be a number in (0, 180), not '" << argv[5] << "'\n";
+      return 2;
+    }
   }
   try
   {
@@ -152,7 +192,7 @@ int main(int argc, char** argv)
     bool have_lo = false, have_hi = false;
     for (int k = 0; k < kMaxRuns; ++k)
     {
-      runs.push_back(remesh(input, length));
+      runs.push_back(remesh(input, length, protect_angle));
       const Run& r = runs.back();
       std::printf("run %d: target edge length %.6g -> %zu vertices (%.3f s)\n",
         k + 1,
@@ -210,10 +250,13 @@ int main(int argc, char** argv)
       chosen.seconds,
       total);
     std::printf("{\"TargetEdgeLength\": %.17g, \"Vertices\": %zu, \"Runs\": %zu, "
+                "\"ProtectAngle\": %.17g, \"ProtectedEdges\": %zu, "
                 "\"RemeshSeconds\": %.6f, \"TotalSeconds\": %.6f}\n",
       chosen.length,
       chosen.vertices,
       runs.size(),
+      protect ? protect_angle : 0.0,
+      chosen.protected_edges,
       chosen.seconds,
       total);
     return 0;

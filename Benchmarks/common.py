@@ -102,6 +102,32 @@ def failure_reason(res, timeout, what):
     return None
 
 
+def run_remesher(cmd, out, timeout, env=None):
+    """Runs one remesher that writes OUT (removed first) under run_tool(). Returns (res,
+    reason): reason is None on success, else why it failed (a remesher that exits 0 but
+    writes nothing fails too)."""
+    if os.path.exists(out):
+        os.unlink(out)
+    res = run_tool(cmd, timeout, env)
+    reason = failure_reason(res, timeout, os.path.basename(cmd[0]))
+    if not reason and (not os.path.exists(out) or os.path.getsize(out) == 0):
+        reason = "no output file (exit status 0): " + (last_line(res["stderr"]) or
+                                                        last_line(res["stdout"]) or "")
+    return res, reason
+
+
+def measure(kcvt, reference, out, timeout, threads, extra=()):
+    """`kcvt eval REFERENCE OUT --json --threads T [extra]`, the one evaluator of every
+    benchmark. Returns (metrics or None, reason or None, wall seconds)."""
+    ev = run_tool([kcvt, "eval", reference, out, "--json", "--threads", str(threads)] +
+                  list(extra), timeout)
+    reason = failure_reason(ev, timeout, "kcvt eval")
+    metrics = None if reason else last_json(ev["stdout"])
+    if metrics is None:
+        reason = "output not measurable: " + (reason or "kcvt eval printed no JSON")
+    return metrics, reason, ev["wall"]
+
+
 # ---------------------------------------------------------------- the run's environment
 
 def git_commit():

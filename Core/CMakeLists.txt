@@ -7,9 +7,10 @@ find_package(Threads REQUIRED)
 set(kcvt_core_sources
   # util/: parallel loops and the small helpers every stage shares
   src/util/parallel.cpp
-  # mesh/: the triangle mesh, its I/O, pieces, topology, test shapes, welding and attribute
-  # transfer
+  # mesh/: the triangle mesh, its I/O, pieces, topology, feature lines, test shapes, welding
+  # and attribute transfer
   src/mesh/attribute_transfer.cpp
+  src/mesh/features.cpp
   src/mesh/mesh.cpp
   src/mesh/mesh_io.cpp
   src/mesh/off_reader.cpp

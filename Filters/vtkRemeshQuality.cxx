@@ -92,6 +92,7 @@ int vtkRemeshQuality::RequestData(vtkInformation*,
 
   kcvt::MetricsParams params;
   params.samples_per_face = this->SamplesPerFace;
+  params.feature_angle_deg = this->FeatureAngle;
   params.threads = this->NumberOfThreads;
   params.both_directions = this->ComputeReverseDistance;
   params.progress = kappacvt::ForwardProgress(this);
@@ -140,6 +141,9 @@ int vtkRemeshQuality::RequestData(vtkInformation*,
         SetFieldValue(fd, kappacvt::arrays::H_RMS_WS, m.result_to_reference.rms);
         SetFieldValue(fd, kappacvt::arrays::H_max_WS, m.result_to_reference.max);
       }
+      SetFieldValue(fd, kappacvt::arrays::FeatureEdges, static_cast<double>(m.n_feature_edges));
+      SetFieldValue(fd, kappacvt::arrays::FeatureDistance_mean, m.feature_distance.mean);
+      SetFieldValue(fd, kappacvt::arrays::FeatureDistance_max, m.feature_distance.max);
       SetFieldValue(fd, kappacvt::arrays::Q_min, m.q_min);
       SetFieldValue(fd, kappacvt::arrays::Q_ave, m.q_ave);
       SetFieldValue(fd, kappacvt::arrays::theta_min, m.theta_min_deg);
@@ -157,6 +161,7 @@ void vtkRemeshQuality::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SamplesPerFace: " << this->SamplesPerFace << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "ComputeReverseDistance: " << this->ComputeReverseDistance << "\n";
   os << indent << "WeldPoints: " << this->WeldPoints << "\n";
   os << indent << "WeldTolerance: " << this->WeldTolerance << "\n";

@@ -16,6 +16,10 @@
  *   characteristic as S);
  * - `H_mean`, `H_RMS`, `H_max`: distance S -> W over S's bounding-box diagonal, from a
  *   deterministic Metro-style sampling; `H_mean_WS`, `H_RMS_WS`, `H_max_WS` for W -> S;
+ * - `FeatureEdges` (sharp edges of S: dihedral angle deviation above FeatureAngle),
+ *   `FeatureDistance_mean` (length-weighted) and `FeatureDistance_max`: distance from
+ *   evenly spaced samples along those edges to W, over S's bounding-box diagonal (0 when
+ *   S has none);
  * - `Q_min`, `Q_ave`, `theta_min`, `theta_min_ave` (degrees); `Seconds`.
  *
  * Neither input is modified. Non-triangle polygons are an error (triangulate first).
@@ -41,6 +45,16 @@ public:
   /// Samples per face of the larger mesh for the distances (Metro's default). Default 10.
   vtkSetClampMacro(SamplesPerFace, double, 1.0, 1000.0);
   vtkGetMacro(SamplesPerFace, double);
+  ///@}
+
+  ///@{
+  /**
+   * The sharp edges of the reference whose distance to the remesh is measured
+   * (FeatureDistance_*): edges whose two face normals are more than this apart, in
+   * degrees (kcvt/features.h); 0 measures none. Default 40.
+   */
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
   ///@}
 
   ///@{
@@ -80,6 +94,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double SamplesPerFace = 10.0;
+  double FeatureAngle = 40.0;
   bool ComputeReverseDistance = true;
   bool WeldPoints = true;
   double WeldTolerance = 0.0;

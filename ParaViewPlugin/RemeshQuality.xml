@@ -9,7 +9,9 @@
         vertex), and field data: errors, the topology of W and S (Components,
         BoundaryLoops, EulerCharacteristic, ...), Homeomorphic, H_mean, H_RMS, H_max
         (distance S to W over the diagonal of S's bounding box; _WS for W to S),
-        Q_min, Q_ave, theta_min and theta_min_ave. Open the Spreadsheet view on Field Data
+        FeatureEdges, FeatureDistance_mean and FeatureDistance_max (distance from the
+        sharp edges of S to W over the same diagonal), Q_min, Q_ave, theta_min and
+        theta_min_ave. Open the Spreadsheet view on Field Data
         to read them.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
@@ -38,6 +40,18 @@
         <Documentation>
           Distance samples per face of the larger mesh (vertices, edges and faces are
           sampled, as Metro does). More samples give steadier H values and take longer.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle"
+                            number_of_elements="1" default_values="40"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>
+          Sharp edges of the reference whose distance to the remesh is measured
+          (FeatureDistance_mean, length-weighted, and FeatureDistance_max, over the
+          reference's bounding-box diagonal; FeatureEdges counts them): edges whose two
+          faces' normals are more than this many degrees apart. 0 measures none; a
+          reference without sharp edges gives 0.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ComputeReverseDistance" command="SetComputeReverseDistance"

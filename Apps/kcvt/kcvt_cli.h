@@ -103,17 +103,20 @@ void PrintJson(const std::vector<std::pair<std::string, double>>& rows);
 /// of PATH's surface: WeldedPoints, or with \p prefix ("Reference") its reference's.
 void PrintWeldInfo(vtkFieldData* fd, const std::string& path, const std::string& prefix = "");
 
-/// Runs vtkRemeshQuality of \p result against \p reference and prints every metric;
-/// \p weldTolerance is its WeldTolerance, and the files' names (when given) head the weld's
-/// info lines.
+/// Runs vtkRemeshQuality of \p result against \p reference and prints every metric, after
+/// the rows of \p prefix (the repair's counts, when the reference was repaired);
+/// \p featureAngle and \p weldTolerance are its FeatureAngle and WeldTolerance, and the
+/// files' names (when given) head the weld's info lines.
 void PrintMetrics(vtkPolyData* reference,
   vtkPolyData* result,
   bool json,
-  double samplesPerFace = 10,
-  int threads = 0,
-  double weldTolerance = 0,
-  const std::string& referencePath = "",
-  const std::string& resultPath = "");
+  double samplesPerFace,
+  double featureAngle,
+  int threads,
+  double weldTolerance,
+  const std::string& referencePath,
+  const std::string& resultPath,
+  const std::vector<std::pair<std::string, double>>& prefix);
 
 /// Shows a progress bar on stderr (only when stderr is a terminal) for an algorithm's
 /// ProgressEvent, with its progress text as the stage name.

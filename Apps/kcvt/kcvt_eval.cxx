@@ -28,6 +28,10 @@ paper's Table 1 does, and prints one metric per line (or one JSON object).
                        boundary loops and Euler characteristic of REFERENCE
   H_mean H_RMS H_max   distance REFERENCE -> RESULT / diagonal of REFERENCE's bbox
   H_*_WS               the same, RESULT -> REFERENCE
+  FeatureDistance_mean FeatureDistance_max
+                       distance from REFERENCE's sharp edges (see --feature-angle),
+                       sampled along them, to RESULT / the same diagonal (mean
+                       length-weighted; 0 when there is none); FeatureEdges counts them
   Q_min Q_ave          triangle quality 6/sqrt(3) * inradius / longest edge
   theta_min(_ave)      smallest angle (degrees), overall and averaged over triangles
   Vertices Faces Components BoundaryEdges BoundaryLoops EulerCharacteristic ...
@@ -36,6 +40,8 @@ paper's Table 1 does, and prints one metric per line (or one JSON object).
 options:
   --json               print one JSON object instead of a table
   --samples-per-face X distance samples per face of the larger mesh (default 10)
+  --feature-angle A    an edge of REFERENCE is sharp when its two faces' normals are more
+                       than A degrees apart (default 40; 0: no feature distance)
   --repair             measure against REFERENCE repaired as kcvt remesh --repair does
                        (the Repair... counts are printed first)
   --threads N          threads (default 0 = all cores); results do not depend on it
@@ -77,6 +83,7 @@ void PrintMetrics(vtkPolyData* reference,
   vtkPolyData* result,
   bool json,
   double samplesPerFace,
+  double featureAngle,
   int threads,
   double weldTolerance,
   const std::string& referencePath,
@@ -88,6 +95,7 @@ void PrintMetrics(vtkPolyData* reference,
   quality->SetInputData(0, result);
   quality->SetInputData(1, reference);
   quality->SetSamplesPerFace(samplesPerFace);
+  quality->SetFeatureAngle(featureAngle);
   quality->SetNumberOfThreads(threads);
   quality->SetWeldTolerance(weldTolerance);
   // A repaired reference (prefix holds the repair counts: non-empty exactly then) keeps the
@@ -127,7 +135,7 @@ int RunEval(const std::vector<std::string>& args)
 {
   std::vector<std::string> files;
   bool json = false, repair = false;
-  double samples = 10, weldTolerance = 0;
+  double samples = 10, featureAngle = 40, weldTolerance = 0;
   int threads = 0;
   Options o(args, "eval");
   while (o.Next())
@@ -144,6 +152,10 @@ int RunEval(const std::vector<std::string>& args)
     else if (o.Is("--samples-per-face"))
     {
       samples = o.Number(1, 1000);
+    }
+    else if (o.Is("--feature-angle"))
+    {
+      featureAngle = o.Number(0, 180);
     }
     else if (o.Is("--threads"))
     {
@@ -178,7 +190,16 @@ int RunEval(const std::vector<std::string>& args)
   {
     reference = Repaired(reference, files[0], rows);
   }
-  PrintMetrics(reference, result, json, samples, threads, weldTolerance, files[0], files[1], rows);
+  PrintMetrics(reference,
+    result,
+    json,
+    samples,
+    featureAngle,
+    threads,
+    weldTolerance,
+    files[0],
+    files[1],
+    rows);
   return 0;
 }
 }

@@ -44,8 +44,8 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 from common import (MIN_TRIANGLES, TARBALL, cpu_model, default_tool,  # noqa: E402
-                    default_vorpalite, extract, failure_reason, git_commit, last_json,
-                    last_line, require_executables, run_tool, safe, select)
+                    default_vorpalite, extract, git_commit, last_json, measure,
+                    require_executables, run_remesher, safe, select)
 
 METHODS = ["kcvt", "uniform", "cgal", "geogram"]
 LABEL = {"kcvt": "κCVT", "uniform": "uniform CVT", "cgal": "CGAL isotropic",
@@ -86,18 +86,12 @@ def run_case(args, mesh, n, method):
             row = json.load(f)
         if row.get("Command") == " ".join(cmd):
             return row
-    if os.path.exists(out):
-        os.unlink(out)
     row = {"Mesh": mesh["Mesh"], "File": mesh["File"], "N": n, "Method": method,
            "Command": " ".join(cmd), "Output": out, "Status": "ok", "Reason": "",
            "Metrics": None, "Tool": None}
-    res = run_tool(cmd, args.timeout, env)
+    res, reason = run_remesher(cmd, out, args.timeout, env)
     row.update({"WallSeconds": res["wall"], "MaxRSSKB": res["max_rss_kb"],
                 "ExitStatus": res["rc"]})
-    reason = failure_reason(res, args.timeout, os.path.basename(cmd[0]))
-    if not reason and (not os.path.exists(out) or os.path.getsize(out) == 0):
-        reason = "no output file (exit status 0): " + (last_line(res["stderr"]) or
-                                                        last_line(res["stdout"]) or "")
     if method in ("kcvt", "uniform", "cgal"):
         row["Tool"] = last_json(res["stdout"])
     if method == "geogram":
@@ -106,14 +100,10 @@ def run_case(args, mesh, n, method):
         row.update({"Status": "failed", "Reason": reason,
                     "StderrTail": res["stderr"][-1500:]})
     else:
-        ev = run_tool([args.kcvt, "eval", mesh["Path"], out, "--json", "--threads",
-                       str(args.threads)], args.timeout)
-        row["EvalWallSeconds"] = ev["wall"]
-        ereason = failure_reason(ev, args.timeout, "kcvt eval")
-        metrics = None if ereason else last_json(ev["stdout"])
+        metrics, ereason, row["EvalWallSeconds"] = measure(args.kcvt, mesh["Path"], out,
+                                                           args.timeout, args.threads)
         if metrics is None:
-            row.update({"Status": "failed", "Reason": "output not measurable: " +
-                        (ereason or "kcvt eval printed no JSON")})
+            row.update({"Status": "failed", "Reason": ereason})
         else:
             row["Metrics"] = metrics
             if method in ("kcvt", "uniform") and row["Tool"] and \

@@ -61,6 +61,13 @@ check "eval self H_max=0" awk '$1=="H_max" && $2 < 1e-12 {ok=1} END {exit !ok}' 
 check "eval self chi=2" grep -Eq "^EulerCharacteristic +2$" out.txt
 check "eval json" run 0 "$KCVT" eval octa.off octa.off --json
 check "eval json is one object" python3 -c 'import json; d = json.load(open("out.txt")); assert d["H_max"] < 1e-12 and d["errors"] == 0 and d["Homeomorphic"] == 1'
+# The octahedron's 12 edges are sharp (their faces' normals 70.5 deg apart): at the default
+# angle (40) they are measured, at 80 none is.
+check "eval: feature edges" python3 -c 'import json; d = json.load(open("out.txt")); assert d["FeatureEdges"] == 12 and d["FeatureDistance_max"] < 1e-12 and d["FeatureDistance_mean"] < 1e-12, d'
+check "eval help documents --feature-angle" bash -c '"$0" eval --help | grep -q -- "--feature-angle"' "$KCVT"
+check "eval --feature-angle 80" run 0 "$KCVT" eval octa.off octa.off --json --feature-angle 80
+check "eval --feature-angle 80: no feature edge" python3 -c 'import json; d = json.load(open("out.txt")); assert d["FeatureEdges"] == 0 and d["FeatureDistance_mean"] == 0, d'
+check "eval --feature-angle out of range" run 2 "$KCVT" eval octa.off octa.off --feature-angle 200
 
 # Every writer, read back: same surface (distance 0, same counts).
 for ext in vtp vtk ply obj off stl; do

@@ -9,6 +9,10 @@
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
 
+#include "kcvt/primitives.h"
+
+#include <cmath>
+
 namespace
 {
 vtkSmartPointer<vtkPolyData> Sphere(int resolution)
@@ -103,6 +107,33 @@ int TestRemeshQuality(int, char*[])
   same->SetInputData(1, coarse);
   same->Update();
   KCVT_CHECK(Value(same->GetOutput()->GetFieldData(), "H_max") < 1e-12);
+
+  // Feature distance: the unit cube's 12 edges against the cube shrunk by 0.9 about its
+  // centre. Along an edge the distance is 0.05 sqrt(2), at the corners 0.05 sqrt(3): over
+  // the diagonal sqrt(3), the max is 0.05.
+  auto cube = kcvttest::ToPolyData(kcvt::make_box(1, 1, 1, 0.5));
+  kcvt::TriangleMesh small = kcvt::make_box(0.9, 0.9, 0.9, 0.45);
+  for (kcvt::Vec3& x : small.points)
+  {
+    x += kcvt::Vec3{ 0.05, 0.05, 0.05 };
+  }
+  vtkNew<vtkRemeshQuality> feat;
+  feat->SetInputData(0, kcvttest::ToPolyData(small));
+  feat->SetReferenceData(cube);
+  KCVT_CHECK(feat->GetFeatureAngle() == 40);
+  feat->Update();
+  vtkFieldData* ffd = feat->GetOutput()->GetFieldData();
+  KCVT_CHECK(Value(ffd, "FeatureEdges") == 24);
+  // (ToPolyData stores float points: 1e-7 relative.)
+  KCVT_CHECK(std::fabs(Value(ffd, "FeatureDistance_max") - 0.05) < 1e-7);
+  KCVT_CHECK(Value(ffd, "FeatureDistance_mean") > 0.05 * std::sqrt(2.0 / 3.0) - 1e-7);
+  KCVT_CHECK(Value(ffd, "FeatureDistance_mean") < 0.05);
+  // No sharp edge in the reference (a sphere), or the angle 0: both 0.
+  KCVT_CHECK(Value(fd, "FeatureEdges") == 0 && Value(fd, "FeatureDistance_max") == 0);
+  feat->SetFeatureAngle(0);
+  feat->Update();
+  KCVT_CHECK(Value(feat->GetOutput()->GetFieldData(), "FeatureEdges") == 0);
+  KCVT_CHECK(Value(feat->GetOutput()->GetFieldData(), "FeatureDistance_mean") == 0);
 
   // A bow tie (two triangles sharing one vertex): both faces are errors.
   vtkNew<vtkPolyData> bowtie;

@@ -21,6 +21,12 @@
 //! total weight is 0 (only degenerate faces), mean and rms are plain averages over all
 //! samples.
 //!
+//! Feature distance (DESIGN §21.2): the sharp edges of S (detect_features() at
+//! MetricsParams::feature_angle_deg) are sampled at the same linear density sqrt(T / A)
+//! as the edges above, at the midpoints of ceil(L * sqrt(T / A)) equal sub-segments (at
+//! least one per edge) with weight L / n, plus both end points with weight 0; mean and rms
+//! are then length-weighted integrals along the feature lines, max over all their samples.
+//!
 //! Closest points come from a CGAL AABB tree over the target's triangles. Queries run on
 //! kcvt::parallel_chunks with per-chunk sums reduced in chunk order, so results are
 //! bit-identical for any thread count.
@@ -59,7 +65,10 @@ struct MetricsParams
   double samples_per_face = 10;
   int threads = 0;             //!< 0 = all
   bool both_directions = true; //!< also W -> S. Default true.
-  ProgressCallback progress;   //!< called from the calling thread only
+  //! The sharp edges of S whose distance to W is measured (detect_features(), features.h):
+  //! dihedral angle deviation above this, degrees; 0 measures none. Default 40.
+  double feature_angle_deg = 40;
+  ProgressCallback progress; //!< called from the calling thread only
 };
 
 //! What evaluate_remesh() measures: Table 1's columns and per-element arrays.
@@ -70,6 +79,10 @@ struct RemeshMetrics
   bool homeomorphic = false;
   DistanceStats reference_to_result; //!< S -> W, divided by diag(bbox(S)) (Table 1's H)
   DistanceStats result_to_reference; //!< W -> S, same normalisation (zero unless both_directions)
+  //! From the sharp edges of S to W, same normalisation; mean and rms length-weighted,
+  //! sampled_area = their total length (absolute). All zero when S has no sharp edge.
+  DistanceStats feature_distance;
+  std::size_t n_feature_edges = 0; //!< sharp edges of S at feature_angle_deg
   double q_min = 0, q_ave = 0, theta_min_deg = 0, theta_min_ave_deg = 0;
   std::vector<double> face_quality;       //!< per face of W
   std::vector<double> face_min_angle_deg; //!< per face of W
@@ -90,6 +103,7 @@ struct RemeshMetrics
 //! diagonal is 0).
 //! \pre both meshes valid (require_valid_input), else InvalidInput.
 //! \pre params.samples_per_face > 0 and finite, else InvalidInput.
+//! \pre 0 <= params.feature_angle_deg <= 180, else InvalidInput.
 RemeshMetrics evaluate_remesh(const TriangleMesh& result,
   const TriangleMesh& reference,
   const MetricsParams& params = {});

@@ -163,6 +163,11 @@ inline constexpr const char* Q_ave = "Q_ave";
 inline constexpr const char* theta_min = "theta_min";
 inline constexpr const char* theta_min_ave = "theta_min_ave";
 inline constexpr const char* ReferenceDiagonal = "ReferenceDiagonal";
+// feature distance (metrics.h, DESIGN §21.2): the sharp edges of the reference and their
+// distance to the result over ReferenceDiagonal
+inline constexpr const char* FeatureEdges = "FeatureEdges";
+inline constexpr const char* FeatureDistance_mean = "FeatureDistance_mean";
+inline constexpr const char* FeatureDistance_max = "FeatureDistance_max";
 
 // ---- Field data: wall times, `<Stage>Seconds`
 inline constexpr const char* RefineSeconds = "RefineSeconds";

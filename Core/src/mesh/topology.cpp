@@ -1,6 +1,7 @@
 #include "kcvt/topology.h"
 
 #include "kcvt/errors.h"
+#include "mesh/half_edges.h"
 #include "util/union_find.h"
 
 #include <algorithm>
@@ -11,54 +12,17 @@
 namespace kcvt
 {
 
-double TopologyReport::genus() const
-{
-  return (2.0 * static_cast<double>(n_components) - static_cast<double>(n_boundary_loops) -
-           static_cast<double>(euler_characteristic)) /
-    2.0;
-}
-
 namespace
 {
-
-// A face is degenerate when its area is at most this times its longest squared edge (or a
-// corner index repeats): scale-free, and far below any face a mesher makes.
+// The degenerate-face rule of half_edges.h: area at most this times the longest squared
+// edge.
 constexpr double kDegenerateAreaRatio = 1e-12;
+} // namespace
 
-struct HalfEdge
+namespace detail
 {
-  std::uint32_t lo, hi; // undirected key
-  std::uint32_t face;
-  bool forward; // traversed lo -> hi
-  bool operator<(const HalfEdge& o) const
-  {
-    return lo != o.lo ? lo < o.lo : (hi != o.hi ? hi < o.hi : face < o.face);
-  }
-};
 
-bool same_edge(const HalfEdge& a, const HalfEdge& b)
-{
-  return a.lo == b.lo && a.hi == b.hi;
-}
-
-// Counts the referenced vertices; returns which ones are.
-std::vector<std::uint8_t> count_vertices(const TriangleMesh& mesh, TopologyReport& r)
-{
-  const std::size_t nv = mesh.n_vertices();
-  std::vector<std::uint8_t> used(nv, 0);
-  for (const Triangle& t : mesh.triangles)
-  {
-    used[t[0]] = used[t[1]] = used[t[2]] = 1;
-  }
-  for (std::size_t v = 0; v < nv; ++v)
-  {
-    r.n_vertices += used[v];
-  }
-  r.n_unreferenced_vertices = nv - r.n_vertices;
-  return used;
-}
-
-bool is_degenerate(const TriangleMesh& mesh, std::size_t f)
+bool is_degenerate_face(const TriangleMesh& mesh, std::size_t f)
 {
   const Triangle& t = mesh.triangles[f];
   if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
@@ -73,27 +37,6 @@ bool is_degenerate(const TriangleMesh& mesh, std::size_t f)
   return !(face_area(mesh, f) > kDegenerateAreaRatio * longest);
 }
 
-void count_degenerate_and_duplicate_faces(const TriangleMesh& mesh, TopologyReport& r)
-{
-  const std::size_t nf = mesh.n_faces();
-  std::vector<std::array<std::uint32_t, 4>> sorted_faces(nf);
-  for (std::size_t f = 0; f < nf; ++f)
-  {
-    r.n_degenerate_faces += is_degenerate(mesh, f) ? 1 : 0;
-    std::array<std::uint32_t, 3> s = mesh.triangles[f];
-    std::sort(s.begin(), s.end());
-    sorted_faces[f] = { s[0], s[1], s[2], static_cast<std::uint32_t>(f) };
-  }
-  std::sort(sorted_faces.begin(), sorted_faces.end());
-  for (std::size_t i = 1; i < nf; ++i)
-  {
-    const auto& a = sorted_faces[i - 1];
-    const auto& b = sorted_faces[i];
-    r.n_duplicate_faces += (a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) ? 1 : 0;
-  }
-}
-
-// The half-edges of the faces (without the collapsed ones) sorted by undirected key.
 std::vector<HalfEdge> sorted_half_edges(const TriangleMesh& mesh)
 {
   std::vector<HalfEdge> half;
@@ -113,6 +56,59 @@ std::vector<HalfEdge> sorted_half_edges(const TriangleMesh& mesh)
   }
   std::sort(half.begin(), half.end());
   return half;
+}
+
+} // namespace detail
+
+double TopologyReport::genus() const
+{
+  return (2.0 * static_cast<double>(n_components) - static_cast<double>(n_boundary_loops) -
+           static_cast<double>(euler_characteristic)) /
+    2.0;
+}
+
+namespace
+{
+
+using detail::HalfEdge;
+using detail::same_edge;
+using detail::sorted_half_edges;
+
+// Counts the referenced vertices; returns which ones are.
+std::vector<std::uint8_t> count_vertices(const TriangleMesh& mesh, TopologyReport& r)
+{
+  const std::size_t nv = mesh.n_vertices();
+  std::vector<std::uint8_t> used(nv, 0);
+  for (const Triangle& t : mesh.triangles)
+  {
+    used[t[0]] = used[t[1]] = used[t[2]] = 1;
+  }
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    r.n_vertices += used[v];
+  }
+  r.n_unreferenced_vertices = nv - r.n_vertices;
+  return used;
+}
+
+void count_degenerate_and_duplicate_faces(const TriangleMesh& mesh, TopologyReport& r)
+{
+  const std::size_t nf = mesh.n_faces();
+  std::vector<std::array<std::uint32_t, 4>> sorted_faces(nf);
+  for (std::size_t f = 0; f < nf; ++f)
+  {
+    r.n_degenerate_faces += detail::is_degenerate_face(mesh, f) ? 1 : 0;
+    std::array<std::uint32_t, 3> s = mesh.triangles[f];
+    std::sort(s.begin(), s.end());
+    sorted_faces[f] = { s[0], s[1], s[2], static_cast<std::uint32_t>(f) };
+  }
+  std::sort(sorted_faces.begin(), sorted_faces.end());
+  for (std::size_t i = 1; i < nf; ++i)
+  {
+    const auto& a = sorted_faces[i - 1];
+    const auto& b = sorted_faces[i];
+    r.n_duplicate_faces += (a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) ? 1 : 0;
+  }
 }
 
 // The edge classification's state: boundary loops as vertex sets, orientation as a

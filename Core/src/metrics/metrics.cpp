@@ -3,6 +3,7 @@
 #include "kcvt/metrics.h"
 
 #include "kcvt/errors.h"
+#include "kcvt/features.h"
 #include "kcvt/parallel.h"
 #include "metrics/surface_distance.h"
 #include "util/constants.h"
@@ -19,10 +20,12 @@ namespace
 {
 // Progress fractions of evaluate_remesh()'s stages: topology from 0, quality from
 // kQualityProgress, the distances from kDistanceProgress, split at kSplitProgress between
-// the two directions (or all of it to S -> W).
+// the two directions (or all of it to S -> W), then the feature distance from
+// kFeatureProgress.
 constexpr double kQualityProgress = 0.05;
 constexpr double kDistanceProgress = 0.1;
 constexpr double kSplitProgress = 0.55;
+constexpr double kFeatureProgress = 0.95;
 // Faces per parallel chunk of the quality pass.
 constexpr std::size_t kQualityGrain = 4096;
 
@@ -30,6 +33,28 @@ constexpr std::size_t kQualityGrain = 4096;
 double angle_between(const Vec3& u, const Vec3& v)
 {
   return std::atan2(norm(cross(u, v)), dot(u, v));
+}
+// The distance from S's sharp edges to W (metrics.h), with the linear sample density of
+// the surface sampling: sqrt(T / A), A the area of S.
+void measure_features(const TriangleMesh& result,
+  const TriangleMesh& reference,
+  double target,
+  const MetricsParams& params,
+  RemeshMetrics& m)
+{
+  const FeatureSet features = detect_features(reference, { params.feature_angle_deg });
+  m.n_feature_edges = features.sharp_edges.size();
+  const double area = surface_area(reference);
+  const double linear_density = area > 0 ? std::sqrt(target / area) : 0.0;
+  m.feature_distance = detail::sampled_edge_distance(reference,
+    features.sharp_edges,
+    result,
+    linear_density,
+    params.threads,
+    params.progress,
+    kFeatureProgress,
+    1.0,
+    "feature distance");
 }
 } // namespace
 
@@ -87,6 +112,10 @@ RemeshMetrics evaluate_remesh(const TriangleMesh& result,
   {
     throw InvalidInput("evaluate_remesh: samples_per_face must be positive and finite");
   }
+  if (!(params.feature_angle_deg >= 0 && params.feature_angle_deg <= 180))
+  {
+    throw InvalidInput("evaluate_remesh: feature_angle_deg must be in [0, 180]");
+  }
   const ProgressCallback& progress = params.progress;
   RemeshMetrics m;
 
@@ -127,7 +156,7 @@ RemeshMetrics evaluate_remesh(const TriangleMesh& result,
   m.reference_diagonal = referenced_bounding_box(reference).diagonal();
   const double target =
     params.samples_per_face * static_cast<double>(std::max(reference.n_faces(), nf));
-  const double split = params.both_directions ? kSplitProgress : 1.0;
+  const double split = params.both_directions ? kSplitProgress : kFeatureProgress;
   m.reference_to_result = detail::sampled_distance(reference,
     result,
     target,
@@ -145,13 +174,14 @@ RemeshMetrics evaluate_remesh(const TriangleMesh& result,
       params.threads,
       progress,
       split,
-      1.0,
+      kFeatureProgress,
       "distance W->S",
       &m.result_vertex_distance);
   }
+  measure_features(result, reference, target, params, m);
   if (m.reference_diagonal > 0)
   {
-    for (DistanceStats* s : { &m.reference_to_result, &m.result_to_reference })
+    for (DistanceStats* s : { &m.reference_to_result, &m.result_to_reference, &m.feature_distance })
     {
       s->mean /= m.reference_diagonal;
       s->rms /= m.reference_diagonal;

@@ -228,34 +228,19 @@ void sample_unit(const TriangleMesh& mesh,
   }
 }
 
-} // namespace
-
-namespace detail
-{
-
-DistanceStats sampled_distance(const TriangleMesh& from,
-  const TriangleMesh& to,
-  double target_face_samples,
+// Runs sample(u, query, acc) for the units 0..n_units in chunks of kGrain (each chunk with
+// its own hint chain and accumulator), reports progress in [f0, f1] between batches of
+// chunks, and reduces the chunks in chunk order: the same sums for any thread count.
+template <class SampleUnit>
+Accumulator accumulate_units(const Tree& tree,
+  std::size_t n_units,
   int threads,
   const ProgressCallback& progress,
   double f0,
   double f1,
   const std::string& stage,
-  std::vector<double>* vertex_distance)
+  const SampleUnit& sample)
 {
-  report_progress(progress, f0, stage);
-  const std::vector<CgalTriangle> triangles = detail::cgal_triangles(to);
-  // Built completely here (tree and its kd-tree of hints): the queries only read it.
-  Tree tree(triangles.begin(), triangles.end());
-  tree.build();
-  tree.accelerate_distance_queries();
-
-  const SamplingPlan plan = make_plan(from, target_face_samples);
-  if (vertex_distance)
-  {
-    vertex_distance->assign(from.n_vertices(), std::numeric_limits<double>::quiet_NaN());
-  }
-  const std::size_t n_units = plan.n_units();
   const std::size_t n_chunks = chunk_count(n_units, kGrain);
   std::vector<Accumulator> chunk_acc(n_chunks);
   const std::size_t n_batches = std::min(kBatches, n_chunks);
@@ -273,17 +258,21 @@ DistanceStats sampled_distance(const TriangleMesh& from,
         const std::size_t end = std::min(n_units, (chunk + 1) * kGrain);
         for (std::size_t u = chunk * kGrain; u < end; ++u)
         {
-          sample_unit(from, plan, u, query, acc, vertex_distance);
+          sample(u, query, acc);
         }
       });
     report_progress(progress, f0 + (f1 - f0) * (b + 1.0) / n_batches, stage);
   }
-
   Accumulator total;
   for (const Accumulator& a : chunk_acc)
   {
     total.merge(a);
   }
+  return total;
+}
+
+DistanceStats to_stats(const Accumulator& total)
+{
   DistanceStats s;
   s.n_samples = total.n;
   s.n_face_samples = total.n_face;
@@ -296,11 +285,99 @@ DistanceStats sampled_distance(const TriangleMesh& from,
   }
   else if (total.n > 0)
   {
-    // Zero total area (only degenerate faces): fall back to plain averages.
+    // Zero total weight (only degenerate faces or edges): fall back to plain averages.
     s.mean = total.sum_d / total.n;
     s.rms = std::sqrt(total.sum_d2 / total.n);
   }
   return s;
+}
+
+// The target surface's triangles and the AABB tree over them, built completely here (tree
+// and its kd-tree of hints): the queries only read it.
+struct TargetTree
+{
+  std::vector<CgalTriangle> triangles;
+  Tree tree;
+  explicit TargetTree(const TriangleMesh& to)
+    : triangles(detail::cgal_triangles(to))
+    , tree(triangles.begin(), triangles.end())
+  {
+    tree.build();
+    tree.accelerate_distance_queries();
+  }
+};
+
+} // namespace
+
+namespace detail
+{
+
+DistanceStats sampled_distance(const TriangleMesh& from,
+  const TriangleMesh& to,
+  double target_face_samples,
+  int threads,
+  const ProgressCallback& progress,
+  double f0,
+  double f1,
+  const std::string& stage,
+  std::vector<double>* vertex_distance)
+{
+  report_progress(progress, f0, stage);
+  const TargetTree target(to);
+  const SamplingPlan plan = make_plan(from, target_face_samples);
+  if (vertex_distance)
+  {
+    vertex_distance->assign(from.n_vertices(), std::numeric_limits<double>::quiet_NaN());
+  }
+  return to_stats(accumulate_units(target.tree,
+    plan.n_units(),
+    threads,
+    progress,
+    f0,
+    f1,
+    stage,
+    [&](std::size_t u, DistanceQuery& query, Accumulator& acc)
+    { sample_unit(from, plan, u, query, acc, vertex_distance); }));
+}
+
+DistanceStats sampled_edge_distance(const TriangleMesh& from,
+  const std::vector<MeshEdge>& edges,
+  const TriangleMesh& to,
+  double linear_density,
+  int threads,
+  const ProgressCallback& progress,
+  double f0,
+  double f1,
+  const std::string& stage)
+{
+  report_progress(progress, f0, stage);
+  if (edges.empty())
+  {
+    report_progress(progress, f1, stage);
+    return {};
+  }
+  const TargetTree target(to);
+  return to_stats(accumulate_units(target.tree,
+    edges.size(),
+    threads,
+    progress,
+    f0,
+    f1,
+    stage,
+    [&](std::size_t e, DistanceQuery& query, Accumulator& acc)
+    {
+      const Vec3& a = from.points[edges[e][0]];
+      const Vec3& b = from.points[edges[e][1]];
+      const Vec3 ab = b - a;
+      const double len = norm(ab);
+      const double n = std::clamp(std::ceil(len * linear_density), 1.0, kMaxSubdivision);
+      acc.add(query(a), -1);
+      for (double i = 0; i < n; ++i)
+      {
+        acc.add(query(a + ab * ((i + 0.5) / n)), len / n);
+      }
+      acc.add(query(b), -1);
+    }));
 }
 
 } // namespace detail

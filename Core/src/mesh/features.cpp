@@ -1,0 +1,222 @@
+// Sharp creases, corners and feature polylines (features.h, DESIGN §21).
+#include "kcvt/features.h"
+
+#include "kcvt/errors.h"
+#include "kcvt/topology.h"
+#include "mesh/half_edges.h"
+#include "util/constants.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace kcvt
+{
+
+namespace
+{
+
+using detail::HalfEdge;
+using detail::same_edge;
+
+// Angle between u and v in degrees; atan2 stays accurate near 0 and 180.
+double angle_deg(const Vec3& u, const Vec3& v)
+{
+  return std::atan2(norm(cross(u, v)), dot(u, v)) * detail::kDegreesPerRadian;
+}
+
+// Unit normal of face f, zero when the face is degenerate (half_edges.h): such a face's
+// normal is noise, so it makes no edge sharp.
+Vec3 reliable_normal(const TriangleMesh& mesh, std::size_t f)
+{
+  return detail::is_degenerate_face(mesh, f) ? Vec3{} : face_normal(mesh, f);
+}
+
+// Step 1: border and sharp edges, from runs of equal edges in the sorted half-edges.
+void classify_edges(const TriangleMesh& mesh, double angle, FeatureSet& out)
+{
+  const std::vector<HalfEdge> half = detail::sorted_half_edges(mesh);
+  std::vector<Vec3> normals(mesh.n_faces());
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+  {
+    normals[f] = reliable_normal(mesh, f);
+  }
+  for (std::size_t i = 0; i < half.size();)
+  {
+    std::size_t j = i + 1;
+    while (j < half.size() && same_edge(half[j], half[i]))
+    {
+      ++j;
+    }
+    if (j - i == 1)
+    {
+      out.border_edges.push_back({ half[i].lo, half[i].hi });
+    }
+    else if (j - i == 2 && angle > 0)
+    {
+      const Vec3& n0 = normals[half[i].face];
+      // Consistently oriented faces traverse the edge in opposite directions.
+      const Vec3 n1 = half[i].forward != half[i + 1].forward ? normals[half[i + 1].face]
+                                                             : -normals[half[i + 1].face];
+      if (squared_norm(n0) > 0 && squared_norm(n1) > 0 && angle_deg(n0, n1) > angle)
+      {
+        out.sharp_edges.push_back({ half[i].lo, half[i].hi });
+      }
+    }
+    i = j;
+  }
+}
+
+// Sharp-edge adjacency: the other end of each sharp edge, per vertex, ascending.
+struct FeatureGraph
+{
+  std::vector<std::uint32_t> offsets; // per vertex, into ends / edge_of
+  std::vector<std::uint32_t> ends;    // neighbour along a sharp edge
+  std::vector<std::uint32_t> edge_of; // index into sharp_edges
+  std::uint32_t begin(std::uint32_t v) const { return offsets[v]; }
+  std::uint32_t end(std::uint32_t v) const { return offsets[v + 1]; }
+};
+
+FeatureGraph build_graph(std::size_t n_vertices, const std::vector<MeshEdge>& edges)
+{
+  FeatureGraph g;
+  g.offsets.assign(n_vertices + 1, 0);
+  for (const MeshEdge& e : edges)
+  {
+    ++g.offsets[e[0] + 1];
+    ++g.offsets[e[1] + 1];
+  }
+  for (std::size_t v = 0; v < n_vertices; ++v)
+  {
+    g.offsets[v + 1] += g.offsets[v];
+  }
+  g.ends.resize(2 * edges.size());
+  g.edge_of.resize(2 * edges.size());
+  std::vector<std::uint32_t> fill(g.offsets.begin(), g.offsets.end() - 1);
+  // Edges are sorted, so each vertex's entries come out with ascending neighbours: the
+  // entries of v are first the edges (u, v), u < v, in order of u, then (v, w) by w.
+  for (std::uint32_t e = 0; e < edges.size(); ++e)
+  {
+    for (int s = 0; s < 2; ++s)
+    {
+      const std::uint32_t v = edges[e][s], w = edges[e][1 - s];
+      g.ends[fill[v]] = w;
+      g.edge_of[fill[v]++] = e;
+    }
+  }
+  return g;
+}
+
+// Step 2: corners, from the feature valence and the turn of the line.
+void find_corners(const TriangleMesh& mesh, const FeatureGraph& g, double angle, FeatureSet& out)
+{
+  const auto nv = static_cast<std::uint32_t>(mesh.n_vertices());
+  out.valence.assign(nv, 0);
+  for (std::uint32_t v = 0; v < nv; ++v)
+  {
+    const std::uint32_t valence = g.end(v) - g.begin(v);
+    out.valence[v] = valence;
+    if (valence == 0)
+    {
+      continue;
+    }
+    bool corner = valence != 2;
+    if (!corner)
+    {
+      const Vec3 in = mesh.points[v] - mesh.points[g.ends[g.begin(v)]];
+      const Vec3 on = mesh.points[g.ends[g.begin(v) + 1]] - mesh.points[v];
+      corner = angle_deg(in, on) > angle;
+    }
+    if (corner)
+    {
+      out.corners.push_back(v);
+    }
+  }
+}
+
+// Step 3: chains. From vertex `start` along the sharp edge at graph slot `slot`, until a
+// corner (or back at the start of a loop).
+FeaturePolyline walk(const FeatureGraph& g,
+  const std::vector<char>& is_corner,
+  std::vector<char>& visited,
+  std::uint32_t start,
+  std::uint32_t slot)
+{
+  FeaturePolyline line;
+  line.vertices.push_back(start);
+  while (true)
+  {
+    visited[g.edge_of[slot]] = 1;
+    const std::uint32_t w = g.ends[slot];
+    line.vertices.push_back(w);
+    if (is_corner[w] || w == start)
+    {
+      break;
+    }
+    // w has valence 2 and is not a corner: leave by its other edge.
+    const std::uint32_t s0 = g.begin(w);
+    const std::uint32_t came = g.edge_of[slot];
+    slot = g.edge_of[s0] == came ? s0 + 1 : s0;
+    if (visited[g.edge_of[slot]])
+    {
+      break; // cannot happen on a valence-2 chain; kept as a guard
+    }
+  }
+  return line;
+}
+
+void chain_polylines(std::size_t n_vertices, const FeatureGraph& g, FeatureSet& out)
+{
+  std::vector<char> is_corner(n_vertices, 0), visited(out.sharp_edges.size(), 0);
+  for (std::uint32_t c : out.corners)
+  {
+    is_corner[c] = 1;
+  }
+  for (std::uint32_t c : out.corners)
+  {
+    for (std::uint32_t s = g.begin(c); s < g.end(c); ++s)
+    {
+      if (!visited[g.edge_of[s]])
+      {
+        out.polylines.push_back(walk(g, is_corner, visited, c, s));
+      }
+    }
+  }
+  // What is left are loops of valence-2 vertices; sharp_edges is sorted by its lower
+  // vertex, so the first unvisited edge starts at the loop's lowest vertex and goes to
+  // its lower neighbour.
+  for (std::uint32_t e = 0; e < out.sharp_edges.size(); ++e)
+  {
+    if (visited[e])
+    {
+      continue;
+    }
+    const std::uint32_t v = out.sharp_edges[e][0];
+    const std::uint32_t slot =
+      g.ends[g.begin(v)] == out.sharp_edges[e][1] ? g.begin(v) : g.begin(v) + 1;
+    FeaturePolyline loop = walk(g, is_corner, visited, v, slot);
+    loop.closed = true;
+    out.polylines.push_back(std::move(loop));
+  }
+}
+
+} // namespace
+
+FeatureSet detect_features(const TriangleMesh& mesh, const FeatureParams& params)
+{
+  require_valid_input(mesh, "detect_features");
+  const double angle = params.feature_angle_deg;
+  if (!(angle >= 0 && angle <= 180))
+  {
+    throw InvalidInput(
+      "detect_features: feature_angle_deg must be in [0, 180], not " + std::to_string(angle));
+  }
+  FeatureSet out;
+  classify_edges(mesh, angle, out);
+  const FeatureGraph graph = build_graph(mesh.n_vertices(), out.sharp_edges);
+  find_corners(mesh, graph, angle, out);
+  chain_polylines(mesh.n_vertices(), graph, out);
+  return out;
+}
+
+} // namespace kcvt
