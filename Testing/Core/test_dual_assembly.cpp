@@ -217,11 +217,20 @@ TEST(DualAssembly, SaysWhenItsBudgetIsSpent)
   const std::vector<int> label(torus.n_faces(), 0);
   DualAssemblyParams p;
   p.max_inserted_fraction = 0.5;
+  p.budget_up_to_input = false;
   const DualAssemblyResult r = assemble_dual(torus, label, {}, piece_seeds(torus, label, 1, 12), p);
   EXPECT_FALSE(r.certified);
   EXPECT_LE(r.n_inserted_seeds, 12u);
   ASSERT_FALSE(r.messages.empty());
   EXPECT_NE(r.messages.back().find("budget"), std::string::npos);
+
+  // With the budget up to S's vertex count (1440 here) the same 12 seeds get certified.
+  p.budget_up_to_input = true;
+  p.max_rounds = 60;
+  const DualAssemblyResult up =
+    assemble_dual(torus, label, {}, piece_seeds(torus, label, 1, 12), p);
+  expect_homeomorphic(up, torus);
+  EXPECT_GT(up.n_inserted_seeds, 6u);
 }
 
 TEST(DualAssembly, RefusesLabelsWithoutSeedLists)

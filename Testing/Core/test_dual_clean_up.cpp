@@ -6,6 +6,7 @@
 #include "stitching/surface_normals.h"
 
 #include "kcvt/primitives.h"
+#include "kcvt/topology.h"
 
 #include <gtest/gtest.h>
 
@@ -116,4 +117,45 @@ TEST(DualCleanUp, VertexDraggedAcrossItsFanIsUntangled)
   EXPECT_EQ(inverted_faces(a), 0);
   EXPECT_LT(norm(a.points[0]), 0.2); // near the hexagon's centre, on S
   EXPECT_NEAR(a.points[0].z, 0.0, 1e-12);
+}
+
+TEST(DualCleanUp, SplitsReachTheCountAndKeepTheTopology)
+{
+  // A coarse torus as the dual, a fine one as S: 25 splits give 25 vertices more, on S,
+  // with the same components, loops and Euler characteristic.
+  const TriangleMesh s = make_torus(1.0, 0.4, 96, 48);
+  const TriangleMesh coarse = make_torus(1.0, 0.4, 12, 6);
+  Assembly a;
+  a.points = coarse.points;
+  for (const Triangle& t : coarse.triangles)
+  {
+    a.add_face(t, 0, StitchFaceKind::Piece);
+  }
+  a.vertex_piece.assign(a.points.size(), 0);
+  const std::size_t v0 = a.points.size(), f0 = a.triangles.size();
+  EXPECT_EQ(split_long_edges(a, s, 25), 25u);
+  EXPECT_EQ(a.points.size(), v0 + 25);
+  EXPECT_EQ(a.triangles.size(), f0 + 50);
+  const TopologyReport before = analyse_topology(coarse);
+  const TopologyReport after = analyse_topology(TriangleMesh{ a.points, a.triangles });
+  EXPECT_TRUE(homeomorphic(after, before));
+  EXPECT_TRUE(after.is_manifold());
+  for (std::size_t v = v0; v < a.points.size(); ++v)
+  {
+    // On the torus of S (up to its own chordal error), not on the coarse chord.
+    const Vec3& p = a.points[v];
+    const double rho = std::hypot(p.x, p.y) - 1.0;
+    EXPECT_NEAR(std::hypot(rho, p.z), 0.4, 2e-3);
+  }
+
+  const TriangleMesh grid = make_grid(2, 1.0);
+  Assembly g;
+  g.points = grid.points;
+  for (const Triangle& t : grid.triangles)
+  {
+    g.add_face(t, 0, StitchFaceKind::Piece);
+  }
+  g.vertex_piece.assign(g.points.size(), 0);
+  // On a 2 x 2 grid every vertex but the centre is on the border: no edge qualifies.
+  EXPECT_EQ(split_long_edges(g, grid, 5), 0u);
 }

@@ -39,8 +39,13 @@ struct DualAssemblyParams
   //! is near in space but far along the surface. 0 = never cut. Default 8.
   std::size_t seeds_per_cluster = 8;
   //! The refinement stops (uncertified, and says so) before it inserts more than this
-  //! fraction of the seeds given. Default 1. \pre >= 0.
+  //! fraction of the seeds given (but see budget_up_to_input). Default 1. \pre >= 0.
   double max_inserted_fraction = 1.0;
+  //! The budget of the last attempt (the one that cuts pieces, or the only one when
+  //! seeds_per_cluster is 0) is at least S's vertex count minus the seeds given: a surface
+  //! with more handles or components than the seeds can carry gets the seeds it needs, up
+  //! to a dual as fine as S itself. Default true.
+  bool budget_up_to_input = true;
   //! The refinement only inserts seeds (nothing moves, so the cells only shrink and it
   //! converges); once certified, the pieces that got seeds are relaxed by this many Lloyd
   //! iterations, kept only if the dual stays certified. Default 3. \pre >= 0.

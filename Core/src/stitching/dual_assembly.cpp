@@ -461,6 +461,21 @@ void polish(DualRun& run,
   }
 }
 
+// The seeds the refinement may insert: max_inserted_fraction of those given, and with
+// budget_up_to_input at least as many as S has vertices beyond them (a dual with more
+// vertices than S is no coarser than S itself; below that, a surface with more handles or
+// components than N seeds can carry gets the seeds it needs, reported as MinimumSamples).
+double insertion_budget(const TriangleMesh& surface,
+  const DualAssemblyResult& r,
+  const DualAssemblyParams& params)
+{
+  const double given = static_cast<double>(r.n_input_seeds);
+  const double fraction = params.max_inserted_fraction * given;
+  return params.budget_up_to_input
+    ? std::max(fraction, static_cast<double>(surface.n_vertices()) - given)
+    : fraction;
+}
+
 // One refinement from the given seeds; split: cut pieces whose cells reach another sheet
 // (§20.4) instead of inserting seeds there.
 DualAssemblyResult refine(const TriangleMesh& surface,
@@ -501,11 +516,11 @@ DualAssemblyResult refine(const TriangleMesh& surface,
   for (int round = 0; !r.certified && round < params.max_rounds && !d.failures.empty(); ++round)
   {
     report_progress(params.progress, 0.1 + 0.05 * round, "dual assembly: closed-ball refinement");
-    if (static_cast<double>(r.n_inserted_seeds) >
-      params.max_inserted_fraction * static_cast<double>(r.n_input_seeds))
+    if (static_cast<double>(r.n_inserted_seeds) > insertion_budget(surface, r, params))
     {
       r.messages.push_back("the refinement stopped at its budget of " +
-        std::to_string(r.n_inserted_seeds) + " inserted seeds (max_inserted_fraction)");
+        std::to_string(r.n_inserted_seeds) +
+        " inserted seeds (max_inserted_fraction, or the input's vertex count)");
       break;
     }
     // What finish() needs of the last checked state, should the next check fail.
@@ -585,8 +600,11 @@ DualAssemblyResult assemble_dual(const TriangleMesh& surface,
   // Inserting seeds first; where that is not certified and cutting is on, again from the
   // same seeds with the cuts of §20.4, and the better of the two (certified, else
   // homeomorphic, else the first).
+  // The first attempt keeps to max_inserted_fraction, so that a piece that needs cutting is
+  // cut rather than filled with seeds; the last one may go up to S's vertex count.
   DualAssemblyParams no_cut = params;
   no_cut.seeds_per_cluster = 0;
+  no_cut.budget_up_to_input = params.budget_up_to_input && params.seeds_per_cluster == 0;
   DualAssemblyResult r = refine(surface, face_label, density, seeds, no_cut, s_topology, index);
   if (!r.certified && params.seeds_per_cluster > 0)
   {
