@@ -45,7 +45,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 from common import (MIN_TRIANGLES, TARBALL, cpu_model, default_tool,  # noqa: E402
                     default_vorpalite, extract, git_commit, last_json, measure,
-                    require_executables, run_remesher, safe, select)
+                    failure_reason, require_executables, run_remesher, run_tool,
+                    safe, select)
 
 METHODS = ["kcvt", "uniform", "cgal", "geogram"]
 LABEL = {"kcvt": "κCVT", "uniform": "uniform CVT", "cgal": "CGAL isotropic",

@@ -57,9 +57,9 @@ struct DualAssemblyParams
   //! needle collapses, splits up to target_vertices and edge flips, judged against S's
   //! normals (folded pairs are undone). Default true.
   bool improve_triangles = true;
-  //! With improve_triangles, a certified dual with fewer vertices than this has its longest
-  //! edges split (midpoints projected onto S; the topology does not change) until it has
-  //! this many. 0 = off (the default); remesh() sets it to N.
+  //! With improve_triangles, a dual homeomorphic to S (certified or not) with fewer vertices than
+  //! this has its longest edges split (midpoints projected onto S; the topology does not change)
+  //! until it has this many. 0 = off (the default); remesh() sets it to N.
   std::size_t target_vertices = 0;
   int threads = 0; //!< Worker threads (0 = all); the result does not depend on it.
   ProgressCallback progress;

@@ -289,7 +289,8 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
   }
   if (run.params.improve_triangles)
   {
-    improve_triangles(A, run.surface, r.certified ? run.params.target_vertices : 0, r);
+    // Splits keep the topology: they need the dual to be homeomorphic to S, not certified.
+    improve_triangles(A, run.surface, r.topology_matches ? run.params.target_vertices : 0, r);
   }
   r.mesh.points = std::move(A.points);
   r.mesh.triangles = std::move(A.triangles);
