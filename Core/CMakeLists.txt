@@ -29,6 +29,8 @@ set(kcvt_core_sources
   src/segmentation/region_merging.cpp
   src/segmentation/segmentation.cpp
   # cvt/: restricted Voronoi diagram, CVT, restricted Delaunay, per-piece CVT
+  src/cvt/border_chains.cpp
+  src/cvt/border_cvt.cpp
   src/cvt/cvt.cpp
   src/cvt/loop_refinement.cpp
   src/cvt/piecewise_cvt.cpp

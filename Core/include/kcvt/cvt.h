@@ -9,6 +9,7 @@
 #include "kcvt/rdt.h"
 #include "kcvt/rvd.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +43,20 @@ struct CVTParams
   //! cells for any k; Lloyd clips with the cached k only, so its steps can differ slightly.
   //! 12 measured 10-13% faster on the elk with the same quality. \pre >= 1.
   int n_neighbors = 20;
+  //! Keep the input's border (DESIGN §21): after the Lloyd iterations, the cells that meet
+  //! a border loop of the surface get their seeds on it, as many per loop as a 1D CVT of
+  //! the density along it takes (at least three on a closed loop, so a hole smaller than
+  //! the spacing keeps its loop; the seeds come out of n_samples); they then slide along
+  //! the loop only (as many Lloyd iterations again, each border seed to the point of the
+  //! loop nearest its cell's centroid, then L-BFGS with their arc length as variable), and
+  //! a free seed whose cell still reaches the border is put on it. The raw RDT's border vertices
+  //! are then on the input's border and its border edges chords of it. False = the paper's CVT,
+  //! which lets border cells' seeds sit inside. Default true.
+  bool preserve_boundary = true;
+  //! With preserve_boundary: border edges of this mesh that are not the surface's border
+  //! (where a piece of a segmented surface meets another piece), as vertex pairs; their
+  //! cells' seeds stay free. Default none.
+  std::vector<std::array<std::uint32_t, 2>> free_border_edges;
   std::uint64_t random_seed = 1; //!< Seed of the initial sampling. Default 1.
   int threads = 0;               //!< Worker threads (0 = all); results do not depend on it.
   ProgressCallback progress;     //!< Progress/abort callback (stage names "cvt: ...").
@@ -72,6 +87,7 @@ struct CVTResult
   std::size_t n_nonmanifold_edges = 0;          //!< RDT edges with more than two triangles
   std::size_t n_seeds_added = 0;                //!< by repair_topology
   int n_repair_rounds = 0;                      //!< rounds that added seeds
+  std::size_t n_border_seeds = 0;               //!< seeds on the border (preserve_boundary)
   std::size_t n_lbfgs_line_search_failures = 0; //!< line searches that stopped early (best x kept)
   std::vector<CellTopology> cells;              //!< per final seed
   // Wall-clock seconds per stage (summed over the repair rounds; time_rdt includes the

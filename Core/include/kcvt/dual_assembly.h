@@ -52,6 +52,10 @@ struct DualAssemblyParams
   //! and collapse needles, topology kept (the stitcher's flip and collapse passes). Default
   //! true.
   bool improve_triangles = true;
+  //! Keep the input's border (DESIGN §21): seeds on S's border stay on it when pieces are
+  //! relaxed (they slide along it), and a dual vertex on a border edge whose seed is not on
+  //! S's border is moved to the nearest point of it. Default true.
+  bool preserve_boundary = true;
   int threads = 0; //!< Worker threads (0 = all); the result does not depend on it.
   ProgressCallback progress;
 };
@@ -89,7 +93,9 @@ struct DualAssemblyResult
   std::size_t n_open_cells = 0;
   bool topology_matches = false;            //!< the dual's invariants equal S's
   std::size_t n_flips = 0, n_collapses = 0; //!< improve_triangles
-  std::vector<std::string> messages;        //!< what the last round found, one line each
+  //! Border vertices of the dual moved onto S's border (preserve_boundary).
+  std::size_t n_border_vertices_moved = 0;
+  std::vector<std::string> messages; //!< what the last round found, one line each
   double seconds = 0, seconds_refinement = 0;
 };
 

@@ -88,6 +88,7 @@ inline constexpr const char* CVTGradientNorm = "CVTGradientNorm"; //!< array: |g
 inline constexpr const char* TBPViolations = "TBPViolations";
 inline constexpr const char* DuplicateTriangles = "DuplicateTriangles";
 inline constexpr const char* SeedsAdded = "SeedsAdded";
+inline constexpr const char* BorderSeeds = "BorderSeeds"; //!< seeds on the input's border
 inline constexpr const char* ShortLoops = "ShortLoops";
 inline constexpr const char* NarrowBandPoints = "NarrowBandPoints";
 inline constexpr const char* LoopSeeds = "LoopSeeds";
@@ -128,6 +129,8 @@ inline constexpr const char* DualNonManifoldEdges = "DualNonManifoldEdges";
 inline constexpr const char* DualNonManifoldVertices = "DualNonManifoldVertices";
 inline constexpr const char* DualOpenCells = "DualOpenCells";
 inline constexpr const char* DualDegenerateJunctions = "DualDegenerateJunctions";
+//! border vertices of the dual moved onto the input's border (preserve_boundary)
+inline constexpr const char* DualBorderVerticesMoved = "DualBorderVerticesMoved";
 inline constexpr const char* DualFlips = "DualFlips";
 inline constexpr const char* DualCollapses = "DualCollapses";
 //! String array: what differs between the result's topology and the input's (remesh.h).

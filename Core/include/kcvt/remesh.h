@@ -98,6 +98,12 @@ struct RemeshParams
   //! baselines: their one piece). Default true.
   bool fit_to_surface = true;
   SurfaceFitParams fit; //!< the stage's defaults
+  //! Keep the input's border loops (DESIGN §21): the seeds of the cells along a border
+  //! loop lie on it, spaced by a 1D CVT of the density along it, so the output's border
+  //! vertices are on the input's border and its border edges chords of it; a hole smaller
+  //! than the spacing keeps its loop. remesh() copies it into cvt.cvt.preserve_boundary
+  //! and dual.preserve_boundary. Default true; set_paper_mode() sets false.
+  bool preserve_boundary = true;
   //! kappa-CVT and lfs CVT: an input with fewer vertices than max(N, curvature.min_points)
   //! is linearly subdivided first (refine.h, DESIGN §19) and every stage works on the
   //! subdivision, the same surface. Default true; the uniform CVT never needs it.
@@ -113,7 +119,8 @@ struct RemeshParams
 
 //! Switches \p params to the paper's method as published: a fixed seed count (no
 //! piece-topology steps, no Yan repair), sweep merging, no radius cap, no sub-cell segment
-//! absorption, greedy zipping, no stitch relaxation, flips or collapses, no surface fit.
+//! absorption, greedy zipping, no stitch relaxation, flips or collapses, no surface fit,
+//! border cells' seeds free (preserve_boundary false).
 //! Documentation/DESIGN.md §0 lists what each of these changes.
 void set_paper_mode(RemeshParams& params);
 

@@ -1,5 +1,6 @@
 #include "kcvt/cvt.h"
 
+#include "cvt/border_cvt.h"
 #include "kcvt/errors.h"
 #include "kcvt/sampling.h"
 #include "kcvt/topology.h"
@@ -8,6 +9,7 @@
 #include <Eigen/Core>
 #include <LBFGS.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -28,6 +30,74 @@ void record(CVTHistory* h, double f, double g, int stage)
   }
 }
 
+// The variables of the L-BFGS iterations: the three coordinates of a free seed, the arc
+// length along its chain of a seed on the border (preserve_boundary, DESIGN §21), so that
+// border seeds slide along the border in the same minimisation.
+struct Layout
+{
+  Layout(std::size_t n_seeds,
+    const detail::BorderChains* c = nullptr,
+    std::vector<detail::ChainPosition> b = {})
+    : chains(c)
+    , border(std::move(b))
+  {
+    border.resize(n_seeds);
+    for (std::size_t i = 0; i < n_seeds; ++i)
+    {
+      first.push_back(size);
+      size += on_border(i) ? 1 : 3;
+    }
+  }
+  bool on_border(std::size_t i) const { return chains && border[i].valid(); }
+  detail::ChainPosition position(std::size_t i, double s) const
+  {
+    return chains->moved({ border[i].chain, 0.0 }, s);
+  }
+  //! The seeds at z (scaled by D).
+  void seeds_at(const Eigen::VectorXd& z, const Eigen::VectorXd& D, std::vector<Vec3>& x) const
+  {
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+      const Eigen::Index o = first[i];
+      if (on_border(i))
+      {
+        x[i] = chains->point(position(i, z[o] / D[o]));
+        continue;
+      }
+      for (int d = 0; d < 3; ++d)
+      {
+        x[i][d] = z[o + d] / D[o + d];
+      }
+    }
+  }
+  //! dF/dz from the cells' gradients at z: along the chain for a border seed.
+  void gradient(const RVDIntegrals& I,
+    const Eigen::VectorXd& z,
+    const Eigen::VectorXd& D,
+    Eigen::VectorXd& g) const
+  {
+    g.resize(size);
+    for (std::size_t i = 0; i < first.size(); ++i)
+    {
+      const Eigen::Index o = first[i];
+      if (on_border(i))
+      {
+        g[o] = dot(I.gradient[i], chains->tangent(position(i, z[o] / D[o]))) / D[o];
+        continue;
+      }
+      for (int d = 0; d < 3; ++d)
+      {
+        g[o + d] = I.gradient[i][d] / D[o + d];
+      }
+    }
+  }
+
+  const detail::BorderChains* chains;
+  std::vector<detail::ChainPosition> border; // per seed (invalid: free)
+  std::vector<Eigen::Index> first;           // per seed: its first variable
+  Eigen::Index size = 0;
+};
+
 // The CVT energy as a function of z = D x, D = diag(sqrt(2 m_i^0)) fixed per run
 // (DESIGN §6): the Hessian of F is close to diag(2 m_i), so in z it is close to the
 // identity, which makes the unit first step (the Lloyd step) and the BFGS initial scaling
@@ -37,40 +107,29 @@ class Objective
 {
 public:
   Objective(RestrictedVoronoiDiagram& rvd,
+    const Layout& layout,
     const Eigen::VectorXd& scale,
     int threads,
     CVTHistory* history)
     : rvd_(rvd)
+    , layout_(layout)
     , history_(history)
     , scale_(scale)
     , threads_(threads)
-    , seeds_(static_cast<std::size_t>(scale.size() / 3))
+    , seeds_(layout.first.size())
   {
   }
 
   double operator()(const Eigen::VectorXd& z, Eigen::VectorXd& g)
   {
-    for (std::size_t i = 0; i < seeds_.size(); ++i)
-    {
-      for (int d = 0; d < 3; ++d)
-      {
-        seeds_[i][d] = z[3 * i + d] / scale_[3 * i + d];
-      }
-    }
+    layout_.seeds_at(z, scale_, seeds_);
     rvd_.set_seeds(seeds_, threads_);
     rvd_.integrate(I_, true, threads_);
     if (history_)
     {
       ++history_->n_evaluations;
     }
-    g.resize(z.size());
-    for (std::size_t i = 0; i < seeds_.size(); ++i)
-    {
-      for (int d = 0; d < 3; ++d)
-      {
-        g[3 * i + d] = I_.gradient[i][d] / scale_[3 * i + d];
-      }
-    }
+    layout_.gradient(I_, z, scale_, g);
     last_gnorm_ = I_.gradient_norm();
     const double f = I_.energy;
     if (std::isfinite(f) && f < best_f_)
@@ -98,6 +157,7 @@ public:
 
 private:
   RestrictedVoronoiDiagram& rvd_;
+  const Layout& layout_;
   CVTHistory* history_;
   const Eigen::VectorXd& scale_;
   int threads_;
@@ -183,33 +243,33 @@ struct LBFGSState
 // Evaluates the start point (its masses give the fixed scaling) and fills scale, z and g.
 RVDIntegrals scaled_start(RestrictedVoronoiDiagram& rvd,
   const std::vector<Vec3>& seeds,
+  const Layout& layout,
   int threads,
   LBFGSState& s)
 {
-  const Eigen::Index N = static_cast<Eigen::Index>(3 * seeds.size());
   rvd.set_seeds(seeds, threads);
   RVDIntegrals I0 = rvd.integrate(true, threads);
   const double mean_mass = I0.total_mass / static_cast<double>(seeds.size());
-  s.scale.resize(N);
-  s.z.resize(N);
-  s.g.resize(N);
-  s.d.resize(N);
+  s.scale.resize(layout.size);
+  s.z.resize(layout.size);
+  s.d.resize(layout.size);
   for (std::size_t i = 0; i < seeds.size(); ++i)
   {
     const double m = I0.mass[i] > kMinScaleMassFraction * mean_mass ? I0.mass[i] : mean_mass;
+    const Eigen::Index o = layout.first[i];
+    if (layout.on_border(i))
+    {
+      s.scale[o] = std::sqrt(2.0 * m);
+      s.z[o] = layout.border[i].s * s.scale[o];
+      continue;
+    }
     for (int c = 0; c < 3; ++c)
     {
-      s.scale[3 * i + c] = std::sqrt(2.0 * m);
-      s.z[3 * i + c] = seeds[i][c] * s.scale[3 * i + c];
+      s.scale[o + c] = std::sqrt(2.0 * m);
+      s.z[o + c] = seeds[i][c] * s.scale[o + c];
     }
   }
-  for (std::size_t i = 0; i < seeds.size(); ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      s.g[3 * i + c] = I0.gradient[i][c] / s.scale[3 * i + c];
-    }
-  }
+  layout.gradient(I0, s.z, s.scale, s.g);
   s.fx = I0.energy;
   return I0;
 }
@@ -269,8 +329,14 @@ bool lbfgs_step(LBFGSState& s,
 
 } // namespace
 
-std::size_t lbfgs_iterations(RestrictedVoronoiDiagram& rvd,
+namespace
+{
+
+// lbfgs_iterations() over the variables of \p layout; on return \p seeds (and the border
+// positions in \p layout) are the best point evaluated.
+std::size_t lbfgs_run(RestrictedVoronoiDiagram& rvd,
   std::vector<Vec3>& seeds,
+  Layout& layout,
   int iterations,
   int memory,
   int threads,
@@ -282,12 +348,12 @@ std::size_t lbfgs_iterations(RestrictedVoronoiDiagram& rvd,
     return 0;
   }
   LBFGSState s;
-  const RVDIntegrals I0 = scaled_start(rvd, seeds, threads, s);
+  const RVDIntegrals I0 = scaled_start(rvd, seeds, layout, threads, s);
   if (history)
   {
     ++history->n_evaluations;
   }
-  Objective obj(rvd, s.scale, threads, history);
+  Objective obj(rvd, layout, s.scale, threads, history);
   const LBFGSpp::LBFGSParam<double> p = lbfgs_settings(iterations, memory);
   s.bfgs.reset(static_cast<int>(s.z.size()), memory);
   // The first point was just evaluated (for the scaling): hand it to the objective.
@@ -301,14 +367,30 @@ std::size_t lbfgs_iterations(RestrictedVoronoiDiagram& rvd,
     }
   }
   const Eigen::VectorXd& zb = obj.best_z();
+  layout.seeds_at(zb, s.scale, seeds);
   for (std::size_t i = 0; i < seeds.size(); ++i)
   {
-    for (int c = 0; c < 3; ++c)
+    if (layout.on_border(i))
     {
-      seeds[i][c] = zb[3 * i + c] / s.scale[3 * i + c];
+      const Eigen::Index o = layout.first[i];
+      layout.border[i] = layout.position(i, zb[o] / s.scale[o]);
     }
   }
   return s.failures;
+}
+
+} // namespace
+
+std::size_t lbfgs_iterations(RestrictedVoronoiDiagram& rvd,
+  std::vector<Vec3>& seeds,
+  int iterations,
+  int memory,
+  int threads,
+  CVTHistory* history,
+  const ProgressCallback& progress)
+{
+  Layout layout(seeds.size());
+  return lbfgs_run(rvd, seeds, layout, iterations, memory, threads, history, progress);
 }
 
 namespace
@@ -355,7 +437,67 @@ struct CVTRun
   std::vector<Vec3> seeds;
   CVTResult result;
   RDTResult rdt; // of the current seeds, after triangulate()
+  // preserve_boundary on a mesh with a border: its chains, and per seed its place on them
+  const detail::BorderChains* chains = nullptr;
+  std::vector<detail::ChainPosition> on_border;
+  bool border_chosen = false;
 };
+
+// Snapped free seeds (cells that still meet the border) get this many Lloyd iterations.
+constexpr int kSnapLloydIterations = 2;
+constexpr int kSnapRounds = 2;
+
+// preserve_boundary (DESIGN §21): the first time, Lloyd as usual, then the seeds of the
+// border cells go onto the border (the 1D CVT's count per chain); then Lloyd with them
+// sliding along it, and the free seeds whose cells still meet it put there too.
+void border_lloyd(CVTRun& run)
+{
+  const CVTParams& params = run.params;
+  CVTHistory* h = &run.result.history;
+  if (!run.border_chosen)
+  {
+    lloyd_iterations(
+      run.rvd, run.seeds, params.lloyd_iterations, params.threads, h, params.progress);
+    run.on_border = detail::locate_seeds(*run.chains, run.seeds);
+    run.rvd.set_seeds(run.seeds, params.threads);
+    detail::select_border_seeds(run.rvd, *run.chains, run.seeds, run.on_border, params.threads);
+    run.border_chosen = true;
+  }
+  else
+  { // seeds the repair added: those on the border stay on it
+    const std::vector<Vec3> added(
+      run.seeds.begin() + static_cast<std::ptrdiff_t>(run.on_border.size()), run.seeds.end());
+    const std::vector<detail::ChainPosition> at = detail::locate_seeds(*run.chains, added);
+    run.on_border.insert(run.on_border.end(), at.begin(), at.end());
+  }
+  detail::constrained_lloyd(run.rvd,
+    *run.chains,
+    run.seeds,
+    run.on_border,
+    params.lloyd_iterations,
+    false,
+    params.threads,
+    h,
+    params.progress);
+  for (int round = 0; round < kSnapRounds; ++round)
+  {
+    run.rvd.set_seeds(run.seeds, params.threads);
+    if (detail::snap_border_cells(run.rvd, *run.chains, run.seeds, run.on_border, params.threads) ==
+      0)
+    {
+      break;
+    }
+    detail::constrained_lloyd(run.rvd,
+      *run.chains,
+      run.seeds,
+      run.on_border,
+      kSnapLloydIterations,
+      false,
+      params.threads,
+      h,
+      params.progress);
+  }
+}
 
 // Lloyd then L-BFGS from the current seeds; the history restarts.
 void optimize(CVTRun& run)
@@ -364,17 +506,45 @@ void optimize(CVTRun& run)
   CVTResult& R = run.result;
   R.history = CVTHistory{};
   auto t = detail::Clock::now();
-  lloyd_iterations(
-    run.rvd, run.seeds, params.lloyd_iterations, params.threads, &R.history, params.progress);
+  if (run.chains)
+  {
+    border_lloyd(run);
+  }
+  else
+  {
+    lloyd_iterations(
+      run.rvd, run.seeds, params.lloyd_iterations, params.threads, &R.history, params.progress);
+  }
   R.time_lloyd += detail::seconds_since(t);
   t = detail::Clock::now();
-  R.n_lbfgs_line_search_failures += lbfgs_iterations(run.rvd,
-    run.seeds,
-    params.lbfgs_iterations,
-    params.lbfgs_memory,
-    params.threads,
-    &R.history,
-    params.progress);
+  // With preserve_boundary the border seeds slide along the border in the same
+  // minimisation; a free seed whose cell reaches the border then goes onto it, and the
+  // L-BFGS iterations run once more (a third as many).
+  for (int pass = 0; pass < (run.chains ? 2 : 1); ++pass)
+  {
+    if (pass > 0)
+    {
+      run.rvd.set_seeds(run.seeds, params.threads);
+      if (detail::snap_border_cells(
+            run.rvd, *run.chains, run.seeds, run.on_border, params.threads) == 0)
+      {
+        break;
+      }
+    }
+    Layout layout(run.seeds.size(), run.chains, run.on_border);
+    R.n_lbfgs_line_search_failures += lbfgs_run(run.rvd,
+      run.seeds,
+      layout,
+      pass == 0 ? params.lbfgs_iterations : (params.lbfgs_iterations + 2) / 3,
+      params.lbfgs_memory,
+      params.threads,
+      &R.history,
+      params.progress);
+    if (run.chains)
+    {
+      run.on_border = std::move(layout.border);
+    }
+  }
   R.time_lbfgs += detail::seconds_since(t);
 }
 
@@ -449,6 +619,9 @@ void finish(CVTRun& run, const TriangleMesh& surface)
   R.n_duplicate_triangles = rdt.n_duplicate_triangles;
   R.n_nonmanifold_edges = rdt.n_nonmanifold_edges;
   R.cells = std::move(rdt.cells);
+  R.n_border_seeds = static_cast<std::size_t>(std::count_if(run.on_border.begin(),
+    run.on_border.end(),
+    [](const detail::ChainPosition& p) { return p.valid(); }));
 }
 
 } // namespace
@@ -461,7 +634,14 @@ CVTResult run_cvt(const TriangleMesh& surface, const CVTParams& params)
   RestrictedVoronoiDiagram rvd(surface, params.density);
   rvd.set_neighbor_count(params.n_neighbors);
 
-  CVTRun run{ rvd, params, {}, {}, {} };
+  CVTRun run{ rvd, params, {}, {}, {}, nullptr, {}, false };
+  const detail::BorderChains chains = params.preserve_boundary
+    ? detail::BorderChains(surface, params.free_border_edges)
+    : detail::BorderChains();
+  if (!chains.empty())
+  {
+    run.chains = &chains;
+  }
   const auto t0 = detail::Clock::now();
   run.seeds = params.initial_seeds.empty()
     ? sample_surface(surface, params.n_samples, params.density, params.random_seed)

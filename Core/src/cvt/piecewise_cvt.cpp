@@ -1,5 +1,6 @@
 #include "kcvt/piecewise_cvt.h"
 
+#include "cvt/border_chains.h"
 #include "cvt/loop_refinement.h"
 #include "kcvt/density.h"
 #include "kcvt/errors.h"
@@ -209,6 +210,7 @@ struct PiecewiseRun
   std::vector<double> piece_progress;
   std::mutex progress_mutex;
   detail::LoopRefinementParams refinement;
+  std::vector<std::uint64_t> s_border_keys; // S's border edges (preserve_boundary)
 };
 
 // The non-empty pieces dealt to this worker (PiecewiseCVTParams::partition_index), sorted
@@ -248,6 +250,11 @@ CVTParams piece_cvt_params(PiecewiseRun& run, int l)
   cvt.n_samples = run.seeds[li];
   cvt.density = restrict_to(run.pieces[li], run.rho);
   cvt.initial_seeds.clear();
+  if (cvt.preserve_boundary)
+  { // a border between two pieces is not S's border: its cells stay free
+    cvt.free_border_edges = detail::free_border_edges(
+      run.pieces[li].mesh, run.pieces[li].vertex_to_parent, run.s_border_keys);
+  }
   if (params.refine_short_loops)
   {
     detail::LoopRefinement lr =
@@ -430,6 +437,10 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
   run.weights = piece_weights(surface, face_label, rho, params.allocation, n_labels);
   run.seeds = allocate_seeds(run.weights, params.cvt.n_samples, params.min_seeds_per_piece);
   run.pieces = split_by_label(surface, face_label, n_labels);
+  if (params.cvt.preserve_boundary)
+  {
+    run.s_border_keys = detail::border_edge_keys(surface);
+  }
   select_pieces(run, n_labels);
   run.slots.resize(static_cast<std::size_t>(std::max(n_labels, 0)));
   run.piece_progress.assign(run.slots.size(), 0.0);

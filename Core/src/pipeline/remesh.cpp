@@ -54,6 +54,8 @@ void set_paper_mode(RemeshParams& p)
   p.stitch.relax_iterations = 0;
   p.stitch.flip_edges = false;
   p.fit_to_surface = false;
+  // The paper's CVT lets the seeds of border cells sit inside.
+  p.preserve_boundary = false;
 }
 
 namespace
@@ -237,6 +239,7 @@ RemeshedPieces remesh_pieces(const TriangleMesh& input,
       pp.cvt.repair_topology = false;
     }
     pp.cvt.n_samples = params.n_samples;
+    pp.cvt.preserve_boundary = params.preserve_boundary;
     pp.cvt.threads = params.threads;
     pp.cvt.progress = progress;
     pp.partition_index = partition_index;
@@ -260,6 +263,7 @@ RemeshedPieces remesh_pieces(const TriangleMesh& input,
   cp.n_samples = params.n_samples;
   cp.density = prepared.density;
   cp.repair_topology = false; // Table 1 counts the baselines' errors
+  cp.preserve_boundary = params.preserve_boundary;
   cp.threads = params.threads;
   cp.progress = progress;
   CVTResult r = run_stage("cvt", [&] { return run_cvt(surface, cp); });
@@ -368,6 +372,7 @@ RemeshResult dual_phase(const TriangleMesh& surface,
     }
   }
   DualAssemblyParams dp = params.dual;
+  dp.preserve_boundary = params.preserve_boundary;
   dp.threads = params.threads;
   dp.progress = sub_progress(progress, 0.0, 0.8);
   DualAssemblyResult d = run_stage("dual assembly",

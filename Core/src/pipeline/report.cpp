@@ -117,6 +117,7 @@ const std::vector<std::string>& summed_piece_counters()
     names::TBPViolations,
     names::DuplicateTriangles,
     names::SeedsAdded,
+    names::BorderSeeds,
     names::ShortLoops,
     names::NarrowBandPoints,
     names::LoopSeeds,
@@ -129,7 +130,7 @@ const std::vector<std::string>& summed_piece_counters()
 void add_to_report(Report& r, const PiecewiseCVTResult& c)
 {
   std::vector<double> per_piece(c.pieces.empty() ? 0 : c.pieces.back().label + 1, 0.0);
-  double t_sampling = 0, t_lloyd = 0, t_lbfgs = 0, t_rdt = 0;
+  double t_sampling = 0, t_lloyd = 0, t_lbfgs = 0, t_rdt = 0, border_seeds = 0;
   for (const PieceResult& p : c.pieces)
   {
     per_piece[static_cast<std::size_t>(p.label)] = d(p.cvt.seeds.size());
@@ -137,7 +138,9 @@ void add_to_report(Report& r, const PiecewiseCVTResult& c)
     t_lloyd += p.cvt.time_lloyd;
     t_lbfgs += p.cvt.time_lbfgs;
     t_rdt += p.cvt.time_rdt;
+    border_seeds += d(p.cvt.n_border_seeds);
   }
+  r.set(names::BorderSeeds, border_seeds);
   r.set_array(names::SegmentSeeds, std::move(per_piece));
   r.set(names::NumberOfSeeds, d(c.n_seeds));
   r.set(names::TBPViolations, d(c.n_tbp_violations));
@@ -165,6 +168,7 @@ void add_to_report(Report& r, const CVTResult& c)
   r.set(names::TBPViolations, d(c.n_tbp_violations));
   r.set(names::DuplicateTriangles, d(c.n_duplicate_triangles));
   r.set(names::SeedsAdded, d(c.n_seeds_added));
+  r.set(names::BorderSeeds, d(c.n_border_seeds));
   r.set(names::SamplingSeconds, c.time_sampling);
   r.set(names::LloydSeconds, c.time_lloyd);
   r.set(names::LBFGSSeconds, c.time_lbfgs);
@@ -213,6 +217,7 @@ void add_to_report(Report& r, const DualAssemblyResult& a)
   r.set(names::DualNonManifoldVertices, d(a.n_nonmanifold_vertices));
   r.set(names::DualOpenCells, d(a.n_open_cells));
   r.set(names::DualDegenerateJunctions, d(a.n_degenerate_polygons));
+  r.set(names::DualBorderVerticesMoved, d(a.n_border_vertices_moved));
   r.set(names::DualFlips, d(a.n_flips));
   r.set(names::DualCollapses, d(a.n_collapses));
   r.set(names::DualSeconds, a.seconds);

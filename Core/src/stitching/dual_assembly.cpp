@@ -7,8 +7,10 @@
 #include "kcvt/repair.h"
 #include "kcvt/topology.h"
 
+#include "cvt/border_cvt.h"
 #include "stitching/dual_partition.h"
 #include "stitching/stitch_detail.h"
+#include "util/edge_key.h"
 #include "util/timing.h"
 
 #include <algorithm>
@@ -40,6 +42,30 @@ struct DualRun
   dual_detail::SurfaceIndex index;
   std::vector<int> segment_of;             // per piece: the segment it was cut from
   std::vector<std::uint8_t> failed_before; // per piece: rounds in a row with components apart
+  // preserve_boundary: S's border edges, and per piece its part of S's border
+  std::vector<std::uint64_t> s_border_keys;
+  std::vector<detail::BorderChains> chains;
+
+  const detail::BorderChains* chains_of(std::size_t l) const
+  {
+    return l < chains.size() && !chains[l].empty() ? &chains[l] : nullptr;
+  }
+  void relax(std::size_t l, int iterations)
+  {
+    dual_detail::relax_piece(
+      pieces[l], density[l], seeds[l], iterations, params.threads, chains_of(l));
+  }
+  // The chains of piece l (after the piece changed).
+  void index_border(std::size_t l)
+  {
+    if (!params.preserve_boundary)
+    {
+      return;
+    }
+    chains.resize(std::max(chains.size(), l + 1));
+    chains[l] = detail::BorderChains(pieces[l].mesh,
+      detail::free_border_edges(pieces[l].mesh, pieces[l].vertex_to_parent, s_border_keys));
+  }
 };
 
 void validate(const TriangleMesh& surface,
@@ -217,6 +243,50 @@ void record_failures(DualAssemblyResult& r, const dual_detail::DualMesh& d, bool
   }
 }
 
+// preserve_boundary: a vertex on a border edge of the dual whose seed is not on S's border
+// (a seed inserted near it, whose cell reaches it) goes to the nearest point of S's border,
+// so the output's border runs on S's. Returns the vertices moved.
+std::size_t move_border_vertices_onto_border(const TriangleMesh& surface,
+  stitch_detail::Assembly& A)
+{
+  std::vector<std::uint64_t> edges;
+  for (const Triangle& t : A.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.push_back(kcvt::detail::edge_key(t[k], t[(k + 1) % 3]));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::uint8_t> on_border_edge(A.points.size(), 0);
+  for (std::size_t i = 0; i < edges.size();)
+  {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i])
+    {
+      ++j;
+    }
+    if (j - i == 1)
+    {
+      on_border_edge[kcvt::detail::edge_key_first(edges[i])] = 1;
+      on_border_edge[kcvt::detail::edge_key_second(edges[i])] = 1;
+    }
+    i = j;
+  }
+  const kcvt::detail::BorderChains border(surface, {});
+  const double tol = kcvt::detail::kOnBorderTolerance * border.diagonal();
+  std::size_t n = 0;
+  for (std::size_t v = 0; v < A.points.size() && !border.empty(); ++v)
+  {
+    if (on_border_edge[v] && !border.locate(A.points[v], tol).valid())
+    {
+      A.points[v] = border.point(border.closest(A.points[v]));
+      ++n;
+    }
+  }
+  return n;
+}
+
 // The certified (or last) dual as the output: vertices projected to S, seeds without a
 // triangle dropped, then flips and collapses of poor triangles (the topology is kept).
 void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
@@ -249,6 +319,10 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
       d.kind[f] == DualFaceKind::VoronoiVertex ? StitchFaceKind::Piece
         : d.kind[f] == DualFaceKind::Border    ? StitchFaceKind::Strip
                                                : StitchFaceKind::Connector);
+  }
+  if (run.params.preserve_boundary)
+  {
+    r.n_border_vertices_moved = move_border_vertices_onto_border(run.surface, A);
   }
   if (run.params.improve_triangles)
   {
@@ -344,6 +418,7 @@ std::size_t split_failing_pieces(DualRun& run,
       run.pieces[nl] = extract_faces(run.surface, faces[k]);
       run.density[nl] = run.full_density.empty() ? std::vector<double>{}
                                                  : restrict_to(run.pieces[nl], run.full_density);
+      run.index_border(nl);
       run.dirty[nl] = touched[nl] = 1;
     }
   }
@@ -416,8 +491,7 @@ void polish(DualRun& run,
     for (int iterations : { run.params.lloyd_iterations, 1 })
     {
       run.seeds[l] = before;
-      dual_detail::relax_piece(
-        run.pieces[l], run.density[l], run.seeds[l], iterations, run.params.threads);
+      run.relax(l, iterations);
       run.dirty[l] = 1;
       d = check(run, s_topology, r);
       if (r.certified)
@@ -450,7 +524,7 @@ DualAssemblyResult refine(const TriangleMesh& surface,
   const dual_detail::SurfaceIndex& index)
 {
   DualRun run{
-    surface, face_label, params, {}, {}, std::move(seeds), {}, {}, {}, {}, index, {}, {}
+    surface, face_label, params, {}, {}, std::move(seeds), {}, {}, {}, {}, index, {}, {}, {}, {}
   };
   const int n_labels = static_cast<int>(run.seeds.size());
   run.full_density = density;
@@ -458,6 +532,14 @@ DualAssemblyResult refine(const TriangleMesh& surface,
   for (const SubMesh& p : run.pieces)
   {
     run.density.push_back(density.empty() ? std::vector<double>{} : restrict_to(p, density));
+  }
+  if (params.preserve_boundary)
+  {
+    run.s_border_keys = detail::border_edge_keys(surface);
+    for (std::size_t l = 0; l < run.pieces.size(); ++l)
+    {
+      run.index_border(l);
+    }
   }
   DualAssemblyResult r;
   for (const auto& s : run.seeds)
@@ -504,7 +586,7 @@ DualAssemblyResult refine(const TriangleMesh& surface,
         const auto l = static_cast<std::size_t>(f.label);
         if (!run.dirty[l])
         {
-          dual_detail::relax_piece(run.pieces[l], run.density[l], run.seeds[l], 1, params.threads);
+          run.relax(l, 1);
           run.dirty[l] = touched[l] = 1;
         }
       }
@@ -517,7 +599,7 @@ DualAssemblyResult refine(const TriangleMesh& surface,
       {
         if (run.dirty[l])
         {
-          dual_detail::relax_piece(run.pieces[l], run.density[l], run.seeds[l], 1, params.threads);
+          run.relax(l, 1);
         }
       }
     }

@@ -4,6 +4,7 @@
 #ifndef KCVT_DUAL_PARTITION_H
 #define KCVT_DUAL_PARTITION_H
 
+#include "cvt/border_chains.h"
 #include "kcvt/dual_assembly.h"
 #include "kcvt/submesh.h"
 
@@ -66,12 +67,14 @@ PiecePartition partition_piece(const SubMesh& piece,
   const std::vector<double>& density,
   int threads);
 
-//! Lloyd iterations of a piece's seeds (exact cells).
+//! Lloyd iterations of a piece's seeds (exact cells); with \p chains (S's border in the
+//! piece, may be null), the seeds on it slide along it (DESIGN §21).
 void relax_piece(const SubMesh& piece,
   const std::vector<double>& density,
   std::vector<Vec3>& seeds,
   int iterations,
-  int threads);
+  int threads,
+  const detail::BorderChains* chains = nullptr);
 
 //! A piece cut into geodesic clusters (dual_split.cpp).
 struct PieceSplit

@@ -3,6 +3,7 @@
 // corners of its facets, and its cells that are not disks.
 #include "stitching/dual_partition.h"
 
+#include "cvt/border_cvt.h"
 #include "kcvt/cvt.h"
 #include "kcvt/rdt.h"
 #include "kcvt/rvd.h"
@@ -151,13 +152,20 @@ void relax_piece(const SubMesh& piece,
   const std::vector<double>& density,
   std::vector<Vec3>& seeds,
   int iterations,
-  int threads)
+  int threads,
+  const detail::BorderChains* chains)
 {
   if (iterations <= 0 || seeds.size() < 2)
   {
     return;
   }
   RestrictedVoronoiDiagram rvd(piece.mesh, density);
+  if (chains && !chains->empty())
+  {
+    std::vector<detail::ChainPosition> on_border = detail::locate_seeds(*chains, seeds);
+    detail::constrained_lloyd(rvd, *chains, seeds, on_border, iterations, true, threads);
+    return;
+  }
   RVDIntegrals I;
   for (int it = 0; it < iterations; ++it)
   {

@@ -1,0 +1,353 @@
+// The border chains of a mesh (DESIGN §21): S's border edges joined head to tail, with
+// arc-length positions and closest-point queries (a kd-tree over the edges' midpoints).
+#include "cvt/border_chains.h"
+
+#include "util/edge_key.h"
+
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace kcvt::detail
+{
+
+namespace
+{
+
+struct MidpointCloud
+{
+  const std::vector<Vec3>* pts = nullptr;
+  std::size_t kdtree_get_point_count() const { return pts->size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t d) const
+  {
+    return (*pts)[i][static_cast<int>(d)];
+  }
+  template <class B>
+  bool kdtree_get_bbox(B&) const
+  {
+    return false;
+  }
+};
+using MidpointTree =
+  nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, MidpointCloud>,
+    MidpointCloud,
+    3,
+    std::uint32_t>;
+
+// A border edge a -> b as facet f runs it (local edge k).
+struct DirectedEdge
+{
+  std::uint32_t a, b, f;
+  int k;
+};
+
+} // namespace
+
+struct BorderChains::Index
+{
+  MidpointCloud cloud;
+  MidpointTree tree;
+  explicit Index(const std::vector<Vec3>& pts)
+    : cloud{ &pts }
+    , tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16))
+  {
+    tree.buildIndex();
+  }
+};
+
+BorderChains::BorderChains() = default;
+BorderChains::~BorderChains() = default;
+BorderChains::BorderChains(BorderChains&&) noexcept = default;
+BorderChains& BorderChains::operator=(BorderChains&&) noexcept = default;
+
+BorderChains::BorderChains(const TriangleMesh& mesh,
+  const std::vector<std::array<std::uint32_t, 2>>& free_edges)
+{
+  diagonal_ = bounding_box(mesh).diagonal();
+  std::vector<std::uint64_t> free_keys;
+  for (const auto& e : free_edges)
+  {
+    free_keys.push_back(edge_key(e[0], e[1]));
+  }
+  std::sort(free_keys.begin(), free_keys.end());
+  const FaceAdjacency adj = compute_face_adjacency(mesh);
+  std::vector<DirectedEdge> edges;
+  for (std::uint32_t f = 0; f < mesh.n_faces(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
+      if (adj.across(f, k) == kNone && a != b &&
+        !std::binary_search(free_keys.begin(), free_keys.end(), edge_key(a, b)))
+      {
+        edges.push_back({ a, b, f, k });
+      }
+    }
+  }
+  // Edges by their start vertex (then by index: deterministic), and the vertices that some
+  // edge ends at (an open chain starts where none does).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> from; // (a, edge)
+  std::vector<std::uint32_t> ends;
+  for (std::uint32_t e = 0; e < edges.size(); ++e)
+  {
+    from.push_back({ edges[e].a, e });
+    ends.push_back(edges[e].b);
+  }
+  std::sort(from.begin(), from.end());
+  std::sort(ends.begin(), ends.end());
+  std::vector<std::uint8_t> used(edges.size(), 0);
+  facet_edge_slot_.assign(3 * mesh.n_faces(), { kNone, kNone });
+  const auto next_from = [&](std::uint32_t v) -> std::uint32_t
+  {
+    for (auto it = std::lower_bound(from.begin(), from.end(), std::make_pair(v, std::uint32_t(0)));
+         it != from.end() && it->first == v;
+         ++it)
+    {
+      if (!used[it->second])
+      {
+        return it->second;
+      }
+    }
+    return kNone;
+  };
+  const auto walk = [&](std::uint32_t e)
+  {
+    Chain c;
+    const auto id = static_cast<std::uint32_t>(chains_.size());
+    c.vertices.push_back(edges[e].a);
+    c.points.push_back(mesh.points[edges[e].a]);
+    c.s.push_back(0.0);
+    while (e != kNone)
+    {
+      used[e] = 1;
+      const DirectedEdge& d = edges[e];
+      facet_edge_slot_[3 * d.f + static_cast<std::uint32_t>(d.k)] = { id,
+        static_cast<std::uint32_t>(c.vertices.size() - 1) };
+      c.vertices.push_back(d.b);
+      c.points.push_back(mesh.points[d.b]);
+      c.s.push_back(c.s.back() + distance(c.points[c.points.size() - 2], c.points.back()));
+      e = d.b == c.vertices.front() ? kNone : next_from(d.b);
+    }
+    c.closed = c.vertices.back() == c.vertices.front() && c.vertices.size() > 2;
+    chains_.push_back(std::move(c));
+  };
+  for (std::uint32_t e = 0; e < edges.size(); ++e) // open chains first, from their start
+  {
+    if (!used[e] && !std::binary_search(ends.begin(), ends.end(), edges[e].a))
+    {
+      walk(e);
+    }
+  }
+  for (std::uint32_t e = 0; e < edges.size(); ++e)
+  {
+    if (!used[e])
+    {
+      walk(e);
+    }
+  }
+  for (std::uint32_t c = 0; c < chains_.size(); ++c)
+  {
+    for (std::uint32_t e = 0; e + 1 < chains_[c].points.size(); ++e)
+    {
+      edge_ids_.push_back({ c, e });
+      midpoints_.push_back(0.5 * (chains_[c].points[e] + chains_[c].points[e + 1]));
+      half_max_edge_ = std::max(half_max_edge_, 0.5 * (chains_[c].s[e + 1] - chains_[c].s[e]));
+    }
+  }
+  if (!midpoints_.empty())
+  {
+    index_ = std::make_unique<Index>(midpoints_);
+  }
+}
+
+std::size_t BorderChains::edge_at(const Chain& c, double s) const
+{
+  const auto it = std::upper_bound(c.s.begin(), c.s.end(), s);
+  const auto e = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - c.s.begin() - 1, 0));
+  return std::min(e, c.s.size() - 2);
+}
+
+Vec3 BorderChains::point(const ChainPosition& p) const
+{
+  const Chain& c = chains_[p.chain];
+  const std::size_t e = edge_at(c, p.s);
+  const double len = c.s[e + 1] - c.s[e];
+  const double t = len > 0 ? std::clamp((p.s - c.s[e]) / len, 0.0, 1.0) : 0.0;
+  return c.points[e] + t * (c.points[e + 1] - c.points[e]);
+}
+
+Vec3 BorderChains::tangent(const ChainPosition& p) const
+{
+  const Chain& c = chains_[p.chain];
+  const std::size_t e = edge_at(c, p.s);
+  return normalized(c.points[e + 1] - c.points[e]);
+}
+
+ChainPosition BorderChains::on_facet_edge(std::uint32_t f, int k, double t) const
+{
+  const auto& slot = facet_edge_slot_[3 * f + static_cast<std::uint32_t>(k)];
+  if (slot[0] == kNone)
+  {
+    return {};
+  }
+  const Chain& c = chains_[slot[0]];
+  return { slot[0], c.s[slot[1]] + std::clamp(t, 0.0, 1.0) * (c.s[slot[1] + 1] - c.s[slot[1]]) };
+}
+
+std::pair<double, double> BorderChains::closest_on_edge(const Chain& c,
+  std::size_t e,
+  const Vec3& x) const
+{
+  const Vec3 d = c.points[e + 1] - c.points[e];
+  const double l2 = dot(d, d);
+  const double t = l2 > 0 ? std::clamp(dot(x - c.points[e], d) / l2, 0.0, 1.0) : 0.0;
+  return { squared_distance(x, c.points[e] + t * d), c.s[e] + t * (c.s[e + 1] - c.s[e]) };
+}
+
+void BorderChains::edges_near(const Vec3& x, double r, std::vector<std::uint32_t>& out) const
+{
+  out.clear();
+  if (!index_)
+  {
+    return;
+  }
+  const double q[3] = { x.x, x.y, x.z };
+  std::vector<std::pair<std::uint32_t, double>> hits;
+  index_->tree.radiusSearch(q, r * r, hits, nanoflann::SearchParams(32, 0, false));
+  for (const auto& h : hits)
+  {
+    out.push_back(h.first);
+  }
+  std::sort(out.begin(), out.end()); // a fixed order: ties go to the lowest edge
+}
+
+ChainPosition BorderChains::locate(const Vec3& x, double tol) const
+{
+  std::vector<std::uint32_t> near;
+  edges_near(x, half_max_edge_ + tol, near);
+  ChainPosition best;
+  double best_d2 = tol * tol;
+  for (std::uint32_t g : near)
+  {
+    const auto [d2, s] = closest_on_edge(chains_[edge_ids_[g][0]], edge_ids_[g][1], x);
+    if (d2 <= best_d2 && (!best.valid() || d2 < best_d2))
+    {
+      best = { edge_ids_[g][0], s };
+      best_d2 = d2;
+    }
+  }
+  return best;
+}
+
+ChainPosition BorderChains::closest(const Vec3& x) const
+{
+  if (!index_)
+  {
+    return {};
+  }
+  const double q[3] = { x.x, x.y, x.z };
+  std::uint32_t idx = 0;
+  double d2 = 0;
+  index_->tree.knnSearch(q, 1, &idx, &d2);
+  return locate(x, std::sqrt(d2) + half_max_edge_);
+}
+
+ChainPosition BorderChains::closest_near(const ChainPosition& p,
+  const Vec3& target,
+  double window) const
+{
+  const Chain& c = chains_[p.chain];
+  const std::size_t n = c.s.size() - 1; // edges
+  const std::size_t e0 = edge_at(c, p.s);
+  ChainPosition best = p;
+  double best_d2 = squared_distance(point(p), target);
+  const auto test = [&](std::size_t e)
+  {
+    const auto [d2, s] = closest_on_edge(c, e, target);
+    if (d2 < best_d2)
+    {
+      best_d2 = d2;
+      best.s = s;
+    }
+  };
+  test(e0);
+  // Forward, then backward, until the window is covered (at most once around a loop).
+  double run = c.s[e0 + 1] - p.s;
+  for (std::size_t k = 1, e = e0; k < n && run < window; ++k)
+  {
+    if (e + 1 == n && !c.closed)
+    {
+      break;
+    }
+    e = (e + 1) % n;
+    test(e);
+    run += c.s[e + 1] - c.s[e];
+  }
+  run = p.s - c.s[e0];
+  for (std::size_t k = 1, e = e0; k < n && run < window; ++k)
+  {
+    if (e == 0 && !c.closed)
+    {
+      break;
+    }
+    e = (e + n - 1) % n;
+    test(e);
+    run += c.s[e + 1] - c.s[e];
+  }
+  return best;
+}
+
+ChainPosition BorderChains::moved(ChainPosition p, double ds) const
+{
+  const double L = length(p.chain);
+  p.s += ds;
+  if (closed(p.chain) && L > 0)
+  {
+    p.s = std::fmod(std::fmod(p.s, L) + L, L);
+  }
+  else
+  {
+    p.s = std::clamp(p.s, 0.0, L);
+  }
+  return p;
+}
+
+std::vector<std::uint64_t> border_edge_keys(const TriangleMesh& mesh)
+{
+  const FaceAdjacency adj = compute_face_adjacency(mesh);
+  std::vector<std::uint64_t> keys;
+  for (std::uint32_t f = 0; f < mesh.n_faces(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (adj.across(f, k) == kNone)
+      {
+        keys.push_back(edge_key(mesh.triangles[f][k], mesh.triangles[f][(k + 1) % 3]));
+      }
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+std::vector<std::array<std::uint32_t, 2>> free_border_edges(const TriangleMesh& piece_mesh,
+  const std::vector<std::uint32_t>& vertex_to_parent,
+  const std::vector<std::uint64_t>& s_border_keys)
+{
+  std::vector<std::array<std::uint32_t, 2>> out;
+  for (std::uint64_t key : border_edge_keys(piece_mesh))
+  {
+    const std::uint32_t a = edge_key_first(key), b = edge_key_second(key);
+    if (!std::binary_search(s_border_keys.begin(),
+          s_border_keys.end(),
+          edge_key(vertex_to_parent[a], vertex_to_parent[b])))
+    {
+      out.push_back({ a, b });
+    }
+  }
+  return out;
+}
+
+} // namespace kcvt::detail

@@ -1,0 +1,99 @@
+// Private to Core: the border of the surface S inside a mesh (S itself, or one piece of it)
+// as chains of border edges, which the seeds of border cells are held on (DESIGN §21).
+#ifndef KCVT_SRC_CVT_BORDER_CHAINS_H
+#define KCVT_SRC_CVT_BORDER_CHAINS_H
+
+#include "kcvt/mesh.h"
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace kcvt::detail
+{
+
+//! A point of a chain: the chain and the arc length from its first vertex.
+struct ChainPosition
+{
+  std::uint32_t chain = kNone;
+  double s = 0;
+  bool valid() const { return chain != kNone; }
+};
+
+//! The border edges of a mesh (edges of one face), but the free ones, joined head to tail
+//! as the faces run them: closed loops, or open chains that end where a free edge (a border
+//! between two pieces of S) takes over. Positions are arc lengths, so a point of a chain is
+//! exactly on the mesh's border (a linear interpolation of one edge).
+class BorderChains
+{
+public:
+  BorderChains();
+  //! \p free_edges: mesh vertex pairs (either order) that are not S's border.
+  BorderChains(const TriangleMesh& mesh,
+    const std::vector<std::array<std::uint32_t, 2>>& free_edges);
+  ~BorderChains();
+  BorderChains(BorderChains&&) noexcept;
+  BorderChains& operator=(BorderChains&&) noexcept;
+
+  bool empty() const { return chains_.empty(); }
+  std::size_t n_chains() const { return chains_.size(); }
+  bool closed(std::uint32_t c) const { return chains_[c].closed; }
+  double length(std::uint32_t c) const { return chains_[c].s.back(); }
+  //! The mesh vertices of chain c in order (a closed chain repeats its first at the end).
+  const std::vector<std::uint32_t>& vertices(std::uint32_t c) const { return chains_[c].vertices; }
+  //! The bounding-box diagonal of the mesh (the scale of the tolerances).
+  double diagonal() const { return diagonal_; }
+
+  Vec3 point(const ChainPosition& p) const;
+  //! The unit direction of the chain's edge at p (the one that starts there at a vertex).
+  Vec3 tangent(const ChainPosition& p) const;
+  //! The position at parameter t (0 at corner k, 1 at corner k + 1) of local edge k of
+  //! facet f; invalid when that edge is on no chain.
+  ChainPosition on_facet_edge(std::uint32_t f, int k, double t) const;
+  //! The position of x when it lies within tol of a chain, else invalid.
+  ChainPosition locate(const Vec3& x, double tol) const;
+  //! The closest point of all chains to x (invalid when there are none).
+  ChainPosition closest(const Vec3& x) const;
+  //! The closest point to \p target of chain p.chain within arc distance \p window of p.
+  ChainPosition closest_near(const ChainPosition& p, const Vec3& target, double window) const;
+  //! p moved by ds along its chain (wrapping on a closed chain, clamped on an open one).
+  ChainPosition moved(ChainPosition p, double ds) const;
+
+private:
+  struct Chain
+  {
+    std::vector<std::uint32_t> vertices;
+    std::vector<Vec3> points;
+    std::vector<double> s; // cumulative arc length per vertex
+    bool closed = false;
+  };
+  std::size_t edge_at(const Chain& c, double s) const;
+  // The closest point of edge e of chain c to x: (squared distance, arc length).
+  std::pair<double, double> closest_on_edge(const Chain& c, std::size_t e, const Vec3& x) const;
+  // Global edge ids (chain, edge) within radius r of x, by their midpoints.
+  void edges_near(const Vec3& x, double r, std::vector<std::uint32_t>& out) const;
+
+  std::vector<Chain> chains_;
+  std::vector<std::array<std::uint32_t, 2>> facet_edge_slot_; // per 3 f + k: (chain, edge)
+  std::vector<std::array<std::uint32_t, 2>> edge_ids_;        // per global edge: (chain, edge)
+  std::vector<Vec3> midpoints_;
+  double half_max_edge_ = 0;
+  double diagonal_ = 0;
+  struct Index;
+  std::unique_ptr<Index> index_;
+};
+
+//! The border edges of \p piece that are not S's border (a piece meets another piece
+//! there), as vertex pairs of the piece. \p s_border_keys: S's border edges as sorted
+//! edge_key()s of S's vertices (border_edge_keys()).
+std::vector<std::array<std::uint32_t, 2>> free_border_edges(const TriangleMesh& piece_mesh,
+  const std::vector<std::uint32_t>& vertex_to_parent,
+  const std::vector<std::uint64_t>& s_border_keys);
+
+//! The sorted edge_key()s of the border edges (one face) of \p mesh.
+std::vector<std::uint64_t> border_edge_keys(const TriangleMesh& mesh);
+
+} // namespace kcvt::detail
+
+#endif
