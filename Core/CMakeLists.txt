@@ -40,6 +40,7 @@ set(kcvt_core_sources
   src/cvt/sampling.cpp
   # stitching/: boundaries, connectors, zippers, holes, relaxation and clean-up
   src/stitching/stitch_assembly.cpp
+  src/stitching/stitch_border.cpp
   src/stitching/stitch_boundary.cpp
   src/stitching/stitch_collapse.cpp
   src/stitching/stitch_connectors.cpp

@@ -230,6 +230,7 @@ kcvt::RemeshParams vtkKappaCVTRemesher::MakeParams() const
   cvt.lloyd_iterations = this->LloydIterations;
   cvt.lbfgs_iterations = this->LBFGSIterations;
   cvt.project_to_surface = this->ProjectToSurface;
+  p.preserve_boundary = this->PreserveBoundary;
   cvt.repair_topology = this->RepairTopology;
   cvt.random_seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
   p.assembly = this->PieceAssembly == 1 ? kcvt::PieceAssembly::Stitch : kcvt::PieceAssembly::Dual;
@@ -501,6 +502,7 @@ void vtkKappaCVTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LloydIterations: " << this->LloydIterations << "\n";
   os << indent << "LBFGSIterations: " << this->LBFGSIterations << "\n";
   os << indent << "ProjectToSurface: " << this->ProjectToSurface << "\n";
+  os << indent << "PreserveBoundary: " << this->PreserveBoundary << "\n";
   os << indent << "EnforcePieceTopology: " << this->EnforcePieceTopology << "\n";
   os << indent << "FitToSurface: " << this->FitToSurface << "\n";
   os << indent << "RepairTopology: " << this->RepairTopology << "\n";

@@ -93,6 +93,17 @@ public:
   ///@}
 
   ///@{
+  /// Keep the input's border loops: the seeds of the cells along a border loop lie on it,
+  /// spaced by a 1D CVT of the density along it, so the output's border vertices are on
+  /// the input's border and its border edges follow it; a hole smaller than the spacing
+  /// keeps its loop (kcvt::RemeshParams::preserve_boundary, DESIGN §21). PaperMode turns it
+  /// off. Default on.
+  vtkSetMacro(PreserveBoundary, bool);
+  vtkGetMacro(PreserveBoundary, bool);
+  vtkBooleanMacro(PreserveBoundary, bool);
+  ///@}
+
+  ///@{
   /// Finally fit the result to the input: vertices offset along their normals so that the
   /// triangles straddle the surface (vtkRestrictedCVT::FitToSurface for the baselines,
   /// vtkSegmentStitcher::FitToSurface after the stitching for κCVT). Default on.
@@ -280,6 +291,7 @@ protected:
   int LloydIterations = 5;
   int LBFGSIterations = 30;
   bool ProjectToSurface = true;
+  bool PreserveBoundary = true;
   bool FitToSurface = true;
   bool RepairTopology = false;
   bool EnforcePieceTopology = true;

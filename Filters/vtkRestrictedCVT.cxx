@@ -95,6 +95,7 @@ int vtkRestrictedCVT::RequestData(vtkInformation*,
   cvt.lloyd_iterations = this->LloydIterations;
   cvt.lbfgs_iterations = this->LBFGSIterations;
   cvt.project_to_surface = this->ProjectToSurface;
+  cvt.preserve_boundary = this->PreserveBoundary;
   cvt.repair_topology = this->RepairTopology;
   cvt.max_repair_rounds = this->MaximumRepairRounds;
   cvt.random_seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
@@ -204,6 +205,7 @@ void vtkRestrictedCVT::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LloydIterations: " << this->LloydIterations << "\n";
   os << indent << "LBFGSIterations: " << this->LBFGSIterations << "\n";
   os << indent << "ProjectToSurface: " << this->ProjectToSurface << "\n";
+  os << indent << "PreserveBoundary: " << this->PreserveBoundary << "\n";
   os << indent << "FitToSurface: " << this->FitToSurface << "\n";
   os << indent << "RepairTopology: " << this->RepairTopology << "\n";
   os << indent << "MaximumRepairRounds: " << this->MaximumRepairRounds << "\n";

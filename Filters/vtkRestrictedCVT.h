@@ -95,6 +95,18 @@ public:
   ///@}
 
   ///@{
+  /// Keep the input's border loops: the seeds of the cells that meet a border loop go onto
+  /// it (as many as a 1D CVT of the density along the loop takes, at least three per loop)
+  /// and slide along it only, so the output's border vertices lie on the input's border
+  /// and its border edges are chords of it (kcvt::CVTParams::preserve_boundary, DESIGN
+  /// §21). Per segment, only the input's own border counts, not the borders between
+  /// segments. Off = the paper's CVT. Default on.
+  vtkSetMacro(PreserveBoundary, bool);
+  vtkGetMacro(PreserveBoundary, bool);
+  vtkBooleanMacro(PreserveBoundary, bool);
+  ///@}
+
+  ///@{
   /// Then offset the output vertices along their normals so that the remesh fits the input
   /// in the least-squares sense: its triangles straddle the surface instead of cutting
   /// chords under it, which halves the distance to it on smooth parts (geogram's
@@ -215,6 +227,7 @@ protected:
   int LloydIterations = 5;
   int LBFGSIterations = 30;
   bool ProjectToSurface = true;
+  bool PreserveBoundary = true;
   bool FitToSurface = true;
   bool RepairTopology = false;
   int MaximumRepairRounds = 3;

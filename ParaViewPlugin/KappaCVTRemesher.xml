@@ -37,6 +37,11 @@
         <BooleanDomain name="bool"/>
         <Documentation>Move the output vertices onto the input surface.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="PreserveBoundary" command="SetPreserveBoundary" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the input's border loops: the seeds of the cells along a border loop lie on it, spaced by a 1D CVT of the density along it, so the output's border vertices are on the input's border and its border edges follow it; a hole smaller than the spacing keeps its loop. PaperMode turns it off (the paper's CVT lets border cells keep their seeds inside).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="FitToSurface" command="SetFitToSurface" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Then offset the vertices along their normals so that the triangles straddle the input surface instead of cutting chords under it (least squares; about half the distance to the surface on smooth parts). Border vertices stay; the connectivity never changes. For κCVT it runs once, after the stitching.</Documentation>

@@ -87,6 +87,11 @@
         <BooleanDomain name="bool"/>
         <Documentation>Move the output vertices onto the input surface (closest point) instead of keeping the seeds.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="PreserveBoundary" command="SetPreserveBoundary" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the input's border loops: the seeds of the cells that meet a border loop go onto it (as many as a 1D CVT of the density along the loop takes, at least three per loop, out of NumberOfSamples) and slide along it only, so the output's border vertices lie on the input's border and its border edges follow it; a hole smaller than the spacing keeps its loop. Per segment, only the input's own border counts, not the borders between segments. Off: the paper's CVT, whose border cells keep their seeds inside.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="FitToSurface" command="SetFitToSurface" number_of_elements="1"
                          default_values="1">
         <BooleanDomain name="bool"/>

@@ -37,6 +37,10 @@ manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
   --no-fit            keep the vertices where the CVT (and the stitcher) put them, instead
                       of offsetting them along their normals so that the triangles
                       straddle IN (about half the distance to IN on smooth parts)
+  --no-preserve-boundary
+                      let the seeds of the cells along IN's border loops sit inside (the
+                      paper's CVT) instead of on the loops: OUT's border then stops short of
+                      IN's
   --repair            repair IN first (CGAL: degenerate faces, non-manifold edges and
                       vertices cut apart, coincident borders stitched, components
                       oriented); the Repair... counts are printed and OUT is measured
@@ -51,8 +55,8 @@ manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
   --strict            exit with status 3 when the result is not homeomorphic to IN (it is
                       still written; a warning names what differs either way)
   --paper             kcvt: the paper as published: fixed count, sweep merging, no radius
-                      cap, greedy zipping, no stitch clean-up and no fit (overrides the
-                      options above)
+                      cap, greedy zipping, no stitch clean-up, no fit and border seeds
+                      free (overrides the options above)
   --png FILE          render the result to FILE (faces touching a non-manifold edge or
                       vertex in red, kcvt segments in colours); needs an X display (e.g.
                       run under xvfb-run)
@@ -80,7 +84,7 @@ int RunRemesh(const std::vector<std::string>& args)
   std::string output, method = "kcvt", png, assembly = "dual";
   int samples = 0, lloyd = 5, lbfgs = 30, seed = 1, threads = 0;
   double weldTolerance = 0;
-  bool project = true, fit = true, enforce = true, relax = true, paper = false, strict = false,
+  bool project = true, fit = true, preserveBoundary = true, enforce = true, relax = true, paper = false, strict = false,
        json = false, repair = false, quiet = false, eval = true;
   Options o(args, "remesh");
   while (o.Next())
@@ -133,6 +137,10 @@ int RunRemesh(const std::vector<std::string>& args)
     else if (o.Is("--no-fit"))
     {
       fit = false;
+    }
+    else if (o.Is("--no-preserve-boundary"))
+    {
+      preserveBoundary = false;
     }
     else if (o.Is("--repair"))
     {
@@ -215,6 +223,7 @@ int RunRemesh(const std::vector<std::string>& args)
   remesher->SetLBFGSIterations(lbfgs);
   remesher->SetProjectToSurface(project);
   remesher->SetFitToSurface(fit);
+  remesher->SetPreserveBoundary(preserveBoundary);
   remesher->SetEnforcePieceTopology(enforce);
   remesher->SetPieceAssembly(assembly == "stitch" ? 1 : 0);
   remesher->SetStitchRelaxIterations(relax ? 3 : 0);

@@ -45,12 +45,16 @@ struct DirectedEdge
 
 } // namespace
 
+// On the heap with its own copy of the midpoints, so that moving a BorderChains keeps the
+// tree's data where the tree expects it.
 struct BorderChains::Index
 {
+  std::vector<Vec3> points;
   MidpointCloud cloud;
   MidpointTree tree;
-  explicit Index(const std::vector<Vec3>& pts)
-    : cloud{ &pts }
+  explicit Index(std::vector<Vec3> pts)
+    : points(std::move(pts))
+    , cloud{ &points }
     , tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16))
   {
     tree.buildIndex();
@@ -147,18 +151,19 @@ BorderChains::BorderChains(const TriangleMesh& mesh,
       walk(e);
     }
   }
+  std::vector<Vec3> midpoints;
   for (std::uint32_t c = 0; c < chains_.size(); ++c)
   {
     for (std::uint32_t e = 0; e + 1 < chains_[c].points.size(); ++e)
     {
       edge_ids_.push_back({ c, e });
-      midpoints_.push_back(0.5 * (chains_[c].points[e] + chains_[c].points[e + 1]));
+      midpoints.push_back(0.5 * (chains_[c].points[e] + chains_[c].points[e + 1]));
       half_max_edge_ = std::max(half_max_edge_, 0.5 * (chains_[c].s[e + 1] - chains_[c].s[e]));
     }
   }
-  if (!midpoints_.empty())
+  if (!midpoints.empty())
   {
-    index_ = std::make_unique<Index>(midpoints_);
+    index_ = std::make_unique<Index>(std::move(midpoints));
   }
 }
 
@@ -193,7 +198,19 @@ ChainPosition BorderChains::on_facet_edge(std::uint32_t f, int k, double t) cons
     return {};
   }
   const Chain& c = chains_[slot[0]];
-  return { slot[0], c.s[slot[1]] + std::clamp(t, 0.0, 1.0) * (c.s[slot[1] + 1] - c.s[slot[1]]) };
+  return clamped(
+    { slot[0], c.s[slot[1]] + std::clamp(t, 0.0, 1.0) * (c.s[slot[1] + 1] - c.s[slot[1]]) });
+}
+
+ChainPosition BorderChains::clamped(ChainPosition p) const
+{
+  if (p.valid() && !closed(p.chain) && end_margin_ > 0)
+  {
+    const double L = length(p.chain);
+    const double m = std::min(end_margin_, 0.5 * L);
+    p.s = std::clamp(p.s, m, L - m);
+  }
+  return p;
 }
 
 std::pair<double, double> BorderChains::closest_on_edge(const Chain& c,
@@ -296,7 +313,7 @@ ChainPosition BorderChains::closest_near(const ChainPosition& p,
     test(e);
     run += c.s[e + 1] - c.s[e];
   }
-  return best;
+  return clamped(best);
 }
 
 ChainPosition BorderChains::moved(ChainPosition p, double ds) const
@@ -311,7 +328,7 @@ ChainPosition BorderChains::moved(ChainPosition p, double ds) const
   {
     p.s = std::clamp(p.s, 0.0, L);
   }
-  return p;
+  return clamped(p);
 }
 
 std::vector<std::uint64_t> border_edge_keys(const TriangleMesh& mesh)

@@ -59,6 +59,11 @@ public:
   ChainPosition closest_near(const ChainPosition& p, const Vec3& target, double window) const;
   //! p moved by ds along its chain (wrapping on a closed chain, clamped on an open one).
   ChainPosition moved(ChainPosition p, double ds) const;
+  //! Positions this mesh hands out on an open chain (on_facet_edge(), closest_near(),
+  //! moved()) stay this far from its ends (at most half its length): an open chain ends
+  //! where another piece's chain starts, whose seeds must not meet these at the end.
+  //! Default 0.
+  void set_end_margin(double margin) { end_margin_ = margin; }
 
 private:
   struct Chain
@@ -69,6 +74,7 @@ private:
     bool closed = false;
   };
   std::size_t edge_at(const Chain& c, double s) const;
+  ChainPosition clamped(ChainPosition p) const;
   // The closest point of edge e of chain c to x: (squared distance, arc length).
   std::pair<double, double> closest_on_edge(const Chain& c, std::size_t e, const Vec3& x) const;
   // Global edge ids (chain, edge) within radius r of x, by their midpoints.
@@ -77,8 +83,8 @@ private:
   std::vector<Chain> chains_;
   std::vector<std::array<std::uint32_t, 2>> facet_edge_slot_; // per 3 f + k: (chain, edge)
   std::vector<std::array<std::uint32_t, 2>> edge_ids_;        // per global edge: (chain, edge)
-  std::vector<Vec3> midpoints_;
   double half_max_edge_ = 0;
+  double end_margin_ = 0;
   double diagonal_ = 0;
   struct Index;
   std::unique_ptr<Index> index_;

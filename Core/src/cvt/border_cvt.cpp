@@ -53,6 +53,21 @@ bool contact_of(const BorderChains& chains,
   return true;
 }
 
+// The spacing of a hexagonal 2D CVT of n_seeds seeds at rho = 1: cells of spacing h have
+// area (sqrt 3 / 2) h^2, a 2D CVT puts its seeds with density sqrt(rho), and h = h0 rho^(-1/4).
+double unit_spacing(const TriangleMesh& m, const std::vector<double>& rho, std::size_t n_seeds)
+{
+  double mass = 0; // integral of sqrt(rho)
+  for (std::size_t f = 0; f < m.n_faces(); ++f)
+  {
+    const Triangle& t = m.triangles[f];
+    mass += face_area(m, f) *
+      (rho.empty() ? 1.0 : (std::sqrt(rho[t[0]]) + std::sqrt(rho[t[1]]) + std::sqrt(rho[t[2]])) / 3);
+  }
+  return std::sqrt(
+    2.0 / std::sqrt(3.0) * mass / static_cast<double>(std::max<std::size_t>(n_seeds, 1)));
+}
+
 // Chain c's seed count n_c (select_border_seeds()).
 std::vector<std::size_t> chain_counts(const RestrictedVoronoiDiagram& rvd,
   const BorderChains& chains,
@@ -60,15 +75,7 @@ std::vector<std::size_t> chain_counts(const RestrictedVoronoiDiagram& rvd,
 {
   const TriangleMesh& m = rvd.mesh();
   const std::vector<double>& rho = rvd.density();
-  double mass = 0; // integral of sqrt(rho): a 2D CVT puts its seeds with that density
-  for (std::size_t f = 0; f < m.n_faces(); ++f)
-  {
-    const Triangle& t = m.triangles[f];
-    mass +=
-      face_area(m, f) * (std::sqrt(rho[t[0]]) + std::sqrt(rho[t[1]]) + std::sqrt(rho[t[2]])) / 3;
-  }
-  // Hexagonal cells of spacing h have area (sqrt 3 / 2) h^2, and h = h0 rho^(-1/4).
-  const double h0 = std::sqrt(2.0 / std::sqrt(3.0) * mass / static_cast<double>(n_seeds));
+  const double h0 = unit_spacing(m, rho, n_seeds);
   std::vector<std::size_t> n(chains.n_chains(), 0);
   std::size_t total = 0;
   for (std::uint32_t c = 0; c < chains.n_chains(); ++c)
@@ -127,6 +134,13 @@ void separate_coincident(const BorderChains& chains,
         order[k].first = p.s;
         seeds[order[k].second] = chains.point(p);
       }
+    }
+    const std::size_t n = order.size();
+    if (chains.closed(c) && n > 2 && order[0].first + L - order[n - 1].first < min_gap)
+    { // across the loop's start: the last one moves half way back to the one before
+      ChainPosition& p = on_border[order[n - 1].second];
+      p = chains.moved(p, -0.5 * (p.s - order[n - 2].first));
+      seeds[order[n - 1].second] = chains.point(p);
     }
   }
 }

@@ -14,6 +14,9 @@ namespace kcvt::detail
 
 //! A seed is on the border when it is this close to a chain (times the diagonal).
 constexpr double kOnBorderTolerance = 1e-9;
+//! Border seeds stay this many mean spacings sqrt(area / seeds) from the ends of an open
+//! chain (BorderChains::set_end_margin()): the seeds of the piece across do the same.
+constexpr double kChainEndMargin = 0.25;
 
 //! Per seed, where its cell meets the chains.
 struct BorderContacts

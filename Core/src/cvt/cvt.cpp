@@ -635,9 +635,12 @@ CVTResult run_cvt(const TriangleMesh& surface, const CVTParams& params)
   rvd.set_neighbor_count(params.n_neighbors);
 
   CVTRun run{ rvd, params, {}, {}, {}, nullptr, {}, false };
-  const detail::BorderChains chains = params.preserve_boundary
+  detail::BorderChains chains = params.preserve_boundary
     ? detail::BorderChains(surface, params.free_border_edges)
     : detail::BorderChains();
+  chains.set_end_margin(detail::kChainEndMargin *
+    std::sqrt(surface_area(surface) /
+      static_cast<double>(params.initial_seeds.empty() ? params.n_samples : params.initial_seeds.size())));
   if (!chains.empty())
   {
     run.chains = &chains;

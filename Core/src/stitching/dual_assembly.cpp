@@ -10,7 +10,6 @@
 #include "cvt/border_cvt.h"
 #include "stitching/dual_partition.h"
 #include "stitching/stitch_detail.h"
-#include "util/edge_key.h"
 #include "util/timing.h"
 
 #include <algorithm>
@@ -65,6 +64,8 @@ struct DualRun
     chains.resize(std::max(chains.size(), l + 1));
     chains[l] = detail::BorderChains(pieces[l].mesh,
       detail::free_border_edges(pieces[l].mesh, pieces[l].vertex_to_parent, s_border_keys));
+    chains[l].set_end_margin(detail::kChainEndMargin *
+      std::sqrt(surface_area(pieces[l].mesh) / static_cast<double>(std::max<std::size_t>(seeds[l].size(), 1))));
   }
 };
 
@@ -243,50 +244,6 @@ void record_failures(DualAssemblyResult& r, const dual_detail::DualMesh& d, bool
   }
 }
 
-// preserve_boundary: a vertex on a border edge of the dual whose seed is not on S's border
-// (a seed inserted near it, whose cell reaches it) goes to the nearest point of S's border,
-// so the output's border runs on S's. Returns the vertices moved.
-std::size_t move_border_vertices_onto_border(const TriangleMesh& surface,
-  stitch_detail::Assembly& A)
-{
-  std::vector<std::uint64_t> edges;
-  for (const Triangle& t : A.triangles)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      edges.push_back(kcvt::detail::edge_key(t[k], t[(k + 1) % 3]));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  std::vector<std::uint8_t> on_border_edge(A.points.size(), 0);
-  for (std::size_t i = 0; i < edges.size();)
-  {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i])
-    {
-      ++j;
-    }
-    if (j - i == 1)
-    {
-      on_border_edge[kcvt::detail::edge_key_first(edges[i])] = 1;
-      on_border_edge[kcvt::detail::edge_key_second(edges[i])] = 1;
-    }
-    i = j;
-  }
-  const kcvt::detail::BorderChains border(surface, {});
-  const double tol = kcvt::detail::kOnBorderTolerance * border.diagonal();
-  std::size_t n = 0;
-  for (std::size_t v = 0; v < A.points.size() && !border.empty(); ++v)
-  {
-    if (on_border_edge[v] && !border.locate(A.points[v], tol).valid())
-    {
-      A.points[v] = border.point(border.closest(A.points[v]));
-      ++n;
-    }
-  }
-  return n;
-}
-
 // The certified (or last) dual as the output: vertices projected to S, seeds without a
 // triangle dropped, then flips and collapses of poor triangles (the topology is kept).
 void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
@@ -320,17 +277,22 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
         : d.kind[f] == DualFaceKind::Border    ? StitchFaceKind::Strip
                                                : StitchFaceKind::Connector);
   }
-  if (run.params.preserve_boundary)
-  {
-    r.n_border_vertices_moved = move_border_vertices_onto_border(run.surface, A);
-  }
+  // preserve_boundary: a dual vertex on a border edge whose seed is not on S's border (a
+  // seed inserted near it, whose cell reaches it) goes onto it, and the relaxation slides
+  // the border vertices along S's border.
+  const detail::BorderChains border = run.params.preserve_boundary
+    ? detail::BorderChains(run.surface, {})
+    : detail::BorderChains();
+  const detail::BorderChains* slide = border.empty() ? nullptr : &border;
+  r.n_border_vertices_moved =
+    stitch_detail::move_border_vertices_onto_border(border, A.points, A.triangles);
   if (run.params.improve_triangles)
   {
     // Every vertex may move (the stitcher's relaxation moves those of stitch faces only): a
     // move is kept only where it raises the worst angle around and keeps Q.
     const std::vector<StitchFaceKind> kind = A.face_kind;
     std::fill(A.face_kind.begin(), A.face_kind.end(), StitchFaceKind::Strip);
-    stitch_detail::relax_stitch_vertices(A, run.surface, 3);
+    stitch_detail::relax_stitch_vertices(A, run.surface, 3, slide);
     A.face_kind = kind;
     StitchParams sp;
     r.n_collapses = stitch_detail::collapse_needles(A, sp);
@@ -339,7 +301,7 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
     {
       const std::vector<StitchFaceKind> after = A.face_kind;
       std::fill(A.face_kind.begin(), A.face_kind.end(), StitchFaceKind::Strip);
-      stitch_detail::relax_stitch_vertices(A, run.surface, 3);
+      stitch_detail::relax_stitch_vertices(A, run.surface, 3, slide);
       A.face_kind = after;
     }
   }
@@ -438,6 +400,15 @@ std::size_t split_failing_pieces(DualRun& run,
   if (n_cut > 0)
   {
     seed_empty_pieces(run);
+  }
+  // A cluster along S's border may hold none of the piece's border seeds: its border cells'
+  // seeds go onto the border (preserve_boundary).
+  for (std::size_t l = 0; l < run.pieces.size(); ++l)
+  {
+    if ((l >= n_pieces || cut[l]) && run.chains_of(l))
+    {
+      run.relax(l, 1);
+    }
   }
   return n_cut;
 }

@@ -68,7 +68,8 @@ PiecePartition partition_piece(const SubMesh& piece,
   int threads);
 
 //! Lloyd iterations of a piece's seeds (exact cells); with \p chains (S's border in the
-//! piece, may be null), the seeds on it slide along it (DESIGN §21).
+//! piece, may be null), the free seeds whose cells reach S's border are first put on it and
+//! the seeds on it slide along it (DESIGN §21).
 void relax_piece(const SubMesh& piece,
   const std::vector<double>& density,
   std::vector<Vec3>& seeds,

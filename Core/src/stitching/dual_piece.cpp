@@ -161,8 +161,10 @@ void relax_piece(const SubMesh& piece,
   }
   RestrictedVoronoiDiagram rvd(piece.mesh, density);
   if (chains && !chains->empty())
-  {
+  { // free seeds whose cells reach S's border go onto it first (DESIGN §21)
     std::vector<detail::ChainPosition> on_border = detail::locate_seeds(*chains, seeds);
+    rvd.set_seeds(seeds, threads);
+    detail::snap_border_cells(rvd, *chains, seeds, on_border, threads);
     detail::constrained_lloyd(rvd, *chains, seeds, on_border, iterations, true, threads);
     return;
   }

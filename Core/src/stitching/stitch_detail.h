@@ -4,6 +4,7 @@
 #ifndef KCVT_STITCH_DETAIL_H
 #define KCVT_STITCH_DETAIL_H
 
+#include "cvt/border_chains.h"
 #include "kcvt/junctions.h"
 #include "kcvt/stitching.h"
 
@@ -266,7 +267,37 @@ void fill_remaining_gaps(StitchState& s);
 //! border or non-manifold edge, each move projected onto \p surface and kept only if it
 //! raises the smallest angle of the vertex's fan, does not lower its smallest Q and turns
 //! no face by 60 degrees or more (kMinNormalCos). Only points move.
-void relax_stitch_vertices(Assembly& out, const TriangleMesh& surface, int iterations);
+//! With \p border (S's border chains, DESIGN §21), the vertices on the mesh's border slide
+//! along S's border instead of staying: each to the point half way (in arc length) between
+//! its two border neighbours, under the same checks.
+void relax_stitch_vertices(Assembly& out,
+  const TriangleMesh& surface,
+  int iterations,
+  const detail::BorderChains* border = nullptr);
+
+// stitch_border.cpp (DESIGN §21): the mesh's border against S's.
+//! Per vertex: the previous and next vertex along the mesh's border edges as its faces run
+//! them (kNone when it is on no border edge or on more than one pair).
+struct MeshBorder
+{
+  std::vector<std::uint32_t> prev, next;
+  bool on(std::uint32_t v) const { return prev[v] != kNone && next[v] != kNone; }
+};
+MeshBorder mesh_border(const std::vector<Triangle>& triangles, std::size_t n_points);
+//! Where border vertex v slides to: the point of S's border half way between its border
+//! neighbours along the chain that holds all three (the way round nearer to v on a loop);
+//! invalid when they are not on one chain. \p at: chain positions per vertex.
+detail::ChainPosition slide_target(const detail::BorderChains& border,
+  const MeshBorder& mb,
+  const std::vector<detail::ChainPosition>& at,
+  const std::vector<Vec3>& points,
+  std::uint32_t v);
+//! Vertices on the mesh's border that are not on S's (a seed inserted near S's border whose
+//! cell reaches it) go onto it: half way between their border neighbours when those are on
+//! one chain, else to its nearest point, unless that point is taken. Returns how many moved.
+std::size_t move_border_vertices_onto_border(const detail::BorderChains& border,
+  std::vector<Vec3>& points,
+  const std::vector<Triangle>& triangles);
 
 // stitch_flip.cpp (DESIGN §8.9).
 //! Flips interior edges of the triangles (piece or stitch) with Q < flip_candidate_quality

@@ -4,6 +4,7 @@
 // turning a face by 60 degrees or more, so the connectivity (and hence the topology) never
 // changes. Sequential on purpose: the sweeps touch a few thousand vertices, and a fixed
 // order keeps the result deterministic.
+#include "cvt/border_cvt.h"
 #include "stitching/stitch_detail.h"
 #include "util/edge_key.h"
 
@@ -93,12 +94,10 @@ struct RelaxMesh
   }
 };
 
-//! Moves v to its tangential Laplacian target projected onto S, or leaves it where it is
-//! when the move does not pass the checks of the file comment.
-void relax_vertex(RelaxMesh& r, std::size_t v, std::vector<Vec3>& old_normals)
+//! The tangential Laplacian target of v projected onto S.
+Vec3 laplacian_target(const RelaxMesh& r, std::size_t v)
 {
-  TriangleMesh& m = r.m;
-  const VertexFaces& vf = r.vf;
+  const TriangleMesh& m = r.m;
   const VertexNeighbors& vn = r.vn;
   Vec3 c{};
   for (std::uint32_t i = vn.offsets[v]; i < vn.offsets[v + 1]; ++i)
@@ -107,17 +106,28 @@ void relax_vertex(RelaxMesh& r, std::size_t v, std::vector<Vec3>& old_normals)
   }
   c = c / static_cast<double>(vn.offsets[v + 1] - vn.offsets[v]);
   Vec3 n{};
-  old_normals.clear();
-  for (std::uint32_t i = vf.offsets[v]; i < vf.offsets[v + 1]; ++i)
+  for (std::uint32_t i = r.vf.offsets[v]; i < r.vf.offsets[v + 1]; ++i)
   {
-    old_normals.push_back(r.normal(vf.faces[i]));
-    n += old_normals.back();
+    n += r.normal(r.vf.faces[i]);
   }
   n = normalized(n);
   Vec3 d = c - m.points[v];
   d = d - n * dot(d, n);
   const auto q = r.tree.closest_point(detail::to_cgal(m.points[v] + d));
-  const Vec3 target{ q.x(), q.y(), q.z() };
+  return { q.x(), q.y(), q.z() };
+}
+
+//! Moves v to \p target, or leaves it where it is when the move does not pass the checks of
+//! the file comment.
+void relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<Vec3>& old_normals)
+{
+  TriangleMesh& m = r.m;
+  const VertexFaces& vf = r.vf;
+  old_normals.clear();
+  for (std::uint32_t i = vf.offsets[v]; i < vf.offsets[v + 1]; ++i)
+  {
+    old_normals.push_back(r.normal(vf.faces[i]));
+  }
   const Vec3 saved = m.points[v];
   const auto before = r.fan_quality(v);
   m.points[v] = target;
@@ -137,7 +147,10 @@ void relax_vertex(RelaxMesh& r, std::size_t v, std::vector<Vec3>& old_normals)
 
 } // namespace
 
-void relax_stitch_vertices(Assembly& out, const TriangleMesh& surface, int iterations)
+void relax_stitch_vertices(Assembly& out,
+  const TriangleMesh& surface,
+  int iterations,
+  const detail::BorderChains* border)
 {
   const std::vector<detail::CgalTriangle> tris = detail::cgal_triangles(surface);
   Tree tree(tris.cbegin(), tris.cend());
@@ -146,6 +159,13 @@ void relax_stitch_vertices(Assembly& out, const TriangleMesh& surface, int itera
   r.vf = compute_vertex_faces(r.m);
   r.vn = compute_vertex_neighbors(r.m);
   const std::vector<std::uint8_t> movable = movable_vertices(r.m, out.face_kind);
+  MeshBorder mb;
+  std::vector<detail::ChainPosition> at;
+  if (border)
+  {
+    mb = mesh_border(r.m.triangles, r.m.n_vertices());
+    at = detail::locate_seeds(*border, r.m.points);
+  }
   std::vector<Vec3> old_normals;
   for (int it = 0; it < iterations; ++it)
   {
@@ -153,7 +173,17 @@ void relax_stitch_vertices(Assembly& out, const TriangleMesh& surface, int itera
     {
       if (movable[v] && r.vn.offsets[v] != r.vn.offsets[v + 1])
       {
-        relax_vertex(r, v, old_normals);
+        relax_vertex(r, v, laplacian_target(r, v), old_normals);
+      }
+      else if (border && at[v].valid())
+      { // a border vertex on S's border slides along it
+        const auto u = static_cast<std::uint32_t>(v);
+        const detail::ChainPosition p = slide_target(*border, mb, at, r.m.points, u);
+        if (p.valid())
+        {
+          relax_vertex(r, v, border->point(p), old_normals);
+          at[v] = r.m.points[v] == border->point(p) ? p : at[v];
+        }
       }
     }
   }

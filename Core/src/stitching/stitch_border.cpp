@@ -1,0 +1,128 @@
+// The border of an assembled mesh against S's border (DESIGN §21): the mesh's border
+// vertices in order, where one slides to along S's border, and those that are not on it
+// put there.
+#include "stitching/stitch_detail.h"
+
+#include "cvt/border_cvt.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kcvt::stitch_detail
+{
+
+MeshBorder mesh_border(const std::vector<Triangle>& triangles, std::size_t n_points)
+{
+  std::vector<std::uint64_t> directed;
+  for (const Triangle& t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      directed.push_back(detail::directed_edge_key(t[k], t[(k + 1) % 3]));
+    }
+  }
+  std::sort(directed.begin(), directed.end());
+  MeshBorder mb;
+  mb.prev.assign(n_points, kNone);
+  mb.next.assign(n_points, kNone);
+  std::vector<std::uint8_t> irregular(n_points, 0);
+  for (std::size_t i = 0; i < directed.size(); ++i)
+  {
+    const std::uint32_t a = detail::edge_key_first(directed[i]);
+    const std::uint32_t b = detail::edge_key_second(directed[i]);
+    const bool twice = (i > 0 && directed[i - 1] == directed[i]) ||
+      (i + 1 < directed.size() && directed[i + 1] == directed[i]);
+    if (twice || std::binary_search(directed.begin(), directed.end(), detail::directed_edge_key(b, a)))
+    {
+      continue; // an inner edge (or a non-manifold one)
+    }
+    irregular[a] |= mb.next[a] != kNone ? 1 : 0;
+    irregular[b] |= mb.prev[b] != kNone ? 1 : 0;
+    mb.next[a] = b;
+    mb.prev[b] = a;
+  }
+  for (std::size_t v = 0; v < n_points; ++v)
+  {
+    if (irregular[v])
+    {
+      mb.prev[v] = mb.next[v] = kNone;
+    }
+  }
+  return mb;
+}
+
+detail::ChainPosition slide_target(const detail::BorderChains& border,
+  const MeshBorder& mb,
+  const std::vector<detail::ChainPosition>& at,
+  const std::vector<Vec3>& points,
+  std::uint32_t v)
+{
+  if (!mb.on(v))
+  {
+    return {};
+  }
+  const detail::ChainPosition &u = at[mb.prev[v]], &w = at[mb.next[v]];
+  if (!u.valid() || !w.valid() || u.chain != w.chain || (at[v].valid() && at[v].chain != u.chain))
+  {
+    return {};
+  }
+  const double L = border.length(u.chain);
+  if (!border.closed(u.chain))
+  {
+    return { u.chain, 0.5 * (u.s + w.s) };
+  }
+  // On a loop, the two ways round: the middle nearer to v.
+  const double forward = std::fmod(w.s - u.s + 2 * L, L);
+  const detail::ChainPosition a = border.moved(u, 0.5 * forward);
+  const detail::ChainPosition b = border.moved(a, 0.5 * L);
+  return squared_distance(border.point(a), points[v]) <= squared_distance(border.point(b), points[v])
+    ? a
+    : b;
+}
+
+std::size_t move_border_vertices_onto_border(const detail::BorderChains& border,
+  std::vector<Vec3>& points,
+  const std::vector<Triangle>& triangles)
+{
+  if (border.empty())
+  {
+    return 0;
+  }
+  const MeshBorder mb = mesh_border(triangles, points.size());
+  const std::vector<detail::ChainPosition> at = detail::locate_seeds(border, points);
+  std::vector<std::uint32_t> on_s; // border vertices already on S's border
+  for (std::uint32_t v = 0; v < points.size(); ++v)
+  {
+    if (mb.on(v) && at[v].valid())
+    {
+      on_s.push_back(v);
+    }
+  }
+  const double tol = 1e-6 * border.diagonal();
+  std::size_t n = 0;
+  for (std::uint32_t v = 0; v < points.size(); ++v)
+  {
+    if (!mb.on(v) || at[v].valid())
+    {
+      continue;
+    }
+    detail::ChainPosition p = slide_target(border, mb, at, points, v);
+    if (!p.valid())
+    {
+      p = border.closest(points[v]);
+    }
+    const Vec3 x = border.point(p);
+    const bool taken = std::any_of(on_s.begin(),
+      on_s.end(),
+      [&](std::uint32_t u) { return squared_distance(points[u], x) <= tol * tol; });
+    if (!taken)
+    {
+      points[v] = x;
+      on_s.push_back(v);
+      ++n;
+    }
+  }
+  return n;
+}
+
+} // namespace kcvt::stitch_detail
