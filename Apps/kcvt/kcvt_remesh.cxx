@@ -84,8 +84,8 @@ int RunRemesh(const std::vector<std::string>& args)
   std::string output, method = "kcvt", png, assembly = "dual";
   int samples = 0, lloyd = 5, lbfgs = 30, seed = 1, threads = 0;
   double weldTolerance = 0;
-  bool project = true, fit = true, preserveBoundary = true, enforce = true, relax = true, paper = false, strict = false,
-       json = false, repair = false, quiet = false, eval = true;
+  bool project = true, fit = true, preserveBoundary = true, enforce = true, relax = true,
+       paper = false, strict = false, json = false, repair = false, quiet = false, eval = true;
   Options o(args, "remesh");
   while (o.Next())
   {

@@ -41,6 +41,9 @@ TEST(CVT, PlanarSquareConvergesToNearHexagonalCells)
   CVTParams p;
   p.n_samples = 300;
   p.random_seed = 3;
+  // The unconstrained optimiser: with preserve_boundary the seeds put on the border make the
+  // energy jump between passes (test_boundary.cpp covers that schedule).
+  p.preserve_boundary = false;
   const CVTResult r = run_cvt(square, p);
   ASSERT_EQ(r.seeds.size(), 300u);
   EXPECT_GT(mean_quality(r.mesh), 0.9);
@@ -76,6 +79,7 @@ TEST(CVT, LloydAloneDescendsAndLBFGSGoesFurther)
   p.random_seed = 3;
   p.lloyd_iterations = 100;
   p.lbfgs_iterations = 0;
+  p.preserve_boundary = false; // plain Lloyd (preserve_boundary adds its own iterations)
   const CVTResult lloyd = run_cvt(square, p);
   const CVTHistory& h = lloyd.history;
   ASSERT_EQ(h.energy.size(), 101u); // 100 Lloyd entries + the final point

@@ -41,6 +41,9 @@ std::vector<std::vector<Vec3>> piece_seeds(const TriangleMesh& m,
     p.lbfgs_iterations = 0;
     p.lloyd_iterations = 10;
     p.random_seed = 7 + static_cast<std::uint64_t>(l);
+    // The piece's border is a border between pieces, not the surface's (run_piecewise_cvt
+    // would pass it as free_border_edges): its seeds stay free.
+    p.preserve_boundary = false;
     std::vector<Vec3> s = run_cvt(pieces[l].mesh, p).seeds;
     s.resize(n_per_piece);
     seeds[l] = s;

@@ -247,6 +247,14 @@ TEST(PiecewiseCVT, ShortLoopRefinementKeepsASmallHole)
   PiecewiseCVTParams p;
   p.cvt.n_samples = 100; // spacing about 0.11, hole perimeter 0.1
   p.cvt.threads = 2;
+  {
+    // preserve_boundary (the default) keeps the hole with three seeds on its loop, no
+    // refinement needed; the refinement is tested on the paper's CVT.
+    const PiecewiseCVTResult kept = run_piecewise_cvt(s, label, {}, p);
+    EXPECT_TRUE(kept.pieces[0].topology_matches);
+    EXPECT_EQ(analyse_topology(kept.mesh).n_boundary_loops, 2u);
+  }
+  p.cvt.preserve_boundary = false;
   const PiecewiseCVTResult plain = run_piecewise_cvt(s, label, {}, p);
   EXPECT_EQ(plain.n_short_loops, 0u);
   p.refine_short_loops = true;
@@ -298,6 +306,10 @@ TEST(PiecewiseCVT, TopologyRetriesFixAPinchedBand)
   PiecewiseCVTParams p;
   p.cvt.n_samples = 100;
   p.cvt.threads = 2;
+  // With its seeds on both border loops (preserve_boundary, the default) the band does not
+  // pinch at all; the retries are tested on the paper's CVT, whose border cells sit inside.
+  EXPECT_TRUE(run_piecewise_cvt(band, label, {}, p).pieces[0].topology_matches);
+  p.cvt.preserve_boundary = false;
   const PiecewiseCVTResult plain = run_piecewise_cvt(band, label, {}, p);
   EXPECT_FALSE(plain.pieces[0].topology_matches);
   p.topology_retries = 4;

@@ -62,7 +62,8 @@ double unit_spacing(const TriangleMesh& m, const std::vector<double>& rho, std::
   {
     const Triangle& t = m.triangles[f];
     mass += face_area(m, f) *
-      (rho.empty() ? 1.0 : (std::sqrt(rho[t[0]]) + std::sqrt(rho[t[1]]) + std::sqrt(rho[t[2]])) / 3);
+      (rho.empty() ? 1.0
+                   : (std::sqrt(rho[t[0]]) + std::sqrt(rho[t[1]]) + std::sqrt(rho[t[2]])) / 3);
   }
   return std::sqrt(
     2.0 / std::sqrt(3.0) * mass / static_cast<double>(std::max<std::size_t>(n_seeds, 1)));

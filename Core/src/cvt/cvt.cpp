@@ -92,6 +92,27 @@ struct Layout
     }
   }
 
+  //! |dF/dx| over the variables: along the chain for a border seed (what vanishes at a
+  //! constrained minimum).
+  double gradient_norm(const RVDIntegrals& I,
+    const Eigen::VectorXd& z,
+    const Eigen::VectorXd& D) const
+  {
+    if (!chains)
+    {
+      return I.gradient_norm();
+    }
+    double sum = 0;
+    for (std::size_t i = 0; i < first.size(); ++i)
+    {
+      const Eigen::Index o = first[i];
+      const double t = on_border(i) ? dot(I.gradient[i], chains->tangent(position(i, z[o] / D[o])))
+                                    : norm(I.gradient[i]);
+      sum += t * t;
+    }
+    return std::sqrt(sum);
+  }
+
   const detail::BorderChains* chains;
   std::vector<detail::ChainPosition> border; // per seed (invalid: free)
   std::vector<Eigen::Index> first;           // per seed: its first variable
@@ -130,7 +151,7 @@ public:
       ++history_->n_evaluations;
     }
     layout_.gradient(I_, z, scale_, g);
-    last_gnorm_ = I_.gradient_norm();
+    last_gnorm_ = layout_.gradient_norm(I_, z, scale_);
     const double f = I_.energy;
     if (std::isfinite(f) && f < best_f_)
     {
@@ -357,7 +378,7 @@ std::size_t lbfgs_run(RestrictedVoronoiDiagram& rvd,
   const LBFGSpp::LBFGSParam<double> p = lbfgs_settings(iterations, memory);
   s.bfgs.reset(static_cast<int>(s.z.size()), memory);
   // The first point was just evaluated (for the scaling): hand it to the objective.
-  obj.set_start(s.z, s.fx, s.g, I0.gradient_norm());
+  obj.set_start(s.z, s.fx, s.g, layout.gradient_norm(I0, s.z, s.scale));
   for (int k = 0; k < iterations; ++k)
   {
     report_progress(progress, double(k) / iterations, "cvt: L-BFGS");
@@ -640,7 +661,8 @@ CVTResult run_cvt(const TriangleMesh& surface, const CVTParams& params)
     : detail::BorderChains();
   chains.set_end_margin(detail::kChainEndMargin *
     std::sqrt(surface_area(surface) /
-      static_cast<double>(params.initial_seeds.empty() ? params.n_samples : params.initial_seeds.size())));
+      static_cast<double>(
+        params.initial_seeds.empty() ? params.n_samples : params.initial_seeds.size())));
   if (!chains.empty())
   {
     run.chains = &chains;

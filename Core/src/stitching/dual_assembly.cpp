@@ -65,7 +65,8 @@ struct DualRun
     chains[l] = detail::BorderChains(pieces[l].mesh,
       detail::free_border_edges(pieces[l].mesh, pieces[l].vertex_to_parent, s_border_keys));
     chains[l].set_end_margin(detail::kChainEndMargin *
-      std::sqrt(surface_area(pieces[l].mesh) / static_cast<double>(std::max<std::size_t>(seeds[l].size(), 1))));
+      std::sqrt(surface_area(pieces[l].mesh) /
+        static_cast<double>(std::max<std::size_t>(seeds[l].size(), 1))));
   }
 };
 
@@ -280,9 +281,8 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
   // preserve_boundary: a dual vertex on a border edge whose seed is not on S's border (a
   // seed inserted near it, whose cell reaches it) goes onto it, and the relaxation slides
   // the border vertices along S's border.
-  const detail::BorderChains border = run.params.preserve_boundary
-    ? detail::BorderChains(run.surface, {})
-    : detail::BorderChains();
+  const detail::BorderChains border =
+    run.params.preserve_boundary ? detail::BorderChains(run.surface, {}) : detail::BorderChains();
   const detail::BorderChains* slide = border.empty() ? nullptr : &border;
   r.n_border_vertices_moved =
     stitch_detail::move_border_vertices_onto_border(border, A.points, A.triangles);

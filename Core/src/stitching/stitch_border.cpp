@@ -32,7 +32,8 @@ MeshBorder mesh_border(const std::vector<Triangle>& triangles, std::size_t n_poi
     const std::uint32_t b = detail::edge_key_second(directed[i]);
     const bool twice = (i > 0 && directed[i - 1] == directed[i]) ||
       (i + 1 < directed.size() && directed[i + 1] == directed[i]);
-    if (twice || std::binary_search(directed.begin(), directed.end(), detail::directed_edge_key(b, a)))
+    if (twice ||
+      std::binary_search(directed.begin(), directed.end(), detail::directed_edge_key(b, a)))
     {
       continue; // an inner edge (or a non-manifold one)
     }
@@ -75,7 +76,8 @@ detail::ChainPosition slide_target(const detail::BorderChains& border,
   const double forward = std::fmod(w.s - u.s + 2 * L, L);
   const detail::ChainPosition a = border.moved(u, 0.5 * forward);
   const detail::ChainPosition b = border.moved(a, 0.5 * L);
-  return squared_distance(border.point(a), points[v]) <= squared_distance(border.point(b), points[v])
+  return squared_distance(border.point(a), points[v]) <=
+      squared_distance(border.point(b), points[v])
     ? a
     : b;
 }
