@@ -387,7 +387,7 @@ std::size_t snap_border_cells(const RestrictedVoronoiDiagram& rvd,
 }
 
 void constrained_lloyd(RestrictedVoronoiDiagram& rvd,
-  const BorderChains& chains,
+  const BorderChains* chains,
   std::vector<Vec3>& seeds,
   std::vector<ChainPosition>& on_border,
   int iterations,
@@ -399,7 +399,7 @@ void constrained_lloyd(RestrictedVoronoiDiagram& rvd,
   RVDIntegrals I;
   for (int it = 0; it < iterations; ++it)
   {
-    report_progress(progress, double(it) / iterations, "cvt: Lloyd on the border");
+    report_progress(progress, double(it) / iterations, "cvt: Lloyd");
     rvd.set_seeds(seeds, threads);
     rvd.integrate(I, exact, threads);
     if (history)
@@ -416,10 +416,10 @@ void constrained_lloyd(RestrictedVoronoiDiagram& rvd,
         continue;
       }
       const Vec3 c = I.moment[i] / I.mass[i];
-      if (on_border[i].valid())
+      if (chains && on_border[i].valid())
       {
         const double window = 2.0 * distance(c, seeds[i]);
-        put_on_border(chains, i, chains.closest_near(on_border[i], c, window), seeds, on_border);
+        put_on_border(*chains, i, chains->closest_near(on_border[i], c, window), seeds, on_border);
       }
       else
       {

@@ -55,8 +55,9 @@ std::size_t snap_border_cells(const RestrictedVoronoiDiagram& rvd,
 //! Lloyd iterations where a free seed goes to its cell's centroid and a border seed to the
 //! point of its chain nearest that centroid (the constrained CVT's fixed point: the
 //! tangential part of the gradient vanishes). \p exact: cells with the security radius.
+//! Without chains (null; on_border may then be empty) this is plain Lloyd.
 void constrained_lloyd(RestrictedVoronoiDiagram& rvd,
-  const BorderChains& chains,
+  const BorderChains* chains,
   std::vector<Vec3>& seeds,
   std::vector<ChainPosition>& on_border,
   int iterations,

@@ -198,25 +198,9 @@ void lloyd_iterations(RestrictedVoronoiDiagram& rvd,
   CVTHistory* history,
   const ProgressCallback& progress)
 {
-  RVDIntegrals I;
-  for (int it = 0; it < iterations; ++it)
-  {
-    report_progress(progress, double(it) / iterations, "cvt: Lloyd");
-    rvd.set_seeds(seeds, threads);
-    rvd.integrate(I, false, threads);
-    record(history, I.energy, I.gradient_norm(), 0);
-    if (history)
-    {
-      ++history->n_evaluations;
-    }
-    for (std::size_t i = 0; i < seeds.size(); ++i)
-    {
-      if (I.mass[i] > 0)
-      {
-        seeds[i] = I.moment[i] / I.mass[i];
-      }
-    }
-  }
+  std::vector<detail::ChainPosition> free;
+  detail::constrained_lloyd(
+    rvd, nullptr, seeds, free, iterations, false, threads, history, progress);
 }
 
 namespace
@@ -492,7 +476,7 @@ void border_lloyd(CVTRun& run)
     run.on_border.insert(run.on_border.end(), at.begin(), at.end());
   }
   detail::constrained_lloyd(run.rvd,
-    *run.chains,
+    run.chains,
     run.seeds,
     run.on_border,
     params.lloyd_iterations,
@@ -509,7 +493,7 @@ void border_lloyd(CVTRun& run)
       break;
     }
     detail::constrained_lloyd(run.rvd,
-      *run.chains,
+      run.chains,
       run.seeds,
       run.on_border,
       kSnapLloydIterations,

@@ -160,27 +160,18 @@ void relax_piece(const SubMesh& piece,
     return;
   }
   RestrictedVoronoiDiagram rvd(piece.mesh, density);
+  std::vector<detail::ChainPosition> on_border;
   if (chains && !chains->empty())
   { // free seeds whose cells reach S's border go onto it first (DESIGN §21)
-    std::vector<detail::ChainPosition> on_border = detail::locate_seeds(*chains, seeds);
+    on_border = detail::locate_seeds(*chains, seeds);
     rvd.set_seeds(seeds, threads);
     detail::snap_border_cells(rvd, *chains, seeds, on_border, threads);
-    detail::constrained_lloyd(rvd, *chains, seeds, on_border, iterations, true, threads);
-    return;
   }
-  RVDIntegrals I;
-  for (int it = 0; it < iterations; ++it)
+  else
   {
-    rvd.set_seeds(seeds, threads);
-    rvd.integrate(I, true, threads);
-    for (std::size_t i = 0; i < seeds.size(); ++i)
-    {
-      if (I.mass[i] > 0)
-      {
-        seeds[i] = I.moment[i] / I.mass[i];
-      }
-    }
+    chains = nullptr;
   }
+  detail::constrained_lloyd(rvd, chains, seeds, on_border, iterations, true, threads);
 }
 
 } // namespace kcvt::dual_detail
