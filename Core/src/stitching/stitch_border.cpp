@@ -82,6 +82,32 @@ detail::ChainPosition slide_target(const detail::BorderChains& border,
     : b;
 }
 
+namespace
+{
+
+// Moving v to x turns none of its faces by kMinNormalCos or more (nor makes one degenerate).
+bool keeps_faces(const std::vector<Vec3>& points,
+  const std::vector<Triangle>& triangles,
+  const VertexFaces& vf,
+  std::uint32_t v,
+  const Vec3& x)
+{
+  for (std::uint32_t i = vf.offsets[v]; i < vf.offsets[v + 1]; ++i)
+  {
+    const Triangle& t = triangles[vf.faces[i]];
+    const auto at = [&](std::uint32_t c) { return c == v ? x : points[c]; };
+    const Vec3 before = cross(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]);
+    const Vec3 after = cross(at(t[1]) - at(t[0]), at(t[2]) - at(t[0]));
+    if (!(dot(before, after) > kMinNormalCos * norm(before) * norm(after)))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace
+
 std::size_t move_border_vertices_onto_border(const detail::BorderChains& border,
   std::vector<Vec3>& points,
   const std::vector<Triangle>& triangles)
@@ -91,6 +117,7 @@ std::size_t move_border_vertices_onto_border(const detail::BorderChains& border,
     return 0;
   }
   const MeshBorder mb = mesh_border(triangles, points.size());
+  const VertexFaces vf = compute_vertex_faces(TriangleMesh{ points, triangles });
   const std::vector<detail::ChainPosition> at = detail::locate_seeds(border, points);
   std::vector<std::uint32_t> on_s; // border vertices already on S's border
   for (std::uint32_t v = 0; v < points.size(); ++v)
@@ -117,7 +144,7 @@ std::size_t move_border_vertices_onto_border(const detail::BorderChains& border,
     const bool taken = std::any_of(on_s.begin(),
       on_s.end(),
       [&](std::uint32_t u) { return squared_distance(points[u], x) <= tol * tol; });
-    if (!taken)
+    if (!taken && keeps_faces(points, triangles, vf, v, x))
     {
       points[v] = x;
       on_s.push_back(v);

@@ -294,7 +294,8 @@ detail::ChainPosition slide_target(const detail::BorderChains& border,
   std::uint32_t v);
 //! Vertices on the mesh's border that are not on S's (a seed inserted near S's border whose
 //! cell reaches it) go onto it: half way between their border neighbours when those are on
-//! one chain, else to its nearest point, unless that point is taken. Returns how many moved.
+//! one chain, else to its nearest point, unless that point is taken or the move would turn
+//! one of their faces by 60 degrees or more. Returns how many moved.
 std::size_t move_border_vertices_onto_border(const detail::BorderChains& border,
   std::vector<Vec3>& points,
   const std::vector<Triangle>& triangles);
