@@ -1,5 +1,6 @@
 // vtkRestrictedCVT: a closed sphere with exactly N vertices, determinism, per-segment
-// remeshing, a density array steering the seeds, and the error cases.
+// remeshing, a density array steering the seeds, PreserveBoundary on an open square, and the
+// error cases.
 #include "kcvtTestUtilities.h"
 #include "vtkRemeshQuality.h"
 #include "vtkRestrictedCVT.h"
@@ -7,12 +8,18 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
+#include "vtkFeatureEdges.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
+#include "vtkTriangleFilter.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace
 {
@@ -30,6 +37,27 @@ vtkSmartPointer<vtkPolyData> Remesh(vtkPolyData* in,
   auto out = vtkSmartPointer<vtkPolyData>::New();
   out->ShallowCopy(cvt->GetOutput());
   return out;
+}
+
+// The largest distance of a border vertex of \p m from the border of the unit square
+// [-0.5, 0.5]^2 (at z = 0).
+double BorderOffset(vtkPolyData* m)
+{
+  vtkNew<vtkFeatureEdges> edges;
+  edges->SetInputData(m);
+  edges->BoundaryEdgesOn();
+  edges->FeatureEdgesOff();
+  edges->NonManifoldEdgesOff();
+  edges->ManifoldEdgesOff();
+  edges->Update();
+  double worst = 0;
+  for (vtkIdType i = 0; i < edges->GetOutput()->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    edges->GetOutput()->GetPoint(i, p);
+    worst = std::max(worst, std::min(0.5 - std::fabs(p[0]), 0.5 - std::fabs(p[1])));
+  }
+  return edges->GetOutput()->GetNumberOfPoints() > 0 ? worst : 1.0;
 }
 
 bool SamePoints(vtkPolyData* a, vtkPolyData* b)
@@ -159,6 +187,24 @@ int main(int, char*[])
   // Two open pieces (hemispheres, not stitched): two components, two boundary loops.
   KCVT_CHECK(Value(pq->GetOutput()->GetFieldData(), "Components") == 2);
   KCVT_CHECK(Value(pq->GetOutput()->GetFieldData(), "BoundaryLoops") == 2);
+
+  // PreserveBoundary (default on): the border vertices of an open square lie on its border;
+  // off (the paper's CVT), they sit inside.
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(30, 30);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(plane->GetOutputPort());
+  triangles->Update();
+  vtkNew<vtkRestrictedCVT> kept;
+  kept->SetInputData(triangles->GetOutput());
+  kept->SetNumberOfSamples(300);
+  KCVT_CHECK(kept->GetPreserveBoundary());
+  kept->Update();
+  KCVT_CHECK(kept->GetOutput()->GetNumberOfPoints() == 300);
+  KCVT_CHECK(BorderOffset(kept->GetOutput()) < 1e-9);
+  kept->PreserveBoundaryOff();
+  kept->Update();
+  KCVT_CHECK(BorderOffset(kept->GetOutput()) > 0.01);
 
   // Errors: too few samples, a missing density array, quads.
   auto expectError = [](vtkRestrictedCVT* f, const char* text)
