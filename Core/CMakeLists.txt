@@ -30,6 +30,8 @@ set(kcvt_core_sources
   src/segmentation/region_merging.cpp
   src/segmentation/segmentation.cpp
   # cvt/: restricted Voronoi diagram, CVT, restricted Delaunay, per-piece CVT
+  src/cvt/border_chains.cpp
+  src/cvt/border_cvt.cpp
   src/cvt/cvt.cpp
   src/cvt/loop_refinement.cpp
   src/cvt/piecewise_cvt.cpp
@@ -39,6 +41,7 @@ set(kcvt_core_sources
   src/cvt/sampling.cpp
   # stitching/: boundaries, connectors, zippers, holes, relaxation and clean-up
   src/stitching/stitch_assembly.cpp
+  src/stitching/stitch_border.cpp
   src/stitching/stitch_boundary.cpp
   src/stitching/stitch_collapse.cpp
   src/stitching/stitch_connectors.cpp

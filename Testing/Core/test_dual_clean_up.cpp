@@ -113,7 +113,7 @@ TEST(DualCleanUp, VertexDraggedAcrossItsFanIsUntangled)
   relax_stitch_vertices(alone, s, 3);
   EXPECT_GT(inverted_faces(alone), 0);
 
-  relax_stitch_vertices(a, s, 3, &normals);
+  relax_stitch_vertices(a, s, 3, nullptr, &normals);
   EXPECT_EQ(inverted_faces(a), 0);
   EXPECT_LT(norm(a.points[0]), 0.2); // near the hexagon's centre, on S
   EXPECT_NEAR(a.points[0].z, 0.0, 1e-12);

@@ -61,6 +61,10 @@ struct DualAssemblyParams
   //! this has its longest edges split (midpoints projected onto S; the topology does not change)
   //! until it has this many. 0 = off (the default); remesh() sets it to N.
   std::size_t target_vertices = 0;
+  //! Keep the input's border (DESIGN §22): seeds on S's border stay on it when pieces are
+  //! relaxed (they slide along it), and a dual vertex on a border edge whose seed is not on
+  //! S's border is moved to the nearest point of it. Default true.
+  bool preserve_boundary = true;
   int threads = 0; //!< Worker threads (0 = all); the result does not depend on it.
   ProgressCallback progress;
 };
@@ -99,7 +103,9 @@ struct DualAssemblyResult
   std::size_t n_open_cells = 0;
   bool topology_matches = false;            //!< the dual's invariants equal S's
   std::size_t n_flips = 0, n_collapses = 0; //!< improve_triangles (see also n_splits)
-  std::vector<std::string> messages;        //!< what the last round found, one line each
+  //! Border vertices of the dual moved onto S's border (preserve_boundary).
+  std::size_t n_border_vertices_moved = 0;
+  std::vector<std::string> messages; //!< what the last round found, one line each
   double seconds = 0, seconds_refinement = 0;
 };
 

@@ -7,6 +7,7 @@
 #include "kcvt/repair.h"
 #include "kcvt/topology.h"
 
+#include "cvt/border_cvt.h"
 #include "stitching/dual_partition.h"
 #include "stitching/stitch_detail.h"
 #include "stitching/surface_normals.h"
@@ -41,6 +42,33 @@ struct DualRun
   dual_detail::SurfaceIndex index;
   std::vector<int> segment_of;             // per piece: the segment it was cut from
   std::vector<std::uint8_t> failed_before; // per piece: rounds in a row with components apart
+  // preserve_boundary: S's border edges, and per piece its part of S's border
+  std::vector<std::uint64_t> s_border_keys;
+  std::vector<detail::BorderChains> chains;
+
+  const detail::BorderChains* chains_of(std::size_t l) const
+  {
+    return l < chains.size() && !chains[l].empty() ? &chains[l] : nullptr;
+  }
+  void relax(std::size_t l, int iterations)
+  {
+    dual_detail::relax_piece(
+      pieces[l], density[l], seeds[l], iterations, params.threads, chains_of(l));
+  }
+  // The chains of piece l (after the piece changed).
+  void index_border(std::size_t l)
+  {
+    if (!params.preserve_boundary)
+    {
+      return;
+    }
+    chains.resize(std::max(chains.size(), l + 1));
+    chains[l] = detail::BorderChains(pieces[l].mesh,
+      detail::free_border_edges(pieces[l].mesh, pieces[l].vertex_to_parent, s_border_keys));
+    chains[l].set_end_margin(detail::kChainEndMargin *
+      std::sqrt(surface_area(pieces[l].mesh) /
+        static_cast<double>(std::max<std::size_t>(seeds[l].size(), 1))));
+  }
 };
 
 void validate(const TriangleMesh& surface,
@@ -224,6 +252,7 @@ void record_failures(DualAssemblyResult& r, const dual_detail::DualMesh& d, bool
 // flips, judged against S's normals so that pairs folded onto each other are undone.
 void improve_triangles(stitch_detail::Assembly& A,
   const TriangleMesh& surface,
+  const detail::BorderChains* slide,
   std::size_t target_vertices,
   DualAssemblyResult& r)
 {
@@ -235,7 +264,7 @@ void improve_triangles(stitch_detail::Assembly& A,
     // Every vertex may move (the stitcher's relaxation moves those of stitch faces only).
     const std::vector<StitchFaceKind> before = A.face_kind;
     std::fill(A.face_kind.begin(), A.face_kind.end(), StitchFaceKind::Strip);
-    stitch_detail::relax_stitch_vertices(A, surface, 3, &normals);
+    stitch_detail::relax_stitch_vertices(A, surface, 3, slide, &normals);
     A.face_kind = before;
     const std::size_t collapses = stitch_detail::collapse_needles(A, sp);
     // Below the count asked for (the refinement took fewer seeds than the budget loop
@@ -287,10 +316,19 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
         : d.kind[f] == DualFaceKind::Border    ? StitchFaceKind::Strip
                                                : StitchFaceKind::Connector);
   }
+  // preserve_boundary: a dual vertex on a border edge whose seed is not on S's border (a
+  // seed inserted near it, whose cell reaches it) goes onto it, and the relaxation slides
+  // the border vertices along S's border.
+  const detail::BorderChains border =
+    run.params.preserve_boundary ? detail::BorderChains(run.surface, {}) : detail::BorderChains();
+  const detail::BorderChains* slide = border.empty() ? nullptr : &border;
+  r.n_border_vertices_moved =
+    stitch_detail::move_border_vertices_onto_border(border, A.points, A.triangles);
   if (run.params.improve_triangles)
   {
     // Splits keep the topology: they need the dual to be homeomorphic to S, not certified.
-    improve_triangles(A, run.surface, r.topology_matches ? run.params.target_vertices : 0, r);
+    improve_triangles(
+      A, run.surface, slide, r.topology_matches ? run.params.target_vertices : 0, r);
   }
   r.mesh.points = std::move(A.points);
   r.mesh.triangles = std::move(A.triangles);
@@ -367,6 +405,7 @@ std::size_t split_failing_pieces(DualRun& run,
       run.pieces[nl] = extract_faces(run.surface, faces[k]);
       run.density[nl] = run.full_density.empty() ? std::vector<double>{}
                                                  : restrict_to(run.pieces[nl], run.full_density);
+      run.index_border(nl);
       run.dirty[nl] = touched[nl] = 1;
     }
   }
@@ -386,6 +425,15 @@ std::size_t split_failing_pieces(DualRun& run,
   if (n_cut > 0)
   {
     seed_empty_pieces(run);
+  }
+  // A cluster along S's border may hold none of the piece's border seeds: its border cells'
+  // seeds go onto the border (preserve_boundary).
+  for (std::size_t l = 0; l < run.pieces.size(); ++l)
+  {
+    if ((l >= n_pieces || cut[l]) && run.chains_of(l))
+    {
+      run.relax(l, 1);
+    }
   }
   return n_cut;
 }
@@ -439,8 +487,7 @@ void polish(DualRun& run,
     for (int iterations : { run.params.lloyd_iterations, 1 })
     {
       run.seeds[l] = before;
-      dual_detail::relax_piece(
-        run.pieces[l], run.density[l], run.seeds[l], iterations, run.params.threads);
+      run.relax(l, iterations);
       run.dirty[l] = 1;
       d = check(run, s_topology, r);
       if (r.certified)
@@ -488,7 +535,7 @@ DualAssemblyResult refine(const TriangleMesh& surface,
   const dual_detail::SurfaceIndex& index)
 {
   DualRun run{
-    surface, face_label, params, {}, {}, std::move(seeds), {}, {}, {}, {}, index, {}, {}
+    surface, face_label, params, {}, {}, std::move(seeds), {}, {}, {}, {}, index, {}, {}, {}, {}
   };
   const int n_labels = static_cast<int>(run.seeds.size());
   run.full_density = density;
@@ -496,6 +543,14 @@ DualAssemblyResult refine(const TriangleMesh& surface,
   for (const SubMesh& p : run.pieces)
   {
     run.density.push_back(density.empty() ? std::vector<double>{} : restrict_to(p, density));
+  }
+  if (params.preserve_boundary)
+  {
+    run.s_border_keys = detail::border_edge_keys(surface);
+    for (std::size_t l = 0; l < run.pieces.size(); ++l)
+    {
+      run.index_border(l);
+    }
   }
   DualAssemblyResult r;
   for (const auto& s : run.seeds)
@@ -542,7 +597,7 @@ DualAssemblyResult refine(const TriangleMesh& surface,
         const auto l = static_cast<std::size_t>(f.label);
         if (!run.dirty[l])
         {
-          dual_detail::relax_piece(run.pieces[l], run.density[l], run.seeds[l], 1, params.threads);
+          run.relax(l, 1);
           run.dirty[l] = touched[l] = 1;
         }
       }
@@ -555,7 +610,7 @@ DualAssemblyResult refine(const TriangleMesh& surface,
       {
         if (run.dirty[l])
         {
-          dual_detail::relax_piece(run.pieces[l], run.density[l], run.seeds[l], 1, params.threads);
+          run.relax(l, 1);
         }
       }
     }

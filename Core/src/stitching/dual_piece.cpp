@@ -3,6 +3,7 @@
 // corners of its facets, and its cells that are not disks.
 #include "stitching/dual_partition.h"
 
+#include "cvt/border_cvt.h"
 #include "kcvt/cvt.h"
 #include "kcvt/rdt.h"
 #include "kcvt/rvd.h"
@@ -151,26 +152,26 @@ void relax_piece(const SubMesh& piece,
   const std::vector<double>& density,
   std::vector<Vec3>& seeds,
   int iterations,
-  int threads)
+  int threads,
+  const detail::BorderChains* chains)
 {
   if (iterations <= 0 || seeds.size() < 2)
   {
     return;
   }
   RestrictedVoronoiDiagram rvd(piece.mesh, density);
-  RVDIntegrals I;
-  for (int it = 0; it < iterations; ++it)
-  {
+  std::vector<detail::ChainPosition> on_border;
+  if (chains && !chains->empty())
+  { // free seeds whose cells reach S's border go onto it first (DESIGN §22)
+    on_border = detail::locate_seeds(*chains, seeds);
     rvd.set_seeds(seeds, threads);
-    rvd.integrate(I, true, threads);
-    for (std::size_t i = 0; i < seeds.size(); ++i)
-    {
-      if (I.mass[i] > 0)
-      {
-        seeds[i] = I.moment[i] / I.mass[i];
-      }
-    }
+    detail::snap_border_cells(rvd, *chains, seeds, on_border, threads);
   }
+  else
+  {
+    chains = nullptr;
+  }
+  detail::constrained_lloyd(rvd, chains, seeds, on_border, iterations, true, threads);
 }
 
 } // namespace kcvt::dual_detail
