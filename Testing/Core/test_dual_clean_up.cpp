@@ -159,3 +159,45 @@ TEST(DualCleanUp, SplitsReachTheCountAndKeepTheTopology)
   // On a 2 x 2 grid every vertex but the centre is on the border: no edge qualifies.
   EXPECT_EQ(split_long_edges(g, grid, 5), 0u);
 }
+
+TEST(DualCleanUp, BorderNeedlesCollapseOntoTheBorder)
+{
+  // A 4 x 4 grid whose border vertex (0.25, 0) is dragged to 0.002 from the corner: its
+  // triangles are needles with a border edge. Only the dual's clean-up (at_border) collapses
+  // them, and the border vertices stay where they were, on the square's border.
+  const TriangleMesh grid = make_grid(4, 1.0);
+  Assembly a;
+  a.points = grid.points;
+  for (const Triangle& t : grid.triangles)
+  {
+    a.add_face(t, 0, StitchFaceKind::Piece);
+  }
+  a.vertex_piece.assign(a.points.size(), 0);
+  std::uint32_t moved = kNone;
+  for (std::uint32_t v = 0; v < a.points.size(); ++v)
+  {
+    if (std::abs(a.points[v].x - 0.25) < 1e-12 && std::abs(a.points[v].y) < 1e-12)
+    {
+      moved = v;
+    }
+  }
+  ASSERT_NE(moved, kNone);
+  a.points[moved].x = 0.002;
+  const StitchParams params;
+  Assembly stitcher = a;
+  EXPECT_EQ(collapse_needles(stitcher, params), 0u);
+
+  const TopologyReport before = analyse_topology(TriangleMesh{ a.points, a.triangles });
+  EXPECT_GT(collapse_needles(a, params, true), 0u);
+  EXPECT_LT(a.points.size(), grid.points.size());
+  const TopologyReport after = analyse_topology(TriangleMesh{ a.points, a.triangles });
+  EXPECT_TRUE(homeomorphic(after, before));
+  for (const Vec3& p : a.points)
+  {
+    const bool on_border = std::abs(p.x) < 1e-12 || std::abs(p.y) < 1e-12 ||
+      std::abs(p.x - 1.0) < 1e-12 || std::abs(p.y - 1.0) < 1e-12;
+    const bool inner_grid_point = std::abs(p.x * 4 - std::round(p.x * 4)) < 1e-12 &&
+      std::abs(p.y * 4 - std::round(p.y * 4)) < 1e-12;
+    EXPECT_TRUE(on_border || inner_grid_point) << p.x << " " << p.y;
+  }
+}

@@ -30,7 +30,8 @@ namespace kcvt
 struct DualAssemblyParams
 {
   //! Refinement rounds at most (each inserts a seed at every failure found, or cuts the
-  //! piece, see seeds_per_cluster). Default 30. \pre >= 0.
+  //! piece, see seeds_per_cluster), and beyond while the failures keep falling (fewer than
+  //! 10 rounds before), up to 4 times this. Default 30. \pre >= 0.
   int max_rounds = 30;
   //! A piece where a cell has a component apart from its main one (two sheets of the piece
   //! are closer than its cells: a seed inserted there would reach across again) is cut, in

@@ -266,7 +266,7 @@ void improve_triangles(stitch_detail::Assembly& A,
     std::fill(A.face_kind.begin(), A.face_kind.end(), StitchFaceKind::Strip);
     stitch_detail::relax_stitch_vertices(A, surface, 3, slide, &normals);
     A.face_kind = before;
-    const std::size_t collapses = stitch_detail::collapse_needles(A, sp);
+    const std::size_t collapses = stitch_detail::collapse_needles(A, sp, true);
     // Below the count asked for (the refinement took fewer seeds than the budget loop
     // expected, or needles were collapsed): split the longest edges.
     const std::size_t splits = A.points.size() < target_vertices
@@ -524,6 +524,24 @@ double insertion_budget(const TriangleMesh& surface,
     : fraction;
 }
 
+// Rounds go on up to max_rounds, and beyond while they make progress: fewer failures than
+// kProgressWindow rounds before, up to kRoundsCap times max_rounds (cheese at N = 3000 was
+// one handle short after 30 rounds). The insertion budget still bounds them.
+bool more_rounds(const DualAssemblyParams& params,
+  int round,
+  const std::vector<std::size_t>& failures_per_round)
+{
+  constexpr std::size_t kProgressWindow = 10;
+  constexpr int kRoundsCap = 4;
+  if (round < params.max_rounds)
+  {
+    return true;
+  }
+  const std::size_t n = failures_per_round.size();
+  return round < kRoundsCap * params.max_rounds && n > kProgressWindow &&
+    failures_per_round[n - 1] < failures_per_round[n - 1 - kProgressWindow];
+}
+
 // One refinement from the given seeds; split: cut pieces whose cells reach another sheet
 // (§20.4) instead of inserting seeds there.
 DualAssemblyResult refine(const TriangleMesh& surface,
@@ -569,7 +587,10 @@ DualAssemblyResult refine(const TriangleMesh& surface,
   const auto t_refine = detail::Clock::now();
   std::vector<std::uint8_t> touched(run.pieces.size(), 0);
   dual_detail::DualMesh d = check(run, s_topology, r);
-  for (int round = 0; !r.certified && round < params.max_rounds && !d.failures.empty(); ++round)
+  std::vector<std::size_t> failures_per_round{ d.failures.size() };
+  for (int round = 0;
+       !r.certified && !d.failures.empty() && more_rounds(params, round, failures_per_round);
+       ++round)
   {
     report_progress(params.progress, 0.1 + 0.05 * round, "dual assembly: closed-ball refinement");
     if (static_cast<double>(r.n_inserted_seeds) > insertion_budget(surface, r, params))
@@ -617,6 +638,7 @@ DualAssemblyResult refine(const TriangleMesh& surface,
     try
     {
       d = check(run, s_topology, r);
+      failures_per_round.push_back(d.failures.size());
     }
     catch (const Aborted&)
     {

@@ -9,6 +9,13 @@
 // better. The kept vertex goes to whichever of the two ends or their midpoint gives the best
 // fan. A face is changed at most once per sweep; the vertices left unused are removed at the
 // end.
+//
+// With at_border (the dual's clean-up, DESIGN §20.8) needles at the border go too: an edge
+// with one end on the border keeps that end where it is; a border edge (one face, a, b, c)
+// whose ends share no neighbour but c, and whose ends are not both joined to c by border
+// edges (a border loop of three), merges into one of its ends. That is the link condition
+// of the surface closed off by a vertex joined to every border vertex, so the topology is
+// kept; and the border vertices stay where they were (on S's border).
 #include "stitching/stitch_detail.h"
 
 #include "kcvt/metrics.h"
@@ -38,7 +45,7 @@ double face_quality(const Assembly& out, const Triangle& u)
 class CollapseSweep
 {
 public:
-  CollapseSweep(Assembly& out, const StitchParams& params);
+  CollapseSweep(Assembly& out, const StitchParams& params, bool at_border);
   //! Collapses the short edge of face f if it is a needle and passes the tests.
   bool try_collapse(std::uint32_t f);
   //! Drops the faces the sweep removed.
@@ -48,24 +55,36 @@ private:
   std::set<std::uint32_t> neighbours(std::uint32_t v) const;
   bool needle_edge(const Triangle& t, std::uint32_t& a, std::uint32_t& b) const;
   bool link_condition(std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t>& shared) const;
+  bool border_link_condition(std::uint32_t a,
+    std::uint32_t b,
+    std::vector<std::uint32_t>& shared) const;
+  bool is_border_edge(std::uint32_t a, std::uint32_t b) const
+  {
+    return border_edges_.count({ std::min(a, b), std::max(a, b) }) > 0;
+  }
   int best_position(std::uint32_t a,
     std::uint32_t b,
     const std::set<std::uint32_t>& fan,
     const std::vector<std::uint32_t>& shared,
-    const Vec3 (&candidates)[3]) const;
+    const std::vector<Vec3>& candidates) const;
 
   Assembly& out_;
   const StitchParams& params_;
   std::vector<std::vector<std::uint32_t>> vfaces_; //!< faces around every vertex
   std::vector<std::uint8_t> border_;               //!< on a border or non-manifold edge
-  std::vector<std::uint8_t> touched_, removed_;    //!< per face
+  std::vector<std::uint8_t> nonmanifold_;          //!< on an edge of 3+ faces
+  std::set<std::pair<std::uint32_t, std::uint32_t>> border_edges_; //!< one face
+  const bool at_border_;
+  std::vector<std::uint8_t> touched_, removed_; //!< per face
 };
 
-CollapseSweep::CollapseSweep(Assembly& out, const StitchParams& params)
+CollapseSweep::CollapseSweep(Assembly& out, const StitchParams& params, bool at_border)
   : out_(out)
   , params_(params)
   , vfaces_(out.points.size())
   , border_(out.points.size(), 0)
+  , nonmanifold_(out.points.size(), 0)
+  , at_border_(at_border)
   , touched_(out.triangles.size(), 0)
   , removed_(out.triangles.size(), 0)
 {
@@ -84,6 +103,14 @@ CollapseSweep::CollapseSweep(Assembly& out, const StitchParams& params)
     if (c != 2)
     {
       border_[e.first] = border_[e.second] = 1; // border or non-manifold: never collapsed
+    }
+    if (c > 2)
+    {
+      nonmanifold_[e.first] = nonmanifold_[e.second] = 1;
+    }
+    if (c == 1)
+    {
+      border_edges_.insert(e);
     }
   }
 }
@@ -125,7 +152,36 @@ bool CollapseSweep::needle_edge(const Triangle& t, std::uint32_t& a, std::uint32
   }
   a = t[k];
   b = t[(k + 1) % 3];
-  return !border_[a] && !border_[b];
+  return at_border_ ? !nonmanifold_[a] && !nonmanifold_[b] : !border_[a] && !border_[b];
+}
+
+//! Border edge (a, b) has one face (\p shared), the common neighbours of a and b are its
+//! third vertex c only, and a, c and b are not a border loop of three.
+bool CollapseSweep::border_link_condition(std::uint32_t a,
+  std::uint32_t b,
+  std::vector<std::uint32_t>& shared) const
+{
+  std::uint32_t c = kNone;
+  for (std::uint32_t g : vfaces_[a])
+  {
+    const Triangle& u = out_.triangles[g];
+    if (u[0] == b || u[1] == b || u[2] == b)
+    {
+      shared.push_back(g);
+      for (std::uint32_t w : u)
+      {
+        c = w != a && w != b ? w : c;
+      }
+    }
+  }
+  if (shared.size() != 1 || c == kNone || (is_border_edge(a, c) && is_border_edge(b, c)))
+  {
+    return false;
+  }
+  const std::set<std::uint32_t> na = neighbours(a), nb = neighbours(b);
+  std::vector<std::uint32_t> common;
+  std::set_intersection(na.begin(), na.end(), nb.begin(), nb.end(), std::back_inserter(common));
+  return common == std::vector<std::uint32_t>{ c };
 }
 
 //! Edge (a, b) has exactly two faces (\p shared), and the common neighbours of a and b are
@@ -168,7 +224,7 @@ int CollapseSweep::best_position(std::uint32_t a,
   std::uint32_t b,
   const std::set<std::uint32_t>& fan,
   const std::vector<std::uint32_t>& shared,
-  const Vec3 (&candidates)[3]) const
+  const std::vector<Vec3>& candidates) const
 {
   double best_worst = 2; // above any Q
   for (std::uint32_t g : fan)
@@ -176,13 +232,13 @@ int CollapseSweep::best_position(std::uint32_t a,
     best_worst = std::min(best_worst, face_quality(out_, out_.triangles[g]));
   }
   int best = -1;
-  for (int c = 0; c < 3; ++c)
+  for (int c = 0; c < static_cast<int>(candidates.size()); ++c)
   {
     double worst = 2; // above any Q
     bool ok = true;
     for (std::uint32_t g : fan)
     {
-      if (g == shared[0] || g == shared[1])
+      if (std::find(shared.begin(), shared.end(), g) != shared.end())
       {
         continue;
       }
@@ -219,9 +275,35 @@ bool CollapseSweep::try_collapse(std::uint32_t f)
   }
   std::uint32_t a = kNone, b = kNone;
   std::vector<std::uint32_t> shared;
-  if (!needle_edge(out_.triangles[f], a, b) || !link_condition(a, b, shared))
+  if (!needle_edge(out_.triangles[f], a, b))
   {
     return false;
+  }
+  // Where the kept vertex may go: either end or their midpoint inside; at the border (only
+  // with at_border_) a border end stays where it is.
+  std::vector<Vec3> candidates;
+  if (is_border_edge(a, b))
+  {
+    if (!border_link_condition(a, b, shared))
+    {
+      return false;
+    }
+    candidates = { out_.points[a], out_.points[b] };
+  }
+  else
+  {
+    if ((border_[a] && border_[b]) || !link_condition(a, b, shared))
+    {
+      return false; // an inner edge between two border vertices would pinch the surface
+    }
+    if (border_[a] || border_[b])
+    {
+      candidates = { out_.points[border_[a] ? a : b] };
+    }
+    else
+    {
+      candidates = { out_.points[a], out_.points[b], (out_.points[a] + out_.points[b]) * 0.5 };
+    }
   }
   std::set<std::uint32_t> fan(vfaces_[a].begin(), vfaces_[a].end());
   fan.insert(vfaces_[b].begin(), vfaces_[b].end());
@@ -232,9 +314,6 @@ bool CollapseSweep::try_collapse(std::uint32_t f)
       return false;
     }
   }
-  const Vec3 candidates[3] = {
-    out_.points[a], out_.points[b], (out_.points[a] + out_.points[b]) * 0.5
-  };
   const int best = best_position(a, b, fan, shared, candidates);
   if (best < 0)
   {
@@ -249,7 +328,10 @@ bool CollapseSweep::try_collapse(std::uint32_t f)
       w = w == b ? a : w;
     }
   }
-  removed_[shared[0]] = removed_[shared[1]] = 1;
+  for (std::uint32_t g : shared)
+  {
+    removed_[g] = 1;
+  }
   return true;
 }
 
@@ -306,12 +388,12 @@ void drop_unreferenced_vertices(Assembly& out)
 
 } // namespace
 
-std::size_t collapse_needles(Assembly& out, const StitchParams& params)
+std::size_t collapse_needles(Assembly& out, const StitchParams& params, bool at_border)
 {
   std::size_t n_collapses = 0;
   for (int sweep = 0; sweep < params.collapse_max_sweeps; ++sweep)
   {
-    CollapseSweep s(out, params);
+    CollapseSweep s(out, params, at_border);
     std::size_t collapses = 0;
     for (std::uint32_t f = 0; f < out.triangles.size(); ++f)
     {

@@ -323,7 +323,9 @@ std::size_t flip_stitch_edges(Assembly& out,
 //! topology (link condition, no border) and raises the worst Q around, in sweeps (at most
 //! collapse_max_sweeps); removes the faces and the vertices it frees (vertices renumbered).
 //! Returns the number of collapses.
-std::size_t collapse_needles(Assembly& out, const StitchParams& params);
+//! With \p at_border (the dual's clean-up, DESIGN §20.8), needles at the border go too, their
+//! border vertices kept in place (see the file comment).
+std::size_t collapse_needles(Assembly& out, const StitchParams& params, bool at_border = false);
 
 // stitch_split.cpp (DESIGN §20.8).
 //! Splits up to \p count of the longest edges with two faces and no border vertex, at most
