@@ -29,6 +29,19 @@ TriangleMesh flat_surface()
   return s;
 }
 
+// A mesh as an assembly of piece faces of one label.
+Assembly as_assembly(const TriangleMesh& m)
+{
+  Assembly a;
+  a.points = m.points;
+  for (const Triangle& t : m.triangles)
+  {
+    a.add_face(t, 0, StitchFaceKind::Piece);
+  }
+  a.vertex_piece.assign(a.points.size(), 0);
+  return a;
+}
+
 int inverted_faces(const Assembly& a)
 {
   int n = 0;
@@ -125,13 +138,7 @@ TEST(DualCleanUp, SplitsReachTheCountAndKeepTheTopology)
   // with the same components, loops and Euler characteristic.
   const TriangleMesh s = make_torus(1.0, 0.4, 96, 48);
   const TriangleMesh coarse = make_torus(1.0, 0.4, 12, 6);
-  Assembly a;
-  a.points = coarse.points;
-  for (const Triangle& t : coarse.triangles)
-  {
-    a.add_face(t, 0, StitchFaceKind::Piece);
-  }
-  a.vertex_piece.assign(a.points.size(), 0);
+  Assembly a = as_assembly(coarse);
   const std::size_t v0 = a.points.size(), f0 = a.triangles.size();
   EXPECT_EQ(split_long_edges(a, s, 25), 25u);
   EXPECT_EQ(a.points.size(), v0 + 25);
@@ -149,13 +156,7 @@ TEST(DualCleanUp, SplitsReachTheCountAndKeepTheTopology)
   }
 
   const TriangleMesh grid = make_grid(2, 1.0);
-  Assembly g;
-  g.points = grid.points;
-  for (const Triangle& t : grid.triangles)
-  {
-    g.add_face(t, 0, StitchFaceKind::Piece);
-  }
-  g.vertex_piece.assign(g.points.size(), 0);
+  Assembly g = as_assembly(grid);
   // On a 2 x 2 grid every vertex but the centre is on the border: no edge qualifies.
   EXPECT_EQ(split_long_edges(g, grid, 5), 0u);
 }
@@ -166,13 +167,7 @@ TEST(DualCleanUp, BorderNeedlesCollapseOntoTheBorder)
   // triangles are needles with a border edge. Only the dual's clean-up (at_border) collapses
   // them, and the border vertices stay where they were, on the square's border.
   const TriangleMesh grid = make_grid(4, 1.0);
-  Assembly a;
-  a.points = grid.points;
-  for (const Triangle& t : grid.triangles)
-  {
-    a.add_face(t, 0, StitchFaceKind::Piece);
-  }
-  a.vertex_piece.assign(a.points.size(), 0);
+  Assembly a = as_assembly(grid);
   std::uint32_t moved = kNone;
   for (std::uint32_t v = 0; v < a.points.size(); ++v)
   {
