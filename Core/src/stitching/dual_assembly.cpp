@@ -256,7 +256,7 @@ void improve_triangles(stitch_detail::Assembly& A,
   std::size_t target_vertices,
   DualAssemblyResult& r)
 {
-  constexpr int kRounds = 8;
+  constexpr int kRounds = 4;
   const stitch_detail::SurfaceNormals normals(surface);
   const StitchParams sp;
   for (int round = 0; round < kRounds; ++round)
@@ -264,7 +264,7 @@ void improve_triangles(stitch_detail::Assembly& A,
     // Every vertex may move (the stitcher's relaxation moves those of stitch faces only).
     const std::vector<StitchFaceKind> before = A.face_kind;
     std::fill(A.face_kind.begin(), A.face_kind.end(), StitchFaceKind::Strip);
-    stitch_detail::relax_stitch_vertices(A, surface, 10, slide, &normals);
+    stitch_detail::relax_stitch_vertices(A, surface, 3, slide, &normals);
     A.face_kind = before;
     const std::size_t collapses = stitch_detail::collapse_needles(A, sp, true);
     // Below the count asked for (the refinement took fewer seeds than the budget loop
