@@ -140,7 +140,7 @@ TEST(DualCleanUp, SplitsReachTheCountAndKeepTheTopology)
   const TriangleMesh coarse = make_torus(1.0, 0.4, 12, 6);
   Assembly a = as_assembly(coarse);
   const std::size_t v0 = a.points.size(), f0 = a.triangles.size();
-  EXPECT_EQ(split_long_edges(a, s, 25), 25u);
+  EXPECT_EQ(split_long_edges(a, SurfaceNormals(s), 25), 25u);
   EXPECT_EQ(a.points.size(), v0 + 25);
   EXPECT_EQ(a.triangles.size(), f0 + 50);
   const TopologyReport before = analyse_topology(coarse);
@@ -158,7 +158,7 @@ TEST(DualCleanUp, SplitsReachTheCountAndKeepTheTopology)
   const TriangleMesh grid = make_grid(2, 1.0);
   Assembly g = as_assembly(grid);
   // On a 2 x 2 grid every vertex but the centre is on the border: no edge qualifies.
-  EXPECT_EQ(split_long_edges(g, grid, 5), 0u);
+  EXPECT_EQ(split_long_edges(g, SurfaceNormals(grid), 5), 0u);
 }
 
 TEST(DualCleanUp, BorderNeedlesCollapseOntoTheBorder)

@@ -270,7 +270,7 @@ void improve_triangles(stitch_detail::Assembly& A,
     // Below the count asked for (the refinement took fewer seeds than the budget loop
     // expected, or needles were collapsed): split the longest edges.
     const std::size_t splits = A.points.size() < target_vertices
-      ? stitch_detail::split_long_edges(A, surface, target_vertices - A.points.size())
+      ? stitch_detail::split_long_edges(A, normals, target_vertices - A.points.size())
       : 0;
     const std::size_t flips = stitch_detail::flip_stitch_edges(A, sp, &normals);
     r.n_collapses += collapses;

@@ -273,7 +273,8 @@ void fill_remaining_gaps(StitchState& s);
 //! along S's border instead of staying: each to the point half way (in arc length) between
 //! its two border neighbours, under the same checks. With \p normals (the dual's clean-up,
 //! DESIGN §20.8), a move that leaves fewer triangles of the fan facing away from S is kept
-//! whatever it does to the angles, and no move adds one.
+//! whatever it does to the angles, and no move adds one; the closest points then come from
+//! its tree (S's), which is not built again.
 void relax_stitch_vertices(Assembly& out,
   const TriangleMesh& surface,
   int iterations,
@@ -329,9 +330,9 @@ std::size_t collapse_needles(Assembly& out, const StitchParams& params, bool at_
 
 // stitch_split.cpp (DESIGN §20.8).
 //! Splits up to \p count of the longest edges with two faces and no border vertex, at most
-//! one per face, at their midpoints projected onto \p surface; returns the splits made.
-//! The topology does not change.
-std::size_t split_long_edges(Assembly& out, const TriangleMesh& surface, std::size_t count);
+//! one per face, at their midpoints projected onto S (\p surface: its tree); returns the
+//! splits made. The topology does not change.
+std::size_t split_long_edges(Assembly& out, const SurfaceNormals& surface, std::size_t count);
 
 // stitching.cpp (DESIGN §8.7).
 //! Fills result.validation from result.mesh (moved in) and the counters, with messages.

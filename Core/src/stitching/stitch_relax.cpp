@@ -14,6 +14,7 @@
 #include "mesh/triangle_distance_tree.h"
 
 #include <algorithm>
+#include <memory>
 
 namespace kcvt::stitch_detail
 {
@@ -23,7 +24,7 @@ namespace
 
 // CGAL's own distance functors (not triangle_distance_tree.h's faster ones): the relaxed
 // positions depend on the exact closest points.
-using Tree = CGAL::AABB_tree<detail::BaseTraits>;
+using Tree = SurfaceNormals::Tree;
 
 //! Vertices of stitch faces that are on no border or non-manifold edge (every edge around
 //! them has two faces).
@@ -179,9 +180,13 @@ void relax_stitch_vertices(Assembly& out,
   const detail::BorderChains* border,
   const SurfaceNormals* normals)
 {
-  const std::vector<detail::CgalTriangle> tris = detail::cgal_triangles(surface);
-  Tree tree(tris.cbegin(), tris.cend());
-  tree.accelerate_distance_queries();
+  // S's tree: the one that comes with its normals, else one of its own.
+  std::unique_ptr<SurfaceNormals> own;
+  if (!normals)
+  {
+    own = std::make_unique<SurfaceNormals>(surface);
+  }
+  const Tree& tree = normals ? normals->tree() : own->tree();
   RelaxMesh r{ TriangleMesh{ out.points, out.triangles }, {}, {}, tree, normals };
   r.vf = compute_vertex_faces(r.m);
   r.vn = compute_vertex_neighbors(r.m);

@@ -6,7 +6,7 @@
 #include "stitching/stitch_detail.h"
 #include "util/edge_key.h"
 
-#include "mesh/triangle_distance_tree.h"
+#include "stitching/surface_normals.h"
 
 #include <algorithm>
 #include <unordered_map>
@@ -14,15 +14,12 @@
 namespace kcvt::stitch_detail
 {
 
-std::size_t split_long_edges(Assembly& out, const TriangleMesh& surface, std::size_t count)
+std::size_t split_long_edges(Assembly& out, const SurfaceNormals& surface, std::size_t count)
 {
   if (count == 0 || out.triangles.empty())
   {
     return 0;
   }
-  const std::vector<detail::CgalTriangle> tris = detail::cgal_triangles(surface);
-  CGAL::AABB_tree<detail::BaseTraits> tree(tris.cbegin(), tris.cend());
-  tree.accelerate_distance_queries();
   // The faces of every edge; only edges with exactly two are split.
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> faces;
   for (std::uint32_t f = 0; f < out.triangles.size(); ++f)
@@ -77,9 +74,8 @@ std::size_t split_long_edges(Assembly& out, const TriangleMesh& surface, std::si
     }
     used[f[0]] = used[f[1]] = 1;
     const std::uint32_t a = detail::edge_key_first(c.edge), b = detail::edge_key_second(c.edge);
-    const auto q = tree.closest_point(detail::to_cgal(0.5 * (out.points[a] + out.points[b])));
     const auto m = static_cast<std::uint32_t>(out.points.size());
-    out.points.push_back({ q.x(), q.y(), q.z() });
+    out.points.push_back(surface.closest_point(0.5 * (out.points[a] + out.points[b])));
     out.vertex_piece.push_back(out.vertex_piece[a]);
     for (std::uint32_t g : f)
     {

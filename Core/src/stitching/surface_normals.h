@@ -1,7 +1,9 @@
-// Private to Core/src/stitching: the unit normal of S at the point of S nearest to a query
-// point (CGAL AABB tree over S's triangles), the reference the clean-up of the dual's
-// triangles compares an edge flip with (DESIGN §20.8). A pair of triangles folded onto each
-// other has no meaningful mean normal of its own, S's normal tells which way is out.
+// Private to Core/src/stitching: S's AABB tree (CGAL, over its triangles, CGAL's own distance
+// functors) with the unit normal of S at the point of S nearest to a query point, the
+// reference the clean-up of the dual's triangles compares an edge flip with (DESIGN §20.8).
+// A pair of triangles folded onto each other has no meaningful mean normal of its own, S's
+// normal tells which way is out. The clean-up's relaxation and splits take their closest
+// points from the same tree, built once.
 #ifndef KCVT_SURFACE_NORMALS_H
 #define KCVT_SURFACE_NORMALS_H
 
@@ -23,6 +25,16 @@ public:
   {
     tree_.accelerate_distance_queries();
   }
+  using Tree = CGAL::AABB_tree<detail::BaseTraits>;
+
+  //! The tree of S's triangles (closest points).
+  const Tree& tree() const { return tree_; }
+  //! The point of S nearest to p.
+  Vec3 closest_point(const Vec3& p) const
+  {
+    const auto q = tree_.closest_point(detail::to_cgal(p));
+    return { q.x(), q.y(), q.z() };
+  }
   //! The unit normal of the triangle of S nearest to p (zero for a degenerate triangle).
   Vec3 at(const Vec3& p) const
   {
@@ -34,7 +46,7 @@ public:
 
 private:
   std::vector<detail::CgalTriangle> triangles_;
-  CGAL::AABB_tree<detail::BaseTraits> tree_;
+  Tree tree_;
 };
 
 } // namespace kcvt::stitch_detail
