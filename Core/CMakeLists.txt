@@ -34,6 +34,7 @@ set(kcvt_core_sources
   src/cvt/border_cvt.cpp
   src/cvt/cvt.cpp
   src/cvt/loop_refinement.cpp
+  src/cvt/piece_features.cpp
   src/cvt/piecewise_cvt.cpp
   src/cvt/rdt.cpp
   src/cvt/rvd.cpp

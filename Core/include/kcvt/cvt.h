@@ -57,6 +57,15 @@ struct CVTParams
   //! (where a piece of a segmented surface meets another piece), as vertex pairs; their
   //! cells' seeds stay free. Default none.
   std::vector<std::array<std::uint32_t, 2>> free_border_edges;
+  //! Sharp creases to keep (DESIGN §23): edges of this mesh (vertex pairs, either order),
+  //! inside it or on its border, chained into lines. Like the border: the cells that meet a
+  //! line get their seeds on it (a 1D CVT's count per line), which then slide along it only,
+  //! so the raw RDT has its vertices on the lines and edges along them (chords). Used
+  //! whatever preserve_boundary is. Default none.
+  std::vector<std::array<std::uint32_t, 2>> feature_edges;
+  //! Vertices of this mesh that get a seed that never moves (the corners of the feature
+  //! lines, DESIGN §23); each replaces the free seed nearest to it. Default none.
+  std::vector<std::uint32_t> corner_vertices;
   std::uint64_t random_seed = 1; //!< Seed of the initial sampling. Default 1.
   int threads = 0;               //!< Worker threads (0 = all); results do not depend on it.
   ProgressCallback progress;     //!< Progress/abort callback (stage names "cvt: ...").

@@ -16,6 +16,7 @@
 //! is inserted at the failure, the piece is relaxed (Lloyd) and the dual is rebuilt, until
 //! it holds or the round budget is spent; the result says which.
 
+#include "kcvt/features.h"
 #include "kcvt/mesh.h"
 #include "kcvt/progress.h"
 
@@ -66,6 +67,14 @@ struct DualAssemblyParams
   //! relaxed (they slide along it), and a dual vertex on a border edge whose seed is not on
   //! S's border is moved to the nearest point of it. Default true.
   bool preserve_boundary = true;
+  //! Sharp creases and corners of S to keep (DESIGN §23), in S's vertex indices, as given to
+  //! the pieces' CVT (PiecewiseCVTParams::feature_edges): each goes to one piece (of those
+  //! whose faces touch it, the lowest segment), whose seeds on it slide along it only when
+  //! the piece is relaxed; the dual's vertices on them stay there through the clean-up
+  //! (no relaxation, collapse onto them only, no flip or split of an edge between two of
+  //! them). Default none.
+  std::vector<MeshEdge> feature_edges;
+  std::vector<std::uint32_t> feature_corners;
   int threads = 0; //!< Worker threads (0 = all); the result does not depend on it.
   ProgressCallback progress;
 };
@@ -106,6 +115,10 @@ struct DualAssemblyResult
   std::size_t n_flips = 0, n_collapses = 0; //!< improve_triangles (see also n_splits)
   //! Border vertices of the dual moved onto S's border (preserve_boundary).
   std::size_t n_border_vertices_moved = 0;
+  //! Vertices of the result on S's feature lines and corners (feature_edges, _corners).
+  std::size_t n_feature_vertices = 0;
+  //! Per vertex of mesh, when there are features: 1 on S's feature lines and corners.
+  std::vector<std::uint8_t> feature_vertex;
   std::vector<std::string> messages; //!< what the last round found, one line each
   double seconds = 0, seconds_refinement = 0;
 };

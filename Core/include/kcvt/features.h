@@ -26,6 +26,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace kcvt
@@ -76,6 +77,13 @@ struct FeatureSet
 //! InvalidInput.
 //! \pre 0 <= params.feature_angle_deg <= 180, else InvalidInput.
 FeatureSet detect_features(const TriangleMesh& mesh, const FeatureParams& params = {});
+
+//! Throws InvalidInput ("<what>: feature edge 3 refers to vertex 120, the mesh has 100
+//! vertices", or the same of a corner) when an edge or corner is out of range.
+void require_feature_indices(const TriangleMesh& mesh,
+  const std::vector<MeshEdge>& edges,
+  const std::vector<std::uint32_t>& corners,
+  const std::string& what);
 
 } // namespace kcvt
 

@@ -132,6 +132,8 @@ inline constexpr const char* DualOpenCells = "DualOpenCells";
 inline constexpr const char* DualDegenerateJunctions = "DualDegenerateJunctions";
 //! border vertices of the dual moved onto the input's border (preserve_boundary)
 inline constexpr const char* DualBorderVerticesMoved = "DualBorderVerticesMoved";
+//! vertices of the result on the input's feature lines and corners (feature_angle_deg)
+inline constexpr const char* DualFeatureVertices = "DualFeatureVertices";
 inline constexpr const char* DualFlips = "DualFlips";
 inline constexpr const char* DualCollapses = "DualCollapses";
 //! String array: what differs between the result's topology and the input's (remesh.h).

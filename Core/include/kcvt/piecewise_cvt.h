@@ -5,6 +5,7 @@
 //! piece, density always sampled on the whole surface S (paper §3 "Remeshing").
 
 #include "kcvt/cvt.h"
+#include "kcvt/features.h"
 #include "kcvt/submesh.h"
 
 #include <cstdint>
@@ -35,6 +36,12 @@ struct PiecewiseCVTParams
   //! The CVT of every piece; n_samples is the total N over all pieces, density and
   //! initial_seeds are ignored (the density comes as an argument).
   CVTParams cvt;
+  //! Sharp creases and corners of S to keep (DESIGN §23; detect_features() gives them),
+  //! in S's vertex indices. Each edge and corner goes to one piece (of those whose faces
+  //! touch it, the lowest label), whose CVT holds seeds on it (CVTParams::feature_edges,
+  //! corner_vertices); cvt.feature_edges and cvt.corner_vertices are ignored. Default none.
+  std::vector<MeshEdge> feature_edges;
+  std::vector<std::uint32_t> feature_corners;
   SeedAllocation allocation = SeedAllocation::Density;
   //! Every piece with a positive weight gets at least this many seeds. Default 4 (the least
   //! a CVT accepts).

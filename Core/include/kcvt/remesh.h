@@ -104,6 +104,15 @@ struct RemeshParams
   //! than the spacing keeps its loop. remesh() copies it into cvt.cvt.preserve_boundary
   //! and dual.preserve_boundary. Default true; set_paper_mode() sets false.
   bool preserve_boundary = true;
+  //! kappa-CVT with assembly == Dual: keep the input's sharp creases (DESIGN §23). The
+  //! edges whose faces' normals differ by more than this angle (degrees) and their corners
+  //! are detected on the working surface (detect_features()); the cells that meet a crease
+  //! get their seeds on it (a 1D CVT of the density along each line), each corner holds a
+  //! seed that never moves, and the dual keeps those vertices on the lines through its
+  //! clean-up and the surface fit, so the output has vertices on every corner and edges
+  //! along the lines. 0 turns it off (the paper's behaviour; set_paper_mode() sets 0).
+  //! Default 40. \pre 0 <= feature_angle_deg <= 180.
+  double feature_angle_deg = 40;
   //! kappa-CVT and lfs CVT: an input with fewer vertices than max(N, curvature.min_points)
   //! is linearly subdivided first (refine.h, DESIGN §19) and every stage works on the
   //! subdivision, the same surface. Default true; the uniform CVT never needs it.

@@ -16,6 +16,8 @@
 #include "kcvt/mesh.h"
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace kcvt
 {
@@ -33,6 +35,9 @@ struct SurfaceFitParams
   //! Border vertices of the remesh (and the vertices of its non-manifold edges) stay where
   //! they are (they lie on the border of the reference surface). Default true.
   bool fix_border = true;
+  //! Per remesh vertex, when not empty: 1 = it stays where it is (the vertices on the
+  //! input's feature lines, DESIGN §23). \pre empty or one flag per vertex.
+  std::vector<std::uint8_t> fixed_vertices;
   int threads = 0; //!< Worker threads (0 = all); the result does not depend on it.
 };
 

@@ -68,14 +68,51 @@ BorderChains& BorderChains::operator=(BorderChains&&) noexcept = default;
 
 BorderChains::BorderChains(const TriangleMesh& mesh,
   const std::vector<std::array<std::uint32_t, 2>>& free_edges)
+  : BorderChains(mesh, ChainInput{ free_edges, {}, {}, true })
+{
+}
+
+BorderChains::BorderChains(const TriangleMesh& mesh, const ChainInput& input)
 {
   diagonal_ = bounding_box(mesh).diagonal();
-  std::vector<std::uint64_t> free_keys;
-  for (const auto& e : free_edges)
+  facet_edge_slot_.assign(3 * mesh.n_faces(), Slot{});
+  add_corners(mesh, input.corners); // first: a seed at a corner is located on its corner
+  if (input.border)
   {
-    free_keys.push_back(edge_key(e[0], e[1]));
+    add_border(mesh, input);
   }
-  std::sort(free_keys.begin(), free_keys.end());
+  add_features(mesh, input);
+  build_index();
+}
+
+void BorderChains::add_corners(const TriangleMesh& mesh, const std::vector<std::uint32_t>& corners)
+{
+  std::vector<std::uint32_t> sorted = corners;
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  for (std::uint32_t v : sorted)
+  {
+    Chain c; // one edge of length 0: every position is the corner
+    c.vertices = { v, v };
+    c.points = { mesh.points[v], mesh.points[v] };
+    c.s = { 0.0, 0.0 };
+    c.kind = Kind::Corner;
+    chains_.push_back(std::move(c));
+  }
+}
+
+void BorderChains::add_border(const TriangleMesh& mesh, const ChainInput& input)
+{
+  std::vector<std::uint64_t> skip_keys; // free edges, and feature edges (chained as lines)
+  for (const auto& e : input.free_edges)
+  {
+    skip_keys.push_back(edge_key(e[0], e[1]));
+  }
+  for (const auto& e : input.feature_edges)
+  {
+    skip_keys.push_back(edge_key(e[0], e[1]));
+  }
+  std::sort(skip_keys.begin(), skip_keys.end());
   const FaceAdjacency adj = compute_face_adjacency(mesh);
   std::vector<DirectedEdge> edges;
   for (std::uint32_t f = 0; f < mesh.n_faces(); ++f)
@@ -84,7 +121,7 @@ BorderChains::BorderChains(const TriangleMesh& mesh,
     {
       const std::uint32_t a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
       if (adj.across(f, k) == kNone && a != b &&
-        !std::binary_search(free_keys.begin(), free_keys.end(), edge_key(a, b)))
+        !std::binary_search(skip_keys.begin(), skip_keys.end(), edge_key(a, b)))
       {
         edges.push_back({ a, b, f, k });
       }
@@ -102,7 +139,6 @@ BorderChains::BorderChains(const TriangleMesh& mesh,
   std::sort(from.begin(), from.end());
   std::sort(ends.begin(), ends.end());
   std::vector<std::uint8_t> used(edges.size(), 0);
-  facet_edge_slot_.assign(3 * mesh.n_faces(), { kNone, kNone });
   const auto next_from = [&](std::uint32_t v) -> std::uint32_t
   {
     for (auto it = std::lower_bound(from.begin(), from.end(), std::make_pair(v, std::uint32_t(0)));
@@ -127,8 +163,9 @@ BorderChains::BorderChains(const TriangleMesh& mesh,
     {
       used[e] = 1;
       const DirectedEdge& d = edges[e];
-      facet_edge_slot_[3 * d.f + static_cast<std::uint32_t>(d.k)] = { id,
-        static_cast<std::uint32_t>(c.vertices.size() - 1) };
+      facet_edge_slot_[3 * d.f + static_cast<std::uint32_t>(d.k)] = {
+        id, static_cast<std::uint32_t>(c.vertices.size() - 1), false
+      };
       c.vertices.push_back(d.b);
       c.points.push_back(mesh.points[d.b]);
       c.s.push_back(c.s.back() + distance(c.points[c.points.size() - 2], c.points.back()));
@@ -151,6 +188,127 @@ BorderChains::BorderChains(const TriangleMesh& mesh,
       walk(e);
     }
   }
+}
+
+void BorderChains::add_features(const TriangleMesh& mesh, const ChainInput& input)
+{
+  if (input.feature_edges.empty())
+  {
+    return;
+  }
+  // The facet edges on each feature edge (one or two), by edge key.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> facet_edges; // (key, 3 f + k)
+  for (std::uint32_t f = 0; f < mesh.n_faces(); ++f)
+  {
+    for (std::uint32_t k = 0; k < 3; ++k)
+    {
+      const std::uint32_t a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
+      if (a != b)
+      {
+        facet_edges.push_back({ edge_key(a, b), 3 * f + k });
+      }
+    }
+  }
+  std::sort(facet_edges.begin(), facet_edges.end());
+  // Undirected feature edges, and per vertex its feature edges (sorted: deterministic).
+  std::vector<std::array<std::uint32_t, 2>> edges;
+  for (const auto& e : input.feature_edges)
+  {
+    if (e[0] != e[1])
+    {
+      edges.push_back({ std::min(e[0], e[1]), std::max(e[0], e[1]) });
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> at; // (vertex, edge)
+  for (std::uint32_t e = 0; e < edges.size(); ++e)
+  {
+    at.push_back({ edges[e][0], e });
+    at.push_back({ edges[e][1], e });
+  }
+  std::sort(at.begin(), at.end());
+  const auto degree = [&](std::uint32_t v)
+  {
+    const auto lo = std::lower_bound(at.begin(), at.end(), std::make_pair(v, std::uint32_t(0)));
+    const auto hi = std::lower_bound(at.begin(), at.end(), std::make_pair(v + 1, std::uint32_t(0)));
+    return std::make_pair(lo, hi);
+  };
+  std::vector<std::uint32_t> corners = input.corners;
+  std::sort(corners.begin(), corners.end());
+  const auto is_corner = [&](std::uint32_t v)
+  { return std::binary_search(corners.begin(), corners.end(), v); };
+  const auto is_end = [&](std::uint32_t v)
+  {
+    const auto [lo, hi] = degree(v);
+    return is_corner(v) || hi - lo != 2;
+  };
+  std::vector<std::uint8_t> used(edges.size(), 0);
+  const auto next_edge = [&](std::uint32_t v) -> std::uint32_t
+  {
+    const auto [lo, hi] = degree(v);
+    for (auto it = lo; it != hi; ++it)
+    {
+      if (!used[it->second])
+      {
+        return it->second;
+      }
+    }
+    return kNone;
+  };
+  const auto walk = [&](std::uint32_t v, std::uint32_t e)
+  {
+    Chain c;
+    c.kind = Kind::Feature;
+    const auto id = static_cast<std::uint32_t>(chains_.size());
+    c.vertices.push_back(v);
+    c.points.push_back(mesh.points[v]);
+    c.s.push_back(0.0);
+    c.corner_ends = is_corner(v) ? 1 : 0;
+    while (e != kNone)
+    {
+      used[e] = 1;
+      const std::uint32_t w = edges[e][0] == v ? edges[e][1] : edges[e][0];
+      const auto edge_index = static_cast<std::uint32_t>(c.vertices.size() - 1);
+      const std::uint64_t key = edge_key(v, w);
+      for (auto it = std::lower_bound(
+             facet_edges.begin(), facet_edges.end(), std::make_pair(key, std::uint32_t(0)));
+           it != facet_edges.end() && it->first == key;
+           ++it)
+      {
+        const std::uint32_t f = it->second / 3, k = it->second % 3;
+        facet_edge_slot_[it->second] = { id, edge_index, mesh.triangles[f][k] != v };
+      }
+      c.vertices.push_back(w);
+      c.points.push_back(mesh.points[w]);
+      c.s.push_back(c.s.back() + distance(c.points[c.points.size() - 2], c.points.back()));
+      v = w;
+      e = w == c.vertices.front() || is_end(w) ? kNone : next_edge(w);
+    }
+    c.closed = c.vertices.back() == c.vertices.front() && c.vertices.size() > 2 &&
+      !is_corner(c.vertices.front());
+    c.corner_ends += c.vertices.size() > 1 && is_corner(c.vertices.back()) ? 1 : 0;
+    chains_.push_back(std::move(c));
+  };
+  // Lines from their ends first (ascending), then the loops from their lowest vertex.
+  for (const auto& [v, e] : at)
+  {
+    if (!used[e] && is_end(v))
+    {
+      walk(v, e);
+    }
+  }
+  for (const auto& [v, e] : at)
+  {
+    if (!used[e])
+    {
+      walk(v, e);
+    }
+  }
+}
+
+void BorderChains::build_index()
+{
   std::vector<Vec3> midpoints;
   for (std::uint32_t c = 0; c < chains_.size(); ++c)
   {
@@ -192,14 +350,14 @@ Vec3 BorderChains::tangent(const ChainPosition& p) const
 
 ChainPosition BorderChains::on_facet_edge(std::uint32_t f, int k, double t) const
 {
-  const auto& slot = facet_edge_slot_[3 * f + static_cast<std::uint32_t>(k)];
-  if (slot[0] == kNone)
+  const Slot& slot = facet_edge_slot_[3 * f + static_cast<std::uint32_t>(k)];
+  if (slot.chain == kNone)
   {
     return {};
   }
-  const Chain& c = chains_[slot[0]];
-  return clamped(
-    { slot[0], c.s[slot[1]] + std::clamp(t, 0.0, 1.0) * (c.s[slot[1] + 1] - c.s[slot[1]]) });
+  const Chain& c = chains_[slot.chain];
+  const double u = std::clamp(slot.reversed ? 1.0 - t : t, 0.0, 1.0);
+  return clamped({ slot.chain, c.s[slot.edge] + u * (c.s[slot.edge + 1] - c.s[slot.edge]) });
 }
 
 ChainPosition BorderChains::clamped(ChainPosition p) const

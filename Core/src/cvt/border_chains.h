@@ -21,17 +21,43 @@ struct ChainPosition
   bool valid() const { return chain != kNone; }
 };
 
-//! The border edges of a mesh (edges of one face), but the free ones, joined head to tail
-//! as the faces run them: closed loops, or open chains that end where a free edge (a border
-//! between two pieces of S) takes over. Positions are arc lengths, so a point of a chain is
-//! exactly on the mesh's border (a linear interpolation of one edge).
+//! What a mesh's chains are made of (DESIGN §22, §23).
+struct ChainInput
+{
+  //! Border edges (mesh vertex pairs, either order) that are not S's border: a border
+  //! between two pieces of S. They are on no chain (unless they are feature edges).
+  std::vector<std::array<std::uint32_t, 2>> free_edges;
+  //! Feature edges held by this mesh: sharp creases of S, inside the mesh (two faces) or
+  //! on its border with another piece. They are chained into lines that end at corners,
+  //! at vertices where other than two of them meet, or where the mesh's part of a line ends.
+  std::vector<std::array<std::uint32_t, 2>> feature_edges;
+  //! Vertices that hold a fixed seed (corners of S's feature lines): each is a chain of
+  //! length 0.
+  std::vector<std::uint32_t> corners;
+  //! The mesh's border edges but the free ones are chains. Default true.
+  bool border = true;
+};
+
+//! The chains a mesh holds seeds on: its border edges (edges of one face), but the free
+//! ones, joined head to tail as the faces run them (closed loops, or open chains that end
+//! where a free edge, a border between two pieces of S, takes over); the feature lines it
+//! holds; and its corners, each a chain of length 0 (chains 0 .. n_corners() - 1).
+//! Positions are arc lengths, so a point of a chain is exactly on the mesh's border or on
+//! a feature line (a linear interpolation of one edge).
 class BorderChains
 {
 public:
+  enum class Kind : std::uint8_t
+  {
+    Corner = 0,
+    Border = 1,
+    Feature = 2
+  };
   BorderChains();
   //! \p free_edges: mesh vertex pairs (either order) that are not S's border.
   BorderChains(const TriangleMesh& mesh,
     const std::vector<std::array<std::uint32_t, 2>>& free_edges);
+  BorderChains(const TriangleMesh& mesh, const ChainInput& input);
   ~BorderChains();
   BorderChains(BorderChains&&) noexcept;
   BorderChains& operator=(BorderChains&&) noexcept;
@@ -39,6 +65,9 @@ public:
   bool empty() const { return chains_.empty(); }
   std::size_t n_chains() const { return chains_.size(); }
   bool closed(std::uint32_t c) const { return chains_[c].closed; }
+  Kind kind(std::uint32_t c) const { return chains_[c].kind; }
+  //! The ends of chain c that are corners (0, 1 or 2; a feature line's only).
+  int corner_ends(std::uint32_t c) const { return chains_[c].corner_ends; }
   double length(std::uint32_t c) const { return chains_[c].s.back(); }
   //! The mesh vertices of chain c in order (a closed chain repeats its first at the end).
   const std::vector<std::uint32_t>& vertices(std::uint32_t c) const { return chains_[c].vertices; }
@@ -72,7 +101,18 @@ private:
     std::vector<Vec3> points;
     std::vector<double> s; // cumulative arc length per vertex
     bool closed = false;
+    Kind kind = Kind::Border;
+    int corner_ends = 0;
   };
+  struct Slot // a facet edge on a chain: the chain, its edge, and whether it runs backwards
+  {
+    std::uint32_t chain = kNone, edge = kNone;
+    bool reversed = false;
+  };
+  void add_corners(const TriangleMesh& mesh, const std::vector<std::uint32_t>& corners);
+  void add_border(const TriangleMesh& mesh, const ChainInput& input);
+  void add_features(const TriangleMesh& mesh, const ChainInput& input);
+  void build_index();
   std::size_t edge_at(const Chain& c, double s) const;
   ChainPosition clamped(ChainPosition p) const;
   // The closest point of edge e of chain c to x: (squared distance, arc length).
@@ -81,8 +121,8 @@ private:
   void edges_near(const Vec3& x, double r, std::vector<std::uint32_t>& out) const;
 
   std::vector<Chain> chains_;
-  std::vector<std::array<std::uint32_t, 2>> facet_edge_slot_; // per 3 f + k: (chain, edge)
-  std::vector<std::array<std::uint32_t, 2>> edge_ids_;        // per global edge: (chain, edge)
+  std::vector<Slot> facet_edge_slot_;                  // per 3 f + k
+  std::vector<std::array<std::uint32_t, 2>> edge_ids_; // per global edge: (chain, edge)
   double half_max_edge_ = 0;
   double end_margin_ = 0;
   double diagonal_ = 0;

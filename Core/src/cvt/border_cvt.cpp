@@ -69,7 +69,24 @@ double unit_spacing(const TriangleMesh& m, const std::vector<double>& rho, std::
     2.0 / std::sqrt(3.0) * mass / static_cast<double>(std::max<std::size_t>(n_seeds, 1)));
 }
 
-// Chain c's seed count n_c (select_border_seeds()).
+// The fewest seeds chain c takes: three on a closed loop (a smaller one would lose it), one
+// on a corner and on an open border chain, none on an open feature line (a cell that
+// crosses it is put on it by snap_border_cells()).
+std::size_t least_seeds(const BorderChains& chains, std::uint32_t c)
+{
+  if (chains.kind(c) == BorderChains::Kind::Corner)
+  {
+    return 1;
+  }
+  if (chains.closed(c))
+  {
+    return 3;
+  }
+  return chains.kind(c) == BorderChains::Kind::Border ? 1 : 0;
+}
+
+// Chain c's seed count n_c (select_border_seeds()): a corner holds one; a feature line's
+// corner ends are seeds already, each taking half a spacing of its length.
 std::vector<std::size_t> chain_counts(const RestrictedVoronoiDiagram& rvd,
   const BorderChains& chains,
   std::size_t n_seeds)
@@ -88,8 +105,11 @@ std::vector<std::size_t> chain_counts(const RestrictedVoronoiDiagram& rvd,
       w += distance(m.points[v[k]], m.points[v[k + 1]]) *
         (std::pow(rho[v[k]], 0.25) + std::pow(rho[v[k + 1]], 0.25)) / 2;
     }
-    const std::size_t least = chains.closed(c) ? 3 : 1;
-    n[c] = std::max(least, static_cast<std::size_t>(std::lround(h0 > 0 ? w / h0 : 0.0)));
+    const double count = (h0 > 0 ? w / h0 : 0.0) - 0.5 * chains.corner_ends(c);
+    n[c] = chains.kind(c) == BorderChains::Kind::Corner
+      ? 1
+      : std::max(
+          least_seeds(chains, c), static_cast<std::size_t>(std::lround(std::max(count, 0.0))));
     total += n[c];
   }
   // A few seeds on a long border: keep some inside.
@@ -97,8 +117,7 @@ std::vector<std::size_t> chain_counts(const RestrictedVoronoiDiagram& rvd,
   {
     for (std::uint32_t c = 0; c < chains.n_chains(); ++c)
     {
-      const std::size_t least = chains.closed(c) ? 3 : 1;
-      n[c] = std::max(least, n[c] * (n_seeds - 1) / total);
+      n[c] = std::max(least_seeds(chains, c), n[c] * (n_seeds - 1) / total);
     }
   }
   return n;
@@ -269,8 +288,9 @@ BorderContacts border_contacts(const RestrictedVoronoiDiagram& rvd,
         const RVDVertex& v = P.vertices[k];
         ContactRecord r;
         r.seed = P.seed;
+        // A polygon edge on a facet edge of a chain: S's border, or a feature line (then
+        // the cells on both sides see it).
         if (v.facet_edge >= 0 && v.adj_seed == kNone &&
-          rvd.facet_across(P.facet, v.facet_edge) == kNone &&
           contact_of(chains,
             m,
             P.facet,

@@ -2,6 +2,7 @@
 
 #include "cvt/border_cvt.h"
 #include "kcvt/errors.h"
+#include "kcvt/features.h"
 #include "kcvt/sampling.h"
 #include "kcvt/topology.h"
 #include "util/timing.h"
@@ -432,6 +433,7 @@ void validate(const TriangleMesh& surface, const CVTParams& params)
   {
     throw InvalidInput("restricted CVT: n_neighbors must be >= 1");
   }
+  require_feature_indices(surface, params.feature_edges, params.corner_vertices, "restricted CVT");
 }
 
 // What the phases of run_cvt() share.
@@ -640,8 +642,13 @@ CVTResult run_cvt(const TriangleMesh& surface, const CVTParams& params)
   rvd.set_neighbor_count(params.n_neighbors);
 
   CVTRun run{ rvd, params, {}, {}, {}, nullptr, {}, false };
-  detail::BorderChains chains = params.preserve_boundary
-    ? detail::BorderChains(surface, params.free_border_edges)
+  const bool features = !params.feature_edges.empty() || !params.corner_vertices.empty();
+  detail::BorderChains chains = params.preserve_boundary || features
+    ? detail::BorderChains(surface,
+        detail::ChainInput{ params.free_border_edges,
+          params.feature_edges,
+          params.corner_vertices,
+          params.preserve_boundary })
     : detail::BorderChains();
   chains.set_end_margin(detail::kChainEndMargin *
     std::sqrt(surface_area(surface) /

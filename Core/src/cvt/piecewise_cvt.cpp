@@ -2,6 +2,7 @@
 
 #include "cvt/border_chains.h"
 #include "cvt/loop_refinement.h"
+#include "cvt/piece_features.h"
 #include "kcvt/density.h"
 #include "kcvt/errors.h"
 #include "kcvt/parallel.h"
@@ -161,6 +162,7 @@ void validate(const TriangleMesh& surface,
     throw InvalidInput("piecewise CVT: partition " + std::to_string(params.partition_index) +
       " of " + std::to_string(params.partition_count) + " does not exist");
   }
+  require_feature_indices(surface, params.feature_edges, params.feature_corners, "piecewise CVT");
 }
 
 // The allocation integral over every piece: of rho, or of sqrt(rho) (SeedAllocation), the
@@ -211,6 +213,8 @@ struct PiecewiseRun
   std::mutex progress_mutex;
   detail::LoopRefinementParams refinement;
   std::vector<std::uint64_t> s_border_keys; // S's border edges (preserve_boundary)
+  detail::SurfaceFeatures features;         // S's feature lines and corners
+  detail::SurfaceFeatures::Owners owners;   // the piece that holds each
 };
 
 // The non-empty pieces dealt to this worker (PiecewiseCVTParams::partition_index), sorted
@@ -255,6 +259,7 @@ CVTParams piece_cvt_params(PiecewiseRun& run, int l)
     cvt.free_border_edges = detail::free_border_edges(
       run.pieces[li].mesh, run.pieces[li].vertex_to_parent, run.s_border_keys);
   }
+  run.features.of_piece(run.owners, l, run.pieces[li], cvt.feature_edges, cvt.corner_vertices);
   if (params.refine_short_loops)
   {
     detail::LoopRefinement lr =
@@ -440,6 +445,11 @@ PiecewiseCVTResult run_piecewise_cvt(const TriangleMesh& surface,
   if (params.cvt.preserve_boundary)
   {
     run.s_border_keys = detail::border_edge_keys(surface);
+  }
+  if (!params.feature_edges.empty() || !params.feature_corners.empty())
+  {
+    run.features = detail::SurfaceFeatures(surface, params.feature_edges, params.feature_corners);
+    run.owners = run.features.owners(face_label);
   }
   select_pieces(run, n_labels);
   run.slots.resize(static_cast<std::size_t>(std::max(n_labels, 0)));

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace kcvt
@@ -286,8 +287,18 @@ SurfaceFitReport fit_to_surface(TriangleMesh& remesh,
   const std::vector<detail::CgalTriangle> tris = detail::cgal_triangles(reference);
   const detail::Tree tree(tris.begin(), tris.end());
 
+  if (!params.fixed_vertices.empty() && params.fixed_vertices.size() != remesh.n_vertices())
+  {
+    throw InvalidInput("surface fit: fixed_vertices has " +
+      std::to_string(params.fixed_vertices.size()) + " flags for " +
+      std::to_string(remesh.n_vertices()) + " vertices");
+  }
   std::vector<char> fixed =
     params.fix_border ? border_vertices(remesh) : std::vector<char>(remesh.n_vertices(), 0);
+  for (std::size_t v = 0; v < params.fixed_vertices.size(); ++v)
+  {
+    fixed[v] = static_cast<char>(fixed[v] || params.fixed_vertices[v]);
+  }
   const std::vector<Vec3> start = remesh.points;
   std::vector<Vec3> old_normal(remesh.n_faces());
   for (std::size_t f = 0; f < remesh.n_faces(); ++f)

@@ -219,4 +219,34 @@ FeatureSet detect_features(const TriangleMesh& mesh, const FeatureParams& params
   return out;
 }
 
+void require_feature_indices(const TriangleMesh& mesh,
+  const std::vector<MeshEdge>& edges,
+  const std::vector<std::uint32_t>& corners,
+  const std::string& what)
+{
+  const std::size_t n = mesh.n_vertices();
+  const auto refuse = [&](const char* kind, std::size_t i, std::uint32_t v)
+  {
+    throw InvalidInput(what + ": " + kind + " " + std::to_string(i) + " refers to vertex " +
+      std::to_string(v) + ", the mesh has " + std::to_string(n) + " vertices");
+  };
+  for (std::size_t i = 0; i < edges.size(); ++i)
+  {
+    for (std::uint32_t v : edges[i])
+    {
+      if (v >= n)
+      {
+        refuse("feature edge", i, v);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < corners.size(); ++i)
+  {
+    if (corners[i] >= n)
+    {
+      refuse("corner", i, corners[i]);
+    }
+  }
+}
+
 } // namespace kcvt

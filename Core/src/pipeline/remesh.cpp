@@ -4,6 +4,8 @@
 // thing.
 #include "kcvt/remesh.h"
 
+#include "kcvt/features.h"
+
 #include "kcvt/cvt.h"
 #include "kcvt/density.h"
 #include "kcvt/errors.h"
@@ -56,6 +58,7 @@ void set_paper_mode(RemeshParams& p)
   p.fit_to_surface = false;
   // The paper's CVT lets the seeds of border cells sit inside.
   p.preserve_boundary = false;
+  p.feature_angle_deg = 0; // creases are rounded off, as in the paper
 }
 
 namespace
@@ -78,8 +81,30 @@ auto run_stage(const char* stage, Body&& body)
   }
 }
 
+//! The sharp creases and corners kappa-CVT keeps (RemeshParams::feature_angle_deg, DESIGN
+//! §23): detected on the surface the phases work on, the same on every worker.
+FeatureSet surface_features(const TriangleMesh& surface, const RemeshParams& params)
+{
+  if (params.method != RemeshMethod::KappaCVT || !(params.feature_angle_deg > 0))
+  {
+    return {};
+  }
+  FeatureParams fp;
+  fp.feature_angle_deg = params.feature_angle_deg;
+  return run_stage("features", [&] { return detect_features(surface, fp); });
+}
+
 //! The largest N accepted (memory, not the input's size, limits it).
 constexpr std::size_t kMaxSamples = 10000000;
+
+void require_feature_angle(double angle)
+{
+  if (!(angle >= 0 && angle <= 180))
+  {
+    throw InvalidInput("The features stage failed: FeatureAngle is " + std::to_string(angle) +
+      "; it must be between 0 and 180 degrees");
+  }
+}
 
 void require_sample_count(std::size_t n)
 {
@@ -189,6 +214,7 @@ PreparedSurface prepare_remesh(const TriangleMesh& input,
   const ProgressCallback& progress)
 {
   require_sample_count(params.n_samples);
+  require_feature_angle(params.feature_angle_deg);
   PreparedSurface p;
   repair_phase(input, params, p);
   refine_phase(input, params, p);
@@ -240,6 +266,12 @@ RemeshedPieces remesh_pieces(const TriangleMesh& input,
     }
     pp.cvt.n_samples = params.n_samples;
     pp.cvt.preserve_boundary = params.preserve_boundary;
+    if (params.assembly == PieceAssembly::Dual)
+    {
+      const FeatureSet features = surface_features(surface, params);
+      pp.feature_edges = features.sharp_edges;
+      pp.feature_corners = features.corners;
+    }
     pp.cvt.threads = params.threads;
     pp.cvt.progress = progress;
     pp.partition_index = partition_index;
@@ -373,6 +405,9 @@ RemeshResult dual_phase(const TriangleMesh& surface,
   }
   DualAssemblyParams dp = params.dual;
   dp.preserve_boundary = params.preserve_boundary;
+  const FeatureSet features = surface_features(surface, params);
+  dp.feature_edges = features.sharp_edges;
+  dp.feature_corners = features.corners;
   dp.threads = params.threads;
   if (dp.target_vertices == 0 && dp.max_rounds > 0)
   {
@@ -397,6 +432,7 @@ RemeshResult dual_phase(const TriangleMesh& surface,
     const auto t0 = Clock::now();
     SurfaceFitParams fp = params.fit;
     fp.threads = params.threads;
+    fp.fixed_vertices = d.feature_vertex; // the vertices on the creases stay on them
     const SurfaceFitReport fit =
       run_stage("dual assembly", [&] { return fit_to_surface(r.mesh, surface, fp); });
     add_to_report(r.report, fit, seconds_since(t0));

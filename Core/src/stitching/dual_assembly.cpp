@@ -8,6 +8,7 @@
 #include "kcvt/topology.h"
 
 #include "cvt/border_cvt.h"
+#include "cvt/piece_features.h"
 #include "stitching/dual_partition.h"
 #include "stitching/stitch_detail.h"
 #include "stitching/surface_normals.h"
@@ -20,6 +21,7 @@
 namespace kcvt
 {
 
+using detail::SurfaceFeatures;
 using dual_detail::Failure;
 using dual_detail::PiecePartition;
 
@@ -45,6 +47,9 @@ struct DualRun
   // preserve_boundary: S's border edges, and per piece its part of S's border
   std::vector<std::uint64_t> s_border_keys;
   std::vector<detail::BorderChains> chains;
+  // S's feature lines and corners, and the piece that holds each (DESIGN §23.2)
+  detail::SurfaceFeatures features;
+  detail::SurfaceFeatures::Owners owners;
 
   const detail::BorderChains* chains_of(std::size_t l) const
   {
@@ -58,16 +63,53 @@ struct DualRun
   // The chains of piece l (after the piece changed).
   void index_border(std::size_t l)
   {
-    if (!params.preserve_boundary)
+    if (!params.preserve_boundary && features.empty())
     {
       return;
     }
     chains.resize(std::max(chains.size(), l + 1));
-    chains[l] = detail::BorderChains(pieces[l].mesh,
-      detail::free_border_edges(pieces[l].mesh, pieces[l].vertex_to_parent, s_border_keys));
+    detail::ChainInput in;
+    if (params.preserve_boundary)
+    {
+      in.free_edges =
+        detail::free_border_edges(pieces[l].mesh, pieces[l].vertex_to_parent, s_border_keys);
+    }
+    in.border = params.preserve_boundary;
+    features.of_piece(owners, static_cast<int>(l), pieces[l], in.feature_edges, in.corners);
+    chains[l] = detail::BorderChains(pieces[l].mesh, in);
     chains[l].set_end_margin(detail::kChainEndMargin *
       std::sqrt(surface_area(pieces[l].mesh) /
         static_cast<double>(std::max<std::size_t>(seeds[l].size(), 1))));
+  }
+  // Who holds each feature edge and corner after pieces were cut (the lowest segment, then
+  // the lowest piece); the pieces that lost or gained one are marked in \p changed.
+  void update_owners(std::vector<std::uint8_t>& changed)
+  {
+    if (features.empty())
+    {
+      return;
+    }
+    const SurfaceFeatures::Owners now = features.owners(labels, segment_of);
+    changed.resize(pieces.size(), 0);
+    const auto mark = [&](const std::vector<int>& a, const std::vector<int>& b)
+    {
+      for (std::size_t i = 0; i < a.size(); ++i)
+      {
+        if (i >= b.size() || a[i] != b[i])
+        {
+          for (int l : { a[i], i < b.size() ? b[i] : -1 })
+          {
+            if (l >= 0 && static_cast<std::size_t>(l) < changed.size())
+            {
+              changed[static_cast<std::size_t>(l)] = 1;
+            }
+          }
+        }
+      }
+    };
+    mark(now.edge, owners.edge);
+    mark(now.corner, owners.corner);
+    owners = now;
   }
 };
 
@@ -101,6 +143,7 @@ void validate(const TriangleMesh& surface,
     throw InvalidInput(
       "dual assembly: max_rounds, lloyd_iterations and max_inserted_fraction must be >= 0");
   }
+  require_feature_indices(surface, params.feature_edges, params.feature_corners, "dual assembly");
 }
 
 // A piece without seeds gets one at the centroid of its face nearest to its own centroid.
@@ -319,11 +362,15 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
   // preserve_boundary: a dual vertex on a border edge whose seed is not on S's border (a
   // seed inserted near it, whose cell reaches it) goes onto it, and the relaxation slides
   // the border vertices along S's border.
-  const detail::BorderChains border =
-    run.params.preserve_boundary ? detail::BorderChains(run.surface, {}) : detail::BorderChains();
+  const detail::BorderChains border = run.params.preserve_boundary
+    ? detail::BorderChains(run.surface, detail::ChainInput{})
+    : detail::BorderChains();
   const detail::BorderChains* slide = border.empty() ? nullptr : &border;
   r.n_border_vertices_moved =
     stitch_detail::move_border_vertices_onto_border(border, A.points, A.triangles);
+  // The vertices on S's feature lines (their seeds were held there) stay there.
+  r.n_feature_vertices = stitch_detail::lock_feature_vertices(
+    run.surface, run.params.feature_edges, run.params.feature_corners, A);
   if (run.params.improve_triangles)
   {
     // Splits keep the topology: they need the dual to be homeomorphic to S, not certified.
@@ -334,6 +381,7 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
   r.mesh.triangles = std::move(A.triangles);
   r.face_label = std::move(A.face_label);
   r.vertex_label = std::move(A.vertex_piece);
+  r.feature_vertex = std::move(A.locked);
   for (StitchFaceKind k : A.face_kind)
   {
     r.face_kind.push_back(k == StitchFaceKind::Piece ? DualFaceKind::VoronoiVertex
@@ -405,8 +453,25 @@ std::size_t split_failing_pieces(DualRun& run,
       run.pieces[nl] = extract_faces(run.surface, faces[k]);
       run.density[nl] = run.full_density.empty() ? std::vector<double>{}
                                                  : restrict_to(run.pieces[nl], run.full_density);
-      run.index_border(nl);
       run.dirty[nl] = touched[nl] = 1;
+    }
+  }
+  // The chains of the clusters, and of the pieces that lost or gained a feature line.
+  std::vector<std::uint8_t> reindex(run.pieces.size(), 0);
+  for (std::size_t l = 0; l < run.pieces.size(); ++l)
+  {
+    reindex[l] = l >= n_pieces || cut[l] ? 1 : 0;
+  }
+  if (n_cut > 0)
+  {
+    run.update_owners(reindex);
+  }
+  for (std::size_t l = 0; l < run.pieces.size(); ++l)
+  {
+    if (reindex[l])
+    {
+      run.index_border(l);
+      run.dirty[l] = touched[l] = 1;
     }
   }
   // Rounds in a row with components apart, per piece (a cut piece starts again).
@@ -427,10 +492,10 @@ std::size_t split_failing_pieces(DualRun& run,
     seed_empty_pieces(run);
   }
   // A cluster along S's border may hold none of the piece's border seeds: its border cells'
-  // seeds go onto the border (preserve_boundary).
+  // seeds go onto the border (preserve_boundary), and onto the feature lines it holds.
   for (std::size_t l = 0; l < run.pieces.size(); ++l)
   {
-    if ((l >= n_pieces || cut[l]) && run.chains_of(l))
+    if (reindex[l] && run.chains_of(l))
     {
       run.relax(l, 1);
     }
@@ -552,9 +617,23 @@ DualAssemblyResult refine(const TriangleMesh& surface,
   const TopologyReport& s_topology,
   const dual_detail::SurfaceIndex& index)
 {
-  DualRun run{
-    surface, face_label, params, {}, {}, std::move(seeds), {}, {}, {}, {}, index, {}, {}, {}, {}
-  };
+  DualRun run{ surface,
+    face_label,
+    params,
+    {},
+    {},
+    std::move(seeds),
+    {},
+    {},
+    {},
+    {},
+    index,
+    {},
+    {},
+    {},
+    {},
+    {},
+    {} };
   const int n_labels = static_cast<int>(run.seeds.size());
   run.full_density = density;
   run.pieces = split_by_label(surface, face_label, n_labels);
@@ -565,10 +644,15 @@ DualAssemblyResult refine(const TriangleMesh& surface,
   if (params.preserve_boundary)
   {
     run.s_border_keys = detail::border_edge_keys(surface);
-    for (std::size_t l = 0; l < run.pieces.size(); ++l)
-    {
-      run.index_border(l);
-    }
+  }
+  if (!params.feature_edges.empty() || !params.feature_corners.empty())
+  {
+    run.features = SurfaceFeatures(surface, params.feature_edges, params.feature_corners);
+    run.owners = run.features.owners(run.labels); // the same as PiecewiseCVTParams' owners
+  }
+  for (std::size_t l = 0; l < run.pieces.size(); ++l)
+  {
+    run.index_border(l);
   }
   DualAssemblyResult r;
   for (const auto& s : run.seeds)

@@ -154,4 +154,30 @@ std::size_t move_border_vertices_onto_border(const detail::BorderChains& border,
   return n;
 }
 
+std::size_t lock_feature_vertices(const TriangleMesh& surface,
+  const std::vector<MeshEdge>& edges,
+  const std::vector<std::uint32_t>& corners,
+  Assembly& out)
+{
+  out.locked.clear();
+  if (edges.empty() && corners.empty())
+  {
+    return 0;
+  }
+  detail::ChainInput in;
+  in.feature_edges.assign(edges.begin(), edges.end());
+  in.corners = corners;
+  in.border = false;
+  const detail::BorderChains lines(surface, in);
+  const std::vector<detail::ChainPosition> at = detail::locate_seeds(lines, out.points);
+  out.locked.assign(out.points.size(), 0);
+  std::size_t n = 0;
+  for (std::size_t v = 0; v < at.size(); ++v)
+  {
+    out.locked[v] = at[v].valid() ? 1 : 0;
+    n += out.locked[v];
+  }
+  return n;
+}
+
 } // namespace kcvt::stitch_detail

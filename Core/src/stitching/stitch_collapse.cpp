@@ -282,13 +282,20 @@ bool CollapseSweep::try_collapse(std::uint32_t f)
   // Where the kept vertex may go: either end or their midpoint inside; at the border (only
   // with at_border_) a border end stays where it is.
   std::vector<Vec3> candidates;
+  const bool la = out_.is_locked(a), lb = out_.is_locked(b);
+  if (la && lb)
+  {
+    return false; // both on S's feature lines (DESIGN §23.4)
+  }
   if (is_border_edge(a, b))
   {
     if (!border_link_condition(a, b, shared))
     {
       return false;
     }
-    candidates = { out_.points[a], out_.points[b] };
+    // A border end on a feature line (a line that reaches S's border) is the one kept.
+    candidates = la || lb ? std::vector<Vec3>{ out_.points[la ? a : b] }
+                          : std::vector<Vec3>{ out_.points[a], out_.points[b] };
   }
   else
   {
@@ -299,6 +306,10 @@ bool CollapseSweep::try_collapse(std::uint32_t f)
     if (border_[a] || border_[b])
     {
       candidates = { out_.points[border_[a] ? a : b] };
+    }
+    else if (la || lb)
+    {
+      candidates = { out_.points[la ? a : b] }; // a vertex on a feature line stays
     }
     else
     {
@@ -320,6 +331,10 @@ bool CollapseSweep::try_collapse(std::uint32_t f)
     return false;
   }
   out_.points[a] = candidates[best];
+  if (!out_.locked.empty())
+  {
+    out_.locked[a] = static_cast<std::uint8_t>(la || lb);
+  }
   for (std::uint32_t g : fan)
   {
     touched_[g] = 1;
@@ -372,11 +387,19 @@ void drop_unreferenced_vertices(Assembly& out)
       map[v] = next;
       out.points[next] = out.points[v];
       out.vertex_piece[next] = out.vertex_piece[v];
+      if (!out.locked.empty())
+      {
+        out.locked[next] = out.locked[v];
+      }
       ++next;
     }
   }
   out.points.resize(next);
   out.vertex_piece.resize(next);
+  if (!out.locked.empty())
+  {
+    out.locked.resize(next);
+  }
   for (Triangle& t : out.triangles)
   {
     for (std::uint32_t& v : t)

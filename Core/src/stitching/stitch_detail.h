@@ -5,6 +5,7 @@
 #define KCVT_STITCH_DETAIL_H
 
 #include "cvt/border_chains.h"
+#include "kcvt/features.h"
 #include "kcvt/junctions.h"
 #include "kcvt/stitching.h"
 
@@ -36,7 +37,12 @@ struct Assembly
   std::vector<int> face_label;
   std::vector<StitchFaceKind> face_kind;
   std::vector<int> vertex_piece;
+  //! Per vertex, when not empty: it lies on a feature line or corner of S (the dual's
+  //! clean-up, DESIGN §23.4) and stays where it is; an edge between two of them is neither
+  //! flipped, split nor collapsed.
+  std::vector<std::uint8_t> locked;
 
+  bool is_locked(std::uint32_t v) const { return v < locked.size() && locked[v]; }
   void add_face(const Triangle& t, int label, StitchFaceKind kind)
   {
     triangles.push_back(t);
@@ -305,6 +311,14 @@ detail::ChainPosition slide_target(const detail::BorderChains& border,
 std::size_t move_border_vertices_onto_border(const detail::BorderChains& border,
   std::vector<Vec3>& points,
   const std::vector<Triangle>& triangles);
+
+//! Marks in out.locked the vertices that lie on S's feature edges or corners (within
+//! kOnBorderTolerance of the diagonal; \p edges and \p corners in S's vertex indices) and
+//! returns how many. Nothing (locked stays empty) without features.
+std::size_t lock_feature_vertices(const TriangleMesh& surface,
+  const std::vector<MeshEdge>& edges,
+  const std::vector<std::uint32_t>& corners,
+  Assembly& out);
 
 // stitch_flip.cpp (DESIGN §8.9).
 //! Flips interior edges of the triangles (piece or stitch) with Q < flip_candidate_quality

@@ -203,6 +203,10 @@ void relax_stitch_vertices(Assembly& out,
   {
     for (std::size_t v = 0; v < r.m.n_vertices(); ++v)
     {
+      if (out.is_locked(static_cast<std::uint32_t>(v)))
+      {
+        continue; // on a feature line of S (DESIGN §23.4)
+      }
       if (movable[v] && r.vn.offsets[v] != r.vn.offsets[v + 1])
       {
         relax_vertex(r, v, laplacian_target(r, v), old_normals);

@@ -49,7 +49,8 @@ std::size_t split_long_edges(Assembly& out, const SurfaceNormals& surface, std::
     const std::uint32_t a = detail::edge_key_first(e), b = detail::edge_key_second(e);
     // A border vertex's position is the border's: keep its edges out (their midpoints
     // would be projected off the border line).
-    if (f.size() == 2 && !on_border[a] && !on_border[b])
+    // Nor an edge between two vertices on S's feature lines (a line's chord stays one).
+    if (f.size() == 2 && !on_border[a] && !on_border[b] && !(out.is_locked(a) && out.is_locked(b)))
     {
       edges.push_back({ distance(out.points[a], out.points[b]), e });
     }
@@ -77,6 +78,10 @@ std::size_t split_long_edges(Assembly& out, const SurfaceNormals& surface, std::
     const auto m = static_cast<std::uint32_t>(out.points.size());
     out.points.push_back(surface.closest_point(0.5 * (out.points[a] + out.points[b])));
     out.vertex_piece.push_back(out.vertex_piece[a]);
+    if (!out.locked.empty())
+    {
+      out.locked.push_back(0);
+    }
     for (std::uint32_t g : f)
     {
       // g = (a, b, x) up to rotation and direction: replace it by (a, m, x) and (m, b, x)
