@@ -78,6 +78,28 @@ struct FeatureSet
 //! \pre 0 <= params.feature_angle_deg <= 180, else InvalidInput.
 FeatureSet detect_features(const TriangleMesh& mesh, const FeatureParams& params = {});
 
+//! The corners a remesh of local spacing \p spacing (per vertex of \p mesh) keeps: in order
+//! of feature valence (highest first), then index, a corner is dropped when one kept before
+//! it is closer than \p factor times the smaller spacing of the two. Two output vertices
+//! that much closer than the spacing make a needle whatever the rest of the mesh does
+//! (DESIGN §23.1). Returns the kept corners, ascending. \pre spacing has a value per vertex.
+std::vector<std::uint32_t> thin_corners(const TriangleMesh& mesh,
+  const FeatureSet& features,
+  const std::vector<double>& spacing,
+  double factor);
+
+//! The sharp edges a remesh of local spacing \p spacing keeps: the polylines in order of
+//! length (longest first, then index), an edge is dropped when its midpoint is closer than
+//! \p factor times its spacing (the smaller at its ends) to an edge kept before it of
+//! another polyline, other than within that distance of a vertex the two polylines share.
+//! Two lines that close (the two creases of a chamfer or a blade's edge narrower than the
+//! spacing, two lines meeting at a small angle) would make slivers between their vertices;
+//! only one is kept there (DESIGN §23.1). Returns the kept edges, sorted.
+std::vector<MeshEdge> thin_feature_lines(const TriangleMesh& mesh,
+  const FeatureSet& features,
+  const std::vector<double>& spacing,
+  double factor);
+
 //! Throws InvalidInput ("<what>: feature edge 3 refers to vertex 120, the mesh has 100
 //! vertices", or the same of a corner) when an edge or corner is out of range.
 void require_feature_indices(const TriangleMesh& mesh,

@@ -341,6 +341,13 @@ Vec3 BorderChains::point(const ChainPosition& p) const
   return c.points[e] + t * (c.points[e + 1] - c.points[e]);
 }
 
+std::array<std::uint32_t, 2> BorderChains::edge_vertices(const ChainPosition& p) const
+{
+  const Chain& c = chains_[p.chain];
+  const std::size_t e = edge_at(c, p.s);
+  return { c.vertices[e], c.vertices[e + 1] };
+}
+
 Vec3 BorderChains::tangent(const ChainPosition& p) const
 {
   const Chain& c = chains_[p.chain];

@@ -75,6 +75,8 @@ public:
   double diagonal() const { return diagonal_; }
 
   Vec3 point(const ChainPosition& p) const;
+  //! The mesh vertices of the chain edge that holds p (a corner's vertex twice).
+  std::array<std::uint32_t, 2> edge_vertices(const ChainPosition& p) const;
   //! The unit direction of the chain's edge at p (the one that starts there at a vertex).
   Vec3 tangent(const ChainPosition& p) const;
   //! The position at parameter t (0 at corner k, 1 at corner k + 1) of local edge k of

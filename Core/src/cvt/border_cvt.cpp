@@ -2,6 +2,8 @@
 // choice of the seeds that go there, and Lloyd steps that keep them on it.
 #include "cvt/border_cvt.h"
 
+#include "kcvt/density.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -53,22 +55,6 @@ bool contact_of(const BorderChains& chains,
   return true;
 }
 
-// The spacing of a hexagonal 2D CVT of n_seeds seeds at rho = 1: cells of spacing h have
-// area (sqrt 3 / 2) h^2, a 2D CVT puts its seeds with density sqrt(rho), and h = h0 rho^(-1/4).
-double unit_spacing(const TriangleMesh& m, const std::vector<double>& rho, std::size_t n_seeds)
-{
-  double mass = 0; // integral of sqrt(rho)
-  for (std::size_t f = 0; f < m.n_faces(); ++f)
-  {
-    const Triangle& t = m.triangles[f];
-    mass += face_area(m, f) *
-      (rho.empty() ? 1.0
-                   : (std::sqrt(rho[t[0]]) + std::sqrt(rho[t[1]]) + std::sqrt(rho[t[2]])) / 3);
-  }
-  return std::sqrt(
-    2.0 / std::sqrt(3.0) * mass / static_cast<double>(std::max<std::size_t>(n_seeds, 1)));
-}
-
 // The fewest seeds chain c takes: three on a closed loop (a smaller one would lose it), one
 // on a corner and on an open border chain, none on an open feature line (a cell that
 // crosses it is put on it by snap_border_cells()).
@@ -93,7 +79,7 @@ std::vector<std::size_t> chain_counts(const RestrictedVoronoiDiagram& rvd,
 {
   const TriangleMesh& m = rvd.mesh();
   const std::vector<double>& rho = rvd.density();
-  const double h0 = unit_spacing(m, rho, n_seeds);
+  const double h0 = cvt_unit_spacing(m, rho, n_seeds);
   std::vector<std::size_t> n(chains.n_chains(), 0);
   std::size_t total = 0;
   for (std::uint32_t c = 0; c < chains.n_chains(); ++c)

@@ -1,6 +1,8 @@
 // S's feature lines and corners dealt to the pieces (DESIGN §23.2).
 #include "cvt/piece_features.h"
 
+#include "cvt/border_chains.h"
+
 #include "util/edge_key.h"
 
 #include <algorithm>
@@ -15,10 +17,17 @@ SurfaceFeatures::SurfaceFeatures(const TriangleMesh& surface,
   : edges_(edges)
   , corners_(corners)
 {
+  for (MeshEdge& e : edges_)
+  {
+    e = { std::min(e[0], e[1]), std::max(e[0], e[1]) };
+  }
+  std::sort(edges_.begin(), edges_.end());
+  edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
+  std::sort(corners_.begin(), corners_.end());
+  corners_.erase(std::unique(corners_.begin(), corners_.end()), corners_.end());
   std::vector<std::pair<std::uint64_t, std::uint32_t>> faces_of_edge; // (key, face)
   std::vector<std::pair<std::uint32_t, std::uint32_t>> faces_of_vertex;
-  std::vector<std::uint32_t> sorted_corners = corners_;
-  std::sort(sorted_corners.begin(), sorted_corners.end());
+  const std::vector<std::uint32_t>& sorted_corners = corners_;
   for (std::uint32_t f = 0; f < surface.n_faces(); ++f)
   {
     const Triangle& t = surface.triangles[f];
@@ -44,6 +53,28 @@ SurfaceFeatures::SurfaceFeatures(const TriangleMesh& surface,
       two[k] = it->second;
     }
     edge_faces_.push_back(two);
+  }
+  // The edges in the order of their lines.
+  ChainInput in;
+  in.feature_edges.assign(edges_.begin(), edges_.end());
+  in.corners = corners_;
+  in.border = false;
+  const BorderChains chains(surface, in);
+  for (std::uint32_t c = 0; c < chains.n_chains(); ++c)
+  {
+    if (chains.kind(c) != BorderChains::Kind::Feature)
+    {
+      continue;
+    }
+    const std::vector<std::uint32_t>& v = chains.vertices(c);
+    std::vector<std::uint32_t> line;
+    for (std::size_t k = 0; k + 1 < v.size(); ++k)
+    {
+      const MeshEdge e{ std::min(v[k], v[k + 1]), std::max(v[k], v[k + 1]) };
+      line.push_back(
+        static_cast<std::uint32_t>(std::lower_bound(edges_.begin(), edges_.end(), e) - edges_.begin()));
+    }
+    lines_.push_back(std::move(line));
   }
   corner_first_.push_back(0);
   for (std::uint32_t v : corners_)
@@ -90,6 +121,52 @@ SurfaceFeatures::Owners SurfaceFeatures::owners(const std::vector<int>& face_lab
   for (const auto& two : edge_faces_)
   {
     o.edge.push_back(lowest(two.data(), two.data() + 2));
+  }
+  // Along each line, an edge between two pieces takes the piece of the nearest edge inside
+  // one, if it is one of its two.
+  const auto inside = [&](std::uint32_t e)
+  {
+    const auto& two = edge_faces_[e];
+    return two[0] != kNone && two[1] != kNone && face_label[two[0]] == face_label[two[1]] &&
+      face_label[two[0]] >= 0;
+  };
+  const auto touches = [&](std::uint32_t e, int l)
+  {
+    const auto& two = edge_faces_[e];
+    return (two[0] != kNone && face_label[two[0]] == l) ||
+      (two[1] != kNone && face_label[two[1]] == l);
+  };
+  for (const std::vector<std::uint32_t>& line : lines_)
+  {
+    const std::size_t n = line.size();
+    std::vector<std::size_t> before(n, kNone), after(n, kNone); // nearest inside edge
+    for (std::size_t k = 0, last = kNone; k < n; ++k)
+    {
+      last = inside(line[k]) ? k : last;
+      before[k] = last;
+    }
+    for (std::size_t k = n, next = kNone; k-- > 0;)
+    {
+      next = inside(line[k]) ? k : next;
+      after[k] = next;
+    }
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const std::uint32_t e = line[k];
+      if (inside(e))
+      {
+        continue;
+      }
+      std::size_t from = before[k];
+      if (from == kNone || (after[k] != kNone && after[k] - k < k - from))
+      {
+        from = after[k];
+      }
+      if (from != kNone && touches(e, o.edge[line[from]]))
+      {
+        o.edge[e] = o.edge[line[from]];
+      }
+    }
   }
   for (std::size_t c = 0; c < corners_.size(); ++c)
   {
@@ -141,6 +218,22 @@ void SurfaceFeatures::of_piece(const Owners& owners,
       }
     }
   }
+}
+
+int SurfaceFeatures::edge_owner(const Owners& owners, std::uint32_t a, std::uint32_t b) const
+{
+  const MeshEdge e{ std::min(a, b), std::max(a, b) };
+  const auto it = std::lower_bound(edges_.begin(), edges_.end(), e);
+  return it != edges_.end() && *it == e ? owners.edge[static_cast<std::size_t>(it - edges_.begin())]
+                                        : -1;
+}
+
+int SurfaceFeatures::corner_owner(const Owners& owners, std::uint32_t v) const
+{
+  const auto it = std::lower_bound(corners_.begin(), corners_.end(), v);
+  return it != corners_.end() && *it == v
+    ? owners.corner[static_cast<std::size_t>(it - corners_.begin())]
+    : -1;
 }
 
 } // namespace kcvt::detail

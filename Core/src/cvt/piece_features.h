@@ -28,14 +28,21 @@ public:
   const std::vector<MeshEdge>& edges() const { return edges_; }
   const std::vector<std::uint32_t>& corners() const { return corners_; }
 
-  //! Which piece holds each edge and corner: of the pieces whose faces touch it, the one
-  //! with the lowest (rank[label], label); \p rank empty = by label. \p face_label: per
-  //! face of S.
+  //! Which piece holds each edge and corner. An edge inside a piece is that piece's; an edge
+  //! between two pieces goes, along its line, to the piece that holds the nearest edge of
+  //! the line inside a piece, when that piece is one of its two (a line that runs inside a
+  //! piece and then along its border stays that piece's: its seeds stay one row, in one
+  //! piece); otherwise, and for corners, to the piece with the lowest (rank[label], label)
+  //! of those whose faces touch it. \p rank empty = by label. \p face_label: per face of S.
   struct Owners
   {
     std::vector<int> edge, corner;
   };
   Owners owners(const std::vector<int>& face_label, const std::vector<int>& rank = {}) const;
+
+  //! The piece that holds S's edge (a, b), or corner v; -1 when it is none of them.
+  int edge_owner(const Owners& owners, std::uint32_t a, std::uint32_t b) const;
+  int corner_owner(const Owners& owners, std::uint32_t v) const;
 
   //! The edges and corners that piece \p label holds, in the piece's vertex indices.
   void of_piece(const Owners& owners,
@@ -49,6 +56,7 @@ private:
   std::vector<std::array<std::uint32_t, 2>> edge_faces_; // kNone for a missing second face
   std::vector<std::uint32_t> corners_;
   std::vector<std::uint32_t> corner_first_, corner_faces_; // CSR: faces around each corner
+  std::vector<std::vector<std::uint32_t>> lines_;           // edge indices along each line
 };
 
 } // namespace kcvt::detail

@@ -123,4 +123,18 @@ std::vector<double> face_integrals(const TriangleMesh& mesh, const std::vector<d
   return out;
 }
 
+double cvt_unit_spacing(const TriangleMesh& mesh, const std::vector<double>& rho, std::size_t n_seeds)
+{
+  double mass = 0; // integral of sqrt(rho)
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+  {
+    const Triangle& t = mesh.triangles[f];
+    mass += face_area(mesh, f) *
+      (rho.empty() ? 1.0
+                   : (std::sqrt(rho[t[0]]) + std::sqrt(rho[t[1]]) + std::sqrt(rho[t[2]])) / 3);
+  }
+  return std::sqrt(
+    2.0 / std::sqrt(3.0) * mass / static_cast<double>(std::max<std::size_t>(n_seeds, 1)));
+}
+
 } // namespace kcvt

@@ -7,7 +7,9 @@
 #include "util/constants.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <string>
 
 namespace kcvt
@@ -217,6 +219,184 @@ FeatureSet detect_features(const TriangleMesh& mesh, const FeatureParams& params
   find_corners(mesh, graph, angle, out);
   chain_polylines(mesh.n_vertices(), graph, out);
   return out;
+}
+
+namespace
+{
+
+double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+  const Vec3 d = b - a;
+  const double l2 = dot(d, d);
+  const double t = l2 > 0 ? std::clamp(dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
+  return distance(p, a + t * d);
+}
+
+} // namespace
+
+std::vector<MeshEdge> thin_feature_lines(const TriangleMesh& mesh,
+  const FeatureSet& features,
+  const std::vector<double>& spacing,
+  double factor)
+{
+  const std::vector<FeaturePolyline>& lines = features.polylines;
+  std::vector<double> length(lines.size(), 0.0);
+  double cell = 0;
+  for (std::size_t l = 0; l < lines.size(); ++l)
+  {
+    const std::vector<std::uint32_t>& v = lines[l].vertices;
+    for (std::size_t k = 0; k + 1 < v.size(); ++k)
+    {
+      const double e = distance(mesh.points[v[k]], mesh.points[v[k + 1]]);
+      length[l] += e;
+      cell = std::max(cell, factor * std::max(spacing[v[k]], spacing[v[k + 1]]) + e);
+    }
+  }
+  std::vector<std::size_t> order(lines.size());
+  for (std::size_t l = 0; l < order.size(); ++l)
+  {
+    order[l] = l;
+  }
+  std::stable_sort(order.begin(),
+    order.end(),
+    [&](std::size_t a, std::size_t b) { return length[a] > length[b]; });
+  if (!(cell > 0))
+  {
+    return features.sharp_edges;
+  }
+  // The kept edges by the grid cell of their midpoint (cells as large as a search radius
+  // plus an edge: a conflict is in the 27 cells around).
+  struct Kept
+  {
+    std::uint32_t a, b;
+    std::size_t line;
+  };
+  const auto cell_of = [&](const Vec3& p)
+  {
+    return std::array<std::int64_t, 3>{ static_cast<std::int64_t>(std::floor(p.x / cell)),
+      static_cast<std::int64_t>(std::floor(p.y / cell)),
+      static_cast<std::int64_t>(std::floor(p.z / cell)) };
+  };
+  std::map<std::array<std::int64_t, 3>, std::vector<Kept>> grid;
+  const auto shared_vertex_near = [&](std::size_t l0, std::size_t l1, const Vec3& p, double r)
+  {
+    for (std::uint32_t u : lines[l0].vertices)
+    {
+      if (squared_distance(mesh.points[u], p) < r * r &&
+        std::find(lines[l1].vertices.begin(), lines[l1].vertices.end(), u) !=
+          lines[l1].vertices.end())
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  std::vector<MeshEdge> kept;
+  for (std::size_t l : order)
+  {
+    const std::vector<std::uint32_t>& v = lines[l].vertices;
+    std::vector<Kept> mine; // into the grid after the whole line: a line never meets itself
+    for (std::size_t k = 0; k + 1 < v.size(); ++k)
+    {
+      const Vec3 mid = 0.5 * (mesh.points[v[k]] + mesh.points[v[k + 1]]);
+      const double r = factor * std::min(spacing[v[k]], spacing[v[k + 1]]);
+      const std::array<std::int64_t, 3> c = cell_of(mid);
+      bool close = false;
+      for (std::int64_t dx = -1; dx <= 1 && !close; ++dx)
+      {
+        for (std::int64_t dy = -1; dy <= 1 && !close; ++dy)
+        {
+          for (std::int64_t dz = -1; dz <= 1 && !close; ++dz)
+          {
+            const auto it = grid.find({ c[0] + dx, c[1] + dy, c[2] + dz });
+            for (std::size_t j = 0; it != grid.end() && j < it->second.size() && !close; ++j)
+            {
+              const Kept& e = it->second[j];
+              close = segment_distance(mid, mesh.points[e.a], mesh.points[e.b]) < r &&
+                !shared_vertex_near(l, e.line, mid, r);
+            }
+          }
+        }
+      }
+      if (!close)
+      {
+        mine.push_back({ v[k], v[k + 1], l });
+      }
+    }
+    for (const Kept& e : mine)
+    {
+      grid[cell_of(0.5 * (mesh.points[e.a] + mesh.points[e.b]))].push_back(e);
+      kept.push_back({ std::min(e.a, e.b), std::max(e.a, e.b) });
+    }
+  }
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
+std::vector<std::uint32_t> thin_corners(const TriangleMesh& mesh,
+  const FeatureSet& features,
+  const std::vector<double>& spacing,
+  double factor)
+{
+  std::vector<std::uint32_t> order = features.corners;
+  std::stable_sort(order.begin(),
+    order.end(),
+    [&](std::uint32_t a, std::uint32_t b) { return features.valence[a] > features.valence[b]; });
+  double cell = 0;
+  for (std::uint32_t v : order)
+  {
+    cell = std::max(cell, factor * spacing[v]);
+  }
+  if (!(cell > 0))
+  {
+    return features.corners;
+  }
+  // The kept corners in a hash grid of cells of the largest radius: a conflict is in the
+  // 27 cells around.
+  const auto cell_of = [&](const Vec3& p)
+  {
+    return std::array<std::int64_t, 3>{ static_cast<std::int64_t>(std::floor(p.x / cell)),
+      static_cast<std::int64_t>(std::floor(p.y / cell)),
+      static_cast<std::int64_t>(std::floor(p.z / cell)) };
+  };
+  std::map<std::array<std::int64_t, 3>, std::vector<std::uint32_t>> grid;
+  std::vector<std::uint32_t> kept;
+  for (std::uint32_t v : order)
+  {
+    const Vec3& p = mesh.points[v];
+    const std::array<std::int64_t, 3> c = cell_of(p);
+    bool close = false;
+    for (std::int64_t dx = -1; dx <= 1 && !close; ++dx)
+    {
+      for (std::int64_t dy = -1; dy <= 1 && !close; ++dy)
+      {
+        for (std::int64_t dz = -1; dz <= 1 && !close; ++dz)
+        {
+          const auto it = grid.find({ c[0] + dx, c[1] + dy, c[2] + dz });
+          if (it == grid.end())
+          {
+            continue;
+          }
+          for (std::uint32_t w : it->second)
+          {
+            const double r = factor * std::min(spacing[v], spacing[w]);
+            if (squared_distance(p, mesh.points[w]) < r * r)
+            {
+              close = true;
+              break;
+            }
+          }
+        }
+      }
+    }
+    if (!close)
+    {
+      kept.push_back(v);
+      grid[c].push_back(v);
+    }
+  }
+  std::sort(kept.begin(), kept.end());
+  return kept;
 }
 
 void require_feature_indices(const TriangleMesh& mesh,

@@ -81,9 +81,16 @@ auto run_stage(const char* stage, Body&& body)
   }
 }
 
+//! Corners and line edges closer than this many local spacings to kept ones are dropped
+//! (DESIGN §23.1).
+constexpr double kCornerSeparation = 0.5;
+
 //! The sharp creases and corners kappa-CVT keeps (RemeshParams::feature_angle_deg, DESIGN
-//! §23): detected on the surface the phases work on, the same on every worker.
-FeatureSet surface_features(const TriangleMesh& surface, const RemeshParams& params)
+//! §23): detected on the surface the phases work on (the same on every worker), the
+//! corners thinned to the spacing of N seeds with the density \p rho.
+FeatureSet surface_features(const TriangleMesh& surface,
+  const std::vector<double>& rho,
+  const RemeshParams& params)
 {
   if (params.method != RemeshMethod::KappaCVT || !(params.feature_angle_deg > 0))
   {
@@ -91,7 +98,16 @@ FeatureSet surface_features(const TriangleMesh& surface, const RemeshParams& par
   }
   FeatureParams fp;
   fp.feature_angle_deg = params.feature_angle_deg;
-  return run_stage("features", [&] { return detect_features(surface, fp); });
+  FeatureSet f = run_stage("features", [&] { return detect_features(surface, fp); });
+  const double h0 = cvt_unit_spacing(surface, rho, params.n_samples);
+  std::vector<double> spacing(surface.n_vertices(), h0);
+  for (std::size_t v = 0; v < spacing.size() && !rho.empty(); ++v)
+  {
+    spacing[v] = h0 * std::pow(rho[v], -0.25);
+  }
+  f.sharp_edges = thin_feature_lines(surface, f, spacing, kCornerSeparation);
+  f.corners = thin_corners(surface, f, spacing, kCornerSeparation);
+  return f;
 }
 
 //! The largest N accepted (memory, not the input's size, limits it).
@@ -268,7 +284,7 @@ RemeshedPieces remesh_pieces(const TriangleMesh& input,
     pp.cvt.preserve_boundary = params.preserve_boundary;
     if (params.assembly == PieceAssembly::Dual)
     {
-      const FeatureSet features = surface_features(surface, params);
+      const FeatureSet features = surface_features(surface, prepared.density, params);
       pp.feature_edges = features.sharp_edges;
       pp.feature_corners = features.corners;
     }
@@ -405,7 +421,7 @@ RemeshResult dual_phase(const TriangleMesh& surface,
   }
   DualAssemblyParams dp = params.dual;
   dp.preserve_boundary = params.preserve_boundary;
-  const FeatureSet features = surface_features(surface, params);
+  const FeatureSet features = surface_features(surface, prepared.density, params);
   dp.feature_edges = features.sharp_edges;
   dp.feature_corners = features.corners;
   dp.threads = params.threads;

@@ -50,6 +50,7 @@ struct DualRun
   // S's feature lines and corners, and the piece that holds each (DESIGN §23.2)
   detail::SurfaceFeatures features;
   detail::SurfaceFeatures::Owners owners;
+  detail::BorderChains s_lines; // S's feature lines and corners, as chains
 
   const detail::BorderChains* chains_of(std::size_t l) const
   {
@@ -80,6 +81,46 @@ struct DualRun
     chains[l].set_end_margin(detail::kChainEndMargin *
       std::sqrt(surface_area(pieces[l].mesh) /
         static_cast<double>(std::max<std::size_t>(seeds[l].size(), 1))));
+  }
+  // Seeds of the pieces marked in \p which that lie on a feature line or corner another
+  // piece holds go to that piece (a cut deals seeds by their nearest face, which on a line
+  // between two clusters may be either): one row of seeds per line. Marks the pieces.
+  void move_seeds_to_owners(std::vector<std::uint8_t>& which)
+  {
+    if (s_lines.empty())
+    {
+      return;
+    }
+    const double tol = detail::kOnBorderTolerance * s_lines.diagonal();
+    for (std::size_t l = 0; l < which.size(); ++l)
+    {
+      if (!which[l])
+      {
+        continue;
+      }
+      std::vector<Vec3> keep;
+      for (const Vec3& x : seeds[l])
+      {
+        const detail::ChainPosition p = s_lines.locate(x, tol);
+        int owner = static_cast<int>(l);
+        if (p.valid())
+        {
+          const std::array<std::uint32_t, 2> e = s_lines.edge_vertices(p);
+          owner = s_lines.kind(p.chain) == detail::BorderChains::Kind::Corner
+            ? features.corner_owner(owners, e[0])
+            : features.edge_owner(owners, e[0], e[1]);
+        }
+        if (owner < 0 || owner == static_cast<int>(l))
+        {
+          keep.push_back(x);
+          continue;
+        }
+        seeds[static_cast<std::size_t>(owner)].push_back(x);
+        dirty[static_cast<std::size_t>(owner)] = 1;
+        which.resize(std::max(which.size(), static_cast<std::size_t>(owner) + 1), 0);
+      }
+      seeds[l] = std::move(keep);
+    }
   }
   // Who holds each feature edge and corner after pieces were cut (the lowest segment, then
   // the lowest piece); the pieces that lost or gained one are marked in \p changed.
@@ -296,6 +337,7 @@ void record_failures(DualAssemblyResult& r, const dual_detail::DualMesh& d, bool
 void improve_triangles(stitch_detail::Assembly& A,
   const TriangleMesh& surface,
   const detail::BorderChains* slide,
+  const detail::BorderChains& lines,
   std::size_t target_vertices,
   DualAssemblyResult& r)
 {
@@ -310,6 +352,10 @@ void improve_triangles(stitch_detail::Assembly& A,
     stitch_detail::relax_stitch_vertices(A, surface, 3, slide, &normals);
     A.face_kind = before;
     const std::size_t collapses = stitch_detail::collapse_needles(A, sp, true);
+    if (collapses > 0)
+    {
+      stitch_detail::lock_feature_vertices(lines, A); // the vertices were renumbered
+    }
     // Below the count asked for (the refinement took fewer seeds than the budget loop
     // expected, or needles were collapsed): split the longest edges.
     const std::size_t splits = A.points.size() < target_vertices
@@ -369,19 +415,36 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
   r.n_border_vertices_moved =
     stitch_detail::move_border_vertices_onto_border(border, A.points, A.triangles);
   // The vertices on S's feature lines (their seeds were held there) stay there.
-  r.n_feature_vertices = stitch_detail::lock_feature_vertices(
-    run.surface, run.params.feature_edges, run.params.feature_corners, A);
+  const detail::BorderChains& lines = run.s_lines;
+  if (!lines.empty())
+  { // the vertices whose seeds were held on a line (not those projected onto one)
+    const std::vector<detail::ChainPosition> held = detail::locate_seeds(lines, seeds);
+    A.locked.assign(A.points.size(), 0);
+    for (std::size_t v = 0; v < seeds.size(); ++v)
+    {
+      if (renumber[v] != kNone && held[v].valid())
+      {
+        A.locked[renumber[v]] = stitch_detail::Assembly::kOnLine;
+      }
+    }
+  }
+  stitch_detail::lock_feature_vertices(lines, A);
   if (run.params.improve_triangles)
   {
     // Splits keep the topology: they need the dual to be homeomorphic to S, not certified.
     improve_triangles(
-      A, run.surface, slide, r.topology_matches ? run.params.target_vertices : 0, r);
+      A, run.surface, slide, lines, r.topology_matches ? run.params.target_vertices : 0, r);
   }
+  r.n_feature_vertices = static_cast<std::size_t>(
+    std::count_if(A.locked.begin(), A.locked.end(), [](std::uint8_t k) { return k != 0; }));
   r.mesh.points = std::move(A.points);
   r.mesh.triangles = std::move(A.triangles);
   r.face_label = std::move(A.face_label);
   r.vertex_label = std::move(A.vertex_piece);
-  r.feature_vertex = std::move(A.locked);
+  for (std::uint8_t k : A.locked)
+  {
+    r.feature_vertex.push_back(k != 0 ? 1 : 0);
+  }
   for (StitchFaceKind k : A.face_kind)
   {
     r.face_kind.push_back(k == StitchFaceKind::Piece ? DualFaceKind::VoronoiVertex
@@ -465,6 +528,7 @@ std::size_t split_failing_pieces(DualRun& run,
   if (n_cut > 0)
   {
     run.update_owners(reindex);
+    run.move_seeds_to_owners(reindex);
   }
   for (std::size_t l = 0; l < run.pieces.size(); ++l)
   {
@@ -649,6 +713,7 @@ DualAssemblyResult refine(const TriangleMesh& surface,
   {
     run.features = SurfaceFeatures(surface, params.feature_edges, params.feature_corners);
     run.owners = run.features.owners(run.labels); // the same as PiecewiseCVTParams' owners
+    run.s_lines = stitch_detail::feature_lines(surface, params.feature_edges, params.feature_corners);
   }
   for (std::size_t l = 0; l < run.pieces.size(); ++l)
   {

@@ -154,28 +154,104 @@ std::size_t move_border_vertices_onto_border(const detail::BorderChains& border,
   return n;
 }
 
-std::size_t lock_feature_vertices(const TriangleMesh& surface,
+detail::BorderChains feature_lines(const TriangleMesh& surface,
   const std::vector<MeshEdge>& edges,
-  const std::vector<std::uint32_t>& corners,
-  Assembly& out)
+  const std::vector<std::uint32_t>& corners)
 {
-  out.locked.clear();
   if (edges.empty() && corners.empty())
   {
-    return 0;
+    return {};
   }
   detail::ChainInput in;
   in.feature_edges.assign(edges.begin(), edges.end());
   in.corners = corners;
   in.border = false;
-  const detail::BorderChains lines(surface, in);
-  const std::vector<detail::ChainPosition> at = detail::locate_seeds(lines, out.points);
-  out.locked.assign(out.points.size(), 0);
-  std::size_t n = 0;
-  for (std::size_t v = 0; v < at.size(); ++v)
+  return detail::BorderChains(surface, in);
+}
+
+std::size_t lock_feature_vertices(const detail::BorderChains& lines, Assembly& out)
+{
+  // A vertex that was free stays free (its seed was not held on a line: a projection that
+  // lands on a crease does not make it a line vertex).
+  const std::vector<std::uint8_t> before =
+    out.locked.size() == out.points.size() ? out.locked : std::vector<std::uint8_t>{};
+  out.locked.clear();
+  out.line_edges.clear();
+  if (lines.empty())
   {
-    out.locked[v] = at[v].valid() ? 1 : 0;
-    n += out.locked[v];
+    return 0;
+  }
+  using Kind = detail::BorderChains::Kind;
+  std::vector<detail::ChainPosition> at = detail::locate_seeds(lines, out.points);
+  for (std::size_t v = 0; v < before.size(); ++v)
+  {
+    at[v] = before[v] ? at[v] : detail::ChainPosition{};
+  }
+  out.locked.assign(out.points.size(), 0);
+  // Per chain, its vertices by arc length; a corner chain's vertex per S vertex.
+  std::vector<std::vector<std::pair<double, std::uint32_t>>> along(lines.n_chains());
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> corner_at; // (S vertex, vertex)
+  std::size_t n = 0;
+  for (std::uint32_t v = 0; v < at.size(); ++v)
+  {
+    if (!at[v].valid())
+    {
+      continue;
+    }
+    const bool corner = lines.kind(at[v].chain) == Kind::Corner;
+    out.locked[v] = corner ? Assembly::kCorner : Assembly::kOnLine;
+    ++n;
+    along[at[v].chain].push_back({ at[v].s, v });
+    if (corner)
+    {
+      corner_at.push_back({ lines.vertices(at[v].chain).front(), v });
+    }
+  }
+  std::sort(corner_at.begin(), corner_at.end());
+  const auto corner_vertex = [&](std::uint32_t s_vertex)
+  {
+    const auto it = std::lower_bound(
+      corner_at.begin(), corner_at.end(), std::make_pair(s_vertex, std::uint32_t(0)));
+    return it != corner_at.end() && it->first == s_vertex ? it->second : kNone;
+  };
+  for (std::uint32_t c = 0; c < lines.n_chains(); ++c)
+  {
+    if (lines.kind(c) != Kind::Feature)
+    {
+      continue;
+    }
+    std::vector<std::pair<double, std::uint32_t>>& list = along[c];
+    std::sort(list.begin(), list.end());
+    std::vector<std::uint32_t> order;
+    if (!lines.closed(c))
+    { // the corners at its ends, if the dual has them
+      const std::uint32_t first = corner_vertex(lines.vertices(c).front());
+      const std::uint32_t last = corner_vertex(lines.vertices(c).back());
+      order.push_back(first);
+      for (const auto& [s, v] : list)
+      {
+        order.push_back(v);
+      }
+      order.push_back(last);
+    }
+    else
+    {
+      for (const auto& [s, v] : list)
+      {
+        order.push_back(v);
+      }
+      if (order.size() > 2)
+      {
+        order.push_back(order.front());
+      }
+    }
+    for (std::size_t k = 0; k + 1 < order.size(); ++k)
+    {
+      if (order[k] != kNone && order[k + 1] != kNone && order[k] != order[k + 1])
+      {
+        out.line_edges.insert(detail::edge_key(order[k], order[k + 1]));
+      }
+    }
   }
   return n;
 }

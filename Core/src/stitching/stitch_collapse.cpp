@@ -58,6 +58,20 @@ private:
   bool border_link_condition(std::uint32_t a,
     std::uint32_t b,
     std::vector<std::uint32_t>& shared) const;
+  //! Where the merged vertex of (a, b) may go when an end is on a feature line: a corner
+  //! stays; else a vertex on a line; else either end.
+  std::vector<Vec3> locked_candidates(std::uint32_t a, std::uint32_t b) const
+  {
+    for (std::uint8_t kind : { Assembly::kCorner, Assembly::kOnLine })
+    {
+      const bool ka = out_.locked[a] == kind, kb = out_.locked[b] == kind;
+      if (ka != kb)
+      {
+        return { out_.points[ka ? a : b] };
+      }
+    }
+    return { out_.points[a], out_.points[b] };
+  }
   bool is_border_edge(std::uint32_t a, std::uint32_t b) const
   {
     return border_edges_.count({ std::min(a, b), std::max(a, b) }) > 0;
@@ -282,10 +296,13 @@ bool CollapseSweep::try_collapse(std::uint32_t f)
   // Where the kept vertex may go: either end or their midpoint inside; at the border (only
   // with at_border_) a border end stays where it is.
   std::vector<Vec3> candidates;
+  // On S's feature lines (DESIGN §23.4): a vertex on a line stays where it is, and a corner
+  // stays; two vertices on lines merge into either (along a line: the one that is not a
+  // corner goes).
   const bool la = out_.is_locked(a), lb = out_.is_locked(b);
-  if (la && lb)
+  if (out_.is_corner(a) && out_.is_corner(b))
   {
-    return false; // both on S's feature lines (DESIGN §23.4)
+    return false;
   }
   if (is_border_edge(a, b))
   {
@@ -293,9 +310,7 @@ bool CollapseSweep::try_collapse(std::uint32_t f)
     {
       return false;
     }
-    // A border end on a feature line (a line that reaches S's border) is the one kept.
-    candidates = la || lb ? std::vector<Vec3>{ out_.points[la ? a : b] }
-                          : std::vector<Vec3>{ out_.points[a], out_.points[b] };
+    candidates = locked_candidates(a, b);
   }
   else
   {
@@ -305,11 +320,16 @@ bool CollapseSweep::try_collapse(std::uint32_t f)
     }
     if (border_[a] || border_[b])
     {
-      candidates = { out_.points[border_[a] ? a : b] };
+      const std::uint32_t keep = border_[a] ? a : b, gone = keep == a ? b : a;
+      if (out_.is_locked(gone) && !out_.is_locked(keep))
+      {
+        return false; // a vertex on a feature line would leave it
+      }
+      candidates = { out_.points[keep] };
     }
     else if (la || lb)
     {
-      candidates = { out_.points[la ? a : b] }; // a vertex on a feature line stays
+      candidates = locked_candidates(a, b);
     }
     else
     {
@@ -332,8 +352,15 @@ bool CollapseSweep::try_collapse(std::uint32_t f)
   }
   out_.points[a] = candidates[best];
   if (!out_.locked.empty())
-  {
-    out_.locked[a] = static_cast<std::uint8_t>(la || lb);
+  { // a keeps the kind of the end whose place it takes, and b's edges along the lines
+    out_.locked[a] = out_.points[a] == out_.points[b] ? out_.locked[b] : out_.locked[a];
+    for (std::uint32_t w : neighbours(b))
+    {
+      if (w != a && out_.is_line_edge(b, w))
+      {
+        out_.line_edges.insert(detail::edge_key(a, w));
+      }
+    }
   }
   for (std::uint32_t g : fan)
   {

@@ -37,12 +37,21 @@ struct Assembly
   std::vector<int> face_label;
   std::vector<StitchFaceKind> face_kind;
   std::vector<int> vertex_piece;
-  //! Per vertex, when not empty: it lies on a feature line or corner of S (the dual's
-  //! clean-up, DESIGN §23.4) and stays where it is; an edge between two of them is neither
-  //! flipped, split nor collapsed.
+  //! The dual's clean-up with S's feature lines (DESIGN §23.4), empty without: per vertex
+  //! 0 (free), kOnLine (on a feature line: it stays where it is) or kCorner (on a corner).
   std::vector<std::uint8_t> locked;
+  //! The edges along the lines (edge_key()s of consecutive vertices of one line, a corner
+  //! at its end included): never flipped or split; collapsed only into one of their ends
+  //! (not a corner).
+  std::unordered_set<std::uint64_t> line_edges;
+  static constexpr std::uint8_t kOnLine = 1, kCorner = 2;
 
   bool is_locked(std::uint32_t v) const { return v < locked.size() && locked[v]; }
+  bool is_corner(std::uint32_t v) const { return v < locked.size() && locked[v] == kCorner; }
+  bool is_line_edge(std::uint32_t a, std::uint32_t b) const
+  {
+    return !line_edges.empty() && line_edges.count(detail::edge_key(a, b)) > 0;
+  }
   void add_face(const Triangle& t, int label, StitchFaceKind kind)
   {
     triangles.push_back(t);
@@ -312,13 +321,15 @@ std::size_t move_border_vertices_onto_border(const detail::BorderChains& border,
   std::vector<Vec3>& points,
   const std::vector<Triangle>& triangles);
 
-//! Marks in out.locked the vertices that lie on S's feature edges or corners (within
-//! kOnBorderTolerance of the diagonal; \p edges and \p corners in S's vertex indices) and
-//! returns how many. Nothing (locked stays empty) without features.
-std::size_t lock_feature_vertices(const TriangleMesh& surface,
+//! S's feature lines and corners as chains (no border chains): \p edges and \p corners in
+//! S's vertex indices.
+detail::BorderChains feature_lines(const TriangleMesh& surface,
   const std::vector<MeshEdge>& edges,
-  const std::vector<std::uint32_t>& corners,
-  Assembly& out);
+  const std::vector<std::uint32_t>& corners);
+//! Sets out.locked and out.line_edges from the points (a vertex is on a line or corner of
+//! \p lines within kOnBorderTolerance of the diagonal, and was not free in out.locked when
+//! that has a flag per vertex) and returns how many are. Both stay empty when \p lines is.
+std::size_t lock_feature_vertices(const detail::BorderChains& lines, Assembly& out);
 
 // stitch_flip.cpp (DESIGN §8.9).
 //! Flips interior edges of the triangles (piece or stitch) with Q < flip_candidate_quality

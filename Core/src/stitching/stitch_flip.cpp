@@ -174,9 +174,9 @@ bool Flipper::try_flip(std::uint32_t a, std::uint32_t b)
   {
     return false; // a border edge, or one that is not a clean two-face edge
   }
-  if (out_.is_locked(a) && out_.is_locked(b))
+  if (out_.is_line_edge(a, b))
   {
-    return false; // along a feature line of S, or between two of its vertices (DESIGN §23.4)
+    return false; // along a feature line of S (DESIGN §23.4)
   }
   const std::uint32_t f0 = i0->second, f1 = i1->second;
   // f0 = (a, b, c), f1 = (b, a, d) up to rotation.

@@ -49,8 +49,8 @@ std::size_t split_long_edges(Assembly& out, const SurfaceNormals& surface, std::
     const std::uint32_t a = detail::edge_key_first(e), b = detail::edge_key_second(e);
     // A border vertex's position is the border's: keep its edges out (their midpoints
     // would be projected off the border line).
-    // Nor an edge between two vertices on S's feature lines (a line's chord stays one).
-    if (f.size() == 2 && !on_border[a] && !on_border[b] && !(out.is_locked(a) && out.is_locked(b)))
+    // Nor an edge along a feature line (its midpoint would leave the line).
+    if (f.size() == 2 && !on_border[a] && !on_border[b] && !out.is_line_edge(a, b))
     {
       edges.push_back({ distance(out.points[a], out.points[b]), e });
     }
