@@ -231,6 +231,7 @@ kcvt::RemeshParams vtkKappaCVTRemesher::MakeParams() const
   cvt.lbfgs_iterations = this->LBFGSIterations;
   cvt.project_to_surface = this->ProjectToSurface;
   p.preserve_boundary = this->PreserveBoundary;
+  p.feature_angle_deg = this->FeatureAngle;
   cvt.repair_topology = this->RepairTopology;
   cvt.random_seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
   p.assembly = this->PieceAssembly == 1 ? kcvt::PieceAssembly::Stitch : kcvt::PieceAssembly::Dual;
@@ -503,6 +504,7 @@ void vtkKappaCVTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LBFGSIterations: " << this->LBFGSIterations << "\n";
   os << indent << "ProjectToSurface: " << this->ProjectToSurface << "\n";
   os << indent << "PreserveBoundary: " << this->PreserveBoundary << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "EnforcePieceTopology: " << this->EnforcePieceTopology << "\n";
   os << indent << "FitToSurface: " << this->FitToSurface << "\n";
   os << indent << "RepairTopology: " << this->RepairTopology << "\n";

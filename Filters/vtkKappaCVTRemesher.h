@@ -104,6 +104,15 @@ public:
   ///@}
 
   ///@{
+  /// Keep the input's sharp creases (kappa-CVT with the dual assembly): edges whose faces'
+  /// normals differ by more than this angle (degrees) and their corners get output vertices
+  /// on them and output edges along them (kcvt::RemeshParams::feature_angle_deg, DESIGN
+  /// §23). 0 turns it off; PaperMode turns it off. Default 40. Out of [0, 180]: an error.
+  vtkSetMacro(FeatureAngle, double);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
   /// Finally fit the result to the input: vertices offset along their normals so that the
   /// triangles straddle the surface (vtkRestrictedCVT::FitToSurface for the baselines,
   /// vtkSegmentStitcher::FitToSurface after the stitching for κCVT). Default on.
@@ -292,6 +301,7 @@ protected:
   int LBFGSIterations = 30;
   bool ProjectToSurface = true;
   bool PreserveBoundary = true;
+  double FeatureAngle = 40;
   bool FitToSurface = true;
   bool RepairTopology = false;
   bool EnforcePieceTopology = true;

@@ -42,6 +42,11 @@
         <BooleanDomain name="bool"/>
         <Documentation>Keep the input's border loops: the seeds of the cells along a border loop lie on it, spaced by a 1D CVT of the density along it, so the output's border vertices are on the input's border and its border edges follow it; a hole smaller than the spacing keeps its loop. PaperMode turns it off (the paper's CVT lets border cells keep their seeds inside).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle" number_of_elements="1"
+                            default_values="40" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Keep the input's sharp creases (κCVT with the dual assembly): the edges whose two faces' normals differ by more than this angle (degrees) are chained into lines; the cells that meet a line get their seeds on it (a 1D CVT of the density along it) and every corner (lines meeting, ending, or turning by more than the angle) holds a fixed seed, so the output has a vertex on every corner and edges along the lines. Corners and lines closer together than half the local spacing keep one of them. 0 turns it off (the paper's behaviour: creases are rounded off); PaperMode turns it off.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="FitToSurface" command="SetFitToSurface" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Then offset the vertices along their normals so that the triangles straddle the input surface instead of cutting chords under it (least squares; about half the distance to the surface on smooth parts). Border vertices stay; the connectivity never changes. For κCVT it runs once, after the stitching.</Documentation>

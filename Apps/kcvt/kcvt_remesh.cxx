@@ -41,6 +41,11 @@ manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
                       let the seeds of the cells along IN's border loops sit inside (the
                       paper's CVT) instead of on the loops: OUT's border then stops short of
                       IN's
+  --feature-angle A   kcvt: keep IN's sharp creases, the edges whose faces' normals differ
+                      by more than A degrees (default 40): OUT has a vertex on every corner
+                      and edges along the creases (corners and creases closer than half a
+                      spacing keep one); 0 rounds them off as the paper does
+  --no-features       the same as --feature-angle 0
   --repair            repair IN first (CGAL: degenerate faces, non-manifold edges and
                       vertices cut apart, coincident borders stitched, components
                       oriented); the Repair... counts are printed and OUT is measured
@@ -83,7 +88,7 @@ int RunRemesh(const std::vector<std::string>& args)
   std::vector<std::string> files;
   std::string output, method = "kcvt", png, assembly = "dual";
   int samples = 0, lloyd = 5, lbfgs = 30, seed = 1, threads = 0;
-  double weldTolerance = 0;
+  double weldTolerance = 0, featureAngle = 40;
   bool project = true, fit = true, preserveBoundary = true, enforce = true, relax = true,
        paper = false, strict = false, json = false, repair = false, quiet = false, eval = true;
   Options o(args, "remesh");
@@ -141,6 +146,14 @@ int RunRemesh(const std::vector<std::string>& args)
     else if (o.Is("--no-preserve-boundary"))
     {
       preserveBoundary = false;
+    }
+    else if (o.Is("--feature-angle"))
+    {
+      featureAngle = o.Number(0, 180);
+    }
+    else if (o.Is("--no-features"))
+    {
+      featureAngle = 0;
     }
     else if (o.Is("--repair"))
     {
@@ -224,6 +237,7 @@ int RunRemesh(const std::vector<std::string>& args)
   remesher->SetProjectToSurface(project);
   remesher->SetFitToSurface(fit);
   remesher->SetPreserveBoundary(preserveBoundary);
+  remesher->SetFeatureAngle(featureAngle);
   remesher->SetEnforcePieceTopology(enforce);
   remesher->SetPieceAssembly(assembly == "stitch" ? 1 : 0);
   remesher->SetStitchRelaxIterations(relax ? 3 : 0);

@@ -380,3 +380,55 @@ TEST(FeatureDistance, BitIdenticalAcrossThreadCounts)
   EXPECT_EQ(a.feature_distance.max, b.feature_distance.max);
   EXPECT_EQ(a.feature_distance.n_samples, b.feature_distance.n_samples);
 }
+
+TEST(FeatureThinning, CornersCloserThanTheSpacingKeepTheHighestValence)
+{
+  // The 12-triangle cube's corners are 1, sqrt 2 or sqrt 3 apart (all of valence 3: by
+  // index). Spacing 1 (radius 0.5): all kept. Spacing 2.1 (radius 1.05): a tetrahedron of
+  // corners sqrt 2 apart. Spacing 3 (radius 1.5): a corner and its antipode. Spacing 4: one.
+  const TriangleMesh cube = make_box(1, 1, 1, 1);
+  const FeatureSet f = detect_features(cube);
+  ASSERT_EQ(f.corners.size(), 8u);
+  const auto kept = [&](double h)
+  { return thin_corners(cube, f, std::vector<double>(cube.n_vertices(), h), 0.5); };
+  EXPECT_EQ(kept(1.0), f.corners);
+  EXPECT_EQ(kept(2.1).size(), 4u);
+  const std::vector<std::uint32_t> two = kept(3.0);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_NEAR(distance(cube.points[two[0]], cube.points[two[1]]), std::sqrt(3.0), 1e-12);
+  ASSERT_EQ(kept(4.0).size(), 1u);
+  EXPECT_EQ(kept(4.0)[0], f.corners[0]);
+}
+
+TEST(FeatureThinning, TheShorterOfTwoCloseLinesGoesButNotWhereTheyMeet)
+{
+  // A cube: its 12 lines meet at the corners only, so none is dropped at any spacing (the
+  // edges of two lines are near each other only around the corner they share).
+  const TriangleMesh cube = make_box(1, 1, 1, 0.25);
+  const FeatureSet f = detect_features(cube);
+  EXPECT_EQ(
+    thin_feature_lines(cube, f, std::vector<double>(cube.n_vertices(), 0.4), 0.5), f.sharp_edges);
+  // A thin slab 1 x 1 x 0.02: the 4 creases of the top face are 0.02 from the 4 of the
+  // bottom face; at spacing 0.1 (0.05 apart counts as close) each pair keeps one line.
+  const TriangleMesh slab = make_box(1, 1, 0.02, 0.02);
+  const FeatureSet s = detect_features(slab);
+  const std::vector<MeshEdge> kept =
+    thin_feature_lines(slab, s, std::vector<double>(slab.n_vertices(), 0.1), 0.5);
+  double top = 0, bottom = 0;
+  for (const MeshEdge& e : kept)
+  {
+    const Vec3 &a = slab.points[e[0]], &b = slab.points[e[1]];
+    const bool vertical = std::abs(a.z - b.z) > 1e-12;
+    if (!vertical)
+    {
+      (a.z > 0.01 ? top : bottom) += distance(a, b);
+    }
+  }
+  EXPECT_LT(kept.size(), s.sharp_edges.size());
+  // One side keeps (nearly) all its length, the other only what is near the corners.
+  EXPECT_GT(std::max(top, bottom), 3.9);
+  EXPECT_LT(std::min(top, bottom), 1.0);
+  // At a spacing finer than the thickness nothing goes.
+  EXPECT_EQ(
+    thin_feature_lines(slab, s, std::vector<double>(slab.n_vertices(), 0.01), 0.5), s.sharp_edges);
+}

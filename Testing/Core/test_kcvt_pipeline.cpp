@@ -109,7 +109,10 @@ TEST(Remesh, KappaCVTCutsAThinSlabAndStitchesItBackHomeomorphic)
 TEST(Remesh, ThePhasesGiveWhatRemeshGives)
 {
   const TriangleMesh s = slab();
-  const RemeshParams p = params_with(300);
+  // Without the slab's creases: with them the first pass lands 5 % above N, and remesh()
+  // runs again at a smaller budget (aim_at_n), which the phases alone do not.
+  RemeshParams p = params_with(300);
+  p.feature_angle_deg = 0;
   const RemeshResult whole = remesh(s, p);
   const PreparedSurface prepared = prepare_remesh(s, p);
   ASSERT_EQ(prepared.segment.size(), s.n_faces());
@@ -276,8 +279,20 @@ TEST(KappaCVTPipeline, TurbineAt800KeepsItsHoles)
   const RemeshResult s = remesh(turbine, stitch);
   expect_homeomorphic_and_well_shaped(s, turbine, 800);
   EXPECT_GT(s.report.value(names::ShortLoops), 0.0); // the small holes were refined
-  const RemeshResult r = remesh(turbine, params_with(800, 0));
+  // The dual without the creases (FeatureAngle 0): certified, N within 2 %, well shaped.
+  RemeshParams round = params_with(800, 0);
+  round.feature_angle_deg = 0;
+  const RemeshResult r = remesh(turbine, round);
   expect_homeomorphic_and_well_shaped(r, turbine, 800);
   EXPECT_EQ(r.report.value(names::DualCertified), 1.0);
   EXPECT_NEAR(static_cast<double>(r.mesh.n_vertices()), 800.0, 16.0);
+  // With them (the default): the same, but two vertices of one crease 0.15 spacings apart
+  // where its holder changes leave Q_min at 0.25 (DESIGN §23.6); the creases are closer.
+  const RemeshResult c = remesh(turbine, params_with(800, 0));
+  EXPECT_TRUE(c.homeomorphic);
+  EXPECT_EQ(c.report.value(names::DualCertified), 1.0);
+  EXPECT_NEAR(static_cast<double>(c.mesh.n_vertices()), 800.0, 16.0);
+  const RemeshMetrics mc = evaluate_remesh(c.mesh, turbine), mr = evaluate_remesh(r.mesh, turbine);
+  EXPECT_GE(mc.q_min, 0.2);
+  EXPECT_LT(mc.feature_distance.mean, mr.feature_distance.mean);
 }

@@ -134,6 +134,8 @@ inline constexpr const char* DualDegenerateJunctions = "DualDegenerateJunctions"
 inline constexpr const char* DualBorderVerticesMoved = "DualBorderVerticesMoved";
 //! vertices of the result on the input's feature lines and corners (feature_angle_deg)
 inline constexpr const char* DualFeatureVertices = "DualFeatureVertices";
+//! 1 when the result with the creases kept was not homeomorphic and the one without was taken
+inline constexpr const char* FeaturesDropped = "FeaturesDropped";
 inline constexpr const char* DualFlips = "DualFlips";
 inline constexpr const char* DualCollapses = "DualCollapses";
 //! String array: what differs between the result's topology and the input's (remesh.h).

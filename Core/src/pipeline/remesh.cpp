@@ -660,6 +660,20 @@ RemeshResult remesh(const TriangleMesh& surface,
     prepared,
     params,
     finish_remesh(surface, prepared, pieces, params, sub_progress(progress, b2, 1.0)));
+  if (!r.homeomorphic && r.report.value(names::DualFeatureVertices, 0.0) > 0)
+  { // the creases cost the topology (DESIGN §23.5): without them, and keep that if it is right
+    RemeshParams p = params;
+    p.feature_angle_deg = 0;
+    RemeshResult plain = aim_at_n(surface,
+      prepared,
+      p,
+      finish_remesh(surface, prepared, remesh_pieces(surface, prepared, p), p));
+    if (plain.homeomorphic)
+    {
+      r = std::move(plain);
+      r.report.set(names::FeaturesDropped, 1);
+    }
+  }
   r.report.set(names::PipelineSeconds, seconds_since(t0));
   r.report.set(names::Method, static_cast<double>(static_cast<int>(params.method)));
   r.report.set(names::PaperMode, params.paper_mode ? 1 : 0);

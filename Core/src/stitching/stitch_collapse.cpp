@@ -62,9 +62,10 @@ private:
   //! stays; else a vertex on a line; else either end.
   std::vector<Vec3> locked_candidates(std::uint32_t a, std::uint32_t b) const
   {
-    for (std::uint8_t kind : { Assembly::kCorner, Assembly::kOnLine })
+    for (const bool corners : { true, false })
     {
-      const bool ka = out_.locked[a] == kind, kb = out_.locked[b] == kind;
+      const bool ka = corners ? out_.is_corner(a) : out_.is_locked(a);
+      const bool kb = corners ? out_.is_corner(b) : out_.is_locked(b);
       if (ka != kb)
       {
         return { out_.points[ka ? a : b] };
