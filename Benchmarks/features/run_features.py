@@ -27,6 +27,7 @@ import argparse
 import datetime
 import json
 import os
+import shutil
 import statistics
 import sys
 
@@ -188,6 +189,46 @@ def write_report(args, meshes_used, rows):
                    "rows": rows}, f, indent=1, sort_keys=True)
 
 
+PICTURE_MESHES = ("fandisk", "part")
+
+
+def render_pictures(args, rows):
+    """images/NAME_N.png per mesh of PICTURE_MESHES at the first N: the four remeshes side by
+    side (Benchmarks/table1/render_panels.py, one camera; non-manifold faces red)."""
+    n = args.n[0]
+    renderer = os.path.join(HERE, "..", "table1", "render_panels.py")
+    images = os.path.join(args.out, "images")
+    for mesh in PICTURE_MESHES:
+        panels = []
+        for method in METHODS:
+            r = next((x for x in rows if x["N"] == n and x["Mesh"] == mesh and
+                      x["Method"] == method and x["Metrics"]), None)
+            if r is None:
+                continue
+            path = r["Output"]
+            if path.endswith(".obj"):  # geogram: the panels read .off and .vtp
+                off = path[:-4] + ".off"
+                run_tool([args.kcvt, "convert", path, off], args.timeout)
+                path = off
+            m = r["Metrics"]
+            panels += [path, "%s: V %d, Q_min %.2f\nfeature distance %.2f e-3" % (
+                LABEL[method].replace("κ", "kappa-"), m.get("Vertices", 0), m.get("Q_min", 0),
+                1e3 * m.get("FeatureDistance_mean", 0))]
+        if not panels:
+            continue
+        os.makedirs(images, exist_ok=True)
+        png = os.path.join(images, "%s_%d.png" % (mesh, n))
+        cmd = [args.vtk_python, renderer, png, "1600x450", "30", "25", "1.0"] + panels
+        if not os.environ.get("DISPLAY"):
+            if not shutil.which("xvfb-run"):
+                print("  (no DISPLAY and no xvfb-run: no picture)")
+                return
+            cmd = ["xvfb-run", "-a"] + cmd
+        res = run_tool(cmd, args.timeout)
+        print("  picture %s: %s" % (png, "ok" if os.path.exists(png) else res["stderr"][-300:]),
+              flush=True)
+
+
 def feature_edges(rows, mesh):
     for r in rows:
         if r["Mesh"] == mesh and r["Metrics"] and "FeatureEdges" in r["Metrics"]:
@@ -211,6 +252,9 @@ def main():
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--timeout", type=int, default=600, help="per run, seconds")
     ap.add_argument("--reuse", action="store_true", help="reuse runs cached in --work")
+    ap.add_argument("--vtk-python", default="/usr/bin/python3",
+                    help="a Python with VTK's modules, for the pictures")
+    ap.add_argument("--no-pictures", action="store_true")
     args = ap.parse_args()
     args.n = [int(x) for x in args.n.split(",") if x]
     args.methods = [m for m in args.methods.split(",") if m]
@@ -229,6 +273,8 @@ def main():
             for method in args.methods:
                 rows.append(run_case(args, mesh, n, method))
                 write_report(args, used, rows)
+    if not args.no_pictures:
+        render_pictures(args, rows)
 
 
 if __name__ == "__main__":
