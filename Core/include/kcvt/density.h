@@ -49,7 +49,9 @@ std::vector<double> face_integrals(const TriangleMesh& mesh, const std::vector<d
 //! at rho = 1: a 2D CVT puts its seeds with density sqrt(rho) in hexagonal cells of area
 //! (sqrt 3 / 2) h^2, so h0^2 = (2 / sqrt 3) * integral of sqrt(rho) dA / n_seeds, and the
 //! spacing at a point is h0 rho^(-1/4) (DESIGN §22.3).
-double cvt_unit_spacing(const TriangleMesh& mesh, const std::vector<double>& rho, std::size_t n_seeds);
+double cvt_unit_spacing(const TriangleMesh& mesh,
+  const std::vector<double>& rho,
+  std::size_t n_seeds);
 
 } // namespace kcvt
 

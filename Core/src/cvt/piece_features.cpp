@@ -71,8 +71,8 @@ SurfaceFeatures::SurfaceFeatures(const TriangleMesh& surface,
     for (std::size_t k = 0; k + 1 < v.size(); ++k)
     {
       const MeshEdge e{ std::min(v[k], v[k + 1]), std::max(v[k], v[k + 1]) };
-      line.push_back(
-        static_cast<std::uint32_t>(std::lower_bound(edges_.begin(), edges_.end(), e) - edges_.begin()));
+      line.push_back(static_cast<std::uint32_t>(
+        std::lower_bound(edges_.begin(), edges_.end(), e) - edges_.begin()));
     }
     lines_.push_back(std::move(line));
   }

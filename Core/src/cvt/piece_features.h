@@ -56,7 +56,7 @@ private:
   std::vector<std::array<std::uint32_t, 2>> edge_faces_; // kNone for a missing second face
   std::vector<std::uint32_t> corners_;
   std::vector<std::uint32_t> corner_first_, corner_faces_; // CSR: faces around each corner
-  std::vector<std::vector<std::uint32_t>> lines_;           // edge indices along each line
+  std::vector<std::vector<std::uint32_t>> lines_;          // edge indices along each line
 };
 
 } // namespace kcvt::detail

@@ -123,7 +123,9 @@ std::vector<double> face_integrals(const TriangleMesh& mesh, const std::vector<d
   return out;
 }
 
-double cvt_unit_spacing(const TriangleMesh& mesh, const std::vector<double>& rho, std::size_t n_seeds)
+double cvt_unit_spacing(const TriangleMesh& mesh,
+  const std::vector<double>& rho,
+  std::size_t n_seeds)
 {
   double mass = 0; // integral of sqrt(rho)
   for (std::size_t f = 0; f < mesh.n_faces(); ++f)

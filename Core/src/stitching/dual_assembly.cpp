@@ -713,7 +713,8 @@ DualAssemblyResult refine(const TriangleMesh& surface,
   {
     run.features = SurfaceFeatures(surface, params.feature_edges, params.feature_corners);
     run.owners = run.features.owners(run.labels); // the same as PiecewiseCVTParams' owners
-    run.s_lines = stitch_detail::feature_lines(surface, params.feature_edges, params.feature_corners);
+    run.s_lines =
+      stitch_detail::feature_lines(surface, params.feature_edges, params.feature_corners);
   }
   for (std::size_t l = 0; l < run.pieces.size(); ++l)
   {
