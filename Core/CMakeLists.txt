@@ -10,6 +10,7 @@ set(kcvt_core_sources
   # mesh/: the triangle mesh, its I/O, pieces, topology, feature lines, test shapes, welding
   # and attribute transfer
   src/mesh/attribute_transfer.cpp
+  src/mesh/feature_polylines.cpp
   src/mesh/features.cpp
   src/mesh/mesh.cpp
   src/mesh/mesh_io.cpp

@@ -7,15 +7,19 @@
 
 #include "vtkAppendPolyData.h"
 #include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkCommunicator.h"
 #include "vtkDoubleArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkStaticCleanPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
@@ -76,6 +80,30 @@ void OnStageEvent(vtkObject* caller, unsigned long event, void* clientData, void
   {
     stage->SetAbortExecute(1);
   }
+}
+
+/// The line cells of \p lines (port 1) as point lists.
+std::vector<std::vector<kcvt::Vec3>> FeaturePolylines(vtkPolyData* lines)
+{
+  std::vector<std::vector<kcvt::Vec3>> out;
+  vtkCellArray* cells = lines ? lines->GetLines() : nullptr;
+  if (!cells || !lines->GetPoints())
+  {
+    return out;
+  }
+  vtkNew<vtkIdList> ids;
+  for (cells->InitTraversal(); cells->GetNextCell(ids);)
+  {
+    std::vector<kcvt::Vec3> line;
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      double x[3];
+      lines->GetPoint(ids->GetId(k), x);
+      line.push_back({ x[0], x[1], x[2] });
+    }
+    out.push_back(std::move(line));
+  }
+  return out;
 }
 
 /// Every rank's surface on rank 0: one non-empty part is taken as is; several parts (a
@@ -206,7 +234,19 @@ void BroadcastPrepared(vtkMultiProcessController* ctrl,
 //------------------------------------------------------------------------------
 vtkKappaCVTRemesher::vtkKappaCVTRemesher()
 {
+  this->SetNumberOfInputPorts(2);
   this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+//------------------------------------------------------------------------------
+int vtkKappaCVTRemesher::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -271,6 +311,23 @@ int vtkKappaCVTRemesher::RequestData(vtkInformation*,
     return 1; // the baselines are one piece: rank 0 does it all
   }
 
+  // Port 1, the creases given (every rank needs them: they decide which piece holds what);
+  // before anything can fail on rank 0 alone.
+  std::vector<std::vector<kcvt::Vec3>> featureLines;
+  vtkPolyData* lines = vtkPolyData::GetData(inputVector[1], 0);
+  if (distributed)
+  { // collective on every rank: gathered on rank 0, then sent to all
+    vtkNew<vtkPolyData> none;
+    vtkNew<vtkPolyData> all;
+    all->ShallowCopy(GatherSurface(ctrl, lines ? lines : none.GetPointer()));
+    ctrl->Broadcast(all, 0);
+    featureLines = FeaturePolylines(all);
+  }
+  else
+  {
+    featureLines = FeaturePolylines(lines);
+  }
+
   const auto start = Clock::now();
   vtkKappaCVTInputMesh in; // welded (DESIGN §18); other ranks get the mesh from rank 0
   kcvt::TriangleMesh& mesh = in.Mesh();
@@ -288,7 +345,8 @@ int vtkKappaCVTRemesher::RequestData(vtkInformation*,
     vtkErrorMacro("NumberOfSamples is " << this->NumberOfSamples << "; it must be at least 4");
     return 0;
   }
-  const kcvt::RemeshParams params = this->MakeParams();
+  kcvt::RemeshParams params = this->MakeParams();
+  params.feature_polylines = std::move(featureLines);
   const double remeshShare = this->ComputeQuality ? 0.9 : 1.0;
   kcvt::RemeshResult result;
   const int status = distributed ? this->RemeshDistributed(mesh, params, remeshShare, result)

@@ -113,6 +113,15 @@ public:
   ///@}
 
   ///@{
+  /// Creases to keep besides the detected ones (optional input port 1): the line cells of a
+  /// vtkPolyData whose points are vertices of the input, such as ParaView's Feature Edges
+  /// of it (kcvt::RemeshParams::feature_polylines, DESIGN §23.7). A point farther than
+  /// 1e-6 of the diagonal from every vertex is an error.
+  void SetFeaturesConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetFeaturesData(vtkDataObject* lines) { this->SetInputData(1, lines); }
+  ///@}
+
+  ///@{
   /// Finally fit the result to the input: vertices offset along their normals so that the
   /// triangles straddle the surface (vtkRestrictedCVT::FitToSurface for the baselines,
   /// vtkSegmentStitcher::FitToSurface after the stitching for κCVT). Default on.
@@ -268,6 +277,7 @@ protected:
   ~vtkKappaCVTRemesher() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
 
   /// The Core parameters of the properties.
   kcvt::RemeshParams MakeParams() const;

@@ -21,6 +21,19 @@
         </DataTypeDomain>
         <Documentation>A manifold triangle surface.</Documentation>
       </InputProperty>
+      <InputProperty name="Features" port_index="1" command="SetInputConnection" panel_visibility="advanced">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional: creases to keep besides the detected ones (FeatureAngle), as the line cells of a polydata whose points are vertices of the input, such as the Feature Edges filter applied to it. Each segment is followed along the input's edges; a point farther than 1e-6 of the diagonal from every vertex is an error.</Documentation>
+      </InputProperty>
       <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="KappaCVT"/>

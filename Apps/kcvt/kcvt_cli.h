@@ -71,6 +71,10 @@ std::string Extension(const std::string& path);
  */
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path);
 
+/// Reads feature lines: the line cells of a .vtp or .vtk polydata. Throws CliError for
+/// another extension, a missing or unreadable file, or no line cell.
+vtkSmartPointer<vtkPolyData> ReadLines(const std::string& path);
+
 /// Writes by extension (.vtp in binary inline mode: appended data cannot be read back on
 /// Debian 12). Writes to a temporary file and renames it; throws CliError on failure.
 void WriteSurface(vtkPolyData* surface, const std::string& path);

@@ -308,6 +308,33 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
   return surface;
 }
 
+vtkSmartPointer<vtkPolyData> ReadLines(const std::string& path)
+{
+  const std::string ext = Extension(path);
+  if (ext != ".vtp" && ext != ".vtk")
+  {
+    throw CliError(
+      path + ": feature lines are read from .vtp or .vtk files (line cells), not '" + ext + "'");
+  }
+  if (!IsRegularFile(path))
+  {
+    throw CliError(path + ": no such file");
+  }
+  CheckDeclaredSizes(path, ext);
+  std::vector<std::string> warnings;
+  vtkSmartPointer<vtkPolyData> lines = ext == ".vtp"
+    ? RunReader<vtkXMLPolyDataReader>(path, warnings)
+    : RunReader<vtkPolyDataReader>(path, warnings);
+  if (lines->GetNumberOfLines() == 0)
+  {
+    throw CliError(path +
+      ": no line cells (feature lines are polylines, such as ParaView's "
+      "Feature Edges of the input)");
+  }
+  CheckPointIds(path, lines);
+  return lines;
+}
+
 void WriteSurface(vtkPolyData* surface, const std::string& path)
 {
   const std::string ext = Extension(path);

@@ -46,6 +46,9 @@ manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
                       and edges along the creases (corners and creases closer than half a
                       spacing keep one); 0 rounds them off as the paper does
   --no-features       the same as --feature-angle 0
+  --features FILE     kcvt: keep these creases too: the line cells of a .vtp or .vtk file
+                      whose points are vertices of IN (ParaView's Feature Edges of IN); with
+                      --no-features only these
   --repair            repair IN first (CGAL: degenerate faces, non-manifold edges and
                       vertices cut apart, coincident borders stitched, components
                       oriented); the Repair... counts are printed and OUT is measured
@@ -86,7 +89,7 @@ sparse for the surface's thin parts it has non-manifold faces (the metric `error
 int RunRemesh(const std::vector<std::string>& args)
 {
   std::vector<std::string> files;
-  std::string output, method = "kcvt", png, assembly = "dual";
+  std::string output, method = "kcvt", png, assembly = "dual", featuresFile;
   int samples = 0, lloyd = 5, lbfgs = 30, seed = 1, threads = 0;
   double weldTolerance = 0, featureAngle = 40;
   bool project = true, fit = true, preserveBoundary = true, enforce = true, relax = true,
@@ -154,6 +157,10 @@ int RunRemesh(const std::vector<std::string>& args)
     else if (o.Is("--no-features"))
     {
       featureAngle = 0;
+    }
+    else if (o.Is("--features"))
+    {
+      featuresFile = o.Value();
     }
     else if (o.Is("--repair"))
     {
@@ -238,6 +245,10 @@ int RunRemesh(const std::vector<std::string>& args)
   remesher->SetFitToSurface(fit);
   remesher->SetPreserveBoundary(preserveBoundary);
   remesher->SetFeatureAngle(featureAngle);
+  if (!featuresFile.empty())
+  {
+    remesher->SetFeaturesData(ReadLines(featuresFile));
+  }
   remesher->SetEnforcePieceTopology(enforce);
   remesher->SetPieceAssembly(assembly == "stitch" ? 1 : 0);
   remesher->SetStitchRelaxIterations(relax ? 3 : 0);

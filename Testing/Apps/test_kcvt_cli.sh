@@ -68,6 +68,27 @@ check "eval help documents --feature-angle" bash -c '"$0" eval --help | grep -q 
 check "eval --feature-angle 80" run 0 "$KCVT" eval octa.off octa.off --json --feature-angle 80
 check "eval --feature-angle 80: no feature edge" python3 -c 'import json; d = json.load(open("out.txt")); assert d["FeatureEdges"] == 0 and d["FeatureDistance_mean"] == 0, d'
 check "eval --feature-angle out of range" run 2 "$KCVT" eval octa.off octa.off --feature-angle 200
+# Creases given as lines: two edges of the octahedron as one polyline (a legacy VTK file),
+# kept with the detection off; the polyline's three points are vertices of the output.
+cat > octa_lines.vtk <<'END_OF_VTK'
+# vtk DataFile Version 3.0
+two edges
+ASCII
+DATASET POLYDATA
+POINTS 3 double
+1 0 0 0 1 0 -1 0 0
+LINES 1 4
+3 0 1 2
+END_OF_VTK
+check "remesh help documents --features" bash -c '"$0" remesh --help | grep -q -- "--features FILE"' "$KCVT"
+check "remesh --no-features --features" run 0 "$KCVT" remesh octa.off -n 60 -o octa_f.off --json --threads 2 --no-features --features octa_lines.vtk
+check "remesh --features: the line's vertices" python3 -c 'import json; d = json.loads(open("out.txt").read().splitlines()[-1]); assert d["DualFeatureVertices"] >= 3 and d["Homeomorphic"] == 1, d'
+check "remesh --features reads .vtp/.vtk only" run 1 "$KCVT" remesh octa.off -n 60 -o octa_f.off --features octa.off
+check "remesh --features: the message" has "feature lines are read from .vtp or .vtk" err.txt
+check "convert octa to .vtk" run 0 "$KCVT" convert octa.off octa_tris.vtk
+check "remesh --features without line cells" run 1 "$KCVT" remesh octa.off -n 60 -o octa_f.off --features octa_tris.vtk
+check "remesh --features without line cells: the message" has "no line cells" err.txt
+check "remesh --feature-angle out of range" run 2 "$KCVT" remesh octa.off -n 60 -o octa_f.off --feature-angle 200
 
 # Every writer, read back: same surface (distance 0, same counts).
 for ext in vtp vtk ply obj off stl; do

@@ -196,3 +196,44 @@ TEST(FeatureRemesh, PaperModeTurnsTheCreasesOff)
   p.n_samples = 100;
   EXPECT_THROW(remesh(make_box(1, 1, 1, 0.25), p), InvalidInput);
 }
+
+TEST(FeatureRemesh, GivenPolylinesAreKeptWithoutDetection)
+{
+  // FeatureAngle 0 (nothing detected) and one cube edge given as a polyline of its two ends:
+  // the edge is followed along the input's edges, its ends are corners of the output, and
+  // the corners not given are cut off as without creases.
+  const TriangleMesh cube = make_box(1, 1, 1, 0.05);
+  RemeshParams p;
+  p.n_samples = 400;
+  p.threads = 2;
+  p.feature_angle_deg = 0;
+  p.feature_polylines = { { { 0, 0, 0 }, { 1, 0, 0 } } };
+  const RemeshResult r = remesh(cube, p);
+  ASSERT_TRUE(r.homeomorphic);
+  EXPECT_LT(nearest_vertex(r.mesh, { 0, 0, 0 }), 1e-12);
+  EXPECT_LT(nearest_vertex(r.mesh, { 1, 0, 0 }), 1e-12);
+  EXPECT_GT(nearest_vertex(r.mesh, { 1, 1, 1 }), 1e-3);
+  std::size_t on_edge = 0;
+  for (const Vec3& q : r.mesh.points)
+  {
+    on_edge += std::abs(q.y) < 1e-12 && std::abs(q.z) < 1e-12 ? 1 : 0;
+  }
+  EXPECT_GE(on_edge, 6u); // spacing about 0.12 along a unit edge
+  EXPECT_EQ(r.report.value(names::DualFeatureVertices, 0.0), static_cast<double>(on_edge));
+}
+
+TEST(FeatureRemesh, AGivenPointOffTheSurfaceIsRefused)
+{
+  RemeshParams p;
+  p.n_samples = 100;
+  p.feature_polylines = { { { 0, 0, 0 }, { 0.5, 0.5, 2.0 } } };
+  try
+  {
+    remesh(make_box(1, 1, 1, 0.25), p);
+    FAIL() << "no error";
+  }
+  catch (const InvalidInput& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("feature line 0, point 1"), std::string::npos) << e.what();
+  }
+}

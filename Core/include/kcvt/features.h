@@ -78,6 +78,25 @@ struct FeatureSet
 //! \pre 0 <= params.feature_angle_deg <= 180, else InvalidInput.
 FeatureSet detect_features(const TriangleMesh& mesh, const FeatureParams& params = {});
 
+//! The FeatureSet of the given \p edges taken as sharp (creases given by a user): corners
+//! and polylines as detect_features() finds them from its sharp edges, a line turning by
+//! more than \p turn_angle_deg making a corner; border edges as detected. Edges are
+//! normalised (lower index first), sorted and deduplicated. \pre indices in range
+//! (InvalidInput).
+FeatureSet features_from_edges(const TriangleMesh& mesh,
+  std::vector<MeshEdge> edges,
+  double turn_angle_deg = 40);
+
+//! The edges of \p mesh that follow \p polylines (3D points, ParaView's Feature Edges or a
+//! file's lines): each point goes to the nearest vertex of the mesh, which must be within
+//! \p tolerance (absolute), and consecutive points are joined by the shortest path along the
+//! mesh's edges (Dijkstra, Euclidean lengths). Throws InvalidInput ("feature line L, point
+//! P is D from the surface, farther than the tolerance T"; "feature line L: points P and
+//! P + 1 are not connected on the surface") otherwise.
+std::vector<MeshEdge> edges_along_polylines(const TriangleMesh& mesh,
+  const std::vector<std::vector<Vec3>>& polylines,
+  double tolerance);
+
 //! The corners a remesh of local spacing \p spacing (per vertex of \p mesh) keeps: in order
 //! of feature valence (highest first), then index, a corner is dropped when one kept before
 //! it is closer than \p factor times the smaller spacing of the two. Two output vertices

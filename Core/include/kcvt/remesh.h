@@ -113,6 +113,12 @@ struct RemeshParams
   //! along the lines. 0 turns it off (the paper's behaviour; set_paper_mode() sets 0).
   //! Default 40. \pre 0 <= feature_angle_deg <= 180.
   double feature_angle_deg = 40;
+  //! kappa-CVT with assembly == Dual: creases given by the caller (ParaView's Feature Edges
+  //! on the second input of KappaCVT Remesh, kcvt remesh --features FILE): polylines of
+  //! points of the input's vertices (each within 1e-6 of the diagonal of one), every segment
+  //! followed along the input's edges (edges_along_polylines()). Kept like the detected
+  //! creases, and with them (feature_angle_deg 0 keeps these only). Default none.
+  std::vector<std::vector<Vec3>> feature_polylines;
   //! kappa-CVT and lfs CVT: an input with fewer vertices than max(N, curvature.min_points)
   //! is linearly subdivided first (refine.h, DESIGN §19) and every stage works on the
   //! subdivision, the same surface. Default true; the uniform CVT never needs it.

@@ -4,7 +4,7 @@
 
 #include "util/edge_key.h"
 
-#include <nanoflann.hpp>
+#include "util/vec3_cloud.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,26 +15,6 @@ namespace kcvt::detail
 
 namespace
 {
-
-struct MidpointCloud
-{
-  const std::vector<Vec3>* pts = nullptr;
-  std::size_t kdtree_get_point_count() const { return pts->size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const
-  {
-    return (*pts)[i][static_cast<int>(d)];
-  }
-  template <class B>
-  bool kdtree_get_bbox(B&) const
-  {
-    return false;
-  }
-};
-using MidpointTree =
-  nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, MidpointCloud>,
-    MidpointCloud,
-    3,
-    std::uint32_t>;
 
 // A border edge a -> b as facet f runs it (local edge k).
 struct DirectedEdge
@@ -50,8 +30,8 @@ struct DirectedEdge
 struct BorderChains::Index
 {
   std::vector<Vec3> points;
-  MidpointCloud cloud;
-  MidpointTree tree;
+  Vec3Cloud cloud;
+  Vec3Tree tree;
   explicit Index(std::vector<Vec3> pts)
     : points(std::move(pts))
     , cloud{ &points }

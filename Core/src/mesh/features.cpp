@@ -204,6 +204,30 @@ void chain_polylines(std::size_t n_vertices, const FeatureGraph& g, FeatureSet& 
 
 } // namespace
 
+FeatureSet features_from_edges(const TriangleMesh& mesh,
+  std::vector<MeshEdge> edges,
+  double turn_angle_deg)
+{
+  require_valid_input(mesh, "features_from_edges");
+  require_feature_indices(mesh, edges, {}, "features_from_edges");
+  for (MeshEdge& e : edges)
+  {
+    e = { std::min(e[0], e[1]), std::max(e[0], e[1]) };
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  edges.erase(
+    std::remove_if(edges.begin(), edges.end(), [](const MeshEdge& e) { return e[0] == e[1]; }),
+    edges.end());
+  FeatureSet out;
+  classify_edges(mesh, 180, out); // the border edges (and no sharp edge at 180 degrees)
+  out.sharp_edges = std::move(edges);
+  const FeatureGraph graph = build_graph(mesh.n_vertices(), out.sharp_edges);
+  find_corners(mesh, graph, turn_angle_deg, out);
+  chain_polylines(mesh.n_vertices(), graph, out);
+  return out;
+}
+
 FeatureSet detect_features(const TriangleMesh& mesh, const FeatureParams& params)
 {
   require_valid_input(mesh, "detect_features");

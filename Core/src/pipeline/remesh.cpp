@@ -81,6 +81,9 @@ auto run_stage(const char* stage, Body&& body)
   }
 }
 
+//! A point of a caller's crease is on the surface's vertex within this much of the diagonal.
+constexpr double kFeaturePointTolerance = 1e-6;
+
 //! Corners and line edges closer than this many local spacings to kept ones are dropped
 //! (DESIGN §23.1).
 constexpr double kCornerSeparation = 0.5;
@@ -92,13 +95,31 @@ FeatureSet surface_features(const TriangleMesh& surface,
   const std::vector<double>& rho,
   const RemeshParams& params)
 {
-  if (params.method != RemeshMethod::KappaCVT || !(params.feature_angle_deg > 0))
+  if (params.method != RemeshMethod::KappaCVT ||
+    (!(params.feature_angle_deg > 0) && params.feature_polylines.empty()))
   {
     return {};
   }
   FeatureParams fp;
   fp.feature_angle_deg = params.feature_angle_deg;
   FeatureSet f = run_stage("features", [&] { return detect_features(surface, fp); });
+  if (!params.feature_polylines.empty())
+  { // the caller's creases, with the detected ones
+    std::vector<MeshEdge> edges = f.sharp_edges;
+    const std::vector<MeshEdge> given = run_stage("features",
+      [&]
+      {
+        return edges_along_polylines(surface,
+          params.feature_polylines,
+          kFeaturePointTolerance * bounding_box(surface).diagonal());
+      });
+    edges.insert(edges.end(), given.begin(), given.end());
+    const std::vector<std::uint32_t> detected_corners = f.corners;
+    f = features_from_edges(surface, edges, fp.feature_angle_deg > 0 ? fp.feature_angle_deg : 40);
+    f.corners.insert(f.corners.end(), detected_corners.begin(), detected_corners.end());
+    std::sort(f.corners.begin(), f.corners.end());
+    f.corners.erase(std::unique(f.corners.begin(), f.corners.end()), f.corners.end());
+  }
   const double h0 = cvt_unit_spacing(surface, rho, params.n_samples);
   std::vector<double> spacing(surface.n_vertices(), h0);
   for (std::size_t v = 0; v < spacing.size() && !rho.empty(); ++v)
