@@ -236,6 +236,42 @@ TEST(DualAssembly, SaysWhenItsBudgetIsSpent)
   EXPECT_GT(up.n_inserted_seeds, 6u);
 }
 
+TEST(DualAssembly, CellsBetweenHolesCloserThanTheSpacingAreSplit)
+{
+  // A unit plate (30 x 30 squares) with k square holes of one grid square in a row, one
+  // grid square (0.033) apart, as one piece with 20 seeds (spacing 0.22): the first cells
+  // each reach several holes. A cell on two border loops has two open fans in the dual (a
+  // non-manifold vertex) while each loop alone sees it in one run; a hole with three cells
+  // around it can be closed off by a junction of those three. The check finds each (a cell
+  // in runs of two loops; consecutive border cells whose dual edge is not a border edge)
+  // and splits the cell itself (the seeds of a non-manifold vertex go into its own piece).
+  for (int k : { 2, 4 })
+  {
+    const TriangleMesh grid = make_grid(30);
+    TriangleMesh plate;
+    plate.points = grid.points;
+    const double h = 1.0 / 30;
+    for (std::size_t f = 0; f < grid.n_faces(); ++f)
+    {
+      const Vec3 c = (grid.corner(f, 0) + grid.corner(f, 1) + grid.corner(f, 2)) / 3.0;
+      const int i = static_cast<int>(c.x / h), j = static_cast<int>(c.y / h);
+      const bool hole = j == 15 && i >= 10 && i < 10 + 2 * k && (i - 10) % 2 == 0;
+      if (!hole)
+      {
+        plate.triangles.push_back(grid.triangles[f]);
+      }
+    }
+    const std::vector<int> label(plate.n_faces(), 0);
+    DualAssemblyParams p;
+    p.max_inserted_fraction = 20;
+    const DualAssemblyResult r =
+      assemble_dual(plate, label, {}, piece_seeds(plate, label, 1, 20), p);
+    expect_homeomorphic(r, plate);
+    EXPECT_EQ(analyse_topology(r.mesh).n_boundary_loops, static_cast<std::size_t>(k + 1));
+    EXPECT_GT(r.n_inserted_seeds, 0u);
+  }
+}
+
 TEST(DualAssembly, RefusesLabelsWithoutSeedLists)
 {
   const TriangleMesh sphere = make_icosphere(2);

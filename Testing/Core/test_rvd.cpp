@@ -168,6 +168,46 @@ TEST(RVD, TwoSeedsSplitASquareAlongTheirBisector)
   EXPECT_NEAR(I.moment[1].x / I.mass[1], 0.7, 1e-13);
 }
 
+TEST(RVD, CellsWithHundredsOfCornersAreExact)
+{
+  // One facet, a seed at the origin and n seeds on a circle of radius 2a around it: the
+  // middle cell is a regular n-gon of apothem a, far beyond the polygons' inline capacity
+  // (64), which then grow on the heap. Its area is n a^2 tan(pi / n).
+  TriangleMesh m;
+  m.points = { Vec3{ -5, -5, 0 }, Vec3{ 10, -5, 0 }, Vec3{ -5, 10, 0 } };
+  m.triangles = { Triangle{ 0, 1, 2 } };
+  for (int n : { 40, 100, 300 })
+  {
+    const double a = 0.25;
+    std::vector<Vec3> seeds{ Vec3{} };
+    for (int k = 0; k < n; ++k)
+    {
+      const double t = 2.0 * M_PI * k / n;
+      seeds.push_back(Vec3{ 2 * a * std::cos(t), 2 * a * std::sin(t), 0 });
+    }
+    RestrictedVoronoiDiagram rvd(m);
+    rvd.set_seeds(seeds, 2);
+    int corners = 0;
+    double total = 0;
+    rvd.for_each_polygon(
+      [&](std::size_t, const RVDPolygon& p)
+      {
+        total += polygon_area(p);
+        if (p.seed == 0)
+        {
+          corners = p.size;
+        }
+      },
+      1);
+    EXPECT_EQ(corners, n);
+    EXPECT_NEAR(total, 112.5, 1e-9);
+    const RVDIntegrals I = rvd.integrate(true, 2);
+    EXPECT_NEAR(I.mass[0], n * a * a * std::tan(M_PI / n), 1e-12);
+    EXPECT_NEAR(I.total_mass, 112.5, 1e-9);
+    EXPECT_NEAR(I.moment[0].x, 0.0, 1e-12);
+  }
+}
+
 TEST(RVD, DegenerateSeedsStillPartitionExactly)
 {
   // Seeds on a lattice aligned with the mesh: bisectors run exactly along mesh edges and

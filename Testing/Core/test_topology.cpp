@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -189,4 +190,28 @@ TEST(Parallel, ChunksCoverRangeOnceForAnyThreadCount)
                  },
                  1),
     InvalidInput);
+}
+
+TEST(Topology, VertexFansSeparateABowtie)
+{
+  // Two triangles sharing only vertex 0: two fans there; a closed fan of four: one.
+  TriangleMesh bowtie;
+  bowtie.points = {
+    Vec3{ 0, 0, 0 }, Vec3{ 1, 0, 0 }, Vec3{ 1, 1, 0 }, Vec3{ -1, 0, 0 }, Vec3{ -1, -1, 0 }
+  };
+  bowtie.triangles = { Triangle{ 0, 1, 2 }, Triangle{ 0, 3, 4 } };
+  const VertexFaces vf = compute_vertex_faces(bowtie);
+  const std::vector<std::uint32_t> fan = vertex_fans(bowtie, vf, 0);
+  ASSERT_EQ(fan.size(), 2u);
+  EXPECT_EQ(fan[0], 0u);
+  EXPECT_EQ(fan[1], 1u);
+  EXPECT_EQ(analyse_topology(bowtie).n_nonmanifold_vertices, 1u);
+
+  const TriangleMesh sphere = make_icosphere(1);
+  const VertexFaces sf = compute_vertex_faces(sphere);
+  for (std::size_t v = 0; v < sphere.n_vertices(); ++v)
+  {
+    const std::vector<std::uint32_t> f = vertex_fans(sphere, sf, v);
+    EXPECT_EQ(*std::max_element(f.begin(), f.end()), 0u);
+  }
 }

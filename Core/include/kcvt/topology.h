@@ -49,6 +49,13 @@ struct TopologyReport
 //! are computed and every face counts as degenerate.
 TopologyReport analyse_topology(const TriangleMesh& mesh);
 
+//! The fans of the faces around vertex \p v (faces joined when they share an edge incident
+//! to v): per face vf.faces[vf.offsets[v] + i], its fan in 0..k-1, numbered by first
+//! appearance. A manifold vertex has one fan.
+std::vector<std::uint32_t> vertex_fans(const TriangleMesh& mesh,
+  const VertexFaces& vf,
+  std::size_t v);
+
 //! The paper's "homeomorphic": W manifold and orientable, and its components, boundary
 //! loops and Euler characteristic equal to S's.
 bool homeomorphic(const TopologyReport& w, const TopologyReport& s);

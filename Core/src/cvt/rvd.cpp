@@ -25,7 +25,6 @@ double RVDIntegrals::gradient_norm() const
 using detail::ClipPolygon;
 using detail::ClipResult;
 using detail::Entry;
-using detail::kMaxPolygon;
 using detail::Scratch;
 
 // inline: the hot path must not go through the PLT of the shared library (an out-of-line
@@ -300,6 +299,7 @@ void RestrictedVoronoiDiagram::for_each_polygon(const RVDPolygonVisitor& visitor
       auto act = [&](std::uint32_t i, std::uint32_t f, const ClipPolygon& P)
       {
         const Vec3 xi = I.seeds[i];
+        S.global.reserve(P.n, 0);
         for (int v = 0; v < P.n; ++v)
         {
           S.global[v] = P.v[v];
@@ -308,7 +308,7 @@ void RestrictedVoronoiDiagram::for_each_polygon(const RVDPolygonVisitor& visitor
         RVDPolygon poly;
         poly.seed = i;
         poly.facet = I.original[f];
-        poly.vertices = S.global;
+        poly.vertices = S.global.data();
         poly.size = P.n;
         visitor(c, poly);
       };

@@ -1,28 +1,77 @@
 #ifndef KCVT_SRC_RVD_CLIP_H
 #define KCVT_SRC_RVD_CLIP_H
-// Private to rvd.cpp: fixed-capacity polygons, Sutherland-Hodgman clipping by one bisector
-// and the closed-form integrals of DESIGN §5.2 and §5.4. No heap allocation here: this is
-// the inner loop of the whole CVT.
+// Private to rvd.cpp: polygons with inline storage, Sutherland-Hodgman clipping by one
+// bisector and the closed-form integrals of DESIGN §5.2 and §5.4. The inner loop of the
+// whole CVT: no heap allocation unless a polygon outgrows its inline storage.
 
-#include "kcvt/errors.h"
 #include "kcvt/rvd.h"
+
+#include <algorithm>
+#include <memory>
 
 namespace kcvt
 {
 namespace detail
 {
 
-// A triangle clipped by m planes has at most 3 + m vertices; 64 is far beyond what a
-// Voronoi cell on one facet ever needs (geogram uses 32).
-constexpr int kMaxPolygon = 64;
+// Inline capacity of a polygon: a triangle clipped by m planes has at most 3 + m vertices,
+// and a Voronoi cell on one facet almost never needs more than 64 (geogram's fixed
+// capacity is 32). A larger polygon (seeds packed around a point of one facet) moves to the
+// heap once per thread and stays there: any size works.
+constexpr int kInlinePolygon = 64;
+
+// An array of T with \p Inline elements in place and a heap fallback. Not copyable: it
+// lives in per-thread scratch and points into itself.
+template <class T, int Inline>
+class InlineBuffer
+{
+public:
+  InlineBuffer() = default;
+  InlineBuffer(const InlineBuffer&) = delete;
+  InlineBuffer& operator=(const InlineBuffer&) = delete;
+
+  T& operator[](int k) { return p_[k]; }
+  const T& operator[](int k) const { return p_[k]; }
+  T* data() { return p_; }
+  const T* data() const { return p_; }
+  int capacity() const { return cap_; }
+
+  //! At least \p c elements, the first \p keep kept.
+  void reserve(int c, int keep)
+  {
+    if (c > cap_)
+    {
+      grow(c, keep);
+    }
+  }
+
+private:
+  void grow(int c, int keep)
+  {
+    const int cap = std::max(c, 2 * cap_);
+    std::unique_ptr<T[]> h(new T[static_cast<std::size_t>(cap)]);
+    std::copy(p_, p_ + keep, h.get());
+    heap_ = std::move(h);
+    p_ = heap_.get();
+    cap_ = cap;
+  }
+
+  T inline_[Inline];
+  std::unique_ptr<T[]> heap_;
+  T* p_ = inline_;
+  int cap_ = Inline;
+};
 
 // Polygon in seed-local coordinates (point = y - x_i), so the half-space test keeps its
 // digits far from the origin.
 struct ClipPolygon
 {
   int n = 0;
-  RVDVertex v[kMaxPolygon];
+  InlineBuffer<RVDVertex, kInlinePolygon> v;
 };
+
+// Scratch of the signed distances of one clipping.
+using ClipDistances = InlineBuffer<double, kInlinePolygon>;
 
 enum class ClipResult
 {
@@ -32,15 +81,18 @@ enum class ClipResult
 };
 
 // Clips \p in by the half-space of points closer to x_i than to x_j, with e = x_j - x_i
-// (seed-local coordinates): s(y) = |e|^2 - 2 y.e > 0 inside. \p s is scratch of kMaxPolygon.
+// (seed-local coordinates): s(y) = |e|^2 - 2 y.e > 0 inside. \p s is scratch. \p out
+// gets room for 2 n vertices, which bounds the output even when rounding makes \p in
+// slightly non-convex (one vertex per input vertex and one per sign change).
 inline ClipResult clip_by_bisector(const ClipPolygon& in,
   ClipPolygon& out,
   const Vec3& e,
   std::uint32_t j,
-  double* s)
+  ClipDistances& s)
 {
   const double e2 = dot(e, e);
   const int n = in.n;
+  s.reserve(n, 0);
   bool all_in = true;
   bool all_out = true;
   for (int k = 0; k < n; ++k)
@@ -64,6 +116,7 @@ inline ClipResult clip_by_bisector(const ClipPolygon& in,
     out.n = 0;
     return ClipResult::empty;
   }
+  out.v.reserve(2 * n, 0);
   int m = 0;
   for (int k = 0; k < n; ++k)
   {
@@ -77,10 +130,6 @@ inline ClipResult clip_by_bisector(const ClipPolygon& in,
     }
     if ((sa > 0) != (sb > 0))
     {
-      if (m + 1 >= kMaxPolygon)
-      {
-        throw Error("restricted Voronoi polygon exceeds its capacity (degenerate seeds?)");
-      }
       const RVDVertex& b = in.v[kb];
       RVDVertex& I = out.v[m++];
       const double t = sa / (sa - sb);
@@ -110,10 +159,6 @@ inline ClipResult clip_by_bisector(const ClipPolygon& in,
         I.bisectors[0] = j;
         I.bisectors[1] = kNone;
       }
-    }
-    if (m >= kMaxPolygon - 1)
-    {
-      throw Error("restricted Voronoi polygon exceeds its capacity (degenerate seeds?)");
     }
   }
   out.n = m;

@@ -81,8 +81,8 @@ struct Scratch
   std::vector<std::pair<std::uint32_t, double>> radius_hits;
   ClipPolygon facet;
   ClipPolygon buf[2];
-  double s[kMaxPolygon];
-  RVDVertex global[kMaxPolygon];
+  ClipDistances s;
+  InlineBuffer<RVDVertex, kInlinePolygon> global;
 
   void prepare(std::size_t n_seeds, std::size_t grain)
   {

@@ -221,14 +221,37 @@ void count_components_and_loops(const TriangleMesh& mesh,
   }
 }
 
-// Number of fans of the faces vf.faces[b..e) around v: faces joined when they share an
-// edge incident to v (each face contributes its two other vertices, the spokes).
-std::size_t count_fans(const TriangleMesh& mesh,
-  const VertexFaces& vf,
-  std::size_t v,
-  std::uint32_t b,
-  std::uint32_t e)
+// Vertices whose faces form more than one fan; their faces are error faces.
+void find_nonmanifold_vertices(const TriangleMesh& mesh, TopologyReport& r)
 {
+  const VertexFaces vf = compute_vertex_faces(mesh);
+  for (std::size_t v = 0; v < mesh.n_vertices(); ++v)
+  {
+    const std::uint32_t b = vf.offsets[v], e = vf.offsets[v + 1];
+    if (e - b < 2)
+    {
+      continue;
+    }
+    const std::vector<std::uint32_t> fan = vertex_fans(mesh, vf, v);
+    if (*std::max_element(fan.begin(), fan.end()) == 0)
+    {
+      continue;
+    }
+    ++r.n_nonmanifold_vertices;
+    for (std::uint32_t i = b; i < e; ++i)
+    {
+      r.error_face[vf.faces[i]] = 1;
+    }
+  }
+}
+
+} // namespace
+
+std::vector<std::uint32_t> vertex_fans(const TriangleMesh& mesh,
+  const VertexFaces& vf,
+  std::size_t v)
+{
+  const std::uint32_t b = vf.offsets[v], e = vf.offsets[v + 1];
   detail::UnionFind fans(e - b);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> spokes; // (other vertex, local face)
   for (std::uint32_t i = b; i < e; ++i)
@@ -250,34 +273,19 @@ std::size_t count_fans(const TriangleMesh& mesh,
       fans.unite(spokes[s].second, spokes[s - 1].second);
     }
   }
-  std::size_t nfans = 0;
+  std::vector<std::uint32_t> fan(e - b), id(e - b, kNone);
+  std::uint32_t n = 0;
   for (std::uint32_t i = 0; i < e - b; ++i)
   {
-    nfans += fans.find(i) == i ? 1 : 0;
-  }
-  return nfans;
-}
-
-// Vertices whose faces form more than one fan; their faces are error faces.
-void find_nonmanifold_vertices(const TriangleMesh& mesh, TopologyReport& r)
-{
-  const VertexFaces vf = compute_vertex_faces(mesh);
-  for (std::size_t v = 0; v < mesh.n_vertices(); ++v)
-  {
-    const std::uint32_t b = vf.offsets[v], e = vf.offsets[v + 1];
-    if (e - b < 2 || count_fans(mesh, vf, v, b, e) < 2)
+    const std::size_t root = fans.find(i);
+    if (id[root] == kNone)
     {
-      continue;
+      id[root] = n++;
     }
-    ++r.n_nonmanifold_vertices;
-    for (std::uint32_t i = b; i < e; ++i)
-    {
-      r.error_face[vf.faces[i]] = 1;
-    }
+    fan[i] = id[root];
   }
+  return fan;
 }
-
-} // namespace
 
 TopologyReport analyse_topology(const TriangleMesh& mesh)
 {

@@ -645,7 +645,7 @@ DualAssemblyResult refine(const TriangleMesh& surface,
       throw;
     }
     catch (const Error& e)
-    { // seeds so close that a cell's polygon overflows: keep the last checked state
+    { // an error of the partition (degenerate seeds): keep the last checked state
       run.seeds = checked_seeds;
       run.segment_of = checked_segment_of;
       r.certified = false;

@@ -159,6 +159,9 @@ struct Builder
   std::vector<std::uint8_t> empty;           // per global cell: it misses its piece
   std::vector<int> cell_label;               // per global cell: its piece
   const std::vector<Vec3>* points = nullptr; // per global cell: its seed
+  // Per border loop of S with three runs or more: the cells along it, and a point of each
+  // run (border_runs).
+  std::vector<std::vector<std::pair<std::uint32_t, Vec3>>> loop_cells;
   DualMesh d;
 
   void add(const Triangle& t, DualFaceKind kind, int label, int label2, const Vec3& at)
@@ -395,15 +398,27 @@ void junction_polygons(Builder& B)
   }
 }
 
-// Along every border loop of S a cell must appear in one run: a cell that touches the
-// border twice spans a strip of S and its dual misses the triangles between.
+// Along the border of S a cell must appear in one run of one loop: a cell that touches the
+// border twice spans a strip of S and its dual misses the triangles between. The seed for a
+// second run goes to the middle of its interval farthest from the cell's seed, not to where
+// the run begins: that point is on the bisector with the cell before, whose seed (on the
+// border too) may be as close to it as the cell's own, so a seed there would be refused as
+// a near-duplicate and the run would stay.
 void border_runs(Builder& B)
 {
   const SurfaceIndex& I = B.index;
+  struct Run
+  {
+    std::uint32_t cell;
+    int label;
+    Vec3 at;
+    double far = -1; // squared distance of at to the cell's seed
+  };
+  std::vector<BorderInterval> side;
+  std::vector<std::uint32_t> loop_of(B.on_border.size(), kNone); // the first loop of a cell
   for (std::size_t l = 0; l + 1 < I.border_loop_offsets.size(); ++l)
   {
-    std::vector<std::pair<std::uint32_t, Vec3>> runs; // cell, a point of the run
-    std::vector<int> run_label;
+    std::vector<Run> runs;
     for (std::uint32_t e = I.border_loop_offsets[l]; e < I.border_loop_offsets[l + 1]; ++e)
     {
       const std::uint64_t key = I.border_loop_edges[e];
@@ -422,17 +437,28 @@ void border_runs(Builder& B)
         ++hi;
       }
       const bool asc = B.forward(f, key);
-      for (const auto& [s, cell] : side_sequence(&*lo, &*lo + (hi - lo), asc))
+      side.assign(lo, hi);
+      std::sort(side.begin(),
+        side.end(),
+        [asc](const BorderInterval& a, const BorderInterval& b)
+        { return asc ? a.t0 < b.t0 : a.t1 > b.t1; });
+      for (const BorderInterval& b : side)
       {
-        B.on_border[cell] = 1;
-        if (runs.empty() || runs.back().first != cell)
+        B.on_border[b.cell] = 1;
+        const Vec3 mid = B.on_edge(key, 0.5 * (b.t0 + b.t1));
+        if (runs.empty() || runs.back().cell != b.cell)
         {
-          runs.push_back({ cell, B.on_edge(key, asc ? s : 1.0 - s) });
-          run_label.push_back(B.face_label[f]);
+          runs.push_back({ b.cell, B.face_label[f], mid });
+        }
+        const double d2 = B.points ? squared_distance(mid, (*B.points)[b.cell]) : 0.0;
+        if (d2 > runs.back().far)
+        {
+          runs.back().at = mid;
+          runs.back().far = d2;
         }
       }
     }
-    if (runs.size() > 1 && runs.front().first == runs.back().first)
+    if (runs.size() > 1 && runs.front().cell == runs.back().cell)
     {
       runs.pop_back();
     }
@@ -451,15 +477,30 @@ void border_runs(Builder& B)
           true });
       }
     }
-    std::vector<std::uint32_t> seen;
-    for (std::size_t r = 0; r < runs.size(); ++r)
+    if (runs.size() >= 3)
     {
-      if (std::find(seen.begin(), seen.end(), runs[r].first) != seen.end())
+      B.loop_cells.emplace_back();
+      for (const Run& r : runs)
+      {
+        B.loop_cells.back().push_back({ r.cell, r.at });
+      }
+    }
+    // A cell in two runs of this loop, or in runs of two loops, meets S's border in more
+    // than one arc: its dual vertex has two fans.
+    std::vector<std::uint32_t> seen;
+    for (const Run& r : runs)
+    {
+      const bool again = std::find(seen.begin(), seen.end(), r.cell) != seen.end();
+      if (again || (loop_of[r.cell] != kNone && loop_of[r.cell] != l))
       {
         ++B.d.n_border_arcs;
-        B.d.failures.push_back({ run_label[r], runs[r].second });
+        B.d.failures.push_back({ r.label, r.at, false, true });
       }
-      seen.push_back(runs[r].first);
+      if (loop_of[r.cell] == kNone)
+      {
+        loop_of[r.cell] = static_cast<std::uint32_t>(l);
+      }
+      seen.push_back(r.cell);
     }
   }
 }
@@ -570,8 +611,40 @@ void isolated_and_open_vertices(Builder& B, const std::vector<Vec3>& far_point)
   }
 }
 
-// The dual's own defects: edges with more than two triangles and vertices whose triangles
-// form more than one fan (analyse_topology's error faces) take a seed at their points.
+// Consecutive cells c, c' along a border loop of S meet in an arc that ends on the border:
+// their dual edge is a border edge, of exactly one triangle. With two (a junction polygon
+// or a Voronoi vertex joining cells across a hole narrower than they are) the dual closes
+// the hole although every cell is in one run (each such loop counts as a border arc).
+// Seeds at both runs, however close (a hole smaller than the spacing needs its own cells).
+void closed_border_loops(Builder& B, std::unordered_map<std::uint64_t, int>& edge_count)
+{
+  for (const auto& cells : B.loop_cells)
+  {
+    bool closed = false;
+    for (std::size_t k = 0; k < cells.size(); ++k)
+    {
+      const auto& a = cells[k];
+      const auto& b = cells[(k + 1) % cells.size()];
+      if (edge_count[detail::edge_key(a.first, b.first)] != 1)
+      {
+        closed = true;
+        for (const auto* c : { &a, &b })
+        {
+          B.d.failures.push_back({ B.cell_label[c->first], c->second, false, true });
+        }
+      }
+    }
+    B.d.n_border_arcs += closed ? 1 : 0;
+  }
+}
+
+// The dual's own defects take seeds. A face on an edge with more than two triangles (two
+// cells that meet in more than one arc): at its point, on the side whose cell changes there
+// (a seed on each side, at the same point of their border, would be two vertices at one
+// place). A vertex whose triangles form more than one fan (its cell meets its neighbours in
+// separate runs, e.g. twice along a border between pieces): in its own piece, at the middle
+// face of each fan but the largest, so that the cell itself is split where its extra run is.
+// Seeds on the other side would only refine the cells across and never split it.
 void check_dual(Builder& B, const std::vector<Vec3>& far_point)
 {
   const std::size_t n_seeds = far_point.size();
@@ -582,13 +655,62 @@ void check_dual(Builder& B, const std::vector<Vec3>& far_point)
   B.d.n_nonmanifold_edges = t.n_nonmanifold_edges;
   B.d.n_nonmanifold_vertices = t.n_nonmanifold_vertices;
   B.d.n_duplicates = t.n_duplicate_faces;
-  for (std::size_t f = 0; f < t.error_face.size(); ++f)
+  std::unordered_map<std::uint64_t, int> edge_count;
+  for (const Triangle& f : m.triangles)
   {
-    if (t.error_face[f])
+    for (int k = 0; k < 3; ++k)
     {
-      // One seed, on the side whose cell changes there: a seed on each side, at the same
-      // point of their border, would be two vertices at one place.
-      B.d.failures.push_back({ B.d.label[f], B.d.at[f] });
+      ++edge_count[detail::edge_key(f[k], f[(k + 1) % 3])];
+    }
+  }
+  closed_border_loops(B, edge_count);
+  if (t.n_error_faces > 0)
+  {
+    for (std::size_t f = 0; f < m.triangles.size(); ++f)
+    {
+      const Triangle& tri = m.triangles[f];
+      bool on_nonmanifold_edge = false;
+      for (int k = 0; k < 3; ++k)
+      {
+        on_nonmanifold_edge =
+          on_nonmanifold_edge || edge_count[detail::edge_key(tri[k], tri[(k + 1) % 3])] > 2;
+      }
+      if (on_nonmanifold_edge)
+      {
+        B.d.failures.push_back({ B.d.label[f], B.d.at[f] });
+      }
+    }
+    const VertexFaces vf = compute_vertex_faces(m);
+    for (std::size_t v = 0; v < n_seeds; ++v)
+    {
+      if (vf.offsets[v + 1] - vf.offsets[v] < 2)
+      {
+        continue;
+      }
+      const std::vector<std::uint32_t> fan = vertex_fans(m, vf, v);
+      const std::uint32_t n_fans = *std::max_element(fan.begin(), fan.end()) + 1;
+      if (n_fans < 2)
+      {
+        continue;
+      }
+      std::vector<std::vector<std::uint32_t>> faces(n_fans);
+      for (std::size_t i = 0; i < fan.size(); ++i)
+      {
+        faces[fan[i]].push_back(vf.faces[vf.offsets[v] + i]);
+      }
+      std::size_t largest = 0;
+      for (std::size_t k = 1; k < n_fans; ++k)
+      {
+        largest = faces[k].size() > faces[largest].size() ? k : largest;
+      }
+      for (std::size_t k = 0; k < n_fans; ++k)
+      {
+        if (k != largest)
+        {
+          const std::uint32_t mid = faces[k][faces[k].size() / 2];
+          B.d.failures.push_back({ B.cell_label[v], B.d.at[mid] });
+        }
+      }
     }
   }
   isolated_and_open_vertices(B, far_point);
@@ -603,7 +725,7 @@ DualMesh build_dual(const TriangleMesh& surface,
   const std::vector<std::uint32_t>& first_seed,
   const std::vector<Vec3>& seeds)
 {
-  Builder B{ surface, face_label, index, first_seed, {}, {}, {}, {}, {}, {} };
+  Builder B{ surface, face_label, index, first_seed, {}, {}, {}, {}, {}, {}, {}, {} };
   const std::size_t n_seeds = first_seed.empty() ? 0 : first_seed.back();
   B.points = seeds.size() == n_seeds ? &seeds : nullptr;
   std::vector<Vec3> far_point(n_seeds);
