@@ -272,6 +272,30 @@ TEST(DualAssembly, CellsBetweenHolesCloserThanTheSpacingAreSplit)
   }
 }
 
+TEST(DualAssembly, PieceOfOneFacetAndOneSeedIsSplit)
+{
+  // One facet of a sphere is a piece of its own, with one seed at its centroid; one cell
+  // of the other piece runs all around it, so the facet's cell has no triangle. Its
+  // farthest polygon's centroid is its own seed, where no seed can be inserted: the seed goes
+  // half way to the cell's farthest corner instead, and the refinement goes on.
+  const TriangleMesh sphere = make_icosphere(2);
+  std::vector<int> label(sphere.n_faces(), 0);
+  label[0] = 1;
+  std::vector<std::vector<Vec3>> seeds = piece_seeds(sphere, label, 2, 0);
+  seeds[0] = { Vec3{ 0, 0, 1 },
+    Vec3{ 0, 0, -1 },
+    Vec3{ 1, 0, 0 },
+    Vec3{ -1, 0, 0 },
+    Vec3{ 0, 1, 0 },
+    Vec3{ 0, -1, 0 } };
+  seeds[1] = { (sphere.corner(0, 0) + sphere.corner(0, 1) + sphere.corner(0, 2)) / 3.0 };
+  DualAssemblyParams p;
+  p.max_inserted_fraction = 20;
+  const DualAssemblyResult r = assemble_dual(sphere, label, {}, seeds, p);
+  expect_homeomorphic(r, sphere);
+  EXPECT_GT(r.n_inserted_seeds, 0u);
+}
+
 TEST(DualAssembly, RefusesLabelsWithoutSeedLists)
 {
   const TriangleMesh sphere = make_icosphere(2);

@@ -5,11 +5,13 @@
 #include "stitching/stitch_detail.h"
 #include "stitching/surface_normals.h"
 
+#include "kcvt/metrics.h"
 #include "kcvt/primitives.h"
 #include "kcvt/topology.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace kcvt;
@@ -130,6 +132,42 @@ TEST(DualCleanUp, VertexDraggedAcrossItsFanIsUntangled)
   EXPECT_EQ(inverted_faces(a), 0);
   EXPECT_LT(norm(a.points[0]), 0.2); // near the hexagon's centre, on S
   EXPECT_NEAR(a.points[0].z, 0.0, 1e-12);
+}
+
+TEST(DualCleanUp, RefusedLaplacianStepIsRetriedShorter)
+{
+  // A star-shaped fan whose neighbours' centroid (0.45, -0.117) lies where the fan's worst
+  // angle drops from 9.1 to 3.5 degrees: the whole step is refused. Half of it raises the
+  // worst angle to 12.4 degrees, and is taken.
+  const TriangleMesh s = flat_surface();
+  Assembly a;
+  a.points = { { -0.3, 0.3, 0 },
+    { 1.8, 0.2, 0 },
+    { 1.5, 0.5, 0 },
+    { -1.4, 0.7, 0 },
+    { -0.8, -1.5, 0 },
+    { 0.8, -0.5, 0 },
+    { 0.8, -0.1, 0 } };
+  for (std::uint32_t k = 0; k < 6; ++k)
+  {
+    a.add_face({ 0, 1 + k, 1 + (k + 1) % 6 }, 0, StitchFaceKind::Strip);
+  }
+  a.vertex_piece.assign(a.points.size(), 0);
+  const auto worst_angle = [](const Assembly& m)
+  {
+    double w = 180;
+    for (const Triangle& t : m.triangles)
+    {
+      w = std::min(w, triangle_min_angle_deg(m.points[t[0]], m.points[t[1]], m.points[t[2]]));
+    }
+    return w;
+  };
+  ASSERT_NEAR(worst_angle(a), 9.07, 0.01);
+  relax_stitch_vertices(a, s, 1);
+  EXPECT_NEAR(worst_angle(a), 12.40, 0.01);
+  EXPECT_NEAR(a.points[0].x, -0.3 + 0.5 * (0.45 + 0.3), 1e-12); // half way to the centroid
+  EXPECT_NEAR(a.points[0].z, 0.0, 1e-12);
+  EXPECT_EQ(inverted_faces(a), 0);
 }
 
 TEST(DualCleanUp, SplitsReachTheCountAndKeepTheTopology)

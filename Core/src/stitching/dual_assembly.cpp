@@ -185,11 +185,19 @@ std::size_t insert_seeds(DualRun& run,
   {
     const auto l = static_cast<std::size_t>(f.label);
     const double r2 = std::pow((f.exact ? 1e-4 : 0.05) * run.spacing[l], 2);
-    const auto near = [&](const Vec3& p) { return squared_distance(p, f.at) <= r2; };
-    if (std::none_of(added[l].begin(), added[l].end(), near) &&
-      std::none_of(run.seeds[l].begin(), run.seeds[l].end(), near))
+    const auto free = [&](const Vec3& at)
+    {
+      const auto near = [&](const Vec3& p) { return squared_distance(p, at) <= r2; };
+      return std::none_of(added[l].begin(), added[l].end(), near) &&
+        std::none_of(run.seeds[l].begin(), run.seeds[l].end(), near);
+    };
+    if (free(f.at))
     {
       added[l].push_back(f.at);
+    }
+    else if (f.has_fallback && free(f.fallback))
+    {
+      added[l].push_back(f.fallback);
     }
   }
   std::size_t n = 0;

@@ -580,8 +580,12 @@ void cancel_folds(Builder& B)
 // A cell is a vertex of the dual with a closed fan around it, or an open one when it meets
 // the border of S. A cell with no triangle (it meets its neighbours along a closed curve,
 // or not at all) or on an edge of one triangle away from S's border (its neighbours are not
-// all zipped to it) takes a seed at the point of its cell farthest from it.
-void isolated_and_open_vertices(Builder& B, const std::vector<Vec3>& far_point)
+// all zipped to it) takes a seed at the centroid of its polygon farthest from it, or, when
+// a seed is there already (a cell of one polygon centred on its seed: a piece of one facet
+// and one seed), half way to its farthest corner.
+void isolated_and_open_vertices(Builder& B,
+  const std::vector<Vec3>& far_point,
+  const std::vector<Vec3>& far_corner)
 {
   std::vector<std::uint32_t> n_tris(far_point.size(), 0);
   std::unordered_map<std::uint64_t, int> edge_count;
@@ -606,7 +610,12 @@ void isolated_and_open_vertices(Builder& B, const std::vector<Vec3>& far_point)
     if (!B.empty[c] && (n_tris[c] == 0 || (open[c] && !B.on_border[c])))
     {
       ++B.d.n_open_cells;
-      B.d.failures.push_back({ B.cell_label[c], far_point[c] });
+      // The fallback only where it is farther from the seed than the polygon's centroid.
+      const bool fallback = B.points &&
+        squared_distance(far_corner[c], (*B.points)[c]) >
+          squared_distance(far_point[c], (*B.points)[c]);
+      B.d.failures.push_back(
+        { B.cell_label[c], far_point[c], false, false, far_corner[c], fallback });
     }
   }
 }
@@ -645,7 +654,7 @@ void closed_border_loops(Builder& B, std::unordered_map<std::uint64_t, int>& edg
 // separate runs, e.g. twice along a border between pieces): in its own piece, at the middle
 // face of each fan but the largest, so that the cell itself is split where its extra run is.
 // Seeds on the other side would only refine the cells across and never split it.
-void check_dual(Builder& B, const std::vector<Vec3>& far_point)
+void check_dual(Builder& B, const std::vector<Vec3>& far_point, const std::vector<Vec3>& far_corner)
 {
   const std::size_t n_seeds = far_point.size();
   TriangleMesh m;
@@ -713,7 +722,7 @@ void check_dual(Builder& B, const std::vector<Vec3>& far_point)
       }
     }
   }
-  isolated_and_open_vertices(B, far_point);
+  isolated_and_open_vertices(B, far_point, far_corner);
 }
 
 } // namespace
@@ -728,7 +737,7 @@ DualMesh build_dual(const TriangleMesh& surface,
   Builder B{ surface, face_label, index, first_seed, {}, {}, {}, {}, {}, {}, {}, {} };
   const std::size_t n_seeds = first_seed.empty() ? 0 : first_seed.back();
   B.points = seeds.size() == n_seeds ? &seeds : nullptr;
-  std::vector<Vec3> far_point(n_seeds);
+  std::vector<Vec3> far_point(n_seeds), far_corner(n_seeds);
   B.on_border.assign(n_seeds, 0);
   B.empty.assign(n_seeds, 1);
   B.cell_label.assign(n_seeds, -1);
@@ -740,6 +749,7 @@ DualMesh build_dual(const TriangleMesh& surface,
       for (std::size_t i = 0; i < p.far_point.size(); ++i)
       {
         far_point[off + i] = p.far_point[i];
+        far_corner[off + i] = p.far_corner[i];
         B.empty[off + i] = p.empty[i];
         B.cell_label[off + i] = p.label;
       }
@@ -750,7 +760,7 @@ DualMesh build_dual(const TriangleMesh& surface,
   junction_polygons(B);
   border_runs(B);
   cancel_folds(B);
-  check_dual(B, far_point);
+  check_dual(B, far_point, far_corner);
   return std::move(B.d);
 }
 

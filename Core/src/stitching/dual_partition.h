@@ -45,6 +45,10 @@ struct Failure
   //! Needed where it is however close to other seeds (a hole smaller than the spacing
   //! needs three cells around it).
   bool exact = false;
+  //! Where the seed goes instead when one is already within the refusal radius of \p at (a
+  //! cell whose farthest polygon is centred on its own seed).
+  Vec3 fallback{};
+  bool has_fallback = false;
 };
 
 //! What one piece's partition contributes, in the piece's own seed indices.
@@ -56,6 +60,7 @@ struct PiecePartition
   std::vector<BorderInterval> border; //!< intervals on the piece's border edges
   std::vector<CornerCell> corners;
   std::vector<Vec3> far_point;     //!< per seed: its cell's polygon farthest from it
+  std::vector<Vec3> far_corner;    //!< per seed: half way to its cell's farthest corner
   std::vector<std::uint8_t> empty; //!< per seed: its cell misses the piece
   std::vector<Failure> failures;   //!< non-disk cells, duplicated triples, split edges
   std::size_t n_nondisk = 0;

@@ -26,7 +26,24 @@ struct ChunkRecords
   std::vector<CornerCell> corners;
   // (seed, squared distance, polygon centroid) of the polygons, to keep the farthest.
   std::vector<std::pair<std::uint32_t, std::pair<double, Vec3>>> far;
+  // (seed, squared distance, polygon corner) of each polygon's corner farthest from the seed.
+  std::vector<std::pair<std::uint32_t, std::pair<double, Vec3>>> far_corner;
 };
+
+// Keeps, per cell, the record of greatest squared distance.
+void keep_farthest(const std::vector<std::pair<std::uint32_t, std::pair<double, Vec3>>>& records,
+  std::vector<double>& best_d2,
+  std::vector<Vec3>& best)
+{
+  for (const auto& [cell, f] : records)
+  {
+    if (f.first > best_d2[cell])
+    {
+      best_d2[cell] = f.first;
+      best[cell] = f.second;
+    }
+  }
+}
 
 Vec3 polygon_centroid(const RVDPolygon& P)
 {
@@ -81,8 +98,16 @@ void record_polygon(const SubMesh& piece,
       }
     }
   }
+  const Vec3& x = rvd.seeds()[P.seed];
   const Vec3 c = polygon_centroid(P);
-  out.far.push_back({ cell, { squared_distance(c, rvd.seeds()[P.seed]), c } });
+  out.far.push_back({ cell, { squared_distance(c, x), c } });
+  std::pair<double, Vec3> corner{ -1.0, x };
+  for (int k = 0; k < P.size; ++k)
+  {
+    const double d2 = squared_distance(P.vertices[k].point, x);
+    corner = d2 > corner.first ? std::make_pair(d2, P.vertices[k].point) : corner;
+  }
+  out.far_corner.push_back({ cell, corner });
 }
 
 } // namespace
@@ -129,21 +154,20 @@ PiecePartition partition_piece(const SubMesh& piece,
   rvd.for_each_polygon([&](std::size_t c, const RVDPolygon& P)
     { record_polygon(piece, rvd, first_seed, P, chunks[c]); },
     threads);
-  std::vector<double> far_d2(seeds.size(), -1.0);
+  static_assert(first_seed == 0, "the records hold local seed indices");
+  std::vector<double> far_d2(seeds.size(), -1.0), corner_d2(seeds.size(), -1.0);
   out.far_point = seeds;
+  out.far_corner = seeds;
   for (const ChunkRecords& r : chunks)
   {
     out.border.insert(out.border.end(), r.border.begin(), r.border.end());
     out.corners.insert(out.corners.end(), r.corners.begin(), r.corners.end());
-    for (const auto& [cell, f] : r.far)
-    {
-      const std::size_t i = cell - first_seed;
-      if (f.first > far_d2[i])
-      {
-        far_d2[i] = f.first;
-        out.far_point[i] = f.second;
-      }
-    }
+    keep_farthest(r.far, far_d2, out.far_point);
+    keep_farthest(r.far_corner, corner_d2, out.far_corner);
+  }
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+  {
+    out.far_corner[i] = 0.5 * (seeds[i] + out.far_corner[i]);
   }
   return out;
 }

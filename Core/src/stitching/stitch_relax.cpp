@@ -1,9 +1,9 @@
 // Stitcher, the relaxation of the stitch vertices (beyond the paper, DESIGN §8.8): Gauss-Seidel
 // tangential Laplacian, each move projected back onto S (CGAL AABB tree) and kept only if
 // it raises the smallest angle of the vertex's fan without lowering its smallest Q or
-// turning a face by 60 degrees or more, so the connectivity (and hence the topology) never
-// changes. Sequential on purpose: the sweeps touch a few thousand vertices, and a fixed
-// order keeps the result deterministic.
+// turning a face by 60 degrees or more (else half and a quarter of the step are tried), so
+// the connectivity (and hence the topology) never changes. Sequential on purpose: the sweeps touch
+// a few thousand vertices, and a fixed order keeps the result deterministic.
 #include "cvt/border_cvt.h"
 #include "stitching/stitch_detail.h"
 #include "stitching/surface_normals.h"
@@ -134,8 +134,8 @@ Vec3 laplacian_target(const RelaxMesh& r, std::size_t v)
 }
 
 //! Moves v to \p target, or leaves it where it is when the move does not pass the checks of
-//! the file comment.
-void relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<Vec3>& old_normals)
+//! the file comment. Returns whether it moved.
+bool relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<Vec3>& old_normals)
 {
   TriangleMesh& m = r.m;
   const VertexFaces& vf = r.vf;
@@ -156,8 +156,9 @@ void relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<V
     if (inverted_after > inverted_before)
     {
       m.points[v] = saved;
+      return false;
     }
-    return;
+    return true;
   }
   bool ok = after.first > before.first && after.second >= before.second;
   for (std::uint32_t i = vf.offsets[v]; ok && i < vf.offsets[v + 1]; ++i)
@@ -169,6 +170,30 @@ void relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<V
   if (!ok)
   {
     m.points[v] = saved;
+  }
+  return ok;
+}
+
+//! relax_vertex() towards \p target, and when the whole step is refused, half and a quarter
+//! of it (projected onto S): the Laplacian step of a vertex at a cap or in a tangle often
+//! overshoots, a shorter one raises the worst angle.
+void relax_vertex_or_shorter(RelaxMesh& r,
+  std::size_t v,
+  const Vec3& target,
+  std::vector<Vec3>& old_normals)
+{
+  const Vec3 from = r.m.points[v];
+  if (relax_vertex(r, v, target, old_normals))
+  {
+    return;
+  }
+  for (double t : { 0.5, 0.25 })
+  {
+    const auto q = r.tree.closest_point(detail::to_cgal(from + t * (target - from)));
+    if (relax_vertex(r, v, Vec3{ q.x(), q.y(), q.z() }, old_normals))
+    {
+      return;
+    }
   }
 }
 
@@ -205,7 +230,7 @@ void relax_stitch_vertices(Assembly& out,
     {
       if (movable[v] && r.vn.offsets[v] != r.vn.offsets[v + 1])
       {
-        relax_vertex(r, v, laplacian_target(r, v), old_normals);
+        relax_vertex_or_shorter(r, v, laplacian_target(r, v), old_normals);
       }
       else if (border && at[v].valid())
       { // a border vertex on S's border slides along it
