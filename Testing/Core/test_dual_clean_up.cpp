@@ -137,8 +137,8 @@ TEST(DualCleanUp, VertexDraggedAcrossItsFanIsUntangled)
 TEST(DualCleanUp, RefusedLaplacianStepIsRetriedShorter)
 {
   // A star-shaped fan whose neighbours' centroid (0.45, -0.117) lies where the fan's worst
-  // angle drops from 9.1 to 3.5 degrees: the whole step is refused. Half of it raises the
-  // worst angle to 12.4 degrees, and is taken.
+  // angle drops from 9.1 to 3.5 degrees: the whole step is refused. In the dual's clean-up
+  // (with S's normals) half of it raises the worst angle to 12.4 degrees, and is taken.
   const TriangleMesh s = flat_surface();
   Assembly a;
   a.points = { { -0.3, 0.3, 0 },
@@ -163,7 +163,12 @@ TEST(DualCleanUp, RefusedLaplacianStepIsRetriedShorter)
     return w;
   };
   ASSERT_NEAR(worst_angle(a), 9.07, 0.01);
-  relax_stitch_vertices(a, s, 1);
+  // The stitcher's relaxation (no S normals) keeps its single step: the vertex stays.
+  Assembly alone = a;
+  relax_stitch_vertices(alone, s, 1);
+  EXPECT_EQ(alone.points[0], a.points[0]);
+  const SurfaceNormals normals(s);
+  relax_stitch_vertices(a, s, 1, nullptr, &normals);
   EXPECT_NEAR(worst_angle(a), 12.40, 0.01);
   EXPECT_NEAR(a.points[0].x, -0.3 + 0.5 * (0.45 + 0.3), 1e-12); // half way to the centroid
   EXPECT_NEAR(a.points[0].z, 0.0, 1e-12);

@@ -268,14 +268,14 @@ void fill_remaining_gaps(StitchState& s);
 //! Gauss-Seidel tangential Laplacian sweeps of the vertices of stitch faces that are on no
 //! border or non-manifold edge, each move projected onto \p surface and kept only if it
 //! raises the smallest angle of the vertex's fan, does not lower its smallest Q and turns
-//! no face by 60 degrees or more (kMinNormalCos); a refused move is tried again at half and a
-//! quarter of its length. Only points move.
+//! no face by 60 degrees or more (kMinNormalCos). Only points move.
 //! With \p border (S's border chains, DESIGN §22), the vertices on the mesh's border slide
 //! along S's border instead of staying: each to the point half way (in arc length) between
 //! its two border neighbours, under the same checks. With \p normals (the dual's clean-up,
 //! DESIGN §20.8), a move that leaves fewer triangles of the fan facing away from S is kept
-//! whatever it does to the angles, and no move adds one; the closest points then come from
-//! its tree (S's), which is not built again.
+//! whatever it does to the angles, and no move adds one, a refused move is tried again at
+//! half and a quarter of its length; the closest points then come from its tree (S's), which
+//! is not built again.
 void relax_stitch_vertices(Assembly& out,
   const TriangleMesh& surface,
   int iterations,

@@ -1,9 +1,10 @@
 // Stitcher, the relaxation of the stitch vertices (beyond the paper, DESIGN §8.8): Gauss-Seidel
 // tangential Laplacian, each move projected back onto S (CGAL AABB tree) and kept only if
 // it raises the smallest angle of the vertex's fan without lowering its smallest Q or
-// turning a face by 60 degrees or more (else half and a quarter of the step are tried), so
-// the connectivity (and hence the topology) never changes. Sequential on purpose: the sweeps touch
-// a few thousand vertices, and a fixed order keeps the result deterministic.
+// turning a face by 60 degrees or more (in the dual's clean-up, else half and a quarter of
+// the step are tried), so the connectivity (and hence the topology) never changes. Sequential on
+// purpose: the sweeps touch a few thousand vertices, and a fixed order keeps the result
+// deterministic.
 #include "cvt/border_cvt.h"
 #include "stitching/stitch_detail.h"
 #include "stitching/surface_normals.h"
@@ -174,16 +175,17 @@ bool relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<V
   return ok;
 }
 
-//! relax_vertex() towards \p target, and when the whole step is refused, half and a quarter
-//! of it (projected onto S): the Laplacian step of a vertex at a cap or in a tangle often
-//! overshoots, a shorter one raises the worst angle.
+//! relax_vertex() towards \p target, and in the dual's clean-up (with S's normals), when the
+//! whole step is refused, half and a quarter of it (projected onto S): the Laplacian step of
+//! a vertex at a cap or in a tangle often overshoots, a shorter one raises the worst angle.
+//! The stitcher's relaxation keeps its single step.
 void relax_vertex_or_shorter(RelaxMesh& r,
   std::size_t v,
   const Vec3& target,
   std::vector<Vec3>& old_normals)
 {
   const Vec3 from = r.m.points[v];
-  if (relax_vertex(r, v, target, old_normals))
+  if (relax_vertex(r, v, target, old_normals) || !r.normals)
   {
     return;
   }
