@@ -238,14 +238,20 @@ TEST(DualAssembly, SaysWhenItsBudgetIsSpent)
 
 TEST(DualAssembly, CellsBetweenHolesCloserThanTheSpacingAreSplit)
 {
-  // A unit plate (30 x 30 squares) with k square holes of one grid square in a row, one
-  // grid square (0.033) apart, as one piece with 20 seeds (spacing 0.22): the first cells
-  // each reach several holes. A cell on two border loops has two open fans in the dual (a
-  // non-manifold vertex) while each loop alone sees it in one run; a hole with three cells
-  // around it can be closed off by a junction of those three. The check finds each (a cell
-  // in runs of two loops; consecutive border cells whose dual edge is not a border edge)
-  // and splits the cell itself (the seeds of a non-manifold vertex go into its own piece).
-  for (int k : { 2, 4 })
+  // A unit plate (30 x 30 squares) with k square holes of one grid square in a row along
+  // y = 0.5, `gap` squares apart, in one piece or cut along the row into two, the seeds
+  // spaced 5-7 squares: the first cells each reach several holes. A cell on two border
+  // loops has two open fans in the dual (a non-manifold vertex) while each loop alone sees
+  // it in one run; a hole with three cells around it can be closed off by a triangle of
+  // those three; a non-manifold vertex's seeds on the other piece never split it. With the
+  // placements of DESIGN §20.3 every case is certified (the old ones left the first and the
+  // third uncertified, the second stalled with no seed to insert).
+  struct Case
+  {
+    int pieces, k, gap;
+    std::size_t seeds;
+  };
+  for (const Case& c : { Case{ 1, 8, 2, 20 }, Case{ 2, 2, 1, 40 }, Case{ 2, 8, 2, 40 } })
   {
     const TriangleMesh grid = make_grid(30);
     TriangleMesh plate;
@@ -253,21 +259,27 @@ TEST(DualAssembly, CellsBetweenHolesCloserThanTheSpacingAreSplit)
     const double h = 1.0 / 30;
     for (std::size_t f = 0; f < grid.n_faces(); ++f)
     {
-      const Vec3 c = (grid.corner(f, 0) + grid.corner(f, 1) + grid.corner(f, 2)) / 3.0;
-      const int i = static_cast<int>(c.x / h), j = static_cast<int>(c.y / h);
-      const bool hole = j == 15 && i >= 10 && i < 10 + 2 * k && (i - 10) % 2 == 0;
+      const Vec3 m = (grid.corner(f, 0) + grid.corner(f, 1) + grid.corner(f, 2)) / 3.0;
+      const int i = static_cast<int>(m.x / h), j = static_cast<int>(m.y / h);
+      const bool hole =
+        j == 15 && i >= 6 && i < 6 + (c.gap + 1) * c.k && (i - 6) % (c.gap + 1) == 0;
       if (!hole)
       {
         plate.triangles.push_back(grid.triangles[f]);
       }
     }
-    const std::vector<int> label(plate.n_faces(), 0);
+    std::vector<int> label(plate.n_faces(), 0);
+    for (std::size_t f = 0; c.pieces == 2 && f < plate.n_faces(); ++f)
+    {
+      const double y = (plate.corner(f, 0).y + plate.corner(f, 1).y + plate.corner(f, 2).y) / 3;
+      label[f] = y > 0.5 + h / 2 ? 1 : 0;
+    }
     DualAssemblyParams p;
     p.max_inserted_fraction = 20;
     const DualAssemblyResult r =
-      assemble_dual(plate, label, {}, piece_seeds(plate, label, 1, 20), p);
+      assemble_dual(plate, label, {}, piece_seeds(plate, label, c.pieces, c.seeds), p);
     expect_homeomorphic(r, plate);
-    EXPECT_EQ(analyse_topology(r.mesh).n_boundary_loops, static_cast<std::size_t>(k + 1));
+    EXPECT_EQ(analyse_topology(r.mesh).n_boundary_loops, static_cast<std::size_t>(c.k + 1));
     EXPECT_GT(r.n_inserted_seeds, 0u);
   }
 }
