@@ -236,6 +236,78 @@ TEST(DualAssembly, SaysWhenItsBudgetIsSpent)
   EXPECT_GT(up.n_inserted_seeds, 6u);
 }
 
+TEST(DualAssembly, CellsBetweenHolesCloserThanTheSpacingAreSplit)
+{
+  // A unit plate (30 x 30 squares) with k square holes of one grid square in a row along
+  // y = 0.5, `gap` squares apart, in one piece or cut along the row into two, the seeds
+  // spaced 5-7 squares: the first cells each reach several holes. A cell on two border
+  // loops has two open fans in the dual (a non-manifold vertex) while each loop alone sees
+  // it in one run; a hole with three cells around it can be closed off by a triangle of
+  // those three; a non-manifold vertex's seeds on the other piece never split it. With the
+  // placements of DESIGN §20.3 every case is certified (the old ones left the first and the
+  // third uncertified, the second stalled with no seed to insert).
+  struct Case
+  {
+    int pieces, k, gap;
+    std::size_t seeds;
+  };
+  for (const Case& c : { Case{ 1, 8, 2, 20 }, Case{ 2, 2, 1, 40 }, Case{ 2, 8, 2, 40 } })
+  {
+    const TriangleMesh grid = make_grid(30);
+    TriangleMesh plate;
+    plate.points = grid.points;
+    const double h = 1.0 / 30;
+    for (std::size_t f = 0; f < grid.n_faces(); ++f)
+    {
+      const Vec3 m = (grid.corner(f, 0) + grid.corner(f, 1) + grid.corner(f, 2)) / 3.0;
+      const int i = static_cast<int>(m.x / h), j = static_cast<int>(m.y / h);
+      const bool hole =
+        j == 15 && i >= 6 && i < 6 + (c.gap + 1) * c.k && (i - 6) % (c.gap + 1) == 0;
+      if (!hole)
+      {
+        plate.triangles.push_back(grid.triangles[f]);
+      }
+    }
+    std::vector<int> label(plate.n_faces(), 0);
+    for (std::size_t f = 0; c.pieces == 2 && f < plate.n_faces(); ++f)
+    {
+      const double y = (plate.corner(f, 0).y + plate.corner(f, 1).y + plate.corner(f, 2).y) / 3;
+      label[f] = y > 0.5 + h / 2 ? 1 : 0;
+    }
+    DualAssemblyParams p;
+    p.max_inserted_fraction = 20;
+    const DualAssemblyResult r =
+      assemble_dual(plate, label, {}, piece_seeds(plate, label, c.pieces, c.seeds), p);
+    expect_homeomorphic(r, plate);
+    EXPECT_EQ(analyse_topology(r.mesh).n_boundary_loops, static_cast<std::size_t>(c.k + 1));
+    EXPECT_GT(r.n_inserted_seeds, 0u);
+  }
+}
+
+TEST(DualAssembly, PieceOfOneFacetAndOneSeedIsSplit)
+{
+  // One facet of a sphere is a piece of its own, with one seed at its centroid; one cell
+  // of the other piece runs all around it, so the facet's cell has no triangle. Its
+  // farthest polygon's centroid is its own seed, where no seed can be inserted: the seed goes
+  // half way to the cell's farthest corner instead, and the refinement goes on.
+  const TriangleMesh sphere = make_icosphere(2);
+  std::vector<int> label(sphere.n_faces(), 0);
+  label[0] = 1;
+  std::vector<std::vector<Vec3>> seeds = piece_seeds(sphere, label, 2, 0);
+  seeds[0] = { Vec3{ 0, 0, 1 },
+    Vec3{ 0, 0, -1 },
+    Vec3{ 1, 0, 0 },
+    Vec3{ -1, 0, 0 },
+    Vec3{ 0, 1, 0 },
+    Vec3{ 0, -1, 0 } };
+  seeds[1] = { (sphere.corner(0, 0) + sphere.corner(0, 1) + sphere.corner(0, 2)) / 3.0 };
+  DualAssemblyParams p;
+  p.max_inserted_fraction = 20;
+  const DualAssemblyResult r = assemble_dual(sphere, label, {}, seeds, p);
+  expect_homeomorphic(r, sphere);
+  EXPECT_GT(r.n_inserted_seeds, 0u);
+}
+
 TEST(DualAssembly, RefusesLabelsWithoutSeedLists)
 {
   const TriangleMesh sphere = make_icosphere(2);

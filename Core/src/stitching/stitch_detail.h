@@ -288,8 +288,9 @@ void fill_remaining_gaps(StitchState& s);
 //! along S's border instead of staying: each to the point half way (in arc length) between
 //! its two border neighbours, under the same checks. With \p normals (the dual's clean-up,
 //! DESIGN §20.8), a move that leaves fewer triangles of the fan facing away from S is kept
-//! whatever it does to the angles, and no move adds one; the closest points then come from
-//! its tree (S's), which is not built again.
+//! whatever it does to the angles, and no move adds one, a refused move is tried again at
+//! half and a quarter of its length; the closest points then come from its tree (S's), which
+//! is not built again.
 void relax_stitch_vertices(Assembly& out,
   const TriangleMesh& surface,
   int iterations,
