@@ -88,6 +88,7 @@ int vtkCurvatureDominantSegmentation::RequestData(vtkInformation*,
       params.compatibility.radius_factor = this->RadiusFactor;
       params.compatibility.cap_radius = this->CapRadius;
       params.compatibility.cap_factor = this->CapFactor;
+      params.compatibility.source_spacing = this->SourceSpacing;
       params.compatibility.n_samples = static_cast<std::size_t>(this->NumberOfSamples);
       params.compatibility.compat_mode = this->CompatibilityMode == Flags
         ? kcvt::CompatibilityMode::Flags
@@ -179,6 +180,7 @@ void vtkCurvatureDominantSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";
   os << indent << "CapRadius: " << this->CapRadius << "\n";
+  os << indent << "SourceSpacing: " << this->SourceSpacing << "\n";
   os << indent << "CapFactor: " << this->CapFactor << "\n";
   os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
   os << indent << "MergeOrder: " << this->MergeOrder << "\n";

@@ -67,6 +67,15 @@ public:
   ///@}
 
   ///@{
+  /// Sources at SourceSpacing times r_A (kcvt::CompatibilityParams::source_spacing, DESIGN
+  /// §4.2.1): faces are grouped into clusters of that radius and only one face per cluster
+  /// gets a lattice and a search; the merge starts from the clusters. 0 = every face is a
+  /// source (the paper). Default 0.125, as in the remesher.
+  vtkSetClampMacro(SourceSpacing, double, 0.0, 1.0);
+  vtkGetMacro(SourceSpacing, double);
+  ///@}
+
+  ///@{
   /// The number of seeds the remesh will use: it sets the radius cap and the smallest
   /// segment worth keeping (MinimumRegionSeeds). Default 2000.
   vtkSetClampMacro(NumberOfSamples, int, 4, 100000000);
@@ -135,6 +144,7 @@ protected:
   double RadiusFactor = 1.1;
   bool CapRadius = true;
   double CapFactor = 2.0;
+  double SourceSpacing = 0.125;
   int NumberOfSamples = 2000;
   int MergeOrder = BoundaryLength;
   int CompatibilityMode = PerSample;

@@ -226,6 +226,7 @@ kcvt::RemeshParams vtkKappaCVTRemesher::MakeParams() const
   p.repair_input = this->RepairInput;
   p.segmentation.compatibility.radius_factor = this->RadiusFactor;
   p.segmentation.compatibility.cap_radius = this->CapRadius;
+  p.segmentation.compatibility.source_spacing = this->SourceSpacing;
   kcvt::CVTParams& cvt = p.cvt.cvt;
   cvt.lloyd_iterations = this->LloydIterations;
   cvt.lbfgs_iterations = this->LBFGSIterations;
@@ -510,6 +511,7 @@ void vtkKappaCVTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RepairInput: " << this->RepairInput << "\n";
   os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";
   os << indent << "CapRadius: " << this->CapRadius << "\n";
+  os << indent << "SourceSpacing: " << this->SourceSpacing << "\n";
   os << indent << "SeedAllocation: " << this->SeedAllocation << "\n";
   os << indent << "StitchRelaxIterations: " << this->StitchRelaxIterations << "\n";
   os << indent << "PieceAssembly: " << this->PieceAssembly << "\n";

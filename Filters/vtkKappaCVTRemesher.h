@@ -179,6 +179,13 @@ public:
   ///@}
 
   ///@{
+  /// κCVT segmentation: sources at SourceSpacing times r_A (0 = every face is a source, as
+  /// in the paper; see vtkCurvatureDominantSegmentation). Default 0.125; PaperMode sets 0.
+  vtkSetClampMacro(SourceSpacing, double, 0.0, 1.0);
+  vtkGetMacro(SourceSpacing, double);
+  ///@}
+
+  ///@{
   /// κCVT: seeds per segment ∝ ∫ρ (0, the paper) or ∫√ρ (1). Default 0.
   vtkSetClampMacro(SeedAllocation, int, 0, 1);
   vtkGetMacro(SeedAllocation, int);
@@ -195,7 +202,7 @@ public:
   /// piece-topology steps, no repair), sweep merging, no radius cap, no sub-cell segment
   /// absorption, greedy zipping, no stitch relaxation, flips or collapses and no surface
   /// fit. When on, it overrides EnforcePieceTopology, RepairTopology, CapRadius,
-  /// StitchRelaxIterations and FitToSurface. Default off.
+  /// SourceSpacing, StitchRelaxIterations and FitToSurface. Default off.
   vtkSetMacro(PaperMode, bool);
   vtkGetMacro(PaperMode, bool);
   vtkBooleanMacro(PaperMode, bool);
@@ -300,6 +307,7 @@ protected:
   bool RepairInput = false;
   double RadiusFactor = 1.1;
   bool CapRadius = true;
+  double SourceSpacing = 0.125;
   int SeedAllocation = 0;
   int StitchRelaxIterations = 3;
   bool PaperMode = false;

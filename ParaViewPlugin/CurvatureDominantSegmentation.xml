@@ -45,6 +45,11 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CapRadius" value="1"/>
         </Hints>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SourceSpacing" command="SetSourceSpacing" number_of_elements="1"
+                            default_values="0.125" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Faces are grouped into clusters of radius Source Spacing times the ball radius, and only one face per cluster is tested (0: every face, the paper; slower on fine inputs).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MergeOrder" command="SetMergeOrder" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">

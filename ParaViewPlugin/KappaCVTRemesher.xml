@@ -78,6 +78,14 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
         </Hints>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SourceSpacing" command="SetSourceSpacing" number_of_elements="1"
+                            default_values="0.125" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Segmentation: faces are grouped into clusters of radius Source Spacing times the ball radius, and only one face per cluster is tested (0: every face, the paper; slower on fine inputs).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="0"/>
+        </Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="SeedAllocation" command="SetSeedAllocation" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">

@@ -22,7 +22,7 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
   std::vector<std::string> files;
   std::string output, png;
   int threads = 0, samples = 2000;
-  double weldTolerance = 0;
+  double weldTolerance = 0, sourceSpacing = 0.125;
   bool addSamples = true, paper = false, json = false;
   Options o(args, which);
   while (o.Next())
@@ -45,12 +45,15 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
       }
       else
       {
-        std::cout << "usage: kcvt segment IN -o OUT.vtp [-n N] [--paper] [--png FILE] [--json] "
+        std::cout << "usage: kcvt segment IN -o OUT.vtp [-n N] [--paper] [--source-spacing S] "
+                     "[--png FILE] [--json] "
                      "[--threads T] [--weld-tolerance T]\n\n"
                      "Writes IN with the cell array SegmentId (curvature-dominant segments) and\n"
                      "the point array JunctionValence. -n N is the number of seeds the remesh\n"
                      "will use (default 2000): it caps the ball radius and sets the smallest\n"
-                     "segment; --paper turns the cap off (slow on large flat parts).\n"
+                     "segment; --paper turns the cap off (slow on large flat parts) and\n"
+                     "tests every face. --source-spacing S tests one face per cluster of faces\n"
+                     "within S times the ball radius (default 0.125; 0 = every face).\n"
                      "--png FILE renders the segments, one colour each (needs an X display,\n"
                      "e.g. xvfb-run). --json prints the counts and timings as one JSON object.\n";
       }
@@ -83,6 +86,10 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
     else if (which == "segment" && o.Is("--paper"))
     {
       paper = true;
+    }
+    else if (which == "segment" && o.Is("--source-spacing"))
+    {
+      sourceSpacing = o.Number(0, 1);
     }
     else if (o.Is("--json"))
     {
@@ -138,6 +145,7 @@ int RunFieldCommand(const std::vector<std::string>& args, const std::string& whi
     s->SetWeldTolerance(weldTolerance);
     s->SetNumberOfSamples(samples);
     s->SetCapRadius(!paper);
+    s->SetSourceSpacing(paper ? 0.0 : sourceSpacing);
     filter = s;
   }
   filter->SetInputData(input);

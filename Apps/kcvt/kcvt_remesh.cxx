@@ -54,8 +54,11 @@ manifold: it stays homeomorphic to IN with far fewer samples than a plain CVT.
   --no-relax          kcvt: keep the paper's stitches (no relaxation of the stitch vertices)
   --strict            exit with status 3 when the result is not homeomorphic to IN (it is
                       still written; a warning names what differs either way)
+  --source-spacing S  kcvt: the segmentation tests one face per cluster of faces within S
+                      times the ball radius r_A (default 0.125; 0 tests every face, as the
+                      paper: the same meaning, slower on fine inputs at small N)
   --paper             kcvt: the paper as published: fixed count, sweep merging, no radius
-                      cap, greedy zipping, no stitch clean-up, no fit and border seeds
+                      cap, every face tested, greedy zipping, no stitch clean-up, no fit and border seeds
                       free (overrides the options above)
   --png FILE          render the result to FILE (faces touching a non-manifold edge or
                       vertex in red, kcvt segments in colours); needs an X display (e.g.
@@ -83,7 +86,7 @@ int RunRemesh(const std::vector<std::string>& args)
   std::vector<std::string> files;
   std::string output, method = "kcvt", png, assembly = "dual";
   int samples = 0, lloyd = 5, lbfgs = 30, seed = 1, threads = 0;
-  double weldTolerance = 0;
+  double weldTolerance = 0, sourceSpacing = 0.125;
   bool project = true, fit = true, preserveBoundary = true, enforce = true, relax = true,
        paper = false, strict = false, json = false, repair = false, quiet = false, eval = true;
   Options o(args, "remesh");
@@ -129,6 +132,10 @@ int RunRemesh(const std::vector<std::string>& args)
     else if (o.Is("--weld-tolerance"))
     {
       weldTolerance = o.Number(0, 1);
+    }
+    else if (o.Is("--source-spacing"))
+    {
+      sourceSpacing = o.Number(0, 1);
     }
     else if (o.Is("--no-project"))
     {
@@ -227,6 +234,7 @@ int RunRemesh(const std::vector<std::string>& args)
   remesher->SetEnforcePieceTopology(enforce);
   remesher->SetPieceAssembly(assembly == "stitch" ? 1 : 0);
   remesher->SetStitchRelaxIterations(relax ? 3 : 0);
+  remesher->SetSourceSpacing(sourceSpacing);
   remesher->SetPaperMode(paper);
   remesher->SetRepairInput(repair);
   remesher->SetRandomSeed(seed);

@@ -610,6 +610,68 @@ TEST(Segmentation, DeterministicAcrossThreadCounts)
   EXPECT_EQ(r1.boundaries.arcs.size(), r2.boundaries.arcs.size());
 }
 
+// Sources at a fraction of r_A (DESIGN §4.2.1), on a slab fine enough for clusters of
+// several faces: every pair found is one the per-face table has (a source runs the same
+// test), the clusters are within source_spacing * r_A of their sources, and the sheets
+// still come out as two segments, with the same properties as in the per-face run, for
+// one and two threads.
+TEST(Segmentation, SourcesKeepTheSheetsApartAndFindExactPairs)
+{
+  const double t = kSlabT;
+  const TriangleMesh slab = make_box(0.5, 0.5, t, 0.0125);
+  const std::vector<double> lfs = constant(slab, t / 2);
+  SegmentationParams p = paper_params(2);
+  const SegmentationResult exact = segment_curvature_dominant(slab, lfs, p);
+  p.compatibility.source_spacing = 0.25;
+  const SegmentationResult r = segment_curvature_dominant(slab, lfs, p);
+  p.threads = 1;
+  const SegmentationResult r1 = segment_curvature_dominant(slab, lfs, p);
+  EXPECT_EQ(r1.segment, r.segment);
+  EXPECT_EQ(r1.incompatibility.neighbors, r.incompatibility.neighbors);
+  EXPECT_EQ(r1.incompatibility.source, r.incompatibility.source);
+
+  const IncompatibilityTable& t_src = r.incompatibility;
+  const std::size_t nf = slab.n_faces();
+  ASSERT_EQ(t_src.source.size(), nf);
+  EXPECT_EQ(exact.n_sources, nf);
+  EXPECT_LT(3 * r.n_sources, nf) << "clusters of about 5 faces expected";
+  std::size_t n_roots = 0;
+  for (std::uint32_t f = 0; f < nf; ++f)
+  {
+    const std::uint32_t s = t_src.source[f];
+    ASSERT_EQ(t_src.source[s], s);
+    n_roots += s == f;
+    EXPECT_LE(distance(centroid(slab, f), centroid(slab, s)), 0.25 * r.face_radius[s] + 1e-12);
+  }
+  EXPECT_GE(n_roots, r.n_sources);
+  EXPECT_LT(t_src.n_pairs, exact.incompatibility.n_pairs);
+  EXPECT_GT(t_src.n_pairs, 0u);
+  for (std::uint32_t a = 0; a < nf; ++a)
+  {
+    for (std::uint32_t i = t_src.offsets[a]; i < t_src.offsets[a + 1]; ++i)
+    {
+      ASSERT_TRUE(exact.incompatibility.incompatible(a, t_src.neighbors[i]));
+    }
+  }
+  expect_valid_segmentation(slab, r);
+  EXPECT_EQ(r.n_segments, 2u);
+  EXPECT_EQ(exact.n_segments, 2u);
+  std::map<std::uint32_t, int> top_votes, bottom_votes;
+  for (std::uint32_t f = 0; f < nf; ++f)
+  {
+    const int part = slab_part(slab, f, t);
+    if (part < 2 && std::abs(centroid(slab, f).x - 0.25) < 0.15 &&
+      std::abs(centroid(slab, f).y - 0.25) < 0.15)
+    {
+      (part == 1 ? top_votes : bottom_votes)[r.segment[f]]++;
+    }
+  }
+  ASSERT_EQ(top_votes.size(), 1u);
+  ASSERT_EQ(bottom_votes.size(), 1u);
+  EXPECT_NE(top_votes.begin()->first, bottom_votes.begin()->first);
+  EXPECT_EQ(worst_over_segments(slab, r, 4, 7).within_segment, 1);
+}
+
 TEST(Segmentation, SphereAndThickTorusAreOneSegment)
 {
   const TriangleMesh sphere = make_icosphere(3, 1.0);

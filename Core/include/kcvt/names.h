@@ -77,6 +77,8 @@ inline constexpr const char* CurvatureLowerDegreeFits = "CurvatureLowerDegreeFit
 // segmentation
 inline constexpr const char* NumberOfSegments = "NumberOfSegments";
 inline constexpr const char* IncompatiblePairs = "IncompatiblePairs";
+inline constexpr const char* SegmentationSources =
+  "SegmentationSources"; //!< faces tested as sources
 inline constexpr const char* FlaggedSegments = "FlaggedSegments";
 inline constexpr const char* NumberOfJunctions = "NumberOfJunctions";
 inline constexpr const char* NumberOfArcs = "NumberOfArcs";

@@ -73,7 +73,8 @@ struct RemeshParams
   LFSParams lfs;
   CurvatureParams curvature; //!< kappa-CVT; the stage's defaults
   //! kappa-CVT. Differs from the stage's defaults: compatibility.cap_radius = true (r_A
-  //! capped at compatibility.cap_factor = 2 spacings; the paper has no cap).
+  //! capped at compatibility.cap_factor = 2 spacings; the paper has no cap) and
+  //! compatibility.source_spacing = 0.125 (sources at r_A / 8, DESIGN §4.2.1; 0 in paper mode).
   SegmentationParams segmentation;
   //! rho^exponent: the density of the CVT is rho = sqrt(kappa) (kappa-CVT) or 1/lfs^2 (lfs
   //! CVT), raised to this power. Default 1.

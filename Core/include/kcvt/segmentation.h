@@ -95,6 +95,17 @@ struct CompatibilityParams
   //! most 9. Beyond this depth the lattice stays at 9 and is coarser than r_A / 4 (counted
   //! in IncompatibilityTable::n_coarse_faces).
   int max_subdivision_level = 5;
+  //! Sources at a fraction of r_A (DESIGN §4.2.1): 0 = every face is a source (the paper).
+  //! With s > 0, the faces (in Morton order of their centroids) are grouped into
+  //! edge-connected clusters: a face not yet in a cluster starts one and takes the faces
+  //! reachable from it through edges whose centroids lie within s * r_A of its own
+  //! centroid. Only the first face of each cluster (its source) gets a lattice and a BFS,
+  //! over all the faces as before, so the table holds the pairs (source, face), and region
+  //! merging starts from the clusters (IncompatibilityTable::source). The work then grows
+  //! like the surface's area / (s r)^2 sources times (r / h)^2 candidates each, i.e. with
+  //! the input's face count alone, not with its square over N. Must be finite and in
+  //! [0, 1]. The remesher's default is 0.125 (RemeshParams).
+  double source_spacing = 0.0;
 
   //! Worker threads (0 = all). Results are identical for any count.
   int threads = 0;
@@ -115,6 +126,15 @@ struct IncompatibilityTable
   std::size_t n_candidates = 0;
   //! Faces that needed more than max_subdivision_level subdivisions (coarser lattice).
   std::size_t n_coarse_faces = 0;
+  //! With CompatibilityParams::source_spacing > 0: per face, the source face of its
+  //! cluster (source[source[f]] == source[f]); only sources have their own incompatibilities
+  //! tested, so a face that is no source has in its row only the sources that found it
+  //! incompatible. A face its cluster's source finds incompatible is taken out of the
+  //! cluster (source[f] = f, though it was not tested), so no cluster holds a pair of the
+  //! table. Empty: every face is its own source.
+  std::vector<std::uint32_t> source;
+  //! Faces tested as sources (n_faces when source is empty).
+  std::size_t n_sources = 0;
   //! Seconds spent in R-tree build + queries and in raster + BFS (wall time of the parallel
   //! loop split in proportion to the threads' time in each part; edge ids and the
   //! symmetrised table count as raster + BFS).
@@ -208,7 +228,9 @@ struct RegionMerging
 //! face-by-face dissolution of small regions, the split into edge-connected segments and
 //! the absorption of sub-cell segments (MergeParams). Output segments are edge-connected;
 //! they contain no incompatible pair unless a sub-cell segment was absorbed into them
-//! (min_segment_seeds with n_samples > 0). Deterministic (the regions are set up on
+//! (min_segment_seeds with n_samples > 0). With IncompatibilityTable::source, the merge
+//! starts from the clusters (one region per source) and a face counts as incompatible with
+//! the faces of its own row and of its source's row. Deterministic (the regions are set up on
 //! MergeParams::threads, the merging is sequential). \pre adjacency from \p mesh; table empty (no
 //! constraints) or with n_faces + 1 offsets; min_region_area >= 0, min_region_seeds >= 0
 //! (InvalidInput).
@@ -251,6 +273,8 @@ struct SegmentationResult
   std::size_t n_segments = 0;
   //! Unordered incompatible face pairs found.
   std::size_t n_incompatible_pairs = 0;
+  //! Faces tested as sources (IncompatibilityTable::n_sources).
+  std::size_t n_sources = 0;
   //! r_A per face (after the optional cap).
   std::vector<double> face_radius;
   //! Segments still below the small-region threshold at the end (RegionMerging::flagged).

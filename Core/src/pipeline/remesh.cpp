@@ -26,6 +26,9 @@ RemeshParams::RemeshParams()
 {
   // The pipeline's defaults where they differ from the stages' own (see remesh.h).
   segmentation.compatibility.cap_radius = true;
+  // Sources at r_A / 8 (DESIGN §4.2.1): the segmentation's cost follows the input's size,
+  // not its square over N.
+  segmentation.compatibility.source_spacing = 0.125;
   cvt.cvt.project_to_surface = true;
   cvt.refine_short_loops = true;
   cvt.topology_retries = 5;
@@ -45,6 +48,7 @@ void set_paper_mode(RemeshParams& p)
   p.cvt.allocation = SeedAllocation::Density;
   // Algorithm 1 as published: sweeps, r_A = 2.2 lfs uncapped, no post-passes.
   p.segmentation.compatibility.cap_radius = false;
+  p.segmentation.compatibility.source_spacing = 0.0;
   p.segmentation.merging.order = MergeOrder::Sweep;
   p.segmentation.merging.min_segment_seeds = 0;
   p.segmentation.merging.smooth_passes = 0;

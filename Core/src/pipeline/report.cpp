@@ -101,6 +101,7 @@ void add_to_report(Report& r, const SegmentationResult& s)
 {
   r.set(names::NumberOfSegments, d(s.n_segments));
   r.set(names::IncompatiblePairs, d(s.n_incompatible_pairs));
+  r.set(names::SegmentationSources, d(s.n_sources));
   r.set(names::FlaggedSegments, d(s.flagged.size()));
   r.set(names::NumberOfJunctions, d(s.boundaries.junctions.size()));
   r.set(names::NumberOfArcs, d(s.boundaries.arcs.size()));

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <iterator>
 #include <mutex>
+#include <numeric>
 #include <string>
 
 namespace kcvt
@@ -62,6 +63,10 @@ constexpr std::size_t kFacesPerChunk = 128;
 constexpr double kInnerSlack = 1e-6;
 constexpr double kMinShortcutSine = 0.05;
 constexpr double kMinShortcutLength = 1e-4, kMaxShortcutLength = 100.0;
+
+// A face joins a cluster only when its normal is within about 26 degrees of its source's
+// (DESIGN §4.2.1): clusters do not wrap around creases, such as the rim of a thin part.
+constexpr double kClusterMinCosine = 0.9;
 
 // One source of samples: A itself or a sub-triangle of A after 1->4 splits.
 struct Source
@@ -735,10 +740,10 @@ struct FaceLoop
   std::mutex progress_mutex;
 };
 
-void test_all_faces(const Context& c, FaceLoop& loop)
+void test_all_faces(const Context& c, const std::vector<std::uint32_t>& sources, FaceLoop& loop)
 {
-  const std::size_t nf = c.mesh.n_faces();
-  parallel_chunks(nf,
+  const std::size_t nf = c.mesh.n_faces(), ns = sources.size();
+  parallel_chunks(ns,
     kFacesPerChunk,
     c.params.threads,
     [&](std::size_t chunk, std::size_t b, std::size_t e)
@@ -750,16 +755,16 @@ void test_all_faces(const Context& c, FaceLoop& loop)
       Workspace& ws = loop.workspaces.local();
       ws.init(c.mesh.n_vertices(), nf, c.edges.n_edges);
       ChunkCounts counts;
-      for (std::size_t fa = b; fa < e; ++fa)
+      for (std::size_t i = b; i < e; ++i)
       {
-        test_face(c, ws, static_cast<std::uint32_t>(fa), counts, loop.found[chunk]);
+        test_face(c, ws, sources[i], counts, loop.found[chunk]);
       }
       loop.counts[chunk] = counts;
       const std::size_t d = loop.done.fetch_add(e - b) + (e - b);
       if (c.params.progress)
       {
         std::lock_guard<std::mutex> lock(loop.progress_mutex);
-        if (!loop.abort.load() && !c.params.progress(double(d) / double(nf), "incompatibility"))
+        if (!loop.abort.load() && !c.params.progress(double(d) / double(ns), "incompatibility"))
         {
           loop.abort.store(true);
         }
@@ -847,6 +852,52 @@ Renumbered renumber_faces(const TriangleMesh& mesh,
   return r;
 }
 
+// The sources (DESIGN §4.2.1), on the renumbered mesh (faces in Morton order): per face the
+// source of its cluster. A face not yet in a cluster starts one and takes, breadth-first
+// through edges, the faces not yet in a cluster whose centroids lie within
+// fraction * r of its own. Sequential, O(F). fraction <= 0: every face is a source.
+std::vector<std::uint32_t> cluster_sources(const Renumbered& r, double fraction)
+{
+  const auto nf = static_cast<std::uint32_t>(r.mesh.n_faces());
+  std::vector<std::uint32_t> source(nf, kNone);
+  if (!(fraction > 0))
+  {
+    std::iota(source.begin(), source.end(), 0u);
+    return source;
+  }
+  std::vector<Vec3> centroid(nf), normal(nf);
+  for (std::uint32_t f = 0; f < nf; ++f)
+  {
+    centroid[f] = (r.mesh.corner(f, 0) + r.mesh.corner(f, 1) + r.mesh.corner(f, 2)) / 3.0;
+    normal[f] = face_normal(r.mesh, f);
+  }
+  std::vector<std::uint32_t> queue;
+  for (std::uint32_t f = 0; f < nf; ++f)
+  {
+    if (source[f] != kNone)
+    {
+      continue;
+    }
+    const double d = fraction * r.radius[f], d2 = d * d;
+    source[f] = f;
+    queue.assign(1, f);
+    for (std::size_t qi = 0; qi < queue.size(); ++qi)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::uint32_t g = r.adjacency.adjacent[3 * queue[qi] + k];
+        if (g != kNone && source[g] == kNone && squared_distance(centroid[g], centroid[f]) <= d2 &&
+          dot(normal[g], normal[f]) >= kClusterMinCosine)
+        {
+          source[g] = f;
+          queue.push_back(g);
+        }
+      }
+    }
+  }
+  return source;
+}
+
 } // namespace
 
 IncompatibilityTable compute_incompatibility(const TriangleMesh& mesh,
@@ -855,12 +906,25 @@ IncompatibilityTable compute_incompatibility(const TriangleMesh& mesh,
   const CompatibilityParams& params)
 {
   check_incompatibility_inputs(mesh, adjacency, face_radius);
+  if (!(params.source_spacing >= 0 && params.source_spacing <= 1))
+  {
+    throw InvalidInput("compute_incompatibility: source_spacing must be in [0, 1]");
+  }
   const auto t_start = Clock::now();
   const Renumbered r = renumber_faces(mesh, adjacency, face_radius);
   const detail::EdgeIds edges = detail::compute_edge_ids(r.mesh, r.adjacency);
   const std::vector<RValue> boxes = face_boxes(r.mesh);
   const RTree tree(boxes.begin(), boxes.end());
   const std::vector<double> shortcut = shortcut_edges(r.mesh);
+  const std::vector<std::uint32_t> source = cluster_sources(r, params.source_spacing);
+  std::vector<std::uint32_t> sources;
+  for (std::uint32_t f = 0; f < source.size(); ++f)
+  {
+    if (source[f] == f)
+    {
+      sources.push_back(f);
+    }
+  }
   const double t_build = seconds_since(t_start);
 
   const Context context{ r.mesh,
@@ -873,13 +937,31 @@ IncompatibilityTable compute_incompatibility(const TriangleMesh& mesh,
     shortcut,
     r.original,
     params.compat_mode == CompatibilityMode::Flags };
-  FaceLoop loop(mesh.n_faces());
+  FaceLoop loop(sources.size());
   const auto t_loop = Clock::now();
-  test_all_faces(context, loop);
+  test_all_faces(context, sources, loop);
   const double t_parallel = seconds_since(t_loop);
 
   IncompatibilityTable table;
   build_table(loop.found, mesh.n_faces(), table);
+  table.n_sources = sources.size();
+  if (sources.size() < source.size())
+  {
+    table.source.resize(source.size());
+    for (std::size_t f = 0; f < source.size(); ++f)
+    {
+      table.source[r.original[f]] = r.original[source[f]];
+    }
+    // A face its own source finds incompatible leaves the cluster (a cluster of its own,
+    // not tested), so that no cluster holds a pair of the table.
+    for (std::uint32_t f = 0; f < table.source.size(); ++f)
+    {
+      if (table.source[f] != f && table.incompatible(table.source[f], f))
+      {
+        table.source[f] = f;
+      }
+    }
+  }
   add_statistics(loop, t_build, t_parallel, seconds_since(t_start), table);
   return table;
 }

@@ -23,14 +23,67 @@ namespace
 // Regions over current roots. Written here rather than reusing detail::UnionFind because
 // the surviving root of a merge must be the one with the larger cannot-link/adjacency sets
 // (small-to-large renaming), which union by face count does not give.
+// The clusters of IncompatibilityTable::source (DESIGN §4.2.1): the faces of each source,
+// in increasing order. Without sources every face is a cluster of its own.
+struct Clusters
+{
+  explicit Clusters(const IncompatibilityTable& table, std::size_t nf)
+    : source(table.source)
+  {
+    if (source.empty())
+    {
+      return;
+    }
+    offsets.assign(nf + 1, 0);
+    for (std::uint32_t s : source)
+    {
+      ++offsets[s + 1];
+    }
+    for (std::size_t f = 0; f < nf; ++f)
+    {
+      offsets[f + 1] += offsets[f];
+      if (source[f] == f)
+      {
+        roots.push_back(static_cast<std::uint32_t>(f));
+      }
+    }
+    members.resize(nf);
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t f = 0; f < nf; ++f)
+    {
+      members[fill[source[f]]++] = static_cast<std::uint32_t>(f);
+    }
+  }
+  bool empty() const { return source.empty(); }
+  std::uint32_t of(std::uint32_t f) const { return source.empty() ? f : source[f]; }
+  // Calls body(f) for every face of the cluster of source x.
+  template <class Body>
+  void for_members(std::uint32_t x, const Body& body) const
+  {
+    if (source.empty())
+    {
+      body(x);
+      return;
+    }
+    for (std::uint32_t i = offsets[x]; i < offsets[x + 1]; ++i)
+    {
+      body(members[i]);
+    }
+  }
+
+  const std::vector<std::uint32_t>& source;
+  std::vector<std::uint32_t> offsets, members, roots;
+};
+
 class Regions
 {
 public:
-  // One region per face; each face's sets are built by one thread. Nothing when \p build
-  // is false (see unconstrained()).
+  // One region per cluster (per face without sources); each region's sets are built by
+  // one thread. Nothing when \p build is false (see unconstrained()).
   Regions(const TriangleMesh& mesh,
     const FaceAdjacency& adjacency,
     const IncompatibilityTable& table,
+    const Clusters& clusters,
     int threads,
     bool build)
     : parent_(build ? mesh.n_faces() : 0)
@@ -42,8 +95,15 @@ public:
     {
       return;
     }
-    parallel_for(
-      mesh.n_faces(), threads, [&](std::size_t f) { init_face(mesh, adjacency, table, f); });
+    if (clusters.empty())
+    {
+      parallel_for(
+        mesh.n_faces(), threads, [&](std::size_t f) { init_face(mesh, adjacency, table, f); });
+      return;
+    }
+    parallel_for(clusters.roots.size(),
+      threads,
+      [&](std::size_t i) { init_cluster(mesh, adjacency, table, clusters, clusters.roots[i]); });
   }
 
   std::uint32_t find(std::uint32_t x)
@@ -56,6 +116,8 @@ public:
     return x;
   }
   bool is_root(std::uint32_t x) const { return parent_[x] == x; }
+  // Number of roots root x has an incompatible pair with.
+  std::size_t n_cannot_link(std::uint32_t x) const { return cl_[x].size(); }
   // Λ_a ⊕ Λ_b for current roots: no face of a is incompatible with a face of b.
   bool compatible(std::uint32_t a, std::uint32_t b) const { return cl_[a].count(b) == 0; }
   double area(std::uint32_t x) const { return area_[x]; }
@@ -130,6 +192,38 @@ private:
     }
   }
 
+  // The region of the cluster of source x: its area, the shared lengths with the adjacent
+  // clusters and the clusters holding a face of its faces' rows.
+  void init_cluster(const TriangleMesh& mesh,
+    const FaceAdjacency& adjacency,
+    const IncompatibilityTable& table,
+    const Clusters& clusters,
+    std::uint32_t x)
+  {
+    clusters.for_members(x,
+      [&](std::uint32_t f)
+      {
+        parent_[f] = x;
+        area_[x] += face_area(mesh, f);
+        for (int k = 0; k < 3; ++k)
+        {
+          const std::uint32_t g = adjacency.adjacent[3 * f + k];
+          if (g != kNone && clusters.of(g) != x)
+          {
+            adj_[x][clusters.of(g)] += distance(mesh.corner(f, k), mesh.corner(f, (k + 1) % 3));
+          }
+        }
+        for (std::uint32_t i = table.offsets[f]; i < table.offsets[f + 1]; ++i)
+        {
+          const std::uint32_t y = clusters.of(table.neighbors[i]);
+          if (y != x)
+          {
+            cl_[x].insert(y);
+          }
+        }
+      });
+  }
+
   std::vector<std::uint32_t> parent_;
   std::vector<double> area_;
   std::vector<std::unordered_set<std::uint32_t>> cl_;
@@ -172,7 +266,8 @@ struct MergeState
     , adjacency(a)
     , table(t)
     , params(p)
-    , regions(m, a, t, p.threads, !unconstrained(t))
+    , clusters(t, m.n_faces())
+    , regions(m, a, t, clusters, p.threads, !unconstrained(t))
   {
   }
 
@@ -180,6 +275,7 @@ struct MergeState
   const FaceAdjacency& adjacency;
   const IncompatibilityTable& table;
   const MergeParams& params;
+  Clusters clusters;
   // Algorithm 1 and the small-region joins work on whole regions...
   Regions regions;
   // ...then boundary smoothing and dissolution move single faces: per-face region label
@@ -203,14 +299,42 @@ void check_merge_inputs(const TriangleMesh& mesh,
   {
     throw InvalidInput("merge_compatible_regions: adjacency/table do not match the mesh");
   }
+  if (!table.source.empty())
+  {
+    bool ok = table.source.size() == nf && !table.offsets.empty();
+    for (std::size_t f = 0; ok && f < nf; ++f)
+    {
+      ok = table.source[f] < nf && table.source[table.source[f]] == table.source[f];
+    }
+    if (!ok)
+    {
+      throw InvalidInput("merge_compatible_regions: the table's sources do not match the mesh");
+    }
+  }
   if (!(params.min_region_area >= 0) || !(params.min_region_seeds >= 0))
   {
     throw InvalidInput("merge_compatible_regions: thresholds must be >= 0");
   }
 }
 
-// True when face f is compatible with every face labelled q (an empty table constrains
-// nothing).
+// True when no face of row f of the table is labelled q.
+bool row_avoids_label(const IncompatibilityTable& table,
+  const std::vector<std::uint32_t>& label,
+  std::uint32_t f,
+  std::uint32_t q)
+{
+  for (std::uint32_t i = table.offsets[f]; i < table.offsets[f + 1]; ++i)
+  {
+    if (label[table.neighbors[i]] == q)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// True when face f is compatible with every face labelled q: neither its row nor, with
+// sources, its source's row holds one (an empty table constrains nothing).
 bool compatible_with_label(const IncompatibilityTable& table,
   const std::vector<std::uint32_t>& label,
   std::uint32_t f,
@@ -220,14 +344,9 @@ bool compatible_with_label(const IncompatibilityTable& table,
   {
     return true;
   }
-  for (std::uint32_t i = table.offsets[f]; i < table.offsets[f + 1]; ++i)
-  {
-    if (label[table.neighbors[i]] == q)
-    {
-      return false;
-    }
-  }
-  return true;
+  const std::uint32_t src = table.source.empty() ? f : table.source[f];
+  return row_avoids_label(table, label, f, q) &&
+    (src == f || row_avoids_label(table, label, src, q));
 }
 
 // One region of MergeOrder::SeededGrowth: from \p seed, takes every compatible edge
@@ -242,22 +361,26 @@ void grow_region(MergeState& s,
   queue.assign(1, seed);
   for (std::size_t qi = 0; qi < queue.size(); ++qi)
   {
-    const std::uint32_t c = queue[qi];
-    for (int k = 0; k < 3; ++k)
-    {
-      const std::uint32_t g = s.adjacency.adjacent[3 * c + k];
-      if (g == kNone || grown[g] || !s.regions.is_root(g))
+    s.clusters.for_members(queue[qi],
+      [&](std::uint32_t c)
       {
-        continue; // g already belongs to a region (this one or an earlier one)
-      }
-      if (s.regions.compatible(root, g))
-      {
-        root = s.regions.merge(root, g, IgnoreTouched{});
-        grown[g] = 1;
-        queue.push_back(g);
-        ++s.result.n_merges;
-      }
-    }
+        for (int k = 0; k < 3; ++k)
+        {
+          const std::uint32_t e = s.adjacency.adjacent[3 * c + k];
+          const std::uint32_t g = e == kNone ? kNone : s.clusters.of(e);
+          if (g == kNone || grown[g] || !s.regions.is_root(g))
+          {
+            continue; // g already belongs to a region (this one or an earlier one)
+          }
+          if (s.regions.compatible(root, g))
+          {
+            root = s.regions.merge(root, g, IgnoreTouched{});
+            grown[g] = 1;
+            queue.push_back(g);
+            ++s.result.n_merges;
+          }
+        }
+      });
   }
 }
 
@@ -269,14 +392,16 @@ void grow_seeded_regions(MergeState& s)
   const IncompatibilityTable& table = s.table;
   std::vector<std::uint32_t> seeds(nf);
   std::iota(seeds.begin(), seeds.end(), 0u);
-  if (!table.offsets.empty())
+  // The number of incompatible partners of a face (of a cluster, counted in clusters).
+  std::vector<std::size_t> partners(nf, 0);
+  for (std::uint32_t f = 0; f < nf && !table.offsets.empty(); ++f)
   {
-    std::stable_sort(seeds.begin(),
-      seeds.end(),
-      [&](std::uint32_t a, std::uint32_t b) {
-        return table.offsets[a + 1] - table.offsets[a] > table.offsets[b + 1] - table.offsets[b];
-      });
+    partners[f] =
+      s.clusters.empty() ? table.offsets[f + 1] - table.offsets[f] : s.regions.n_cannot_link(f);
   }
+  std::stable_sort(seeds.begin(),
+    seeds.end(),
+    [&](std::uint32_t a, std::uint32_t b) { return partners[a] > partners[b]; });
   std::vector<std::uint8_t> grown(nf, 0);
   std::vector<std::uint32_t> queue;
   for (std::uint32_t seed : seeds)

@@ -61,6 +61,7 @@ SegmentationResult segment_curvature_dominant(const TriangleMesh& mesh,
   // Incompatibility table: candidates, sampled sets, per-sample BFS.
   IncompatibilityTable table = compute_incompatibility(mesh, adjacency, result.face_radius, cp);
   result.n_incompatible_pairs = table.n_pairs;
+  result.n_sources = table.n_sources;
   result.timings.candidates = table.seconds_candidates;
   result.timings.raster_bfs = table.seconds_raster_bfs;
 
