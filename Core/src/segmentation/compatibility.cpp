@@ -67,6 +67,9 @@ constexpr double kMinShortcutLength = 1e-4, kMaxShortcutLength = 100.0;
 // A face joins a cluster only when its normal is within about 26 degrees of its source's
 // (DESIGN §4.2.1): clusters do not wrap around creases, such as the rim of a thin part.
 constexpr double kClusterMinCosine = 0.9;
+// ...and only when its r_A is within this factor of its source's: the source's samples are
+// followed with the source's radius, which stands for the members' own.
+constexpr double kClusterMaxRadiusRatio = 1.25;
 
 // One source of samples: A itself or a sub-triangle of A after 1->4 splits.
 struct Source
@@ -887,7 +890,9 @@ std::vector<std::uint32_t> cluster_sources(const Renumbered& r, double fraction)
       {
         const std::uint32_t g = r.adjacency.adjacent[3 * queue[qi] + k];
         if (g != kNone && source[g] == kNone && squared_distance(centroid[g], centroid[f]) <= d2 &&
-          dot(normal[g], normal[f]) >= kClusterMinCosine)
+          dot(normal[g], normal[f]) >= kClusterMinCosine &&
+          r.radius[g] <= kClusterMaxRadiusRatio * r.radius[f] &&
+          r.radius[f] <= kClusterMaxRadiusRatio * r.radius[g])
         {
           source[g] = f;
           queue.push_back(g);
