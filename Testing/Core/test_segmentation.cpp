@@ -653,23 +653,35 @@ TEST(Segmentation, SourcesKeepTheSheetsApartAndFindExactPairs)
       ASSERT_TRUE(exact.incompatibility.incompatible(a, t_src.neighbors[i]));
     }
   }
+  // The middle of each sheet in one segment, different for top and bottom.
+  auto sheets_apart = [&](const SegmentationResult& x)
+  {
+    std::map<std::uint32_t, int> top_votes, bottom_votes;
+    for (std::uint32_t f = 0; f < nf; ++f)
+    {
+      const int part = slab_part(slab, f, t);
+      if (part < 2 && std::abs(centroid(slab, f).x - 0.25) < 0.15 &&
+        std::abs(centroid(slab, f).y - 0.25) < 0.15)
+      {
+        (part == 1 ? top_votes : bottom_votes)[x.segment[f]]++;
+      }
+    }
+    return top_votes.size() == 1 && bottom_votes.size() == 1 &&
+      top_votes.begin()->first != bottom_votes.begin()->first;
+  };
   expect_valid_segmentation(slab, r);
   EXPECT_EQ(r.n_segments, 2u);
   EXPECT_EQ(exact.n_segments, 2u);
-  std::map<std::uint32_t, int> top_votes, bottom_votes;
-  for (std::uint32_t f = 0; f < nf; ++f)
-  {
-    const int part = slab_part(slab, f, t);
-    if (part < 2 && std::abs(centroid(slab, f).x - 0.25) < 0.15 &&
-      std::abs(centroid(slab, f).y - 0.25) < 0.15)
-    {
-      (part == 1 ? top_votes : bottom_votes)[r.segment[f]]++;
-    }
-  }
-  ASSERT_EQ(top_votes.size(), 1u);
-  ASSERT_EQ(bottom_votes.size(), 1u);
-  EXPECT_NE(top_votes.begin()->first, bottom_votes.begin()->first);
+  EXPECT_TRUE(sheets_apart(r));
   EXPECT_EQ(worst_over_segments(slab, r, 4, 7).within_segment, 1);
+  // The other merge orders start from the clusters too.
+  for (MergeOrder order : { MergeOrder::Sweep, MergeOrder::SeededGrowth })
+  {
+    p.merging.order = order;
+    const SegmentationResult o = segment_curvature_dominant(slab, lfs, p);
+    expect_valid_segmentation(slab, o);
+    EXPECT_TRUE(sheets_apart(o)) << "order " << int(order);
+  }
 }
 
 TEST(Segmentation, SphereAndThickTorusAreOneSegment)
@@ -1127,6 +1139,24 @@ TEST(Segmentation, RejectsBadInput)
   SegmentationParams pc;
   pc.compatibility.cap_radius = true;
   EXPECT_THROW(segment_curvature_dominant(sphere, lfs, pc), InvalidInput);
+
+  // Source spacing out of [0, 1]; a table whose sources are not their own sources.
+  SegmentationParams ps;
+  ps.compatibility.source_spacing = 1.5;
+  EXPECT_THROW(segment_curvature_dominant(sphere, lfs, ps), InvalidInput);
+  ps.compatibility.source_spacing = -0.1;
+  EXPECT_THROW(segment_curvature_dominant(sphere, lfs, ps), InvalidInput);
+  const FaceAdjacency adj = compute_face_adjacency(sphere);
+  IncompatibilityTable t;
+  t.offsets.assign(sphere.n_faces() + 1, 0);
+  t.source.resize(sphere.n_faces());
+  std::iota(t.source.begin(), t.source.end(), 0u);
+  EXPECT_NO_THROW(merge_compatible_regions(sphere, adj, t, MergeParams{}));
+  t.source[1] = 2;
+  t.source[2] = 3; // source of 1 is not its own source
+  EXPECT_THROW(merge_compatible_regions(sphere, adj, t, MergeParams{}), InvalidInput);
+  t.source.pop_back();
+  EXPECT_THROW(merge_compatible_regions(sphere, adj, t, MergeParams{}), InvalidInput);
 
   // Three triangles on one edge.
   TriangleMesh fin;
