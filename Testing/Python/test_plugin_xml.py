@@ -111,7 +111,8 @@ def decorators(proxy, name):
 
 
 remesh = KappaCVTRemesh(Input=slab)  # noqa: F821
-kappa_only = ("StitchRelaxIterations", "RadiusFactor", "CapRadius", "SeedAllocation", "RepairTopology",
+kappa_only = ("StitchRelaxIterations", "RadiusFactor", "CapRadius", "SourceSpacing", "SeedAllocation",
+              "RepairTopology",
               "EnforcePieceTopology", "PaperMode", "PieceAssembly")
 for name in remesh.ListProperties():
     want = "0" if name in kappa_only else "0 2" if name == "AddSurfaceSamples" else None
