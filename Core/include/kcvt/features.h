@@ -97,6 +97,17 @@ std::vector<MeshEdge> edges_along_polylines(const TriangleMesh& mesh,
   const std::vector<std::vector<Vec3>>& polylines,
   double tolerance);
 
+//! \p features without its polylines shorter than \p min_spacings times the mean spacing at
+//! their vertices (\p spacing per vertex): a crease shorter than that gets no seed of its
+//! own between its ends, and on scans and organic meshes such short lines are noise
+//! (DESIGN §23.1). The rest is chained again (features_from_edges() at \p turn_angle_deg);
+//! its corners are those of \p features still on a kept edge and the new ends and meetings.
+FeatureSet drop_short_lines(const TriangleMesh& mesh,
+  const FeatureSet& features,
+  const std::vector<double>& spacing,
+  double min_spacings,
+  double turn_angle_deg);
+
 //! The corners a remesh of local spacing \p spacing (per vertex of \p mesh) keeps: in order
 //! of feature valence (highest first), then index, a corner is dropped when one kept before
 //! it is closer than \p factor times the smaller spacing of the two. Two output vertices

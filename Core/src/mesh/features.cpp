@@ -357,6 +357,45 @@ std::vector<MeshEdge> thin_feature_lines(const TriangleMesh& mesh,
   return kept;
 }
 
+FeatureSet drop_short_lines(const TriangleMesh& mesh,
+  const FeatureSet& features,
+  const std::vector<double>& spacing,
+  double min_spacings,
+  double turn_angle_deg)
+{
+  std::vector<MeshEdge> kept;
+  for (const FeaturePolyline& line : features.polylines)
+  {
+    const std::vector<std::uint32_t>& v = line.vertices;
+    double length = 0, h = 0;
+    for (std::size_t k = 0; k < v.size(); ++k)
+    {
+      h += spacing[v[k]];
+      length += k + 1 < v.size() ? distance(mesh.points[v[k]], mesh.points[v[k + 1]]) : 0.0;
+    }
+    h /= static_cast<double>(std::max<std::size_t>(v.size(), 1));
+    if (length < min_spacings * h)
+    {
+      continue;
+    }
+    for (std::size_t k = 0; k + 1 < v.size(); ++k)
+    {
+      kept.push_back({ std::min(v[k], v[k + 1]), std::max(v[k], v[k + 1]) });
+    }
+  }
+  FeatureSet out = features_from_edges(mesh, std::move(kept), turn_angle_deg);
+  for (std::uint32_t c : features.corners)
+  {
+    if (out.valence[c] > 0)
+    {
+      out.corners.push_back(c);
+    }
+  }
+  std::sort(out.corners.begin(), out.corners.end());
+  out.corners.erase(std::unique(out.corners.begin(), out.corners.end()), out.corners.end());
+  return out;
+}
+
 std::vector<std::uint32_t> thin_corners(const TriangleMesh& mesh,
   const FeatureSet& features,
   const std::vector<double>& spacing,

@@ -88,6 +88,9 @@ auto run_stage(const char* stage, Body&& body)
 //! A point of a caller's crease is on the surface's vertex within this much of the diagonal.
 constexpr double kFeaturePointTolerance = 1e-6;
 
+//! Creases shorter than this many local spacings are dropped (DESIGN §23.1).
+constexpr double kMinLineSpacings = 2.0;
+
 //! Corners and line edges closer than this many local spacings to kept ones are dropped
 //! (DESIGN §23.1).
 constexpr double kCornerSeparation = 0.5;
@@ -131,6 +134,20 @@ FeatureSet surface_features(const TriangleMesh& surface,
     spacing[v] = h0 * std::pow(rho[v], -0.25);
   }
   f.sharp_edges = thin_feature_lines(surface, f, spacing, kCornerSeparation);
+  const double turn = fp.feature_angle_deg > 0 ? fp.feature_angle_deg : 40;
+  const std::vector<std::uint32_t> corners = f.corners;
+  f = drop_short_lines(
+    surface, features_from_edges(surface, f.sharp_edges, turn), spacing, kMinLineSpacings, turn);
+  // The detected corners that are still on a kept line, and those the chaining found.
+  for (std::uint32_t c : corners)
+  {
+    if (f.valence[c] > 0)
+    {
+      f.corners.push_back(c);
+    }
+  }
+  std::sort(f.corners.begin(), f.corners.end());
+  f.corners.erase(std::unique(f.corners.begin(), f.corners.end()), f.corners.end());
   f.corners = thin_corners(surface, f, spacing, kCornerSeparation);
   return f;
 }

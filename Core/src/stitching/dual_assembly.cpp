@@ -357,7 +357,7 @@ void improve_triangles(stitch_detail::Assembly& A,
     // Every vertex may move (the stitcher's relaxation moves those of stitch faces only).
     const std::vector<StitchFaceKind> before = A.face_kind;
     std::fill(A.face_kind.begin(), A.face_kind.end(), StitchFaceKind::Strip);
-    stitch_detail::relax_stitch_vertices(A, surface, 3, slide, &normals);
+    stitch_detail::relax_stitch_vertices(A, surface, 3, slide, &normals, &lines);
     A.face_kind = before;
     const std::size_t collapses = stitch_detail::collapse_needles(A, sp, true);
     if (collapses > 0)

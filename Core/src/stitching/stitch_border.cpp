@@ -256,4 +256,83 @@ std::size_t lock_feature_vertices(const detail::BorderChains& lines, Assembly& o
   return n;
 }
 
+LineNeighbours line_neighbours(const Assembly& out)
+{
+  LineNeighbours ln;
+  ln.prev.assign(out.points.size(), kNone);
+  ln.next.assign(out.points.size(), kNone);
+  std::vector<std::uint8_t> count(out.points.size(), 0);
+  std::vector<std::uint64_t> keys(out.line_edges.begin(), out.line_edges.end());
+  std::sort(keys.begin(), keys.end()); // a fixed order (the set's is not)
+  for (std::uint64_t key : keys)
+  {
+    const std::uint32_t a = detail::edge_key_first(key), b = detail::edge_key_second(key);
+    for (const auto [v, w] : { std::pair{ a, b }, std::pair{ b, a } })
+    {
+      (count[v] == 0 ? ln.prev[v] : ln.next[v]) = w;
+      count[v] = static_cast<std::uint8_t>(std::min(count[v] + 1, 3));
+    }
+  }
+  for (std::size_t v = 0; v < count.size(); ++v)
+  {
+    if (count[v] != 2)
+    {
+      ln.prev[v] = ln.next[v] = kNone;
+    }
+  }
+  return ln;
+}
+
+detail::ChainPosition line_slide_target(const detail::BorderChains& lines,
+  const LineNeighbours& ln,
+  const std::vector<detail::ChainPosition>& at,
+  const std::vector<Vec3>& points,
+  std::uint32_t v)
+{
+  using Kind = detail::BorderChains::Kind;
+  if (ln.prev[v] == kNone || !at[v].valid() || lines.kind(at[v].chain) != Kind::Feature)
+  {
+    return {};
+  }
+  const std::uint32_t c = at[v].chain;
+  // A neighbour's position on v's line: its own, or the line's end at a corner.
+  const auto on_line = [&](std::uint32_t w) -> detail::ChainPosition
+  {
+    const detail::ChainPosition& p = at[w];
+    if (p.valid() && p.chain == c)
+    {
+      return p;
+    }
+    if (p.valid() && lines.kind(p.chain) == Kind::Corner && !lines.closed(c))
+    {
+      const std::uint32_t corner = lines.vertices(p.chain).front();
+      if (lines.vertices(c).front() == corner)
+      {
+        return { c, 0.0 };
+      }
+      if (lines.vertices(c).back() == corner)
+      {
+        return { c, lines.length(c) };
+      }
+    }
+    return {};
+  };
+  const detail::ChainPosition u = on_line(ln.prev[v]), w = on_line(ln.next[v]);
+  if (!u.valid() || !w.valid())
+  {
+    return {};
+  }
+  if (!lines.closed(c))
+  {
+    return { c, 0.5 * (u.s + w.s) };
+  }
+  const double L = lines.length(c);
+  const double forward = std::fmod(w.s - u.s + 2 * L, L);
+  const detail::ChainPosition a = lines.moved(u, 0.5 * forward);
+  const detail::ChainPosition b = lines.moved(a, 0.5 * L);
+  return squared_distance(lines.point(a), points[v]) <= squared_distance(lines.point(b), points[v])
+    ? a
+    : b;
+}
+
 } // namespace kcvt::stitch_detail

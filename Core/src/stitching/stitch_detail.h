@@ -291,11 +291,15 @@ void fill_remaining_gaps(StitchState& s);
 //! whatever it does to the angles, and no move adds one, a refused move is tried again at
 //! half and a quarter of its length; the closest points then come from its tree (S's), which
 //! is not built again.
+//! With \p lines (S's feature lines, DESIGN §23.4), a vertex on a line (out.locked) slides
+//! along it to the point half way between its line neighbours, under the same checks;
+//! corners and other locked vertices stay.
 void relax_stitch_vertices(Assembly& out,
   const TriangleMesh& surface,
   int iterations,
   const detail::BorderChains* border = nullptr,
-  const SurfaceNormals* normals = nullptr);
+  const SurfaceNormals* normals = nullptr,
+  const detail::BorderChains* lines = nullptr);
 
 // stitch_border.cpp (DESIGN §22): the mesh's border against S's.
 //! Per vertex: the previous and next vertex along the mesh's border edges as its faces run
@@ -321,6 +325,22 @@ detail::ChainPosition slide_target(const detail::BorderChains& border,
 std::size_t move_border_vertices_onto_border(const detail::BorderChains& border,
   std::vector<Vec3>& points,
   const std::vector<Triangle>& triangles);
+
+//! Per vertex, its two neighbours along the lines (Assembly::line_edges), kNone unless it
+//! has exactly two.
+struct LineNeighbours
+{
+  std::vector<std::uint32_t> prev, next;
+};
+LineNeighbours line_neighbours(const Assembly& out);
+//! Where line vertex v slides to: the point of its line half way (in arc length) between
+//! its two line neighbours (a corner neighbour at the line's end); invalid when v is not
+//! between two of them on one line. \p at: positions on \p lines per vertex.
+detail::ChainPosition line_slide_target(const detail::BorderChains& lines,
+  const LineNeighbours& ln,
+  const std::vector<detail::ChainPosition>& at,
+  const std::vector<Vec3>& points,
+  std::uint32_t v);
 
 //! S's feature lines and corners as chains (no border chains): \p edges and \p corners in
 //! S's vertex indices.

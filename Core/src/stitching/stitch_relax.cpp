@@ -205,7 +205,8 @@ void relax_stitch_vertices(Assembly& out,
   const TriangleMesh& surface,
   int iterations,
   const detail::BorderChains* border,
-  const SurfaceNormals* normals)
+  const SurfaceNormals* normals,
+  const detail::BorderChains* lines)
 {
   // S's tree: the one that comes with its normals, else one of its own.
   std::unique_ptr<SurfaceNormals> own;
@@ -225,14 +226,29 @@ void relax_stitch_vertices(Assembly& out,
     mb = mesh_border(r.m.triangles, r.m.n_vertices());
     at = detail::locate_seeds(*border, r.m.points);
   }
+  LineNeighbours ln;
+  std::vector<detail::ChainPosition> on_line;
+  if (lines && !lines->empty() && !out.line_edges.empty())
+  {
+    ln = line_neighbours(out);
+    on_line = detail::locate_seeds(*lines, r.m.points);
+  }
   std::vector<Vec3> old_normals;
   for (int it = 0; it < iterations; ++it)
   {
     for (std::size_t v = 0; v < r.m.n_vertices(); ++v)
     {
-      if (out.is_locked(static_cast<std::uint32_t>(v)))
-      {
-        continue; // on a feature line of S (DESIGN §23.4)
+      const auto u = static_cast<std::uint32_t>(v);
+      if (out.is_locked(u))
+      { // on a feature line of S (DESIGN §23.4): along it only, a corner not at all
+        const detail::ChainPosition p = on_line.empty() || out.is_corner(u)
+          ? detail::ChainPosition{}
+          : line_slide_target(*lines, ln, on_line, r.m.points, u);
+        if (p.valid() && relax_vertex(r, v, lines->point(p), old_normals))
+        {
+          on_line[v] = p;
+        }
+        continue;
       }
       if (movable[v] && r.vn.offsets[v] != r.vn.offsets[v + 1])
       {
@@ -240,7 +256,6 @@ void relax_stitch_vertices(Assembly& out,
       }
       else if (border && at[v].valid())
       { // a border vertex on S's border slides along it
-        const auto u = static_cast<std::uint32_t>(v);
         const detail::ChainPosition p = slide_target(*border, mb, at, r.m.points, u);
         if (p.valid())
         {
