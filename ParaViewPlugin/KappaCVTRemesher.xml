@@ -58,7 +58,7 @@
       <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle" number_of_elements="1"
                             default_values="40" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="180"/>
-        <Documentation>Keep the input's sharp creases (κCVT with the dual assembly): the edges whose two faces' normals differ by more than this angle (degrees) are chained into lines; the cells that meet a line get their seeds on it (a 1D CVT of the density along it) and every corner (lines meeting, ending, or turning by more than the angle) holds a fixed seed, so the output has a vertex on every corner and edges along the lines. Corners and lines closer together than half the local spacing keep one of them. 0 turns it off (the paper's behaviour: creases are rounded off); PaperMode turns it off.</Documentation>
+        <Documentation>Keep the input's sharp creases (κCVT with the dual assembly): the edges whose two faces' normals differ by more than this angle (degrees) are chained into lines; the cells that meet a line get their seeds on it (a 1D CVT of the density along it) and every corner (lines meeting, ending, or turning by more than the angle) holds a fixed seed, so the output has a vertex on every corner and edges along the lines. Corners and lines closer together than half the local spacing keep one of them; lines shorter than two spacings (noise on scans) are not kept. 0 turns it off (the paper's behaviour: creases are rounded off); PaperMode turns it off.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="FitToSurface" command="SetFitToSurface" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
