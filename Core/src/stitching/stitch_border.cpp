@@ -171,10 +171,9 @@ detail::BorderChains feature_lines(const TriangleMesh& surface,
 
 std::size_t lock_feature_vertices(const detail::BorderChains& lines, Assembly& out)
 {
-  // A vertex that was free stays free (its seed was not held on a line: a projection that
-  // lands on a crease does not make it a line vertex).
-  const std::vector<std::uint8_t> before =
-    out.locked.size() == out.points.size() ? out.locked : std::vector<std::uint8_t>{};
+  // By position: a seed projected onto a crease is a vertex of the line too (left out of
+  // the line's order, the edge between its neighbours would pass for a line edge, and the
+  // flat triangle of the three could not be flipped).
   out.locked.clear();
   out.line_edges.clear();
   if (lines.empty())
@@ -182,11 +181,7 @@ std::size_t lock_feature_vertices(const detail::BorderChains& lines, Assembly& o
     return 0;
   }
   using Kind = detail::BorderChains::Kind;
-  std::vector<detail::ChainPosition> at = detail::locate_seeds(lines, out.points);
-  for (std::size_t v = 0; v < before.size(); ++v)
-  {
-    at[v] = before[v] ? at[v] : detail::ChainPosition{};
-  }
+  const std::vector<detail::ChainPosition> at = detail::locate_seeds(lines, out.points);
   out.locked.assign(out.points.size(), 0);
   // Per chain, its vertices by arc length; a corner chain's vertex per S vertex.
   std::vector<std::vector<std::pair<double, std::uint32_t>>> along(lines.n_chains());

@@ -19,8 +19,10 @@
 #include "stitching/stitch_detail.h"
 
 #include "kcvt/metrics.h"
+#include "util/constants.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <map>
 #include <set>
@@ -45,7 +47,7 @@ double face_quality(const Assembly& out, const Triangle& u)
 class CollapseSweep
 {
 public:
-  CollapseSweep(Assembly& out, const StitchParams& params, bool at_border);
+  CollapseSweep(Assembly& out, const StitchParams& params, bool at_border, bool caps);
   //! Collapses the short edge of face f if it is a needle and passes the tests.
   bool try_collapse(std::uint32_t f);
   //! Drops the faces the sweep removed.
@@ -58,6 +60,39 @@ private:
   bool border_link_condition(std::uint32_t a,
     std::uint32_t b,
     std::vector<std::uint32_t>& shared) const;
+  //! A cap (an angle above kCapAngleDeg) along S's feature lines, in the dual's clean-up:
+  //! three line vertices whose obtuse one is not a corner (the line passes through all three
+  //! and one side of it has the chord of the outer two, which no flip can undo when the
+  //! chord's other face is across the crease), or a free vertex next to an edge along a line
+  //! (which no flip may remove). Its obtuse vertex merges into the nearer of the others
+  //! (\p a, \p b).
+  bool cap_on_a_line(const Triangle& t, std::uint32_t& a, std::uint32_t& b) const
+  {
+    constexpr double kCapAngleDeg = 160;
+    if (!caps_ || out_.locked.empty())
+    {
+      return false;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t m = t[k], u = t[(k + 1) % 3], w = t[(k + 2) % 3];
+      // Three line vertices, or a free one next to an edge along a line (a seed near it).
+      const bool on_line = out_.is_locked(m) && out_.is_locked(u) && out_.is_locked(w);
+      if (out_.is_corner(m) || !(on_line || (!out_.is_locked(m) && out_.is_line_edge(u, w))))
+      {
+        continue;
+      }
+      const Vec3 du = out_.points[u] - out_.points[m], dw = out_.points[w] - out_.points[m];
+      const double c = dot(du, dw) / (norm(du) * norm(dw));
+      if (c < std::cos(kCapAngleDeg / detail::kDegreesPerRadian))
+      {
+        a = m;
+        b = norm(du) <= norm(dw) ? u : w;
+        return true;
+      }
+    }
+    return false;
+  }
   //! Where the merged vertex of (a, b) may go when an end is on a feature line: a corner
   //! stays; else a vertex on a line; else either end.
   std::vector<Vec3> locked_candidates(std::uint32_t a, std::uint32_t b) const
@@ -90,16 +125,18 @@ private:
   std::vector<std::uint8_t> nonmanifold_;          //!< on an edge of 3+ faces
   std::set<std::pair<std::uint32_t, std::uint32_t>> border_edges_; //!< one face
   const bool at_border_;
+  const bool caps_;                             //!< caps along the lines go too (cap_on_a_line())
   std::vector<std::uint8_t> touched_, removed_; //!< per face
 };
 
-CollapseSweep::CollapseSweep(Assembly& out, const StitchParams& params, bool at_border)
+CollapseSweep::CollapseSweep(Assembly& out, const StitchParams& params, bool at_border, bool caps)
   : out_(out)
   , params_(params)
   , vfaces_(out.points.size())
   , border_(out.points.size(), 0)
   , nonmanifold_(out.points.size(), 0)
   , at_border_(at_border)
+  , caps_(caps)
   , touched_(out.triangles.size(), 0)
   , removed_(out.triangles.size(), 0)
 {
@@ -150,6 +187,10 @@ std::set<std::uint32_t> CollapseSweep::neighbours(std::uint32_t v) const
 bool CollapseSweep::needle_edge(const Triangle& t, std::uint32_t& a, std::uint32_t& b) const
 {
   const Vec3 &p0 = out_.points[t[0]], &p1 = out_.points[t[1]], &p2 = out_.points[t[2]];
+  if (cap_on_a_line(t, a, b))
+  {
+    return !nonmanifold_[a] && !nonmanifold_[b];
+  }
   if (!(triangle_min_angle_deg(p0, p1, p2) < params_.needle_angle_deg))
   {
     return false;
@@ -439,12 +480,12 @@ void drop_unreferenced_vertices(Assembly& out)
 
 } // namespace
 
-std::size_t collapse_needles(Assembly& out, const StitchParams& params, bool at_border)
+std::size_t collapse_needles(Assembly& out, const StitchParams& params, bool at_border, bool caps)
 {
   std::size_t n_collapses = 0;
   for (int sweep = 0; sweep < params.collapse_max_sweeps; ++sweep)
   {
-    CollapseSweep s(out, params, at_border);
+    CollapseSweep s(out, params, at_border, caps);
     std::size_t collapses = 0;
     for (std::uint32_t f = 0; f < out.triangles.size(); ++f)
     {

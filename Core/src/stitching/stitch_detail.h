@@ -348,8 +348,8 @@ detail::BorderChains feature_lines(const TriangleMesh& surface,
   const std::vector<MeshEdge>& edges,
   const std::vector<std::uint32_t>& corners);
 //! Sets out.locked and out.line_edges from the points (a vertex is on a line or corner of
-//! \p lines within kOnBorderTolerance of the diagonal, and was not free in out.locked when
-//! that has a flag per vertex) and returns how many are. Both stay empty when \p lines is.
+//! \p lines within kOnBorderTolerance of the diagonal) and returns how many are. Both stay
+//! empty when \p lines is.
 std::size_t lock_feature_vertices(const detail::BorderChains& lines, Assembly& out);
 
 // stitch_flip.cpp (DESIGN §8.9).
@@ -372,7 +372,12 @@ std::size_t flip_stitch_edges(Assembly& out,
 //! Returns the number of collapses.
 //! With \p at_border (the dual's clean-up, DESIGN §20.8), needles at the border go too, their
 //! border vertices kept in place (see the file comment).
-std::size_t collapse_needles(Assembly& out, const StitchParams& params, bool at_border = false);
+//! With \p caps (the dual's clean-up with S's feature lines, after a round of flips), caps
+//! along the lines go too: see cap_on_a_line() in stitch_collapse.cpp (DESIGN §23.4).
+std::size_t collapse_needles(Assembly& out,
+  const StitchParams& params,
+  bool at_border = false,
+  bool caps = false);
 
 // stitch_split.cpp (DESIGN §20.8).
 //! Splits up to \p count of the longest edges with two faces and no border vertex, at most
