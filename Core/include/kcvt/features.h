@@ -97,6 +97,10 @@ std::vector<MeshEdge> edges_along_polylines(const TriangleMesh& mesh,
   const std::vector<std::vector<Vec3>>& polylines,
   double tolerance);
 
+//! Adds to f.corners those of \p corners that are on an edge of \p f (feature valence > 0),
+//! keeping f.corners ascending and unique; the polylines do not change.
+void add_corners(FeatureSet& f, const std::vector<std::uint32_t>& corners);
+
 //! \p features without its polylines shorter than \p min_spacings times the mean spacing at
 //! their vertices (\p spacing per vertex): a crease shorter than that gets no seed of its
 //! own between its ends, and on scans and organic meshes such short lines are noise

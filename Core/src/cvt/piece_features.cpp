@@ -1,8 +1,6 @@
 // S's feature lines and corners dealt to the pieces (DESIGN §23.2).
 #include "cvt/piece_features.h"
 
-#include "cvt/border_chains.h"
-
 #include "util/edge_key.h"
 
 #include <algorithm>
@@ -59,14 +57,14 @@ SurfaceFeatures::SurfaceFeatures(const TriangleMesh& surface,
   in.feature_edges.assign(edges_.begin(), edges_.end());
   in.corners = corners_;
   in.border = false;
-  const BorderChains chains(surface, in);
-  for (std::uint32_t c = 0; c < chains.n_chains(); ++c)
+  chains_ = BorderChains(surface, in);
+  for (std::uint32_t c = 0; c < chains_.n_chains(); ++c)
   {
-    if (chains.kind(c) != BorderChains::Kind::Feature)
+    if (chains_.kind(c) != BorderChains::Kind::Feature)
     {
       continue;
     }
-    const std::vector<std::uint32_t>& v = chains.vertices(c);
+    const std::vector<std::uint32_t>& v = chains_.vertices(c);
     std::vector<std::uint32_t> line;
     for (std::size_t k = 0; k + 1 < v.size(); ++k)
     {

@@ -4,6 +4,7 @@
 #ifndef KCVT_SRC_CVT_PIECE_FEATURES_H
 #define KCVT_SRC_CVT_PIECE_FEATURES_H
 
+#include "cvt/border_chains.h"
 #include "kcvt/features.h"
 #include "kcvt/submesh.h"
 
@@ -27,6 +28,8 @@ public:
   bool empty() const { return edges_.empty() && corners_.empty(); }
   const std::vector<MeshEdge>& edges() const { return edges_; }
   const std::vector<std::uint32_t>& corners() const { return corners_; }
+  //! The lines and corners as chains of S (no border chains).
+  const BorderChains& lines() const { return chains_; }
 
   //! Which piece holds each edge and corner. An edge inside a piece is that piece's; an edge
   //! between two pieces goes, along its line, to the piece that holds the nearest edge of
@@ -56,6 +59,7 @@ private:
   std::vector<std::array<std::uint32_t, 2>> edge_faces_; // kNone for a missing second face
   std::vector<std::uint32_t> corners_;
   std::vector<std::uint32_t> corner_first_, corner_faces_; // CSR: faces around each corner
+  BorderChains chains_;                                    // corners and lines of S
   std::vector<std::vector<std::uint32_t>> lines_;          // edge indices along each line
 };
 

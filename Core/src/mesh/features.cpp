@@ -248,6 +248,50 @@ FeatureSet detect_features(const TriangleMesh& mesh, const FeatureParams& params
 namespace
 {
 
+// Items by the grid cell of a point (cells as large as the largest search radius, so what
+// is within it of a point is in the 27 cells around).
+template <class T>
+class CellGrid
+{
+public:
+  explicit CellGrid(double cell)
+    : cell_(cell)
+  {
+  }
+  void insert(const Vec3& p, const T& item) { cells_[key(p)].push_back(item); }
+  //! Whether \p pred holds for an item of the 27 cells around p.
+  template <class Pred>
+  bool any_near(const Vec3& p, Pred&& pred) const
+  {
+    const std::array<std::int64_t, 3> c = key(p);
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+    {
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+      {
+        for (std::int64_t dz = -1; dz <= 1; ++dz)
+        {
+          const auto it = cells_.find({ c[0] + dx, c[1] + dy, c[2] + dz });
+          if (it != cells_.end() && std::any_of(it->second.begin(), it->second.end(), pred))
+          {
+            return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+private:
+  std::array<std::int64_t, 3> key(const Vec3& p) const
+  {
+    return { static_cast<std::int64_t>(std::floor(p.x / cell_)),
+      static_cast<std::int64_t>(std::floor(p.y / cell_)),
+      static_cast<std::int64_t>(std::floor(p.z / cell_)) };
+  }
+  double cell_;
+  std::map<std::array<std::int64_t, 3>, std::vector<T>> cells_;
+};
+
 double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b)
 {
   const Vec3 d = b - a;
@@ -289,19 +333,13 @@ std::vector<MeshEdge> thin_feature_lines(const TriangleMesh& mesh,
     return features.sharp_edges;
   }
   // The kept edges by the grid cell of their midpoint (cells as large as a search radius
-  // plus an edge: a conflict is in the 27 cells around).
+  // plus an edge).
   struct Kept
   {
     std::uint32_t a, b;
     std::size_t line;
   };
-  const auto cell_of = [&](const Vec3& p)
-  {
-    return std::array<std::int64_t, 3>{ static_cast<std::int64_t>(std::floor(p.x / cell)),
-      static_cast<std::int64_t>(std::floor(p.y / cell)),
-      static_cast<std::int64_t>(std::floor(p.z / cell)) };
-  };
-  std::map<std::array<std::int64_t, 3>, std::vector<Kept>> grid;
+  CellGrid<Kept> grid(cell);
   const auto shared_vertex_near = [&](std::size_t l0, std::size_t l1, const Vec3& p, double r)
   {
     for (std::uint32_t u : lines[l0].vertices)
@@ -324,24 +362,12 @@ std::vector<MeshEdge> thin_feature_lines(const TriangleMesh& mesh,
     {
       const Vec3 mid = 0.5 * (mesh.points[v[k]] + mesh.points[v[k + 1]]);
       const double r = factor * std::min(spacing[v[k]], spacing[v[k + 1]]);
-      const std::array<std::int64_t, 3> c = cell_of(mid);
-      bool close = false;
-      for (std::int64_t dx = -1; dx <= 1 && !close; ++dx)
-      {
-        for (std::int64_t dy = -1; dy <= 1 && !close; ++dy)
+      const bool close = grid.any_near(mid,
+        [&](const Kept& e)
         {
-          for (std::int64_t dz = -1; dz <= 1 && !close; ++dz)
-          {
-            const auto it = grid.find({ c[0] + dx, c[1] + dy, c[2] + dz });
-            for (std::size_t j = 0; it != grid.end() && j < it->second.size() && !close; ++j)
-            {
-              const Kept& e = it->second[j];
-              close = segment_distance(mid, mesh.points[e.a], mesh.points[e.b]) < r &&
-                !shared_vertex_near(l, e.line, mid, r);
-            }
-          }
-        }
-      }
+          return segment_distance(mid, mesh.points[e.a], mesh.points[e.b]) < r &&
+            !shared_vertex_near(l, e.line, mid, r);
+        });
       if (!close)
       {
         mine.push_back({ v[k], v[k + 1], l });
@@ -349,7 +375,7 @@ std::vector<MeshEdge> thin_feature_lines(const TriangleMesh& mesh,
     }
     for (const Kept& e : mine)
     {
-      grid[cell_of(0.5 * (mesh.points[e.a] + mesh.points[e.b]))].push_back(e);
+      grid.insert(0.5 * (mesh.points[e.a] + mesh.points[e.b]), e);
       kept.push_back({ std::min(e.a, e.b), std::max(e.a, e.b) });
     }
   }
@@ -384,16 +410,21 @@ FeatureSet drop_short_lines(const TriangleMesh& mesh,
     }
   }
   FeatureSet out = features_from_edges(mesh, std::move(kept), turn_angle_deg);
-  for (std::uint32_t c : features.corners)
+  add_corners(out, features.corners);
+  return out;
+}
+
+void add_corners(FeatureSet& f, const std::vector<std::uint32_t>& corners)
+{
+  for (std::uint32_t c : corners)
   {
-    if (out.valence[c] > 0)
+    if (f.valence[c] > 0)
     {
-      out.corners.push_back(c);
+      f.corners.push_back(c);
     }
   }
-  std::sort(out.corners.begin(), out.corners.end());
-  out.corners.erase(std::unique(out.corners.begin(), out.corners.end()), out.corners.end());
-  return out;
+  std::sort(f.corners.begin(), f.corners.end());
+  f.corners.erase(std::unique(f.corners.begin(), f.corners.end()), f.corners.end());
 }
 
 std::vector<std::uint32_t> thin_corners(const TriangleMesh& mesh,
@@ -414,48 +445,22 @@ std::vector<std::uint32_t> thin_corners(const TriangleMesh& mesh,
   {
     return features.corners;
   }
-  // The kept corners in a hash grid of cells of the largest radius: a conflict is in the
-  // 27 cells around.
-  const auto cell_of = [&](const Vec3& p)
-  {
-    return std::array<std::int64_t, 3>{ static_cast<std::int64_t>(std::floor(p.x / cell)),
-      static_cast<std::int64_t>(std::floor(p.y / cell)),
-      static_cast<std::int64_t>(std::floor(p.z / cell)) };
-  };
-  std::map<std::array<std::int64_t, 3>, std::vector<std::uint32_t>> grid;
+  // The kept corners in a grid of cells of the largest radius.
+  CellGrid<std::uint32_t> grid(cell);
   std::vector<std::uint32_t> kept;
   for (std::uint32_t v : order)
   {
     const Vec3& p = mesh.points[v];
-    const std::array<std::int64_t, 3> c = cell_of(p);
-    bool close = false;
-    for (std::int64_t dx = -1; dx <= 1 && !close; ++dx)
-    {
-      for (std::int64_t dy = -1; dy <= 1 && !close; ++dy)
+    const bool close = grid.any_near(p,
+      [&](std::uint32_t w)
       {
-        for (std::int64_t dz = -1; dz <= 1 && !close; ++dz)
-        {
-          const auto it = grid.find({ c[0] + dx, c[1] + dy, c[2] + dz });
-          if (it == grid.end())
-          {
-            continue;
-          }
-          for (std::uint32_t w : it->second)
-          {
-            const double r = factor * std::min(spacing[v], spacing[w]);
-            if (squared_distance(p, mesh.points[w]) < r * r)
-            {
-              close = true;
-              break;
-            }
-          }
-        }
-      }
-    }
+        const double r = factor * std::min(spacing[v], spacing[w]);
+        return squared_distance(p, mesh.points[w]) < r * r;
+      });
     if (!close)
     {
       kept.push_back(v);
-      grid[c].push_back(v);
+      grid.insert(p, v);
     }
   }
   std::sort(kept.begin(), kept.end());

@@ -110,6 +110,8 @@ FeatureSet surface_features(const TriangleMesh& surface,
   FeatureParams fp;
   fp.feature_angle_deg = params.feature_angle_deg;
   FeatureSet f = run_stage("features", [&] { return detect_features(surface, fp); });
+  // A corner where a line turns by more than this (the default angle when detection is off).
+  const double turn = fp.feature_angle_deg > 0 ? fp.feature_angle_deg : 40;
   if (!params.feature_polylines.empty())
   { // the caller's creases, with the detected ones
     std::vector<MeshEdge> edges = f.sharp_edges;
@@ -122,10 +124,8 @@ FeatureSet surface_features(const TriangleMesh& surface,
       });
     edges.insert(edges.end(), given.begin(), given.end());
     const std::vector<std::uint32_t> detected_corners = f.corners;
-    f = features_from_edges(surface, edges, fp.feature_angle_deg > 0 ? fp.feature_angle_deg : 40);
-    f.corners.insert(f.corners.end(), detected_corners.begin(), detected_corners.end());
-    std::sort(f.corners.begin(), f.corners.end());
-    f.corners.erase(std::unique(f.corners.begin(), f.corners.end()), f.corners.end());
+    f = features_from_edges(surface, edges, turn);
+    add_corners(f, detected_corners);
   }
   const double h0 = cvt_unit_spacing(surface, rho, params.n_samples);
   std::vector<double> spacing(surface.n_vertices(), h0);
@@ -134,20 +134,10 @@ FeatureSet surface_features(const TriangleMesh& surface,
     spacing[v] = h0 * std::pow(rho[v], -0.25);
   }
   f.sharp_edges = thin_feature_lines(surface, f, spacing, kCornerSeparation);
-  const double turn = fp.feature_angle_deg > 0 ? fp.feature_angle_deg : 40;
   const std::vector<std::uint32_t> corners = f.corners;
   f = drop_short_lines(
     surface, features_from_edges(surface, f.sharp_edges, turn), spacing, kMinLineSpacings, turn);
-  // The detected corners that are still on a kept line, and those the chaining found.
-  for (std::uint32_t c : corners)
-  {
-    if (f.valence[c] > 0)
-    {
-      f.corners.push_back(c);
-    }
-  }
-  std::sort(f.corners.begin(), f.corners.end());
-  f.corners.erase(std::unique(f.corners.begin(), f.corners.end()), f.corners.end());
+  add_corners(f, corners); // the detected corners still on a kept line
   f.corners = thin_corners(surface, f, spacing, kCornerSeparation);
   return f;
 }

@@ -50,7 +50,6 @@ struct DualRun
   // S's feature lines and corners, and the piece that holds each (DESIGN §23.2)
   detail::SurfaceFeatures features;
   detail::SurfaceFeatures::Owners owners;
-  detail::BorderChains s_lines; // S's feature lines and corners, as chains
 
   const detail::BorderChains* chains_of(std::size_t l) const
   {
@@ -87,6 +86,7 @@ struct DualRun
   // between two clusters may be either): one row of seeds per line. Marks the pieces.
   void move_seeds_to_owners(std::vector<std::uint8_t>& which)
   {
+    const detail::BorderChains& s_lines = features.lines();
     if (s_lines.empty())
     {
       return;
@@ -423,20 +423,8 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
   const detail::BorderChains* slide = border.empty() ? nullptr : &border;
   r.n_border_vertices_moved =
     stitch_detail::move_border_vertices_onto_border(border, A.points, A.triangles);
-  // The vertices on S's feature lines (their seeds were held there) stay there.
-  const detail::BorderChains& lines = run.s_lines;
-  if (!lines.empty())
-  { // the vertices whose seeds were held on a line (not those projected onto one)
-    const std::vector<detail::ChainPosition> held = detail::locate_seeds(lines, seeds);
-    A.locked.assign(A.points.size(), 0);
-    for (std::size_t v = 0; v < seeds.size(); ++v)
-    {
-      if (renumber[v] != kNone && held[v].valid())
-      {
-        A.locked[renumber[v]] = stitch_detail::Assembly::kOnLine;
-      }
-    }
-  }
+  // The vertices on S's feature lines stay there (by position, lock_feature_vertices).
+  const detail::BorderChains& lines = run.features.lines();
   stitch_detail::lock_feature_vertices(lines, A);
   if (run.params.improve_triangles)
   {
@@ -722,8 +710,6 @@ DualAssemblyResult refine(const TriangleMesh& surface,
   {
     run.features = SurfaceFeatures(surface, params.feature_edges, params.feature_corners);
     run.owners = run.features.owners(run.labels); // the same as PiecewiseCVTParams' owners
-    run.s_lines =
-      stitch_detail::feature_lines(surface, params.feature_edges, params.feature_corners);
   }
   for (std::size_t l = 0; l < run.pieces.size(); ++l)
   {

@@ -52,6 +52,29 @@ MeshBorder mesh_border(const std::vector<Triangle>& triangles, std::size_t n_poi
   return mb;
 }
 
+namespace
+{
+
+// The point half way (in arc length) between u and w on their chain; on a loop, of the two
+// ways round, the middle nearer to x.
+detail::ChainPosition chain_middle(const detail::BorderChains& chains,
+  const detail::ChainPosition& u,
+  const detail::ChainPosition& w,
+  const Vec3& x)
+{
+  if (!chains.closed(u.chain))
+  {
+    return { u.chain, 0.5 * (u.s + w.s) };
+  }
+  const double L = chains.length(u.chain);
+  const double forward = std::fmod(w.s - u.s + 2 * L, L);
+  const detail::ChainPosition a = chains.moved(u, 0.5 * forward);
+  const detail::ChainPosition b = chains.moved(a, 0.5 * L);
+  return squared_distance(chains.point(a), x) <= squared_distance(chains.point(b), x) ? a : b;
+}
+
+} // namespace
+
 detail::ChainPosition slide_target(const detail::BorderChains& border,
   const MeshBorder& mb,
   const std::vector<detail::ChainPosition>& at,
@@ -67,19 +90,7 @@ detail::ChainPosition slide_target(const detail::BorderChains& border,
   {
     return {};
   }
-  const double L = border.length(u.chain);
-  if (!border.closed(u.chain))
-  {
-    return { u.chain, 0.5 * (u.s + w.s) };
-  }
-  // On a loop, the two ways round: the middle nearer to v.
-  const double forward = std::fmod(w.s - u.s + 2 * L, L);
-  const detail::ChainPosition a = border.moved(u, 0.5 * forward);
-  const detail::ChainPosition b = border.moved(a, 0.5 * L);
-  return squared_distance(border.point(a), points[v]) <=
-      squared_distance(border.point(b), points[v])
-    ? a
-    : b;
+  return chain_middle(border, u, w, points[v]);
 }
 
 namespace
@@ -152,21 +163,6 @@ std::size_t move_border_vertices_onto_border(const detail::BorderChains& border,
     }
   }
   return n;
-}
-
-detail::BorderChains feature_lines(const TriangleMesh& surface,
-  const std::vector<MeshEdge>& edges,
-  const std::vector<std::uint32_t>& corners)
-{
-  if (edges.empty() && corners.empty())
-  {
-    return {};
-  }
-  detail::ChainInput in;
-  in.feature_edges.assign(edges.begin(), edges.end());
-  in.corners = corners;
-  in.border = false;
-  return detail::BorderChains(surface, in);
 }
 
 std::size_t lock_feature_vertices(const detail::BorderChains& lines, Assembly& out)
@@ -317,17 +313,7 @@ detail::ChainPosition line_slide_target(const detail::BorderChains& lines,
   {
     return {};
   }
-  if (!lines.closed(c))
-  {
-    return { c, 0.5 * (u.s + w.s) };
-  }
-  const double L = lines.length(c);
-  const double forward = std::fmod(w.s - u.s + 2 * L, L);
-  const detail::ChainPosition a = lines.moved(u, 0.5 * forward);
-  const detail::ChainPosition b = lines.moved(a, 0.5 * L);
-  return squared_distance(lines.point(a), points[v]) <= squared_distance(lines.point(b), points[v])
-    ? a
-    : b;
+  return chain_middle(lines, u, w, points[v]);
 }
 
 } // namespace kcvt::stitch_detail

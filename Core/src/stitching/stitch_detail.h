@@ -342,11 +342,6 @@ detail::ChainPosition line_slide_target(const detail::BorderChains& lines,
   const std::vector<Vec3>& points,
   std::uint32_t v);
 
-//! S's feature lines and corners as chains (no border chains): \p edges and \p corners in
-//! S's vertex indices.
-detail::BorderChains feature_lines(const TriangleMesh& surface,
-  const std::vector<MeshEdge>& edges,
-  const std::vector<std::uint32_t>& corners);
 //! Sets out.locked and out.line_edges from the points (a vertex is on a line or corner of
 //! \p lines within kOnBorderTolerance of the diagonal) and returns how many are. Both stay
 //! empty when \p lines is.
