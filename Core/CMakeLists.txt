@@ -54,6 +54,7 @@ set(kcvt_core_sources
   src/stitching/dual_piece.cpp
   src/stitching/dual_split.cpp
   src/stitching/stitch_flip.cpp
+  src/stitching/stitch_optimize.cpp
   src/stitching/stitch_relax.cpp
   src/stitching/stitch_split.cpp
   src/stitching/stitch_strips.cpp

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 using namespace kcvt;
 using namespace kcvt::stitch_detail;
@@ -65,6 +66,31 @@ Assembly folded_pair()
   a.add_face({ 1, 0, 3 }, 0, StitchFaceKind::Piece);
   a.vertex_piece.assign(4, 0);
   return a;
+}
+
+// A fan of six Strip faces around points[0] (its neighbours 1..6 counter-clockwise).
+Assembly hexagon_fan(std::vector<Vec3> points)
+{
+  Assembly a;
+  a.points = std::move(points);
+  for (std::uint32_t k = 0; k < 6; ++k)
+  {
+    a.add_face({ 0, 1 + k, 1 + (k + 1) % 6 }, 0, StitchFaceKind::Strip);
+  }
+  a.vertex_piece.assign(a.points.size(), 0);
+  return a;
+}
+
+// The smallest measure(a, b, c) over the triangles of m.
+template <class Measure>
+double worst(const Assembly& m, Measure measure)
+{
+  double w = std::numeric_limits<double>::infinity();
+  for (const Triangle& t : m.triangles)
+  {
+    w = std::min(w, measure(m.points[t[0]], m.points[t[1]], m.points[t[2]]));
+  }
+  return w;
 }
 
 } // namespace
@@ -140,28 +166,14 @@ TEST(DualCleanUp, RefusedLaplacianStepIsRetriedShorter)
   // angle drops from 9.1 to 3.5 degrees: the whole step is refused. In the dual's clean-up
   // (with S's normals) half of it raises the worst angle to 12.4 degrees, and is taken.
   const TriangleMesh s = flat_surface();
-  Assembly a;
-  a.points = { { -0.3, 0.3, 0 },
+  Assembly a = hexagon_fan({ { -0.3, 0.3, 0 },
     { 1.8, 0.2, 0 },
     { 1.5, 0.5, 0 },
     { -1.4, 0.7, 0 },
     { -0.8, -1.5, 0 },
     { 0.8, -0.5, 0 },
-    { 0.8, -0.1, 0 } };
-  for (std::uint32_t k = 0; k < 6; ++k)
-  {
-    a.add_face({ 0, 1 + k, 1 + (k + 1) % 6 }, 0, StitchFaceKind::Strip);
-  }
-  a.vertex_piece.assign(a.points.size(), 0);
-  const auto worst_angle = [](const Assembly& m)
-  {
-    double w = 180;
-    for (const Triangle& t : m.triangles)
-    {
-      w = std::min(w, triangle_min_angle_deg(m.points[t[0]], m.points[t[1]], m.points[t[2]]));
-    }
-    return w;
-  };
+    { 0.8, -0.1, 0 } });
+  const auto worst_angle = [](const Assembly& m) { return worst(m, triangle_min_angle_deg); };
   ASSERT_NEAR(worst_angle(a), 9.07, 0.01);
   // The stitcher's relaxation (no S normals) keeps its single step: the vertex stays.
   Assembly alone = a;
@@ -173,6 +185,49 @@ TEST(DualCleanUp, RefusedLaplacianStepIsRetriedShorter)
   EXPECT_NEAR(a.points[0].x, -0.3 + 0.5 * (0.45 + 0.3), 1e-12); // half way to the centroid
   EXPECT_NEAR(a.points[0].z, 0.0, 1e-12);
   EXPECT_EQ(inverted_faces(a), 0);
+}
+
+TEST(DualCleanUp, PoorFanMovesToItsBestWorstQuality)
+{
+  // A hexagon fan with its vertex at its neighbours' centroid: the Laplacian target is the
+  // vertex itself, and its worst Q is 0.151. The best worst Q over a 0.005 grid of positions
+  // is 0.493, at (0.105, 0.675) (computed aside): the pattern search of optimize_poor_fans
+  // gets there.
+  const TriangleMesh s = flat_surface();
+  Assembly a = hexagon_fan({ {},
+    { 1.3, 0.1, 0 },
+    { 0.6, 0.9, 0 },
+    { 0.6, 1.3, 0 },
+    { -0.1, 1.0, 0 },
+    { -0.7, 0.1, 0 },
+    { 0.7, -1.2, 0 } });
+  for (std::uint32_t k = 1; k <= 6; ++k)
+  {
+    a.points[0] = a.points[0] + a.points[k] / 6.0;
+  }
+  const auto worst_q = [](const Assembly& m) { return worst(m, triangle_quality); };
+  ASSERT_NEAR(worst_q(a), 0.151, 0.001);
+  const SurfaceNormals normals(s);
+  Assembly relaxed = a;
+  relax_stitch_vertices(relaxed, s, 3, nullptr, &normals);
+  EXPECT_NEAR(norm(relaxed.points[0] - a.points[0]), 0.0, 1e-12); // the centroid already
+  // Locked (on a crease), it stays.
+  Assembly locked = a;
+  locked.locked.assign(a.points.size(), 0);
+  locked.locked[0] = Assembly::kOnLine;
+  EXPECT_EQ(optimize_poor_fans(locked, normals), 0u);
+  EXPECT_EQ(locked.points, a.points);
+  EXPECT_GE(optimize_poor_fans(a, normals), 1u);
+  EXPECT_GT(worst_q(a), 0.48);
+  EXPECT_LT(worst_q(a), 0.4930 + 0.005); // the grid's best, give or take its spacing
+  EXPECT_NEAR(a.points[0].x, 0.105, 0.03);
+  EXPECT_NEAR(a.points[0].y, 0.675, 0.03);
+  EXPECT_NEAR(a.points[0].z, 0.0, 1e-12); // on S
+  EXPECT_EQ(inverted_faces(a), 0);
+  for (std::size_t k = 1; k < a.points.size(); ++k)
+  {
+    EXPECT_EQ(a.points[k], relaxed.points[k]); // only poor fans' free vertices move: the
+  }                                            // neighbours are on the fan's border
 }
 
 TEST(DualCleanUp, SplitsReachTheCountAndKeepTheTopology)

@@ -7,6 +7,7 @@
 // deterministic.
 #include "cvt/border_cvt.h"
 #include "stitching/stitch_detail.h"
+#include "stitching/stitch_relax_mesh.h"
 #include "stitching/surface_normals.h"
 #include "util/edge_key.h"
 
@@ -20,15 +21,6 @@
 namespace kcvt::stitch_detail
 {
 
-namespace
-{
-
-// CGAL's own distance functors (not triangle_distance_tree.h's faster ones): the relaxed
-// positions depend on the exact closest points.
-using Tree = SurfaceNormals::Tree;
-
-//! Vertices of stitch faces that are on no border or non-manifold edge (every edge around
-//! them has two faces).
 std::vector<std::uint8_t> movable_vertices(const TriangleMesh& m,
   const std::vector<StitchFaceKind>& face_kind)
 {
@@ -69,47 +61,8 @@ std::vector<std::uint8_t> movable_vertices(const TriangleMesh& m,
   return movable;
 }
 
-//! The mesh being relaxed, with its incidences and the tree of S.
-struct RelaxMesh
+namespace
 {
-  TriangleMesh m;
-  VertexFaces vf;
-  VertexNeighbors vn;
-  const Tree& tree;
-  const SurfaceNormals* normals;
-
-  //! Triangles of the fan of v that face away from S (0 without S's normals).
-  int fan_inverted(std::size_t v) const
-  {
-    int n = 0;
-    for (std::uint32_t i = vf.offsets[v]; normals && i < vf.offsets[v + 1]; ++i)
-    {
-      const Triangle& t = m.triangles[vf.faces[i]];
-      const Vec3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
-      n += dot(cross(b - a, c - a), normals->at((a + b + c) / 3.0)) < 0 ? 1 : 0;
-    }
-    return n;
-  }
-
-  //! Smallest angle and smallest Q of the fan of v.
-  std::pair<double, double> fan_quality(std::size_t v) const
-  {
-    std::pair<double, double> r{ 180, 1 };
-    for (std::uint32_t i = vf.offsets[v]; i < vf.offsets[v + 1]; ++i)
-    {
-      const Triangle& t = m.triangles[vf.faces[i]];
-      const Vec3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
-      r.first = std::min(r.first, triangle_min_angle_deg(a, b, c));
-      r.second = std::min(r.second, triangle_quality(a, b, c));
-    }
-    return r;
-  }
-  Vec3 normal(std::uint32_t f) const
-  {
-    const Triangle& t = m.triangles[f];
-    return cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]]);
-  }
-};
 
 //! The tangential Laplacian target of v projected onto S.
 Vec3 laplacian_target(const RelaxMesh& r, std::size_t v)
@@ -122,12 +75,7 @@ Vec3 laplacian_target(const RelaxMesh& r, std::size_t v)
     c += m.points[vn.neighbors[i]];
   }
   c = c / static_cast<double>(vn.offsets[v + 1] - vn.offsets[v]);
-  Vec3 n{};
-  for (std::uint32_t i = r.vf.offsets[v]; i < r.vf.offsets[v + 1]; ++i)
-  {
-    n += r.normal(r.vf.faces[i]);
-  }
-  n = normalized(n);
+  const Vec3 n = r.fan_normal(v);
   Vec3 d = c - m.points[v];
   d = d - n * dot(d, n);
   const auto q = r.tree.closest_point(detail::to_cgal(m.points[v] + d));
