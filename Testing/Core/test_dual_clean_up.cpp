@@ -230,6 +230,50 @@ TEST(DualCleanUp, PoorFanMovesToItsBestWorstQuality)
   }                                            // neighbours are on the fan's border
 }
 
+TEST(DualCleanUp, PoorFanOnALineSlidesAlongIt)
+{
+  // S's line y = 0 (its grid edges as a feature line), and a vertex on it at x = 0.7 between
+  // its line neighbours (-1, 0) and (1, 0) in a hexagon fan: worst Q 0.41. It slides along
+  // the line to the fan's best worst Q, at x = 0 by symmetry (Q 0.99), and stays on it.
+  const TriangleMesh s = flat_surface();
+  detail::ChainInput input;
+  input.border = false;
+  for (std::uint32_t v = 0; v < s.n_vertices(); ++v)
+  {
+    for (std::uint32_t w = v + 1; w < s.n_vertices(); ++w)
+    {
+      const Vec3 &p = s.points[v], &q = s.points[w];
+      if (p.y == 0 && q.y == 0 && std::fabs(q.x - p.x) < 0.51)
+      {
+        input.feature_edges.push_back({ v, w });
+      }
+    }
+  }
+  ASSERT_EQ(input.feature_edges.size(), 8u);
+  const detail::BorderChains lines(s, input);
+  Assembly a = hexagon_fan({ { 0.7, 0, 0 },
+    { 1, 0, 0 },
+    { 0.5, 0.9, 0 },
+    { -0.5, 0.9, 0 },
+    { -1, 0, 0 },
+    { -0.5, -0.9, 0 },
+    { 0.5, -0.9, 0 } });
+  a.locked.assign(a.points.size(), 0);
+  a.locked[0] = a.locked[1] = a.locked[4] = Assembly::kOnLine;
+  a.line_edges = { detail::edge_key(0, 1), detail::edge_key(0, 4) };
+  const auto worst_q = [](const Assembly& m) { return worst(m, triangle_quality); };
+  ASSERT_NEAR(worst_q(a), 0.41, 0.01);
+  const SurfaceNormals normals(s);
+  Assembly without = a; // without the lines it is a locked vertex: it stays
+  EXPECT_EQ(optimize_poor_fans(without, normals), 0u);
+  EXPECT_EQ(without.points, a.points);
+  EXPECT_GE(optimize_poor_fans(a, normals, &lines), 1u);
+  EXPECT_NEAR(a.points[0].x, 0.0, 0.02);
+  EXPECT_EQ(a.points[0].y, 0.0); // exactly on the line
+  EXPECT_EQ(a.points[0].z, 0.0);
+  EXPECT_GT(worst_q(a), 0.97);
+}
+
 TEST(DualCleanUp, SplitsReachTheCountAndKeepTheTopology)
 {
   // A coarse torus as the dual, a fine one as S: 25 splits give 25 vertices more, on S,

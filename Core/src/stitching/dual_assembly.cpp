@@ -359,7 +359,7 @@ void improve_triangles(stitch_detail::Assembly& A,
     std::fill(A.face_kind.begin(), A.face_kind.end(), StitchFaceKind::Strip);
     stitch_detail::relax_stitch_vertices(A, surface, 3, slide, &normals, &lines);
     A.face_kind = before;
-    stitch_detail::optimize_poor_fans(A, normals);
+    stitch_detail::optimize_poor_fans(A, normals, &lines);
     // Caps along the lines only once the flips had their turn (a flip keeps the vertices).
     const std::size_t collapses = stitch_detail::collapse_needles(A, sp, true, round > 0);
     if (collapses > 0)

@@ -302,10 +302,14 @@ void relax_stitch_vertices(Assembly& out,
   const detail::BorderChains* lines = nullptr);
 
 // stitch_optimize.cpp (DESIGN §20.8.1).
-//! Moves each vertex of a poor fan (worst Q below 0.5) that is free (not locked, on no
-//! border or non-manifold edge) to the point of S near it where the fan's worst Q is
-//! highest, under the relaxation's checks; only points move. Returns the moves.
-std::size_t optimize_poor_fans(Assembly& out, const SurfaceNormals& normals);
+//! Moves each vertex of a poor fan (worst Q below 0.5) that is on no border or
+//! non-manifold edge to the point of S near it where the fan's worst Q is highest, under
+//! the relaxation's checks; only points move. With \p lines (S's feature lines, DESIGN
+//! §23.4), a vertex on a line (out.locked) moves along its line instead, between its line
+//! neighbours; corners stay. Returns the moves.
+std::size_t optimize_poor_fans(Assembly& out,
+  const SurfaceNormals& normals,
+  const detail::BorderChains* lines = nullptr);
 
 // stitch_border.cpp (DESIGN §22): the mesh's border against S's.
 //! Per vertex: the previous and next vertex along the mesh's border edges as its faces run

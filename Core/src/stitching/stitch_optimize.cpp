@@ -5,8 +5,11 @@
 // of its fan is highest instead: a pattern search in its tangent plane (kDirections
 // directions, the step halved kLevels times while no direction helps), every trial point
 // projected onto S and judged like a relaxation move (no face turned by 60 degrees or
-// more, none facing away from S, the fan's smallest angle not lowered). The connectivity,
-// and hence the topology, never changes. Sequential, in vertex order: deterministic.
+// more, none facing away from S, the fan's smallest angle not lowered). A vertex on a
+// feature line (DESIGN §23.4) searches along its line the same way, without passing its
+// line neighbours; corners stay. The connectivity, and hence the topology, never changes.
+// Sequential, in vertex order: deterministic.
+#include "cvt/border_cvt.h"
 #include "stitching/stitch_detail.h"
 #include "stitching/stitch_relax_mesh.h"
 #include "stitching/surface_normals.h"
@@ -14,6 +17,7 @@
 #include "kcvt/metrics.h"
 
 #include <cmath>
+#include <tuple>
 
 namespace kcvt::stitch_detail
 {
@@ -82,76 +86,176 @@ double mean_edge_length(const RelaxMesh& r, std::size_t v)
   return sum / static_cast<double>(r.vn.offsets[v + 1] - r.vn.offsets[v]);
 }
 
-//! The pattern search of the file comment for v. Returns whether v moved.
-bool optimize_vertex(RelaxMesh& r,
-  const SurfaceNormals& normals,
-  std::size_t v,
-  std::vector<Vec3>& old_normals)
+//! The fan of v before a search: its worst angle and Q, and its faces' normals.
+struct Fan
 {
-  const auto [angle0, q0] = r.fan_quality(v);
-  if (q0 >= kPoorQuality || r.fan_inverted(v) > 0)
+  double angle = 0, q = 0;
+  std::vector<Vec3> normals;
+};
+
+//! Fills \p fan for v; false when v's fan is not poor or has a face facing away from S
+//! (the relaxation untangles those).
+bool poor_fan(const RelaxMesh& r, std::size_t v, Fan& fan)
+{
+  std::tie(fan.angle, fan.q) = r.fan_quality(v);
+  if (fan.q >= kPoorQuality || r.fan_inverted(v) > 0)
   {
     return false;
   }
-  old_normals.clear();
+  fan.normals.clear();
   for (std::uint32_t i = r.vf.offsets[v]; i < r.vf.offsets[v + 1]; ++i)
   {
-    old_normals.push_back(r.normal(r.vf.faces[i]));
+    fan.normals.push_back(r.normal(r.vf.faces[i]));
   }
-  const auto [e1, e2] = tangent_frame(r.fan_normal(v));
-  double step = kFirstStep * mean_edge_length(r, v);
-  Vec3 at = r.m.points[v];
-  FanScore best{ true, angle0, q0 };
+  return true;
+}
+
+//! The search of the file comment from \p start: trials(at, step, try_point) offers the
+//! trial positions around \p at, try_point(position, point) judges one. Returns the best
+//! position (\p start when nothing beats v's fan).
+template <class Position, class Trials>
+Position pattern_search(RelaxMesh& r,
+  std::size_t v,
+  const Fan& fan,
+  Position start,
+  double step,
+  const Trials& trials)
+{
+  Position at = start;
+  FanScore best{ true, fan.angle, fan.q };
   for (int level = 0, steps = 0; level < kLevels && steps < kMaxSteps; ++steps)
   {
-    Vec3 next = at;
-    for (int k = 0; k < kDirections; ++k)
-    {
-      const double phi = 2.0 * M_PI * k / kDirections;
-      const Vec3 p = normals.closest_point(at + step * (std::cos(phi) * e1 + std::sin(phi) * e2));
-      const FanScore s = score_at(r, v, p, old_normals);
-      if (s.valid && s.q > best.q && s.angle >= angle0)
+    bool moved = false;
+    Position next = at;
+    trials(at,
+      step,
+      [&](const Position& position, const Vec3& point)
       {
-        best = s;
-        next = p;
-      }
-    }
-    if (next == at)
+        const FanScore s = score_at(r, v, point, fan.normals);
+        if (s.valid && s.q > best.q && s.angle >= fan.angle)
+        {
+          best = s;
+          next = position;
+          moved = true;
+        }
+      });
+    if (!moved)
     {
       step *= 0.5;
       ++level;
     }
     at = next;
   }
-  if (at == r.m.points[v])
+  return at;
+}
+
+//! A free vertex: kDirections directions in its tangent plane, projected onto S.
+bool optimize_free_vertex(RelaxMesh& r, const SurfaceNormals& normals, std::size_t v, Fan& fan)
+{
+  if (!poor_fan(r, v, fan))
   {
     return false;
   }
-  r.m.points[v] = at;
+  const auto [e1, e2] = tangent_frame(r.fan_normal(v));
+  const Vec3 best = pattern_search(r,
+    v,
+    fan,
+    r.m.points[v],
+    kFirstStep * mean_edge_length(r, v),
+    [&](const Vec3& at, double step, const auto& try_point)
+    {
+      for (int k = 0; k < kDirections; ++k)
+      {
+        const double phi = 2.0 * M_PI * k / kDirections;
+        const Vec3 p = normals.closest_point(at + step * (std::cos(phi) * e1 + std::sin(phi) * e2));
+        try_point(p, p);
+      }
+    });
+  if (best == r.m.points[v])
+  {
+    return false;
+  }
+  r.m.points[v] = best;
+  return true;
+}
+
+//! A vertex on a feature line: both ways along it, never past a line neighbour (the edge
+//! to each keeps its direction).
+bool optimize_line_vertex(RelaxMesh& r,
+  const detail::BorderChains& lines,
+  const LineNeighbours& ln,
+  std::vector<detail::ChainPosition>& on_line,
+  std::size_t v,
+  Fan& fan)
+{
+  const detail::ChainPosition p = on_line[v];
+  if (ln.prev[v] == kNone || ln.next[v] == kNone || !p.valid() ||
+    lines.kind(p.chain) != detail::BorderChains::Kind::Feature || !poor_fan(r, v, fan))
+  {
+    return false;
+  }
+  const Vec3 x0 = r.m.points[v];
+  const Vec3 &a = r.m.points[ln.prev[v]], &b = r.m.points[ln.next[v]];
+  const detail::ChainPosition best = pattern_search(r,
+    v,
+    fan,
+    p,
+    kFirstStep * mean_edge_length(r, v),
+    [&](const detail::ChainPosition& at, double step, const auto& try_point)
+    {
+      for (double ds : { -step, step })
+      {
+        const detail::ChainPosition q = lines.moved(at, ds);
+        const Vec3 x = lines.point(q);
+        if (dot(x - a, x0 - a) > 0 && dot(x - b, x0 - b) > 0)
+        {
+          try_point(q, x);
+        }
+      }
+    });
+  if (best.chain == p.chain && best.s == p.s)
+  {
+    return false;
+  }
+  r.m.points[v] = lines.point(best);
+  on_line[v] = best;
   return true;
 }
 
 } // namespace
 
-std::size_t optimize_poor_fans(Assembly& out, const SurfaceNormals& normals)
+std::size_t optimize_poor_fans(Assembly& out,
+  const SurfaceNormals& normals,
+  const detail::BorderChains* lines)
 {
   RelaxMesh r{ TriangleMesh{ out.points, out.triangles }, {}, {}, normals.tree(), &normals };
   r.vf = compute_vertex_faces(r.m);
   r.vn = compute_vertex_neighbors(r.m);
   const std::vector<std::uint8_t> movable =
     movable_vertices(r.m, std::vector<StitchFaceKind>(r.m.n_faces(), StitchFaceKind::Strip));
-  std::vector<Vec3> old_normals;
+  LineNeighbours ln;
+  std::vector<detail::ChainPosition> on_line;
+  if (lines && !lines->empty() && !out.line_edges.empty())
+  {
+    ln = line_neighbours(out);
+    on_line = detail::locate_seeds(*lines, r.m.points);
+  }
+  Fan fan;
   std::size_t moved = 0;
   for (int sweep = 0; sweep < kSweeps; ++sweep)
   {
     std::size_t moved_now = 0;
     for (std::size_t v = 0; v < r.m.n_vertices(); ++v)
     {
-      if (movable[v] && !out.is_locked(static_cast<std::uint32_t>(v)) &&
-        r.vn.offsets[v] != r.vn.offsets[v + 1] && optimize_vertex(r, normals, v, old_normals))
+      const auto u = static_cast<std::uint32_t>(v);
+      if (!movable[v] || r.vn.offsets[v] == r.vn.offsets[v + 1] || out.is_corner(u))
       {
-        ++moved_now;
+        continue;
       }
+      const bool ok = !out.is_locked(u) ? optimize_free_vertex(r, normals, v, fan)
+        : !on_line.empty()              ? optimize_line_vertex(r, *lines, ln, on_line, v, fan)
+                                        : false;
+      moved_now += ok ? 1 : 0;
     }
     moved += moved_now;
     if (moved_now == 0)
