@@ -1,8 +1,10 @@
 // Issue 12, item 2 (DESIGN §23): kappa-CVT keeps the input's sharp creases. Every corner of
 // a cube is an output vertex and its edges are output edges (the distance from the input's
 // creases to the result is rounding); a capped cylinder keeps its two rims as closed lines of
-// vertices; a sphere has no crease and gives the same mesh as with the creases off; and with
-// FeatureAngle 0 (the paper's behaviour) the creases are rounded off again.
+// vertices; a chamfer 0.4 spacings wide keeps both its creases; a sphere has no crease and gives
+// the same mesh as with the creases off; and with FeatureAngle 0 (the paper's behaviour) the
+// creases are rounded off again.
+#include "kcvt/density.h"
 #include "kcvt/errors.h"
 #include "kcvt/metrics.h"
 #include "kcvt/names.h"
@@ -12,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -47,20 +50,21 @@ double nearest_vertex(const TriangleMesh& w, const Vec3& p)
   return best;
 }
 
-// A closed cylinder of radius 1 and height 1 around z: rings of nu points at the given
-// heights, and caps made of concentric rings (so that no cap is a fan of slivers).
-TriangleMesh capped_cylinder(int nu, int n_side, int n_cap)
+// A closed prism of height 1 around z over a polygon around the origin (\p profile, counter-
+// clockwise): rings of the profile's points at the given heights, and caps made of concentric
+// rings, the profile scaled down (so that no cap is a fan of slivers).
+TriangleMesh capped_prism(const std::vector<std::array<double, 2>>& profile, int n_side, int n_cap)
 {
   TriangleMesh m;
+  const int nu = static_cast<int>(profile.size());
   std::vector<std::vector<std::uint32_t>> rings; // bottom centre .. side .. top centre
   const auto ring = [&](double r, double z)
   {
     std::vector<std::uint32_t> ids;
-    for (int i = 0; i < nu; ++i)
+    for (const std::array<double, 2>& q : profile)
     {
-      const double t = 2 * M_PI * i / nu;
       ids.push_back(static_cast<std::uint32_t>(m.points.size()));
-      m.points.push_back({ r * std::cos(t), r * std::sin(t), z });
+      m.points.push_back({ r * q[0], r * q[1], z });
     }
     rings.push_back(ids);
   };
@@ -109,6 +113,41 @@ TriangleMesh capped_cylinder(int nu, int n_side, int n_cap)
     }
   }
   return m;
+}
+
+// A closed cylinder of radius 1 and height 1 around z, nu points per ring.
+TriangleMesh capped_cylinder(int nu, int n_side, int n_cap)
+{
+  std::vector<std::array<double, 2>> circle;
+  for (int i = 0; i < nu; ++i)
+  {
+    const double t = 2 * M_PI * i / nu;
+    circle.push_back({ std::cos(t), std::sin(t) });
+  }
+  return capped_prism(circle, n_side, n_cap);
+}
+
+// The square [-1, 1]^2 with its corner (1, 1) cut at 45 degrees, the cut \p width wide (the
+// distance between the two creases it makes), its sides in pieces of about \p step.
+std::vector<std::array<double, 2>> chamfered_square(double width, double step)
+{
+  const double c = width / std::sqrt(2.0);
+  const std::vector<std::array<double, 2>> corners = {
+    { -1, -1 }, { 1, -1 }, { 1, 1 - c }, { 1 - c, 1 }, { -1, 1 }
+  };
+  std::vector<std::array<double, 2>> out;
+  for (std::size_t i = 0; i < corners.size(); ++i)
+  {
+    const std::array<double, 2>&a = corners[i], &b = corners[(i + 1) % corners.size()];
+    const int n =
+      std::max(1, static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / step)));
+    for (int k = 0; k < n; ++k)
+    {
+      const double t = double(k) / n;
+      out.push_back({ a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]) });
+    }
+  }
+  return out;
 }
 
 } // namespace
@@ -236,4 +275,57 @@ TEST(FeatureRemesh, AGivenPointOffTheSurfaceIsRefused)
   {
     EXPECT_NE(std::string(e.what()).find("feature line 0, point 1"), std::string::npos) << e.what();
   }
+}
+
+TEST(FeatureRemesh, BothCreasesOfAChamferNarrowerThanHalfASpacingAreKept)
+{
+  // A prism over a square with one vertical edge chamfered: the chamfer's two creases (45
+  // degrees each) are 0.05 apart, 0.41 of the local spacing at N = 700 (0.12). Thinned at half
+  // a spacing (before), one of them went and the remesh cut across the chamfer (0.02 from its
+  // middle); at 0.3 of a spacing (the strip between them has Q about 0.6 at 0.4 spacings,
+  // DESIGN §23.1) both stay lines of output vertices, and the chamfer's middle is covered by
+  // triangles in its plane.
+  const double width = 0.05;
+  const TriangleMesh prism = capped_prism(chamfered_square(width, 0.05), 20, 10);
+  const std::size_t n = 700;
+  RemeshParams p;
+  p.n_samples = n;
+  p.threads = 2;
+  const PreparedSurface prepared = prepare_remesh(prism, p);
+  ASSERT_TRUE(prepared.surface.points.empty()); // the spacing below is that of the input
+  const double h0 = cvt_unit_spacing(prism, prepared.density, n);
+  const double c = width / std::sqrt(2.0);
+  double h = 0;
+  int on_crease = 0;
+  for (std::size_t v = 0; v < prism.n_vertices(); ++v)
+  {
+    const Vec3& q = prism.points[v];
+    if (std::abs(q.x - 1) + std::abs(q.y - (1 - c)) < 1e-12 ||
+      std::abs(q.x - (1 - c)) + std::abs(q.y - 1) < 1e-12)
+    {
+      h += h0 * std::pow(prepared.density[v], -0.25);
+      ++on_crease;
+    }
+  }
+  ASSERT_GT(on_crease, 0);
+  h /= on_crease;
+  EXPECT_GT(width, 0.3 * h) << h;
+  EXPECT_LT(width, 0.5 * h) << h;
+
+  const RemeshResult r = remesh(prism, p);
+  ASSERT_TRUE(r.homeomorphic);
+  std::size_t on[2] = { 0, 0 };
+  for (const Vec3& q : r.mesh.points)
+  {
+    on[0] += std::abs(q.x - 1) < 1e-9 && std::abs(q.y - (1 - c)) < 1e-9 ? 1 : 0;
+    on[1] += std::abs(q.x - (1 - c)) < 1e-9 && std::abs(q.y - 1) < 1e-9 ? 1 : 0;
+  }
+  EXPECT_GE(on[0], static_cast<std::size_t>(0.7 / h));
+  EXPECT_GE(on[1], static_cast<std::size_t>(0.7 / h));
+  // The chamfer's face away from the caps (z in [0.2, 0.8]) is on the result.
+  TriangleMesh strip;
+  strip.points = { { 1, 1 - c, 0.2 }, { 1 - c, 1, 0.2 }, { 1 - c, 1, 0.8 }, { 1, 1 - c, 0.8 } };
+  strip.triangles = { { 0, 1, 2 }, { 0, 2, 3 } };
+  EXPECT_LT(one_way_distance(strip, r.mesh, 2000, 2).max, 1e-9);
+  EXPECT_GE(measure(r.mesh, prism).q_min, 0.30);
 }

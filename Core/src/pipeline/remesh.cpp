@@ -91,9 +91,14 @@ constexpr double kFeaturePointTolerance = 1e-6;
 //! Creases shorter than this many local spacings are dropped (DESIGN §23.1).
 constexpr double kMinLineSpacings = 2.0;
 
-//! Corners and line edges closer than this many local spacings to kept ones are dropped
-//! (DESIGN §23.1).
+//! Corners closer than this many local spacings to kept ones are dropped (DESIGN §23.1).
 constexpr double kCornerSeparation = 0.5;
+
+//! Line edges closer than this many local spacings to kept ones of another line are dropped
+//! (DESIGN §23.1): the strip between two lines d apart is made of triangles of base h and
+//! height d, whose Q is 0.48 at d = 0.3 h (0.5 at 0.315 h): the quality the corner rule
+//! keeps, above the target 0.30 with room for vertices off the ideal strip.
+constexpr double kLineSeparation = 0.3;
 
 //! The sharp creases and corners kappa-CVT keeps (RemeshParams::feature_angle_deg, DESIGN
 //! §23): detected on the surface the phases work on (the same on every worker), the
@@ -133,7 +138,7 @@ FeatureSet surface_features(const TriangleMesh& surface,
   {
     spacing[v] = h0 * std::pow(rho[v], -0.25);
   }
-  f.sharp_edges = thin_feature_lines(surface, f, spacing, kCornerSeparation);
+  f.sharp_edges = thin_feature_lines(surface, f, spacing, kLineSeparation);
   const std::vector<std::uint32_t> corners = f.corners;
   f = drop_short_lines(
     surface, features_from_edges(surface, f.sharp_edges, turn), spacing, kMinLineSpacings, turn);
