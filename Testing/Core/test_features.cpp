@@ -432,3 +432,47 @@ TEST(FeatureThinning, TheShorterOfTwoCloseLinesGoesButNotWhereTheyMeet)
   EXPECT_EQ(
     thin_feature_lines(slab, s, std::vector<double>(slab.n_vertices(), 0.01), 0.5), s.sharp_edges);
 }
+
+TEST(FeatureThinning, ALineCutByTheThinningEndsHalfASpacingFromTheOther)
+{
+  // Line A along the x axis (x from -2 to 12, unit edges); line B above it at x = 0 .. 10,
+  // at height 1 and then coming down to 0.2 (heights 1 1 1 0.8 0.6 0.45 0.2 0.2 0.2 0.2 0.2).
+  // At spacing 1 and factor 0.3, B's edges whose midpoints are under 0.3 from A go (the last
+  // four); the cut end (6, 0.2) is 0.2 from A, so it goes back to (5, 0.45) with an end factor
+  // of 0.3 (or less), and to (4, 0.6), the first vertex at least 0.5 from A, with 0.5.
+  TriangleMesh m;
+  FeatureSet f;
+  FeaturePolyline a, b;
+  for (int i = -2; i <= 12; ++i)
+  {
+    a.vertices.push_back(static_cast<std::uint32_t>(m.points.size()));
+    m.points.push_back({ double(i), 0, 0 });
+  }
+  const double height[] = { 1, 1, 1, 0.8, 0.6, 0.45, 0.2, 0.2, 0.2, 0.2, 0.2 };
+  for (int i = 0; i <= 10; ++i)
+  {
+    b.vertices.push_back(static_cast<std::uint32_t>(m.points.size()));
+    m.points.push_back({ double(i), height[i], 0 });
+  }
+  f.polylines = { a, b };
+  const std::vector<double> spacing(m.n_vertices(), 1.0);
+  const auto kept_of_b = [&](double end_factor)
+  {
+    std::size_t n = 0;
+    for (const MeshEdge& e : thin_feature_lines(m, f, spacing, 0.3, end_factor))
+    {
+      n += e[0] >= 15 ? 1 : 0; // B's vertices are 15 .. 25
+    }
+    return n;
+  };
+  EXPECT_EQ(kept_of_b(0.0), 5u);
+  EXPECT_EQ(kept_of_b(0.3), 5u);
+  EXPECT_EQ(kept_of_b(0.5), 4u);
+  // A, the longer, is kept whole.
+  std::size_t n_a = 0;
+  for (const MeshEdge& e : thin_feature_lines(m, f, spacing, 0.3, 0.5))
+  {
+    n_a += e[1] < 15 ? 1 : 0;
+  }
+  EXPECT_EQ(n_a, 14u);
+}

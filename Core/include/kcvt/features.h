@@ -128,11 +128,16 @@ std::vector<std::uint32_t> thin_corners(const TriangleMesh& mesh,
 //! another polyline, other than within that distance of a vertex the two polylines share.
 //! Two lines that close (the two creases of a chamfer or a blade's edge narrower than the
 //! spacing, two lines meeting at a small angle) would make slivers between their vertices;
-//! only one is kept there (DESIGN §23.1). Returns the kept edges, sorted.
+//! only one is kept there (DESIGN §23.1). Where a line is cut so (a kept edge next to a
+//! dropped one), the cut end then goes back, edge by edge, until its vertex is at least
+//! \p end_factor times its spacing from the edges kept before of other lines (the end of a
+//! line is a vertex of the output, which the corner rule keeps that far from others;
+//! \p end_factor below \p factor counts as \p factor). Returns the kept edges, sorted.
 std::vector<MeshEdge> thin_feature_lines(const TriangleMesh& mesh,
   const FeatureSet& features,
   const std::vector<double>& spacing,
-  double factor);
+  double factor,
+  double end_factor = 0);
 
 //! Throws InvalidInput ("<what>: feature edge 3 refers to vertex 120, the mesh has 100
 //! vertices", or the same of a corner) when an edge or corner is out of range.

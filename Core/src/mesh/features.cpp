@@ -305,8 +305,10 @@ double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b)
 std::vector<MeshEdge> thin_feature_lines(const TriangleMesh& mesh,
   const FeatureSet& features,
   const std::vector<double>& spacing,
-  double factor)
+  double factor,
+  double end_factor)
 {
+  end_factor = std::max(end_factor, factor);
   const std::vector<FeaturePolyline>& lines = features.polylines;
   std::vector<double> length(lines.size(), 0.0);
   double cell = 0;
@@ -317,7 +319,7 @@ std::vector<MeshEdge> thin_feature_lines(const TriangleMesh& mesh,
     {
       const double e = distance(mesh.points[v[k]], mesh.points[v[k + 1]]);
       length[l] += e;
-      cell = std::max(cell, factor * std::max(spacing[v[k]], spacing[v[k + 1]]) + e);
+      cell = std::max(cell, end_factor * std::max(spacing[v[k]], spacing[v[k + 1]]) + e);
     }
   }
   std::vector<std::size_t> order(lines.size());
@@ -353,22 +355,54 @@ std::vector<MeshEdge> thin_feature_lines(const TriangleMesh& mesh,
     }
     return false;
   };
+  // Whether p is closer than r to an edge kept before of another line than l, other than
+  // near a vertex the two share.
+  const auto near_kept = [&](std::size_t l, const Vec3& p, double r)
+  {
+    return grid.any_near(p,
+      [&](const Kept& e)
+      {
+        return segment_distance(p, mesh.points[e.a], mesh.points[e.b]) < r &&
+          !shared_vertex_near(l, e.line, p, r);
+      });
+  };
   std::vector<MeshEdge> kept;
   for (std::size_t l : order)
   {
     const std::vector<std::uint32_t>& v = lines[l].vertices;
-    std::vector<Kept> mine; // into the grid after the whole line: a line never meets itself
-    for (std::size_t k = 0; k + 1 < v.size(); ++k)
+    const std::size_t n = v.size() > 0 ? v.size() - 1 : 0;
+    std::vector<char> keep(n, 0);
+    for (std::size_t k = 0; k < n; ++k)
     {
       const Vec3 mid = 0.5 * (mesh.points[v[k]] + mesh.points[v[k + 1]]);
-      const double r = factor * std::min(spacing[v[k]], spacing[v[k + 1]]);
-      const bool close = grid.any_near(mid,
-        [&](const Kept& e)
+      keep[k] = near_kept(l, mid, factor * std::min(spacing[v[k]], spacing[v[k + 1]])) ? 0 : 1;
+    }
+    // An end the thinning made (a kept edge next to a dropped one) is a new line end: it goes
+    // back until its vertex is end_factor spacings from the other lines.
+    for (bool changed = true; changed;)
+    {
+      changed = false;
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        if (!keep[k])
         {
-          return segment_distance(mid, mesh.points[e.a], mesh.points[e.b]) < r &&
-            !shared_vertex_near(l, e.line, mid, r);
-        });
-      if (!close)
+          continue;
+        }
+        const bool cut_before = k > 0 ? !keep[k - 1] : lines[l].closed && !keep[n - 1];
+        const bool cut_after = k + 1 < n ? !keep[k + 1] : lines[l].closed && !keep[0];
+        const auto too_close = [&](std::uint32_t u)
+        { return near_kept(l, mesh.points[u], end_factor * spacing[u]); };
+        if ((cut_before && too_close(v[k])) || (cut_after && too_close(v[k + 1])))
+        {
+          keep[k] = 0;
+          changed = true;
+        }
+      }
+    }
+    std::vector<Kept> mine; // into the grid after the whole line: a line never meets itself
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      if (keep[k])
       {
         mine.push_back({ v[k], v[k + 1], l });
       }

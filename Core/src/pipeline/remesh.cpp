@@ -138,7 +138,7 @@ FeatureSet surface_features(const TriangleMesh& surface,
   {
     spacing[v] = h0 * std::pow(rho[v], -0.25);
   }
-  f.sharp_edges = thin_feature_lines(surface, f, spacing, kLineSeparation);
+  f.sharp_edges = thin_feature_lines(surface, f, spacing, kLineSeparation, kCornerSeparation);
   const std::vector<std::uint32_t> corners = f.corners;
   f = drop_short_lines(
     surface, features_from_edges(surface, f.sharp_edges, turn), spacing, kMinLineSpacings, turn);
