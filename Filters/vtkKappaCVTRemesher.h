@@ -108,8 +108,8 @@ public:
   /// normals differ by more than this angle (degrees) and their corners get output vertices
   /// on them and output edges along them (kcvt::RemeshParams::feature_angle_deg, DESIGN
   /// §23); corners closer than half a spacing and creases closer than 0.3 of one keep one,
-  /// creases shorter than two spacings are not kept. 0 turns it off; PaperMode turns it off. Default 40. Out of
-  /// [0, 180]: an error.
+  /// creases shorter than two spacings are not kept. 0 turns it off; PaperMode turns it off.
+  /// Default 40. Out of [0, 180]: an error.
   vtkSetMacro(FeatureAngle, double);
   vtkGetMacro(FeatureAngle, double);
   ///@}
