@@ -5,6 +5,10 @@
 
 #include "kcvt/mesh.h"
 #include "kcvt/mesh_io.h"
+#include "kcvt/names.h"
+#include "kcvt/report.h"
+
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
@@ -23,6 +27,42 @@ inline std::string shared_mesh_path(const std::string& name)
 inline bool file_exists(const std::string& path)
 {
   return static_cast<bool>(std::ifstream(path));
+}
+
+//! remesh()'s attempt counters agree with what it did (names.h): a budget other than N or
+//! the creases dropped took a re-run, the re-runs took AimSeconds, and the stage times,
+//! summed over all attempts, fit inside PipelineSeconds (the stages run one after another).
+inline void expect_consistent_attempts(const kcvt::Report& r, std::size_t n)
+{
+  namespace names = kcvt::names;
+  const double attempts = r.value(names::AimAttempts, -1);
+  const double rerun = r.value(names::AimSeconds, -1);
+  const double pipeline = r.value(names::PipelineSeconds, -1);
+  // The budget loop runs at most three more times, once with and once without the creases.
+  EXPECT_GE(attempts, 1.0);
+  EXPECT_LE(attempts, 8.0);
+  EXPECT_EQ(attempts == 1.0, rerun == 0.0) << attempts << " attempts, " << rerun << " s";
+  if (r.value(names::SeedBudget, static_cast<double>(n)) != static_cast<double>(n) ||
+    r.value(names::FeaturesDropped, 0) > 0)
+  {
+    EXPECT_GE(attempts, 2.0);
+  }
+  double stages = 0;
+  for (const char* stage : { names::RepairSeconds,
+         names::RefineSeconds,
+         names::LFSSeconds,
+         names::CurvatureSeconds,
+         names::SegmentationSeconds,
+         names::CVTSeconds,
+         names::StitchSeconds,
+         names::DualSeconds,
+         names::FitSeconds })
+  {
+    stages += r.value(stage, 0.0);
+  }
+  EXPECT_LE(stages, pipeline);
+  EXPECT_LE(rerun, pipeline);
+  EXPECT_LE(r.value(names::DualRefinementSeconds, 0.0), r.value(names::DualSeconds, 0.0));
 }
 
 //! The mesh with every point multiplied by s (exact in floating point for s = 2).

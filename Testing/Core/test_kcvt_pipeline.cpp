@@ -122,6 +122,17 @@ TEST(Remesh, ThePhasesGiveWhatRemeshGives)
   EXPECT_EQ(whole.segment, phased.segment);
 }
 
+TEST(Remesh, OneAttemptWhenTheFirstLandsOnN)
+{
+  RemeshParams p = params_with(300);
+  p.feature_angle_deg = 0;
+  const RemeshResult r = remesh(slab(), p);
+  EXPECT_EQ(r.report.value(names::SeedBudget, 300), 300.0);
+  EXPECT_EQ(r.report.value(names::AimAttempts, -1), 1.0);
+  EXPECT_EQ(r.report.value(names::AimSeconds, -1), 0.0);
+  kcvt_test::expect_consistent_attempts(r.report, 300);
+}
+
 TEST(Remesh, PiecesSplitOverWorkersMergeIntoTheSerialResult)
 {
   const TriangleMesh s = slab();

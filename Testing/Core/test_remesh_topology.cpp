@@ -5,11 +5,13 @@
 #include "kcvt/primitives.h"
 #include "kcvt/remesh.h"
 #include "kcvt/topology.h"
+#include "test_helpers.h"
 
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 using namespace kcvt;
@@ -36,7 +38,7 @@ void append(TriangleMesh& to, const TriangleMesh& m)
   }
 }
 
-void expect_right(const TriangleMesh& s, std::size_t n, int threads = 2)
+RemeshResult expect_right(const TriangleMesh& s, std::size_t n, int threads = 2)
 {
   RemeshParams p;
   p.n_samples = n;
@@ -59,6 +61,13 @@ void expect_right(const TriangleMesh& s, std::size_t n, int threads = 2)
       << v << " vertices for N = " << n;
   }
   EXPECT_EQ(r.report.value(names::DualCertified, -1), 1.0);
+  kcvt_test::expect_consistent_attempts(r.report, n);
+  std::printf("  %g attempts (SeedBudget %g): %.2f s of %.2f s re-running\n",
+    r.report.value(names::AimAttempts),
+    r.report.value(names::SeedBudget, static_cast<double>(n)),
+    r.report.value(names::AimSeconds),
+    r.report.value(names::PipelineSeconds));
+  return r;
 }
 
 // A plate of 9 x 11 unit cells, 1 thick, with the 20 cells at odd (i, j) left out: the
@@ -146,4 +155,18 @@ TEST(RemeshTopology, FiftySmallComponentsAtN200)
     append(s, make_icosphere(1, 0.1, { 0.3 * (i % 10), 0.3 * (i / 10), 0 }));
   }
   expect_right(s, 200);
+}
+
+TEST(RemeshTopology, FiftyComponentsAtN100TakeAReRunAndSaySo)
+{
+  // 50 components need at least 4 vertices each: the first attempt lands at 200, the
+  // budget loop tries a smaller budget, and the stage times count both attempts.
+  TriangleMesh s;
+  for (int i = 0; i < 50; ++i)
+  {
+    append(s, make_icosphere(1, 0.1, { 0.3 * (i % 10), 0.3 * (i / 10), 0 }));
+  }
+  const RemeshResult r = expect_right(s, 100);
+  EXPECT_GE(r.report.value(names::AimAttempts), 2.0);
+  EXPECT_GT(r.report.value(names::AimSeconds), 0.0);
 }

@@ -118,6 +118,10 @@ inline constexpr const char* StitchMessages = "StitchMessages"; //!< string arra
 inline constexpr const char* MinimumSamples = "MinimumSamples";
 //! kappa-CVT: the N the pieces were remeshed with to end near N (remesh.h).
 inline constexpr const char* SeedBudget = "SeedBudget";
+//! kappa-CVT: how many times the pieces were remeshed and assembled (1: once; more when the
+//! budget loop or the crease fallback ran again, remesh.h). The per-attempt `<Stage>Seconds`
+//! (CVT, dual or stitch, fit) add up over all of them.
+inline constexpr const char* AimAttempts = "AimAttempts";
 //! 1 when the dual assembly was not certified and the stitcher's result, homeomorphic, was
 //! taken instead (remesh.h).
 inline constexpr const char* AssemblyFallback = "AssemblyFallback";
@@ -198,6 +202,9 @@ inline constexpr const char* StitchSeconds = "StitchSeconds";
 inline constexpr const char* DualSeconds = "DualSeconds";
 inline constexpr const char* DualRefinementSeconds = "DualRefinementSeconds";
 inline constexpr const char* FitSeconds = "FitSeconds";
+//! The wall time of the attempts after the first (AimAttempts): the budget loop and the
+//! crease fallback.
+inline constexpr const char* AimSeconds = "AimSeconds";
 inline constexpr const char* QualitySeconds = "QualitySeconds";
 inline constexpr const char* PipelineSeconds = "PipelineSeconds";
 

@@ -71,6 +71,12 @@ namespace
 using detail::Clock;
 using detail::seconds_since;
 
+//! A wall time of the report (names.h: `<Stage>Seconds`).
+bool is_seconds(const std::string& name)
+{
+  return name.size() > 7 && name.compare(name.size() - 7, 7, "Seconds") == 0;
+}
+
 //! Runs one stage; its precondition failures name the stage.
 template <typename Body>
 auto run_stage(const char* stage, Body&& body)
@@ -371,7 +377,7 @@ RemeshedPieces merge_remeshed_pieces(const std::vector<RemeshedPieces>& parts)
     for (const auto& [name, value] : part.report.values)
     {
       const bool is_sum = std::find(summed.begin(), summed.end(), name) != summed.end();
-      const bool is_time = name.size() > 7 && name.compare(name.size() - 7, 7, "Seconds") == 0;
+      const bool is_time = is_seconds(name);
       const double before = all.report.value(name, 0.0);
       all.report.set(name, is_sum ? before + value : is_time ? std::max(before, value) : value);
     }
@@ -598,6 +604,80 @@ bool off_target(const RemeshResult& r, std::size_t n)
   return std::fabs(v - static_cast<double>(n)) > 0.02 * static_cast<double>(n);
 }
 
+//! The attempts of remesh(): each remeshes the pieces and assembles them once. The stage
+//! times of each (those not of the prepared surface) add up, so that the report's stages
+//! account for PipelineSeconds however many attempts the budget loop and the crease
+//! fallback made.
+struct AttemptLog
+{
+  int attempts = 0;
+  double rerun_seconds = 0;                            // the attempts after the first
+  std::vector<std::pair<std::string, double>> seconds; // per `<Stage>Seconds`: the sum
+
+  //! One attempt: remesh_pieces() and finish_remesh() with \p params.
+  RemeshResult run(const TriangleMesh& surface,
+    const PreparedSurface& prepared,
+    const RemeshParams& params,
+    const ProgressCallback& pieces_progress = {},
+    const ProgressCallback& finish_progress = {})
+  {
+    const auto t0 = Clock::now();
+    const auto count = [&]
+    {
+      if (attempts++ > 0)
+      {
+        rerun_seconds += seconds_since(t0);
+      }
+    };
+    try
+    {
+      RemeshResult r = finish_remesh(surface,
+        prepared,
+        remesh_pieces(surface, prepared, params, pieces_progress),
+        params,
+        finish_progress);
+      count();
+      add(r.report, prepared.report);
+      return r;
+    }
+    catch (...)
+    {
+      count();
+      throw;
+    }
+  }
+  void add(const Report& report, const Report& prepared)
+  {
+    for (const auto& [name, value] : report.values)
+    {
+      if (!is_seconds(name) || prepared.has(name))
+      {
+        continue;
+      }
+      const auto it = std::find_if(
+        seconds.begin(), seconds.end(), [&](const auto& entry) { return entry.first == name; });
+      if (it == seconds.end())
+      {
+        seconds.emplace_back(name, value);
+      }
+      else
+      {
+        it->second += value;
+      }
+    }
+  }
+  //! The sums into the kept result's report, with AimAttempts and AimSeconds.
+  void write(Report& report) const
+  {
+    for (const auto& [name, value] : seconds)
+    {
+      report.set(name, value);
+    }
+    report.set(names::AimAttempts, attempts);
+    report.set(names::AimSeconds, rerun_seconds);
+  }
+};
+
 //! kappa-CVT with the dual assembly: the seeds the closed-ball refinement inserted come out
 //! of the rest of the surface. While the result has more than N (1 + 2%) vertices, the
 //! pieces are remeshed again with the budget moved by the miss (the segmentation stays), up
@@ -606,7 +686,8 @@ bool off_target(const RemeshResult& r, std::size_t n)
 RemeshResult aim_at_n(const TriangleMesh& surface,
   const PreparedSurface& prepared,
   const RemeshParams& params,
-  RemeshResult r)
+  RemeshResult r,
+  AttemptLog& log)
 {
   const std::size_t n = params.n_samples;
   if (params.method != RemeshMethod::KappaCVT || params.assembly != PieceAssembly::Dual ||
@@ -648,8 +729,7 @@ RemeshResult aim_at_n(const TriangleMesh& surface,
     RemeshResult again;
     try
     {
-      const RemeshedPieces pieces = remesh_pieces(surface, prepared, p);
-      again = finish_remesh(surface, prepared, pieces, p);
+      again = log.run(surface, prepared, p);
     }
     catch (const Aborted&)
     {
@@ -686,25 +766,27 @@ RemeshResult remesh(const TriangleMesh& surface,
   const double b1 = kcvt ? kPrepareShare : params.method == RemeshMethod::LFSCVT ? 0.2 : 0.0;
   const double b2 = kcvt ? kPrepareShare + kPiecesShare : 1.0;
   const PreparedSurface prepared = prepare_remesh(surface, params, sub_progress(progress, 0.0, b1));
-  const RemeshedPieces pieces =
-    remesh_pieces(surface, prepared, params, sub_progress(progress, b1, b2));
+  AttemptLog log;
   RemeshResult r = aim_at_n(surface,
     prepared,
     params,
-    finish_remesh(surface, prepared, pieces, params, sub_progress(progress, b2, 1.0)));
+    log.run(
+      surface, prepared, params, sub_progress(progress, b1, b2), sub_progress(progress, b2, 1.0)),
+    log);
   if (!r.homeomorphic && r.report.value(names::DualFeatureVertices, 0.0) > 0)
   { // the creases cost the topology (DESIGN §23.5): without them, and keep that if it is right
     RemeshParams p = params;
     p.feature_angle_deg = 0;
-    RemeshResult plain = aim_at_n(surface,
-      prepared,
-      p,
-      finish_remesh(surface, prepared, remesh_pieces(surface, prepared, p), p));
+    RemeshResult plain = aim_at_n(surface, prepared, p, log.run(surface, prepared, p), log);
     if (plain.homeomorphic)
     {
       r = std::move(plain);
       r.report.set(names::FeaturesDropped, 1);
     }
+  }
+  if (kcvt)
+  {
+    log.write(r.report);
   }
   r.report.set(names::PipelineSeconds, seconds_since(t0));
   r.report.set(names::Method, static_cast<double>(static_cast<int>(params.method)));
