@@ -3,6 +3,7 @@
 #include "kcvt/dual_assembly.h"
 
 #include "kcvt/errors.h"
+#include "kcvt/parallel.h"
 #include "kcvt/rdt.h"
 #include "kcvt/repair.h"
 #include "kcvt/topology.h"
@@ -16,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <string>
 
 namespace kcvt
@@ -50,6 +52,11 @@ struct DualRun
   // S's feature lines and corners, and the piece that holds each (DESIGN §23.2)
   detail::SurfaceFeatures features;
   detail::SurfaceFeatures::Owners owners;
+  // The dual of the last check when it had local failures: not certified whatever its
+  // topology, which is analysed only if that dual becomes the result (resolve_topology).
+  bool topology_pending = false;
+  TriangleMesh unanalysed;
+  std::size_t topology_message_at = 0; // where its message goes in the result's messages
 
   const detail::BorderChains* chains_of(std::size_t l) const
   {
@@ -244,16 +251,45 @@ std::vector<std::uint32_t> seed_offsets(const DualRun& run)
   return first;
 }
 
+// One piece on all threads, several side by side on one thread each (a partition does not
+// depend on the thread count, so neither does the result). A failure is rethrown as the
+// serial loop would: the lowest piece's.
 void partition_dirty_pieces(DualRun& run)
 {
+  std::vector<std::size_t> todo;
   for (std::size_t l = 0; l < run.pieces.size(); ++l)
   {
     if (run.dirty[l] && !run.seeds[l].empty())
     {
-      run.parts[l] = dual_detail::partition_piece(
-        run.pieces[l], static_cast<int>(l), run.seeds[l], run.density[l], run.params.threads);
+      todo.push_back(l);
     }
-    run.dirty[l] = 0;
+  }
+  const int inner = todo.size() > 1 ? 1 : run.params.threads;
+  std::vector<std::exception_ptr> error(todo.size());
+  parallel_for(
+    todo.size(),
+    todo.size() > 1 ? run.params.threads : 1,
+    [&](std::size_t i)
+    {
+      const std::size_t l = todo[i];
+      try
+      {
+        run.parts[l] = dual_detail::partition_piece(
+          run.pieces[l], static_cast<int>(l), run.seeds[l], run.density[l], inner);
+      }
+      catch (...)
+      {
+        error[i] = std::current_exception();
+      }
+    },
+    1);
+  std::fill(run.dirty.begin(), run.dirty.end(), 0);
+  for (const std::exception_ptr& e : error)
+  {
+    if (e)
+    {
+      std::rethrow_exception(e);
+    }
   }
 }
 
@@ -308,6 +344,8 @@ TriangleMesh dual_mesh(const DualRun& run, const dual_detail::DualMesh& d)
   return m;
 }
 
+constexpr const char* kTopologyDiffers = "the dual's topology differs from the surface's";
+
 void record_failures(DualAssemblyResult& r, const dual_detail::DualMesh& d, bool topology_ok)
 {
   r.n_nondisk_cells = d.n_nondisk;
@@ -334,7 +372,7 @@ void record_failures(DualAssemblyResult& r, const dual_detail::DualMesh& d, bool
   say(d.n_open_cells, "cells not closed off by the dual's triangles");
   if (!topology_ok)
   {
-    r.messages.push_back("the dual's topology differs from the surface's");
+    r.messages.push_back(kTopologyDiffers);
   }
 }
 
@@ -576,14 +614,44 @@ dual_detail::DualMesh check(DualRun& run, const TopologyReport& s_topology, Dual
   }
   dual_detail::DualMesh d = dual_detail::build_dual(
     run.surface, run.labels, run.index, run.parts, seed_offsets(run), all_seeds);
-  const bool topology_ok = homeomorphic(analyse_topology(dual_mesh(run, d)), s_topology);
+  // The topology only decides between certified and the folds when nothing local failed;
+  // else it is analysed only if this dual is the last (resolve_topology).
+  run.topology_pending = !d.failures.empty();
+  bool topology_ok = true;
+  if (run.topology_pending)
+  {
+    run.unanalysed = dual_mesh(run, d);
+  }
+  else
+  {
+    topology_ok = homeomorphic(analyse_topology(dual_mesh(run, d)), s_topology);
+  }
   record_failures(r, d, topology_ok);
+  run.topology_message_at = r.messages.size();
   r.certified = topology_ok && d.failures.empty();
   if (!topology_ok && d.failures.empty())
   { // nothing local failed: suspect the folds (a handle thinner than the cells around it)
     d.failures = d.fold_failures;
   }
   return d;
+}
+
+// The topology of the last check's dual when check() left it for later: what
+// record_failures() would have said, in the same place among the messages.
+void resolve_topology(DualRun& run, const TopologyReport& s_topology, DualAssemblyResult& r)
+{
+  if (!run.topology_pending)
+  {
+    return;
+  }
+  run.topology_pending = false;
+  r.topology_matches = homeomorphic(analyse_topology(run.unanalysed), s_topology);
+  if (!r.topology_matches)
+  {
+    r.messages.insert(
+      r.messages.begin() + static_cast<std::ptrdiff_t>(run.topology_message_at), kTopologyDiffers);
+  }
+  run.unanalysed = TriangleMesh();
 }
 
 // The inserted seeds sit where the property failed, not at their cells' centroids: relax
@@ -607,8 +675,12 @@ void polish(DualRun& run,
     {
       continue;
     }
-    // The full relaxation, else a single iteration, else none.
+    // The full relaxation, else a single iteration, else none: the certified state as it
+    // was, restored rather than checked again (the same seeds give the same partition).
     const std::vector<Vec3> before = run.seeds[l];
+    const PiecePartition part_before = run.parts[l];
+    const dual_detail::DualMesh d_before = d;
+    const DualAssemblyResult r_before = r;
     bool kept = false;
     for (int iterations : { run.params.lloyd_iterations, 1 })
     {
@@ -629,8 +701,11 @@ void polish(DualRun& run,
     if (!kept)
     {
       run.seeds[l] = before;
-      run.dirty[l] = 1;
-      d = check(run, s_topology, r);
+      run.parts[l] = part_before;
+      run.dirty[l] = 0;
+      run.topology_pending = false;
+      d = d_before;
+      r = r_before;
     }
   }
 }
@@ -694,7 +769,10 @@ DualAssemblyResult refine(const TriangleMesh& surface,
     {},
     {},
     {},
-    {} };
+    {},
+    false,
+    {},
+    0 };
   const int n_labels = static_cast<int>(run.seeds.size());
   run.full_density = density;
   run.pieces = split_by_label(surface, face_label, n_labels);
@@ -798,6 +876,7 @@ DualAssemblyResult refine(const TriangleMesh& surface,
       break;
     }
   }
+  resolve_topology(run, s_topology, r);
   if (r.certified && r.n_inserted_seeds > 0)
   {
     polish(run, touched, s_topology, r, d);

@@ -15,6 +15,7 @@
 #include "mesh/triangle_distance_tree.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <memory>
 
 namespace kcvt::stitch_detail
@@ -77,18 +78,52 @@ struct RelaxMesh
   VertexNeighbors vn;
   const Tree& tree;
   const SurfaceNormals* normals;
+  //! Per face: 1 when it faces away from S, 0 when not, -1 not known yet. Only a move of one
+  //! of its vertices changes it, and relax_vertex() stores the moved fan's flags when it
+  //! keeps a move: each face's closest point on S is looked up once per position.
+  std::vector<std::int8_t> facing_away;
+  std::vector<std::int8_t> moved; // scratch: the flags of a moved fan
 
-  //! Triangles of the fan of v that face away from S (0 without S's normals).
-  int fan_inverted(std::size_t v) const
+  //! Whether face f faces away from S as it is now (false without S's normals).
+  std::int8_t faces_away(std::uint32_t f) const
+  {
+    const Triangle& t = m.triangles[f];
+    const Vec3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
+    return dot(cross(b - a, c - a), normals->at((a + b + c) / 3.0)) < 0 ? 1 : 0;
+  }
+  //! Triangles of the fan of v that face away from S (0 without S's normals), from the
+  //! stored flags.
+  int fan_inverted(std::size_t v)
   {
     int n = 0;
     for (std::uint32_t i = vf.offsets[v]; normals && i < vf.offsets[v + 1]; ++i)
     {
-      const Triangle& t = m.triangles[vf.faces[i]];
-      const Vec3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
-      n += dot(cross(b - a, c - a), normals->at((a + b + c) / 3.0)) < 0 ? 1 : 0;
+      std::int8_t& flag = facing_away[vf.faces[i]];
+      flag = flag < 0 ? faces_away(vf.faces[i]) : flag;
+      n += flag;
     }
     return n;
+  }
+  //! The same after v moved: the flags of its fan in order in \p moved, not stored.
+  int moved_fan_inverted(std::size_t v, std::vector<std::int8_t>& moved) const
+  {
+    moved.clear();
+    int n = 0;
+    for (std::uint32_t i = vf.offsets[v]; normals && i < vf.offsets[v + 1]; ++i)
+    {
+      moved.push_back(faces_away(vf.faces[i]));
+      n += moved.back();
+    }
+    return n;
+  }
+  //! The moved fan's flags stored (the move is kept).
+  bool keep_moved_fan(std::size_t v, const std::vector<std::int8_t>& moved)
+  {
+    for (std::size_t i = 0; i < moved.size(); ++i)
+    {
+      facing_away[vf.faces[vf.offsets[v] + i]] = moved[i];
+    }
+    return true;
   }
 
   //! Smallest angle and smallest Q of the fan of v.
@@ -150,7 +185,8 @@ bool relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<V
   const int inverted_before = r.fan_inverted(v);
   m.points[v] = target;
   const auto after = r.fan_quality(v);
-  const int inverted_after = r.fan_inverted(v);
+  std::vector<std::int8_t>& moved = r.moved;
+  const int inverted_after = r.moved_fan_inverted(v, moved);
   if (inverted_after != inverted_before)
   {
     // Untangling comes first: fewer triangles facing away from S, whatever the angles.
@@ -159,7 +195,7 @@ bool relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<V
       m.points[v] = saved;
       return false;
     }
-    return true;
+    return r.keep_moved_fan(v, moved);
   }
   bool ok = after.first > before.first && after.second >= before.second;
   for (std::uint32_t i = vf.offsets[v]; ok && i < vf.offsets[v + 1]; ++i)
@@ -171,8 +207,9 @@ bool relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<V
   if (!ok)
   {
     m.points[v] = saved;
+    return false;
   }
-  return ok;
+  return r.keep_moved_fan(v, moved);
 }
 
 //! relax_vertex() towards \p target, and in the dual's clean-up (with S's normals), when the
@@ -215,7 +252,8 @@ void relax_stitch_vertices(Assembly& out,
     own = std::make_unique<SurfaceNormals>(surface);
   }
   const Tree& tree = normals ? normals->tree() : own->tree();
-  RelaxMesh r{ TriangleMesh{ out.points, out.triangles }, {}, {}, tree, normals };
+  RelaxMesh r{ TriangleMesh{ out.points, out.triangles }, {}, {}, tree, normals, {}, {} };
+  r.facing_away.assign(r.m.n_faces(), -1);
   r.vf = compute_vertex_faces(r.m);
   r.vn = compute_vertex_neighbors(r.m);
   const std::vector<std::uint8_t> movable = movable_vertices(r.m, out.face_kind);
