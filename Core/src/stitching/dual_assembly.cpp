@@ -654,9 +654,72 @@ void resolve_topology(DualRun& run, const TopologyReport& s_topology, DualAssemb
   run.unanalysed = TriangleMesh();
 }
 
+// The certified state polish() goes back to when a relaxation breaks the property: the same
+// seeds give the same partitions, so it is restored rather than checked again.
+struct CertifiedState
+{
+  std::vector<std::size_t> pieces;
+  std::vector<std::vector<Vec3>> seeds;
+  std::vector<PiecePartition> parts;
+  dual_detail::DualMesh d;
+  DualAssemblyResult r;
+
+  CertifiedState(const DualRun& run,
+    std::vector<std::size_t> which,
+    const dual_detail::DualMesh& dual,
+    const DualAssemblyResult& result)
+    : pieces(std::move(which))
+    , d(dual)
+    , r(result)
+  {
+    for (std::size_t l : pieces)
+    {
+      seeds.push_back(run.seeds[l]);
+      parts.push_back(run.parts[l]);
+    }
+  }
+  void restore(DualRun& run, dual_detail::DualMesh& dual, DualAssemblyResult& result) const
+  {
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+    {
+      run.seeds[pieces[i]] = seeds[i];
+      run.parts[pieces[i]] = parts[i];
+      run.dirty[pieces[i]] = 0;
+    }
+    run.topology_pending = false;
+    dual = d;
+    result = r;
+  }
+};
+
+// Relaxes the pieces \p which from \p from (their seeds in a CertifiedState) by \p iterations
+// and checks; the dual and the result are the check's. Returns whether it is certified.
+bool relax_and_check(DualRun& run,
+  const CertifiedState& from,
+  int iterations,
+  const TopologyReport& s_topology,
+  DualAssemblyResult& r,
+  dual_detail::DualMesh& d)
+{
+  for (std::size_t i = 0; i < from.pieces.size(); ++i)
+  {
+    const std::size_t l = from.pieces[i];
+    run.seeds[l] = from.seeds[i];
+    run.relax(l, iterations);
+    run.dirty[l] = 1;
+  }
+  d = check(run, s_topology, r);
+  return r.certified;
+}
+
+// The pieces polish() relaxes together before it tries them one at a time (DESIGN §20.3).
+constexpr std::size_t kPolishGroup = 4;
+
 // The inserted seeds sit where the property failed, not at their cells' centroids: relax
 // the pieces that got seeds (Lloyd) and keep the relaxed seeds only if the dual stays
-// certified.
+// certified. A group of kPolishGroup pieces is relaxed at once first: most relaxations keep
+// the property (ChineseDragon-10kv: 385 of 420), so one check does for the group; when it
+// fails, each piece of the group is tried alone, as the group's pieces would be without it.
 void polish(DualRun& run,
   const std::vector<std::uint8_t>& touched,
   const TopologyReport& s_topology,
@@ -667,45 +730,41 @@ void polish(DualRun& run,
   {
     return;
   }
-  // One piece at a time, so that a piece whose relaxation breaks the property does not
-  // keep the others from being relaxed.
+  std::vector<std::size_t> todo;
   for (std::size_t l = 0; l < run.pieces.size(); ++l)
   {
-    if (!touched[l])
+    if (touched[l])
     {
-      continue;
+      todo.push_back(l);
     }
-    // The full relaxation, else a single iteration, else none: the certified state as it
-    // was, restored rather than checked again (the same seeds give the same partition).
-    const std::vector<Vec3> before = run.seeds[l];
-    const PiecePartition part_before = run.parts[l];
-    const dual_detail::DualMesh d_before = d;
-    const DualAssemblyResult r_before = r;
-    bool kept = false;
-    for (int iterations : { run.params.lloyd_iterations, 1 })
+  }
+  for (std::size_t g = 0; g < todo.size(); g += kPolishGroup)
+  {
+    const std::vector<std::size_t> group(todo.begin() + static_cast<std::ptrdiff_t>(g),
+      todo.begin() + static_cast<std::ptrdiff_t>(std::min(todo.size(), g + kPolishGroup)));
+    if (group.size() > 1)
     {
-      run.seeds[l] = before;
-      run.relax(l, iterations);
-      run.dirty[l] = 1;
-      d = check(run, s_topology, r);
-      if (r.certified)
+      const CertifiedState before(run, group, d, r);
+      if (relax_and_check(run, before, run.params.lloyd_iterations, s_topology, r, d))
       {
-        kept = r.relaxed = true;
-        break;
+        r.relaxed = true;
+        continue;
       }
-      if (iterations == 1)
-      {
-        break;
-      }
+      before.restore(run, d, r);
     }
-    if (!kept)
+    // One piece at a time, so that a piece whose relaxation breaks the property does not
+    // keep the others from being relaxed: the full relaxation, else a single iteration,
+    // else none.
+    for (std::size_t l : group)
     {
-      run.seeds[l] = before;
-      run.parts[l] = part_before;
-      run.dirty[l] = 0;
-      run.topology_pending = false;
-      d = d_before;
-      r = r_before;
+      const CertifiedState before(run, { l }, d, r);
+      if (relax_and_check(run, before, run.params.lloyd_iterations, s_topology, r, d) ||
+        (run.params.lloyd_iterations != 1 && relax_and_check(run, before, 1, s_topology, r, d)))
+      {
+        r.relaxed = true;
+        continue;
+      }
+      before.restore(run, d, r);
     }
   }
 }
