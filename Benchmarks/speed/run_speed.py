@@ -39,7 +39,9 @@ from common import (REPO, TARBALL, cpu_model, default_tool, default_vorpalite,  
 STAGES = [("LFSSeconds", "lfs"), ("CurvatureSeconds", "curvature"),
           ("SegmentationSeconds", "segmentation"), ("CandidatesSeconds", "seg: candidates"),
           ("IncompatibilitySeconds", "seg: incompatibility"), ("MergingSeconds", "seg: merging"),
-          ("CVTSeconds", "CVT"), ("StitchSeconds", "stitch"), ("FitSeconds", "fit"),
+          ("CVTSeconds", "CVT"), ("StitchSeconds", "stitch"), ("DualSeconds", "dual"),
+          ("DualRefinementSeconds", "dual: refinement"), ("FitSeconds", "fit"),
+          ("AimAttempts", "attempts"), ("AimSeconds", "re-runs"),
           ("QualitySeconds", "metrics"), ("PipelineSeconds", "pipeline")]
 ELK = "toy_elk_vmas.off"
 
