@@ -185,6 +185,21 @@ bool relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<V
   const int inverted_before = r.fan_inverted(v);
   m.points[v] = target;
   const auto after = r.fan_quality(v);
+  bool ok = after.first > before.first && after.second >= before.second;
+  for (std::uint32_t i = vf.offsets[v]; ok && i < vf.offsets[v + 1]; ++i)
+  {
+    const Vec3 nn = r.normal(vf.faces[i]);
+    const Vec3& no = old_normals[i - vf.offsets[v]];
+    ok = dot(nn, no) > kMinNormalCos * norm(nn) * norm(no);
+  }
+  // With no triangle facing away from S before, a move that fails the checks is refused
+  // whatever the moved fan's triangles do (none facing away: the checks decide; some: more
+  // than before): their closest points on S are not needed.
+  if (!ok && inverted_before == 0)
+  {
+    m.points[v] = saved;
+    return false;
+  }
   std::vector<std::int8_t>& moved = r.moved;
   const int inverted_after = r.moved_fan_inverted(v, moved);
   if (inverted_after != inverted_before)
@@ -196,13 +211,6 @@ bool relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<V
       return false;
     }
     return r.keep_moved_fan(v, moved);
-  }
-  bool ok = after.first > before.first && after.second >= before.second;
-  for (std::uint32_t i = vf.offsets[v]; ok && i < vf.offsets[v + 1]; ++i)
-  {
-    const Vec3 nn = r.normal(vf.faces[i]);
-    const Vec3& no = old_normals[i - vf.offsets[v]];
-    ok = dot(nn, no) > kMinNormalCos * norm(nn) * norm(no);
   }
   if (!ok)
   {
