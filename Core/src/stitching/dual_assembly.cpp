@@ -3,6 +3,7 @@
 #include "kcvt/dual_assembly.h"
 
 #include "kcvt/errors.h"
+#include "kcvt/parallel.h"
 #include "kcvt/rdt.h"
 #include "kcvt/repair.h"
 #include "kcvt/topology.h"
@@ -16,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <string>
 
 namespace kcvt
@@ -50,6 +52,11 @@ struct DualRun
   // S's feature lines and corners, and the piece that holds each (DESIGN §23.2)
   detail::SurfaceFeatures features;
   detail::SurfaceFeatures::Owners owners;
+  // The dual of the last check when it had local failures: not certified whatever its
+  // topology, which is analysed only if that dual becomes the result (resolve_topology).
+  bool topology_pending = false;
+  TriangleMesh unanalysed;
+  std::size_t topology_message_at = 0; // where its message goes in the result's messages
 
   const detail::BorderChains* chains_of(std::size_t l) const
   {
@@ -244,16 +251,45 @@ std::vector<std::uint32_t> seed_offsets(const DualRun& run)
   return first;
 }
 
+// One piece on all threads, several side by side on one thread each (a partition does not
+// depend on the thread count, so neither does the result). A failure is rethrown as the
+// serial loop would: the lowest piece's.
 void partition_dirty_pieces(DualRun& run)
 {
+  std::vector<std::size_t> todo;
   for (std::size_t l = 0; l < run.pieces.size(); ++l)
   {
     if (run.dirty[l] && !run.seeds[l].empty())
     {
-      run.parts[l] = dual_detail::partition_piece(
-        run.pieces[l], static_cast<int>(l), run.seeds[l], run.density[l], run.params.threads);
+      todo.push_back(l);
     }
-    run.dirty[l] = 0;
+  }
+  const int inner = todo.size() > 1 ? 1 : run.params.threads;
+  std::vector<std::exception_ptr> error(todo.size());
+  parallel_for(
+    todo.size(),
+    todo.size() > 1 ? run.params.threads : 1,
+    [&](std::size_t i)
+    {
+      const std::size_t l = todo[i];
+      try
+      {
+        run.parts[l] = dual_detail::partition_piece(
+          run.pieces[l], static_cast<int>(l), run.seeds[l], run.density[l], inner);
+      }
+      catch (...)
+      {
+        error[i] = std::current_exception();
+      }
+    },
+    1);
+  std::fill(run.dirty.begin(), run.dirty.end(), 0);
+  for (const std::exception_ptr& e : error)
+  {
+    if (e)
+    {
+      std::rethrow_exception(e);
+    }
   }
 }
 
@@ -308,6 +344,8 @@ TriangleMesh dual_mesh(const DualRun& run, const dual_detail::DualMesh& d)
   return m;
 }
 
+constexpr const char* kTopologyDiffers = "the dual's topology differs from the surface's";
+
 void record_failures(DualAssemblyResult& r, const dual_detail::DualMesh& d, bool topology_ok)
 {
   r.n_nondisk_cells = d.n_nondisk;
@@ -334,7 +372,7 @@ void record_failures(DualAssemblyResult& r, const dual_detail::DualMesh& d, bool
   say(d.n_open_cells, "cells not closed off by the dual's triangles");
   if (!topology_ok)
   {
-    r.messages.push_back("the dual's topology differs from the surface's");
+    r.messages.push_back(kTopologyDiffers);
   }
 }
 
@@ -577,8 +615,20 @@ dual_detail::DualMesh check(DualRun& run, const TopologyReport& s_topology, Dual
   }
   dual_detail::DualMesh d = dual_detail::build_dual(
     run.surface, run.labels, run.index, run.parts, seed_offsets(run), all_seeds);
-  const bool topology_ok = homeomorphic(analyse_topology(dual_mesh(run, d)), s_topology);
+  // The topology only decides between certified and the folds when nothing local failed;
+  // else it is analysed only if this dual is the last (resolve_topology).
+  run.topology_pending = !d.failures.empty();
+  bool topology_ok = true;
+  if (run.topology_pending)
+  {
+    run.unanalysed = dual_mesh(run, d);
+  }
+  else
+  {
+    topology_ok = homeomorphic(analyse_topology(dual_mesh(run, d)), s_topology);
+  }
   record_failures(r, d, topology_ok);
+  run.topology_message_at = r.messages.size();
   r.certified = topology_ok && d.failures.empty();
   if (!topology_ok && d.failures.empty())
   { // nothing local failed: suspect the folds (a handle thinner than the cells around it)
@@ -587,9 +637,90 @@ dual_detail::DualMesh check(DualRun& run, const TopologyReport& s_topology, Dual
   return d;
 }
 
+// The topology of the last check's dual when check() left it for later: what
+// record_failures() would have said, in the same place among the messages.
+void resolve_topology(DualRun& run, const TopologyReport& s_topology, DualAssemblyResult& r)
+{
+  if (!run.topology_pending)
+  {
+    return;
+  }
+  run.topology_pending = false;
+  r.topology_matches = homeomorphic(analyse_topology(run.unanalysed), s_topology);
+  if (!r.topology_matches)
+  {
+    r.messages.insert(
+      r.messages.begin() + static_cast<std::ptrdiff_t>(run.topology_message_at), kTopologyDiffers);
+  }
+  run.unanalysed = TriangleMesh();
+}
+
+// The certified state polish() goes back to when a relaxation breaks the property: the same
+// seeds give the same partitions, so it is restored rather than checked again.
+struct CertifiedState
+{
+  std::vector<std::size_t> pieces;
+  std::vector<std::vector<Vec3>> seeds;
+  std::vector<PiecePartition> parts;
+  dual_detail::DualMesh d;
+  DualAssemblyResult r;
+
+  CertifiedState(const DualRun& run,
+    std::vector<std::size_t> which,
+    const dual_detail::DualMesh& dual,
+    const DualAssemblyResult& result)
+    : pieces(std::move(which))
+    , d(dual)
+    , r(result)
+  {
+    for (std::size_t l : pieces)
+    {
+      seeds.push_back(run.seeds[l]);
+      parts.push_back(run.parts[l]);
+    }
+  }
+  void restore(DualRun& run, dual_detail::DualMesh& dual, DualAssemblyResult& result) const
+  {
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+    {
+      run.seeds[pieces[i]] = seeds[i];
+      run.parts[pieces[i]] = parts[i];
+      run.dirty[pieces[i]] = 0;
+    }
+    run.topology_pending = false;
+    dual = d;
+    result = r;
+  }
+};
+
+// Relaxes the pieces \p which from \p from (their seeds in a CertifiedState) by \p iterations
+// and checks; the dual and the result are the check's. Returns whether it is certified.
+bool relax_and_check(DualRun& run,
+  const CertifiedState& from,
+  int iterations,
+  const TopologyReport& s_topology,
+  DualAssemblyResult& r,
+  dual_detail::DualMesh& d)
+{
+  for (std::size_t i = 0; i < from.pieces.size(); ++i)
+  {
+    const std::size_t l = from.pieces[i];
+    run.seeds[l] = from.seeds[i];
+    run.relax(l, iterations);
+    run.dirty[l] = 1;
+  }
+  d = check(run, s_topology, r);
+  return r.certified;
+}
+
+// The pieces polish() relaxes together before it tries them one at a time (DESIGN §20.3).
+constexpr std::size_t kPolishGroup = 4;
+
 // The inserted seeds sit where the property failed, not at their cells' centroids: relax
 // the pieces that got seeds (Lloyd) and keep the relaxed seeds only if the dual stays
-// certified.
+// certified. A group of kPolishGroup pieces is relaxed at once first: most relaxations keep
+// the property (ChineseDragon-10kv: 385 of 420), so one check does for the group; when it
+// fails, each piece of the group is tried alone, as the group's pieces would be without it.
 void polish(DualRun& run,
   const std::vector<std::uint8_t>& touched,
   const TopologyReport& s_topology,
@@ -600,38 +731,41 @@ void polish(DualRun& run,
   {
     return;
   }
-  // One piece at a time, so that a piece whose relaxation breaks the property does not
-  // keep the others from being relaxed.
+  std::vector<std::size_t> todo;
   for (std::size_t l = 0; l < run.pieces.size(); ++l)
   {
-    if (!touched[l])
+    if (touched[l])
     {
-      continue;
+      todo.push_back(l);
     }
-    // The full relaxation, else a single iteration, else none.
-    const std::vector<Vec3> before = run.seeds[l];
-    bool kept = false;
-    for (int iterations : { run.params.lloyd_iterations, 1 })
+  }
+  for (std::size_t g = 0; g < todo.size(); g += kPolishGroup)
+  {
+    const std::vector<std::size_t> group(todo.begin() + static_cast<std::ptrdiff_t>(g),
+      todo.begin() + static_cast<std::ptrdiff_t>(std::min(todo.size(), g + kPolishGroup)));
+    if (group.size() > 1)
     {
-      run.seeds[l] = before;
-      run.relax(l, iterations);
-      run.dirty[l] = 1;
-      d = check(run, s_topology, r);
-      if (r.certified)
+      const CertifiedState before(run, group, d, r);
+      if (relax_and_check(run, before, run.params.lloyd_iterations, s_topology, r, d))
       {
-        kept = r.relaxed = true;
-        break;
+        r.relaxed = true;
+        continue;
       }
-      if (iterations == 1)
-      {
-        break;
-      }
+      before.restore(run, d, r);
     }
-    if (!kept)
+    // One piece at a time, so that a piece whose relaxation breaks the property does not
+    // keep the others from being relaxed: the full relaxation, else a single iteration,
+    // else none.
+    for (std::size_t l : group)
     {
-      run.seeds[l] = before;
-      run.dirty[l] = 1;
-      d = check(run, s_topology, r);
+      const CertifiedState before(run, { l }, d, r);
+      if (relax_and_check(run, before, run.params.lloyd_iterations, s_topology, r, d) ||
+        (run.params.lloyd_iterations != 1 && relax_and_check(run, before, 1, s_topology, r, d)))
+      {
+        r.relaxed = true;
+        continue;
+      }
+      before.restore(run, d, r);
     }
   }
 }
@@ -695,7 +829,10 @@ DualAssemblyResult refine(const TriangleMesh& surface,
     {},
     {},
     {},
-    {} };
+    {},
+    false,
+    {},
+    0 };
   const int n_labels = static_cast<int>(run.seeds.size());
   run.full_density = density;
   run.pieces = split_by_label(surface, face_label, n_labels);
@@ -799,6 +936,7 @@ DualAssemblyResult refine(const TriangleMesh& surface,
       break;
     }
   }
+  resolve_topology(run, s_topology, r);
   if (r.certified && r.n_inserted_seeds > 0)
   {
     polish(run, touched, s_topology, r, d);

@@ -52,7 +52,7 @@ FanScore score_at(RelaxMesh& r, std::size_t v, const Vec3& p, const std::vector<
   const Vec3 saved = r.m.points[v];
   r.m.points[v] = p;
   FanScore s;
-  bool ok = r.fan_inverted(v) == 0;
+  bool ok = r.moved_fan_inverted(v, r.moved) == 0;
   for (std::uint32_t i = r.vf.offsets[v]; ok && i < r.vf.offsets[v + 1]; ++i)
   {
     const Vec3 nn = r.normal(r.vf.faces[i]);
@@ -95,7 +95,7 @@ struct Fan
 
 //! Fills \p fan for v; false when v's fan is not poor or has a face facing away from S
 //! (the relaxation untangles those).
-bool poor_fan(const RelaxMesh& r, std::size_t v, Fan& fan)
+bool poor_fan(RelaxMesh& r, std::size_t v, Fan& fan)
 {
   std::tie(fan.angle, fan.q) = r.fan_quality(v);
   if (fan.q >= kPoorQuality || r.fan_inverted(v) > 0)
@@ -149,6 +149,14 @@ Position pattern_search(RelaxMesh& r,
   return at;
 }
 
+//! v to x, its fan's facing-away flags stored.
+void move_to(RelaxMesh& r, std::size_t v, const Vec3& x)
+{
+  r.m.points[v] = x;
+  r.moved_fan_inverted(v, r.moved);
+  r.keep_moved_fan(v, r.moved);
+}
+
 //! A free vertex: kDirections directions in its tangent plane, projected onto S.
 bool optimize_free_vertex(RelaxMesh& r, const SurfaceNormals& normals, std::size_t v, Fan& fan)
 {
@@ -175,7 +183,7 @@ bool optimize_free_vertex(RelaxMesh& r, const SurfaceNormals& normals, std::size
   {
     return false;
   }
-  r.m.points[v] = best;
+  move_to(r, v, best);
   return true;
 }
 
@@ -217,7 +225,7 @@ bool optimize_line_vertex(RelaxMesh& r,
   {
     return false;
   }
-  r.m.points[v] = lines.point(best);
+  move_to(r, v, lines.point(best));
   on_line[v] = best;
   return true;
 }
@@ -228,7 +236,10 @@ std::size_t optimize_poor_fans(Assembly& out,
   const SurfaceNormals& normals,
   const detail::BorderChains* lines)
 {
-  RelaxMesh r{ TriangleMesh{ out.points, out.triangles }, {}, {}, normals.tree(), &normals };
+  RelaxMesh r{
+    TriangleMesh{ out.points, out.triangles }, {}, {}, normals.tree(), &normals, {}, {}
+  };
+  r.facing_away.assign(r.m.n_faces(), -1);
   r.vf = compute_vertex_faces(r.m);
   r.vn = compute_vertex_neighbors(r.m);
   const std::vector<std::uint8_t> movable =

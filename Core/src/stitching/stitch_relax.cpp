@@ -16,6 +16,7 @@
 #include "mesh/triangle_distance_tree.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <memory>
 
 namespace kcvt::stitch_detail
@@ -98,7 +99,23 @@ bool relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<V
   const int inverted_before = r.fan_inverted(v);
   m.points[v] = target;
   const auto after = r.fan_quality(v);
-  const int inverted_after = r.fan_inverted(v);
+  bool ok = after.first > before.first && after.second >= before.second;
+  for (std::uint32_t i = vf.offsets[v]; ok && i < vf.offsets[v + 1]; ++i)
+  {
+    const Vec3 nn = r.normal(vf.faces[i]);
+    const Vec3& no = old_normals[i - vf.offsets[v]];
+    ok = dot(nn, no) > kMinNormalCos * norm(nn) * norm(no);
+  }
+  // With no triangle facing away from S before, a move that fails the checks is refused
+  // whatever the moved fan's triangles do (none facing away: the checks decide; some: more
+  // than before): their closest points on S are not needed.
+  if (!ok && inverted_before == 0)
+  {
+    m.points[v] = saved;
+    return false;
+  }
+  std::vector<std::int8_t>& moved = r.moved;
+  const int inverted_after = r.moved_fan_inverted(v, moved);
   if (inverted_after != inverted_before)
   {
     // Untangling comes first: fewer triangles facing away from S, whatever the angles.
@@ -107,20 +124,14 @@ bool relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<V
       m.points[v] = saved;
       return false;
     }
-    return true;
-  }
-  bool ok = after.first > before.first && after.second >= before.second;
-  for (std::uint32_t i = vf.offsets[v]; ok && i < vf.offsets[v + 1]; ++i)
-  {
-    const Vec3 nn = r.normal(vf.faces[i]);
-    const Vec3& no = old_normals[i - vf.offsets[v]];
-    ok = dot(nn, no) > kMinNormalCos * norm(nn) * norm(no);
+    return r.keep_moved_fan(v, moved);
   }
   if (!ok)
   {
     m.points[v] = saved;
+    return false;
   }
-  return ok;
+  return r.keep_moved_fan(v, moved);
 }
 
 //! relax_vertex() towards \p target, and in the dual's clean-up (with S's normals), when the
@@ -163,7 +174,8 @@ void relax_stitch_vertices(Assembly& out,
     own = std::make_unique<SurfaceNormals>(surface);
   }
   const Tree& tree = normals ? normals->tree() : own->tree();
-  RelaxMesh r{ TriangleMesh{ out.points, out.triangles }, {}, {}, tree, normals };
+  RelaxMesh r{ TriangleMesh{ out.points, out.triangles }, {}, {}, tree, normals, {}, {} };
+  r.facing_away.assign(r.m.n_faces(), -1);
   r.vf = compute_vertex_faces(r.m);
   r.vn = compute_vertex_neighbors(r.m);
   const std::vector<std::uint8_t> movable = movable_vertices(r.m, out.face_kind);
