@@ -338,3 +338,54 @@ TEST(DualCleanUp, BorderNeedlesCollapseOntoTheBorder)
     EXPECT_TRUE(on_border || inner_grid_point) << p.x << " " << p.y;
   }
 }
+
+TEST(DualCleanUp, FlatTrianglesAlongALineCollapse)
+{
+  // A straight line A B C D E (y = 0, locked line vertices), real triangles above it to T,
+  // one below the chord A E to U, and between the chord and the line three triangles with
+  // their corners in a row (Q 0, no normal), as a thin edge thinned to one line leaves
+  // them: (A, C, B), (A, D, C), (A, E, D). Each has its obtuse corner on the line: a cap to
+  // collapse, which a worst-Q rule never takes while another flat triangle stays around.
+  Assembly a;
+  a.points = {
+    { -1, 0, 0 }, { -0.5, 0, 0 }, { 0, 0, 0 }, { 0.5, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }
+  };
+  for (const Triangle& t : std::vector<Triangle>{ { 0, 1, 5 },
+         { 1, 2, 5 },
+         { 2, 3, 5 },
+         { 3, 4, 5 },
+         { 0, 2, 1 },
+         { 0, 3, 2 },
+         { 0, 4, 3 },
+         { 4, 0, 6 } })
+  {
+    a.add_face(t, 0, StitchFaceKind::Strip);
+  }
+  a.vertex_piece.assign(a.points.size(), 0);
+  a.locked = { Assembly::kCorner,
+    Assembly::kOnLine,
+    Assembly::kOnLine,
+    Assembly::kOnLine,
+    Assembly::kCorner,
+    0,
+    0 };
+  a.line_edges = {
+    detail::edge_key(0, 1), detail::edge_key(1, 2), detail::edge_key(2, 3), detail::edge_key(3, 4)
+  };
+  ASSERT_EQ(worst(a, triangle_quality), 0.0);
+  const TopologyReport before = analyse_topology(TriangleMesh{ a.points, a.triangles });
+  std::size_t collapses = 0;
+  for (std::size_t n = 1; n > 0;)
+  {
+    n = collapse_needles(a, StitchParams{}, true, true);
+    collapses += n;
+  }
+  EXPECT_EQ(collapses, 3u); // B, C and D, each into a neighbour on the line
+  EXPECT_EQ(a.triangles.size(), 2u);
+  EXPECT_GT(worst(a, triangle_quality), 0.5);
+  EXPECT_TRUE(homeomorphic(analyse_topology(TriangleMesh{ a.points, a.triangles }), before));
+  for (const Vec3& p : a.points)
+  {
+    EXPECT_TRUE(p.y != 0 || std::abs(p.x) == 1.0); // only the corners are left on the line
+  }
+}

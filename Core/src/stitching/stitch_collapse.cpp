@@ -33,6 +33,9 @@ namespace kcvt::stitch_detail
 namespace
 {
 
+//! Below this Q a triangle's normal is rounding noise (DESIGN §20.8.2).
+constexpr double kDegenerateQ = 1e-6;
+
 Vec3 unit_normal(const Vec3& a, const Vec3& b, const Vec3& c)
 {
   return normalized(cross(b - a, c - a));
@@ -273,24 +276,52 @@ bool CollapseSweep::link_condition(std::uint32_t a,
   return common == opposite;
 }
 
+//! A fan's measure for a collapse: its faces with no meaningful normal (Q below
+//! kDegenerateQ: three points in a row up to rounding, e.g. consecutive vertices of a
+//! straight feature line), and the worst Q of the others (2 when there are none).
+struct FanMeasure
+{
+  int degenerate = 0;
+  double worst = 2;
+
+  void add(double q)
+  {
+    if (q < kDegenerateQ)
+    {
+      ++degenerate;
+    }
+    else
+    {
+      worst = std::min(worst, q);
+    }
+  }
+  //! Fewer degenerate faces, else a worst Q higher by kMinQualityGain. Without degenerate
+  //! faces on either side: the worst Q decides, as it always did.
+  bool better_than(const FanMeasure& o) const
+  {
+    return degenerate != o.degenerate ? degenerate < o.degenerate
+                                      : worst > o.worst + kMinQualityGain;
+  }
+};
+
 //! Index of the candidate position of the merged vertex whose fan (the faces of \p fan but
-//! the two \p shared ones) turns no face over and has the best worst Q, if better than the
-//! current fan's by kMinQualityGain; -1 when none.
+//! the two \p shared ones) turns no face over (a degenerate face before has no normal to
+//! turn) and is the best by FanMeasure, if better than the current fan; -1 when none.
 int CollapseSweep::best_position(std::uint32_t a,
   std::uint32_t b,
   const std::set<std::uint32_t>& fan,
   const std::vector<std::uint32_t>& shared,
   const std::vector<Vec3>& candidates) const
 {
-  double best_worst = 2; // above any Q
+  FanMeasure best_measure;
   for (std::uint32_t g : fan)
   {
-    best_worst = std::min(best_worst, face_quality(out_, out_.triangles[g]));
+    best_measure.add(face_quality(out_, out_.triangles[g]));
   }
   int best = -1;
   for (int c = 0; c < static_cast<int>(candidates.size()); ++c)
   {
-    double worst = 2; // above any Q
+    FanMeasure measure;
     bool ok = true;
     for (std::uint32_t g : fan)
     {
@@ -307,16 +338,16 @@ int CollapseSweep::best_position(std::uint32_t a,
       const Triangle& u = out_.triangles[g];
       const Vec3 before = unit_normal(out_.points[u[0]], out_.points[u[1]], out_.points[u[2]]);
       const Vec3 after = unit_normal(q[0], q[1], q[2]);
-      if (!(dot(before, after) > kMinNormalCos))
+      if (face_quality(out_, u) >= kDegenerateQ && !(dot(before, after) > kMinNormalCos))
       {
         ok = false;
         break;
       }
-      worst = std::min(worst, triangle_quality(q[0], q[1], q[2]));
+      measure.add(triangle_quality(q[0], q[1], q[2]));
     }
-    if (ok && worst > best_worst + kMinQualityGain)
+    if (ok && measure.better_than(best_measure))
     {
-      best_worst = worst;
+      best_measure = measure;
       best = c;
     }
   }
