@@ -132,3 +132,37 @@ TEST(SurfaceFit, BadParametersThrow)
 }
 
 } // namespace
+
+TEST(SurfaceFit, NeverLowersTheWorstTriangle)
+{
+  // A plane with a narrow bump under one vertex of a flat grid remesh (cells 0.5, right
+  // isosceles triangles, Q 0.717 all): the fit lifts that vertex (and a little its
+  // neighbours), which makes the triangles where it is an acute corner worse than any
+  // before, by more than the 5 % the fit may take. Those moves are put back; the far
+  // vertices have nothing to move for.
+  TriangleMesh bump = make_grid(160, 4.0);
+  for (Vec3& p : bump.points)
+  {
+    const double r2 = (p.x - 2.0) * (p.x - 2.0) + (p.y - 2.0) * (p.y - 2.0);
+    p.z = 0.25 * std::exp(-r2 / 0.05);
+  }
+  TriangleMesh w = make_grid(8, 4.0);
+  const auto worst = [](const TriangleMesh& m)
+  {
+    std::pair<double, double> r{ 1.0, 180.0 };
+    for (const Triangle& t : m.triangles)
+    {
+      const Vec3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
+      r.first = std::min(r.first, triangle_quality(a, b, c));
+      r.second = std::min(r.second, triangle_min_angle_deg(a, b, c));
+    }
+    return r;
+  };
+  const auto before = worst(w);
+  ASSERT_NEAR(before.first, 0.717, 0.001);
+  const SurfaceFitReport r = fit_to_surface(w, bump);
+  const auto after = worst(w);
+  EXPECT_GE(after.first, 0.95 * before.first);
+  EXPECT_GE(after.second, 0.95 * before.second);
+  EXPECT_GT(r.n_reverted, 0u);
+}

@@ -44,8 +44,10 @@ struct SurfaceFitParams
 //! What fit_to_surface() did.
 struct SurfaceFitReport
 {
-  std::size_t n_moved = 0;     //!< vertices whose position changed
-  std::size_t n_reverted = 0;  //!< vertices put back because a triangle around them flipped
+  std::size_t n_moved = 0; //!< vertices whose position changed
+  //! vertices put back because a triangle around them flipped, or got a Q or smallest
+  //! angle more than 5 % below the worst of the mesh before the fit (DESIGN §7)
+  std::size_t n_reverted = 0;
   double max_displacement = 0; //!< largest vertex move, absolute units
 };
 

@@ -1,6 +1,7 @@
 #include "kcvt/surface_fit.h"
 
 #include "kcvt/errors.h"
+#include "kcvt/metrics.h"
 #include "kcvt/parallel.h"
 #include "kcvt/topology.h"
 #include "mesh/triangle_distance_tree.h"
@@ -13,6 +14,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace kcvt
@@ -29,6 +31,10 @@ using detail::to_cgal;
 constexpr double kMinSquaredNormal = 0.5;
 // A face whose corner normals sum to less than this (they cancel) gets no target.
 constexpr double kMinDirectionNorm = 1e-12;
+// The fit may lower the worst Q and the smallest angle of the remesh by this fraction, no
+// more (a uniform offset of a curved remesh changes every triangle's shape a little; a
+// squashed triangle next to a crease loses a quarter of its Q).
+constexpr double kShapeSlack = 0.05;
 // Weight of lambda_v^2 for a free vertex without a target: keeps it at rest and the
 // normal equations positive definite.
 constexpr double kRegularisation = 1e-6;
@@ -239,12 +245,41 @@ std::vector<double> solve_offsets(const TriangleMesh& m,
   return lambda;
 }
 
-// Puts back every vertex of a face whose normal turned by more than 90 degrees, until no
-// face is turned over (at most a few rounds: reverted vertices only undo moves).
-std::size_t revert_flips(TriangleMesh& m,
-  const std::vector<Vec3>& before,
-  const std::vector<Vec3>& old_normal)
+// The worst Q and the smallest angle of the triangles of m.
+std::pair<double, double> worst_shape(const TriangleMesh& m)
 {
+  std::pair<double, double> w{ std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity() };
+  for (const Triangle& t : m.triangles)
+  {
+    const Vec3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
+    w.first = std::min(w.first, triangle_quality(a, b, c));
+    w.second = std::min(w.second, triangle_min_angle_deg(a, b, c));
+  }
+  return w;
+}
+
+// Puts back every vertex of a face whose normal turned by more than 90 degrees, or whose Q
+// or smallest angle fell below \p floor (the worst of the mesh before the move, less
+// kShapeSlack), until no face is (at most a few rounds: reverted vertices only undo moves,
+// and the mesh as it was has neither). So the fit lowers Q_min and theta_min by at most
+// kShapeSlack.
+std::size_t revert_bad_faces(TriangleMesh& m,
+  const std::vector<Vec3>& before,
+  const std::vector<Vec3>& old_normal,
+  const std::pair<double, double>& floor)
+{
+  const auto bad = [&](std::size_t f)
+  {
+    if (!(dot(face_normal(m, f), old_normal[f]) > 0) && dot(old_normal[f], old_normal[f]) > 0)
+    {
+      return true;
+    }
+    const Triangle& t = m.triangles[f];
+    const Vec3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
+    return triangle_quality(a, b, c) < floor.first ||
+      triangle_min_angle_deg(a, b, c) < floor.second;
+  };
   std::vector<char> reverted(m.n_vertices(), 0);
   std::size_t n_reverted = 0;
   for (bool changed = true; changed;)
@@ -252,7 +287,7 @@ std::size_t revert_flips(TriangleMesh& m,
     changed = false;
     for (std::size_t f = 0; f < m.n_faces(); ++f)
     {
-      if (dot(face_normal(m, f), old_normal[f]) > 0 || !(dot(old_normal[f], old_normal[f]) > 0))
+      if (!bad(f))
       {
         continue;
       }
@@ -317,6 +352,9 @@ SurfaceFitReport fit_to_surface(TriangleMesh& remesh,
     const Targets T = find_targets(remesh, normal, reach, tree, params.threads);
     const std::vector<double> lambda = solve_offsets(remesh, normal, T, fixed);
     const std::vector<Vec3> before = remesh.points;
+    std::pair<double, double> floor = worst_shape(remesh);
+    floor.first *= 1.0 - kShapeSlack;
+    floor.second *= 1.0 - kShapeSlack;
     for (std::size_t v = 0; v < remesh.n_vertices(); ++v)
     {
       const double l = std::clamp(lambda[v], -reach[v], reach[v]);
@@ -325,7 +363,7 @@ SurfaceFitReport fit_to_surface(TriangleMesh& remesh,
         remesh.points[v] = remesh.points[v] + normal[v] * l;
       }
     }
-    report.n_reverted += revert_flips(remesh, before, old_normal);
+    report.n_reverted += revert_bad_faces(remesh, before, old_normal, floor);
   }
   for (std::size_t v = 0; v < remesh.n_vertices(); ++v)
   {
