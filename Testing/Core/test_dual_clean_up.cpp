@@ -389,3 +389,26 @@ TEST(DualCleanUp, FlatTrianglesAlongALineCollapse)
     EXPECT_TRUE(p.y != 0 || std::abs(p.x) == 1.0); // only the corners are left on the line
   }
 }
+
+TEST(DualCleanUp, VertexOnANeighbourIsRelaxedApart)
+{
+  // A regular hexagon fan whose vertex sits exactly on its first neighbour (two seeds
+  // projected onto one vertex of S do that): two faces of zero area, with no orientation
+  // to keep. The relaxation moves the vertex to the centre; before, the "turn" of a zero
+  // normal refused every move.
+  const TriangleMesh s = flat_surface();
+  std::vector<Vec3> p{ { 1, 0, 0 } };
+  for (int k = 0; k < 6; ++k)
+  {
+    const double a = M_PI / 3 * k;
+    p.push_back({ std::cos(a), std::sin(a), 0 });
+  }
+  Assembly a = hexagon_fan(p);
+  ASSERT_EQ(worst(a, triangle_quality), 0.0);
+  const SurfaceNormals normals(s);
+  relax_stitch_vertices(a, s, 1, nullptr, &normals);
+  EXPECT_NEAR(a.points[0].x, 0.0, 1e-12);
+  EXPECT_NEAR(a.points[0].y, 0.0, 1e-12);
+  EXPECT_GT(worst(a, triangle_quality), 0.99);
+  EXPECT_EQ(inverted_faces(a), 0);
+}

@@ -57,7 +57,7 @@ FanScore score_at(RelaxMesh& r, std::size_t v, const Vec3& p, const std::vector<
   {
     const Vec3 nn = r.normal(r.vf.faces[i]);
     const Vec3& no = old_normals[i - r.vf.offsets[v]];
-    ok = dot(nn, no) > kMinNormalCos * norm(nn) * norm(no);
+    ok = keeps_orientation(no, nn);
   }
   if (ok)
   {

@@ -104,7 +104,7 @@ bool relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<V
   {
     const Vec3 nn = r.normal(vf.faces[i]);
     const Vec3& no = old_normals[i - vf.offsets[v]];
-    ok = dot(nn, no) > kMinNormalCos * norm(nn) * norm(no);
+    ok = keeps_orientation(no, nn);
   }
   // With no triangle facing away from S before, a move that fails the checks is refused
   // whatever the moved fan's triangles do (none facing away: the checks decide; some: more

@@ -27,6 +27,16 @@ std::vector<std::uint8_t> movable_vertices(const TriangleMesh& m,
   const std::vector<StitchFaceKind>& face_kind);
 
 //! The mesh being relaxed, with its incidences and the tree of S.
+//! A face whose area vector went from \p before to \p after did not turn by 60 degrees or
+//! more (kMinNormalCos). A face of zero area before (two of its corners at one point, as
+//! two seeds projected onto one vertex of S leave) has no orientation to keep: any move
+//! that gives it one passes (whether it faces S is judged apart).
+inline bool keeps_orientation(const Vec3& before, const Vec3& after)
+{
+  const double nb = norm(before);
+  return !(nb > 0) || dot(before, after) > kMinNormalCos * nb * norm(after);
+}
+
 struct RelaxMesh
 {
   TriangleMesh m;
