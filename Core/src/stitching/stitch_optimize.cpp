@@ -9,7 +9,6 @@
 // feature line (DESIGN §23.4) searches along its line the same way, without passing its
 // line neighbours; corners stay. The connectivity, and hence the topology, never changes.
 // Sequential, in vertex order: deterministic.
-#include "cvt/border_cvt.h"
 #include "stitching/stitch_detail.h"
 #include "stitching/stitch_relax_mesh.h"
 #include "stitching/surface_normals.h"
@@ -52,14 +51,7 @@ FanScore score_at(RelaxMesh& r, std::size_t v, const Vec3& p, const std::vector<
   const Vec3 saved = r.m.points[v];
   r.m.points[v] = p;
   FanScore s;
-  bool ok = r.moved_fan_inverted(v, r.moved) == 0;
-  for (std::uint32_t i = r.vf.offsets[v]; ok && i < r.vf.offsets[v + 1]; ++i)
-  {
-    const Vec3 nn = r.normal(r.vf.faces[i]);
-    const Vec3& no = old_normals[i - r.vf.offsets[v]];
-    ok = keeps_orientation(no, nn);
-  }
-  if (ok)
+  if (r.moved_fan_inverted(v, r.moved) == 0 && r.fan_keeps_orientation(v, old_normals))
   {
     const auto [angle, q] = r.fan_quality(v);
     s = FanScore{ true, angle, q };
@@ -102,11 +94,7 @@ bool poor_fan(RelaxMesh& r, std::size_t v, Fan& fan)
   {
     return false;
   }
-  fan.normals.clear();
-  for (std::uint32_t i = r.vf.offsets[v]; i < r.vf.offsets[v + 1]; ++i)
-  {
-    fan.normals.push_back(r.normal(r.vf.faces[i]));
-  }
+  r.fan_normals(v, fan.normals);
   return true;
 }
 
@@ -191,12 +179,12 @@ bool optimize_free_vertex(RelaxMesh& r, const SurfaceNormals& normals, std::size
 //! to each keeps its direction).
 bool optimize_line_vertex(RelaxMesh& r,
   const detail::BorderChains& lines,
-  const LineNeighbours& ln,
-  std::vector<detail::ChainPosition>& on_line,
+  LinePositions& on_line,
   std::size_t v,
   Fan& fan)
 {
-  const detail::ChainPosition p = on_line[v];
+  const LineNeighbours& ln = on_line.neighbours;
+  const detail::ChainPosition p = on_line.at[v];
   if (ln.prev[v] == kNone || ln.next[v] == kNone || !p.valid() ||
     lines.kind(p.chain) != detail::BorderChains::Kind::Feature || !poor_fan(r, v, fan))
   {
@@ -226,7 +214,7 @@ bool optimize_line_vertex(RelaxMesh& r,
     return false;
   }
   move_to(r, v, lines.point(best));
-  on_line[v] = best;
+  on_line.at[v] = best;
   return true;
 }
 
@@ -236,21 +224,10 @@ std::size_t optimize_poor_fans(Assembly& out,
   const SurfaceNormals& normals,
   const detail::BorderChains* lines)
 {
-  RelaxMesh r{
-    TriangleMesh{ out.points, out.triangles }, {}, {}, normals.tree(), &normals, {}, {}
-  };
-  r.facing_away.assign(r.m.n_faces(), -1);
-  r.vf = compute_vertex_faces(r.m);
-  r.vn = compute_vertex_neighbors(r.m);
+  RelaxMesh r = RelaxMesh::of(out, normals.tree(), &normals);
   const std::vector<std::uint8_t> movable =
     movable_vertices(r.m, std::vector<StitchFaceKind>(r.m.n_faces(), StitchFaceKind::Strip));
-  LineNeighbours ln;
-  std::vector<detail::ChainPosition> on_line;
-  if (lines && !lines->empty() && !out.line_edges.empty())
-  {
-    ln = line_neighbours(out);
-    on_line = detail::locate_seeds(*lines, r.m.points);
-  }
+  LinePositions on_line(out, lines, r.m.points);
   Fan fan;
   std::size_t moved = 0;
   for (int sweep = 0; sweep < kSweeps; ++sweep)
@@ -264,7 +241,7 @@ std::size_t optimize_poor_fans(Assembly& out,
         continue;
       }
       const bool ok = !out.is_locked(u) ? optimize_free_vertex(r, normals, v, fan)
-        : !on_line.empty()              ? optimize_line_vertex(r, *lines, ln, on_line, v, fan)
+        : !on_line.empty()              ? optimize_line_vertex(r, *lines, on_line, v, fan)
                                         : false;
       moved_now += ok ? 1 : 0;
     }

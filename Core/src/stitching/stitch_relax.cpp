@@ -88,24 +88,14 @@ Vec3 laplacian_target(const RelaxMesh& r, std::size_t v)
 bool relax_vertex(RelaxMesh& r, std::size_t v, const Vec3& target, std::vector<Vec3>& old_normals)
 {
   TriangleMesh& m = r.m;
-  const VertexFaces& vf = r.vf;
-  old_normals.clear();
-  for (std::uint32_t i = vf.offsets[v]; i < vf.offsets[v + 1]; ++i)
-  {
-    old_normals.push_back(r.normal(vf.faces[i]));
-  }
+  r.fan_normals(v, old_normals);
   const Vec3 saved = m.points[v];
   const auto before = r.fan_quality(v);
   const int inverted_before = r.fan_inverted(v);
   m.points[v] = target;
   const auto after = r.fan_quality(v);
-  bool ok = after.first > before.first && after.second >= before.second;
-  for (std::uint32_t i = vf.offsets[v]; ok && i < vf.offsets[v + 1]; ++i)
-  {
-    const Vec3 nn = r.normal(vf.faces[i]);
-    const Vec3& no = old_normals[i - vf.offsets[v]];
-    ok = keeps_orientation(no, nn);
-  }
+  const bool ok = after.first > before.first && after.second >= before.second &&
+    r.fan_keeps_orientation(v, old_normals);
   // With no triangle facing away from S before, a move that fails the checks is refused
   // whatever the moved fan's triangles do (none facing away: the checks decide; some: more
   // than before): their closest points on S are not needed.
@@ -174,10 +164,7 @@ void relax_stitch_vertices(Assembly& out,
     own = std::make_unique<SurfaceNormals>(surface);
   }
   const Tree& tree = normals ? normals->tree() : own->tree();
-  RelaxMesh r{ TriangleMesh{ out.points, out.triangles }, {}, {}, tree, normals, {}, {} };
-  r.facing_away.assign(r.m.n_faces(), -1);
-  r.vf = compute_vertex_faces(r.m);
-  r.vn = compute_vertex_neighbors(r.m);
+  RelaxMesh r = RelaxMesh::of(out, tree, normals);
   const std::vector<std::uint8_t> movable = movable_vertices(r.m, out.face_kind);
   MeshBorder mb;
   std::vector<detail::ChainPosition> at;
@@ -186,13 +173,7 @@ void relax_stitch_vertices(Assembly& out,
     mb = mesh_border(r.m.triangles, r.m.n_vertices());
     at = detail::locate_seeds(*border, r.m.points);
   }
-  LineNeighbours ln;
-  std::vector<detail::ChainPosition> on_line;
-  if (lines && !lines->empty() && !out.line_edges.empty())
-  {
-    ln = line_neighbours(out);
-    on_line = detail::locate_seeds(*lines, r.m.points);
-  }
+  LinePositions on_line(out, lines, r.m.points);
   std::vector<Vec3> old_normals;
   for (int it = 0; it < iterations; ++it)
   {
@@ -203,10 +184,10 @@ void relax_stitch_vertices(Assembly& out,
       { // on a feature line of S (DESIGN §23.4): along it only, a corner not at all
         const detail::ChainPosition p = on_line.empty() || out.is_corner(u)
           ? detail::ChainPosition{}
-          : line_slide_target(*lines, ln, on_line, r.m.points, u);
+          : line_slide_target(*lines, on_line.neighbours, on_line.at, r.m.points, u);
         if (p.valid() && relax_vertex(r, v, lines->point(p), old_normals))
         {
-          on_line[v] = p;
+          on_line.at[v] = p;
         }
         continue;
       }

@@ -4,6 +4,7 @@
 #ifndef KCVT_STITCH_RELAX_MESH_H
 #define KCVT_STITCH_RELAX_MESH_H
 
+#include "cvt/border_cvt.h"
 #include "stitching/stitch_detail.h"
 #include "stitching/surface_normals.h"
 
@@ -26,7 +27,6 @@ using Tree = SurfaceNormals::Tree;
 std::vector<std::uint8_t> movable_vertices(const TriangleMesh& m,
   const std::vector<StitchFaceKind>& face_kind);
 
-//! The mesh being relaxed, with its incidences and the tree of S.
 //! A face whose area vector went from \p before to \p after did not turn by 60 degrees or
 //! more (kMinNormalCos). A face of zero area before (two of its corners at one point, as
 //! two seeds projected onto one vertex of S leave) has no orientation to keep: any move
@@ -37,6 +37,7 @@ inline bool keeps_orientation(const Vec3& before, const Vec3& after)
   return !(nb > 0) || dot(before, after) > kMinNormalCos * nb * norm(after);
 }
 
+//! The mesh being relaxed, with its incidences and the tree of S.
 struct RelaxMesh
 {
   TriangleMesh m;
@@ -92,6 +93,39 @@ struct RelaxMesh
     return true;
   }
 
+  //! The mesh of \p out's points and triangles, its incidences, no face's facing-away flag
+  //! known yet; \p tree is S's, \p normals S's normals (or none).
+  static RelaxMesh of(const Assembly& out, const Tree& tree, const SurfaceNormals* normals)
+  {
+    RelaxMesh r{ TriangleMesh{ out.points, out.triangles }, {}, {}, tree, normals, {}, {} };
+    r.facing_away.assign(r.m.n_faces(), -1);
+    r.vf = compute_vertex_faces(r.m);
+    r.vn = compute_vertex_neighbors(r.m);
+    return r;
+  }
+  //! The area vectors of the faces of v's fan, in the order of vf, into \p out.
+  void fan_normals(std::size_t v, std::vector<Vec3>& out) const
+  {
+    out.clear();
+    for (std::uint32_t i = vf.offsets[v]; i < vf.offsets[v + 1]; ++i)
+    {
+      out.push_back(normal(vf.faces[i]));
+    }
+  }
+  //! No face of v's fan turned by 60 degrees or more from \p before (its fan_normals() at an
+  //! earlier position of v), keeps_orientation().
+  bool fan_keeps_orientation(std::size_t v, const std::vector<Vec3>& before) const
+  {
+    for (std::uint32_t i = vf.offsets[v]; i < vf.offsets[v + 1]; ++i)
+    {
+      if (!keeps_orientation(before[i - vf.offsets[v]], normal(vf.faces[i])))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
   //! Smallest angle and smallest Q of the fan of v.
   std::pair<double, double> fan_quality(std::size_t v) const
   {
@@ -121,6 +155,26 @@ struct RelaxMesh
     const Triangle& t = m.triangles[f];
     return cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]]);
   }
+};
+
+//! Where the vertices on S's feature lines are (DESIGN §23.4): their line neighbours and
+//! their positions on \p lines; empty without lines or line edges.
+struct LinePositions
+{
+  LineNeighbours neighbours;
+  std::vector<detail::ChainPosition> at;
+
+  LinePositions(const Assembly& out,
+    const detail::BorderChains* lines,
+    const std::vector<Vec3>& points)
+  {
+    if (lines && !lines->empty() && !out.line_edges.empty())
+    {
+      neighbours = line_neighbours(out);
+      at = detail::locate_seeds(*lines, points);
+    }
+  }
+  bool empty() const { return at.empty(); }
 };
 
 } // namespace kcvt::stitch_detail
