@@ -104,7 +104,9 @@ void PrintJson(const std::vector<std::pair<std::string, double>>& rows);
 
 /// Prints "kcvt: info: PATH: welded N coincident points" on stderr (with the triangles the
 /// weld dropped, if any) when the field data of a KappaCVT filter says it welded points
-/// of PATH's surface: WeldedPoints, or with \p prefix ("Reference") its reference's.
+/// of PATH's surface: WeldedPoints, or with \p prefix ("Reference") its reference's; and
+/// "kcvt: info: PATH: reversed N faces to orient the surface consistently" when the remesh
+/// oriented an inconsistently oriented input (ReorientedFaces).
 void PrintWeldInfo(vtkFieldData* fd, const std::string& path, const std::string& prefix = "");
 
 /// Runs vtkRemeshQuality of \p result against \p reference and prints every metric, after

@@ -41,6 +41,13 @@ void PrintWeldInfo(vtkFieldData* fd, const std::string& path, const std::string&
     }
     std::cerr << "\n";
   }
+  vtkDataArray* reversed = fd->GetArray((prefix + kcvt::names::ReorientedFaces).c_str());
+  const auto r = static_cast<long long>(reversed ? reversed->GetTuple1(0) : 0);
+  if (r > 0)
+  {
+    std::cerr << "kcvt: info: " << path << ": reversed " << r
+              << " faces to orient the surface consistently\n";
+  }
 }
 
 namespace

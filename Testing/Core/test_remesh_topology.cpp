@@ -133,6 +133,35 @@ TEST(RemeshTopology, Genus20Plate)
   expect_right(s, 1000);
 }
 
+TEST(RemeshTopology, Genus20PlateAssembledFromPartsOrientedEachItsOwnWay)
+{
+  // boeing.off: parts oriented each its own way, one surface only after welding. Here the
+  // faces of the plate's x < 0.45 half are reversed: the same surface, orientable, but the
+  // edges along the seam are traversed the same way by both their faces. The stages read
+  // S's orientation (the dual walks a vertex's fan "counter-clockwise" and stops at the
+  // first reversed face, so a seam vertex looks like a border vertex; vertex normals cancel
+  // across the seam), and the refinement inserted seeds at failures no seed can remove:
+  // before the orientation (DESIGN §18.4) the result was not homeomorphic.
+  TriangleMesh s = make_genus20_plate();
+  std::size_t reversed = 0;
+  for (std::size_t f = 0; f < s.n_faces(); ++f)
+  {
+    if ((s.corner(f, 0).x + s.corner(f, 1).x + s.corner(f, 2).x) / 3.0 < 0.45)
+    {
+      std::swap(s.triangles[f][1], s.triangles[f][2]);
+      ++reversed;
+    }
+  }
+  const TopologyReport t = analyse_topology(s);
+  ASSERT_TRUE(t.orientable);
+  ASSERT_FALSE(t.consistently_oriented);
+  const RemeshResult r = expect_right(s, 1000);
+  // The closed plate is turned outward: the reversed half goes back.
+  EXPECT_EQ(r.report.value(names::ReorientedFaces), static_cast<double>(reversed));
+  EXPECT_EQ(r.report.value(names::ReorientedPatches), 1.0);
+  EXPECT_TRUE(analyse_topology(r.mesh).consistently_oriented);
+}
+
 TEST(RemeshTopology, TwoTubesCloserThanOneSpacing)
 {
   // Two fingers 1 long, 0.1 thick, 0.03 apart; N = 300 gives a spacing of about 0.05.

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 using namespace kcvt;
@@ -128,6 +129,10 @@ TEST(Topology, MobiusStripIsNotOrientable)
   EXPECT_FALSE(r.orientable);
   EXPECT_EQ(r.n_boundary_loops, 1u);
   EXPECT_EQ(r.euler_characteristic, 0);
+  // No orientation to agree on: orient_faces leaves it.
+  const OrientResult o = orient_faces(m);
+  EXPECT_EQ(o.reversed_faces, 0u);
+  EXPECT_EQ(o.mesh.triangles, m.triangles);
 }
 
 TEST(Topology, FlippedFaceIsOrientableButNotConsistent)
@@ -137,6 +142,83 @@ TEST(Topology, FlippedFaceIsOrientableButNotConsistent)
   const TopologyReport r = analyse_topology(m);
   EXPECT_TRUE(r.orientable);
   EXPECT_FALSE(r.consistently_oriented);
+}
+
+namespace
+{
+double signed_volume(const TriangleMesh& m)
+{
+  double v = 0;
+  for (std::size_t f = 0; f < m.n_faces(); ++f)
+  {
+    v += dot(m.corner(f, 0), cross(m.corner(f, 1), m.corner(f, 2))) / 6.0;
+  }
+  return v;
+}
+
+// Reverses the faces for which \p pick(centroid) holds; returns how many.
+std::size_t reverse_faces(TriangleMesh& m, const std::function<bool(const Vec3&)>& pick)
+{
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < m.n_faces(); ++f)
+  {
+    if (pick((m.corner(f, 0) + m.corner(f, 1) + m.corner(f, 2)) / 3.0))
+    {
+      std::swap(m.triangles[f][1], m.triangles[f][2]);
+      ++n;
+    }
+  }
+  return n;
+}
+} // namespace
+
+TEST(Topology, OrientFacesTurnsAClosedPatchOutward)
+{
+  // Inward everywhere but on x < -0.3: the faces to reverse are the inward ones, however
+  // many they are.
+  TriangleMesh m = make_icosphere(2);
+  const double volume = signed_volume(m);
+  ASSERT_GT(volume, 0);
+  reverse_faces(m, [](const Vec3&) { return true; });
+  const std::size_t outward = reverse_faces(m, [](const Vec3& c) { return c.x < -0.3; });
+  ASSERT_FALSE(analyse_topology(m).consistently_oriented);
+  const OrientResult o = orient_faces(m);
+  EXPECT_EQ(o.reversed_faces, m.n_faces() - outward);
+  EXPECT_EQ(o.patches, 1u);
+  EXPECT_TRUE(analyse_topology(o.mesh).consistently_oriented);
+  EXPECT_NEAR(signed_volume(o.mesh), volume, 1e-12 * volume);
+  EXPECT_EQ(o.mesh.points, m.points);
+}
+
+TEST(Topology, OrientFacesKeepsConsistentMeshesAndTurnsTheSmallerPart)
+{
+  // A consistently oriented mesh comes back identical, even inward.
+  TriangleMesh inward = make_torus(1, 0.3, 24, 8);
+  reverse_faces(inward, [](const Vec3&) { return true; });
+  const OrientResult a = orient_faces(inward);
+  EXPECT_EQ(a.reversed_faces, 0u);
+  EXPECT_EQ(a.patches, 0u);
+  EXPECT_EQ(a.mesh.triangles, inward.triangles);
+  // An open grid keeps the orientation of most of its area: the faces of the smaller part
+  // are the ones reversed.
+  TriangleMesh grid = make_grid(8);
+  const std::size_t few = reverse_faces(grid, [](const Vec3& c) { return c.x < 0.3; });
+  const OrientResult b = orient_faces(grid);
+  EXPECT_EQ(b.reversed_faces, few);
+  EXPECT_EQ(b.mesh.triangles, make_grid(8).triangles);
+  // A closed component and a mixed one beside it: only the mixed one changes.
+  TriangleMesh two = make_icosphere(1);
+  const TriangleMesh other = make_icosphere(1, 1.0, { 3, 0, 0 });
+  const auto offset = static_cast<std::uint32_t>(two.points.size());
+  two.points.insert(two.points.end(), other.points.begin(), other.points.end());
+  for (const Triangle& t : other.triangles)
+  {
+    two.triangles.push_back({ t[0] + offset, t[2] + offset, t[1] + offset }); // inward
+  }
+  std::swap(two.triangles[0][1], two.triangles[0][2]);
+  const OrientResult c = orient_faces(two);
+  EXPECT_EQ(c.reversed_faces, 1u);
+  EXPECT_EQ(c.patches, 1u);
 }
 
 TEST(Topology, DegenerateDuplicateAndNonFinite)

@@ -57,6 +57,11 @@ inline constexpr const char* Ranks = "Ranks";         //!< MPI processes of a di
 inline constexpr const char* RefinedInput = "RefinedInput";
 inline constexpr const char* RefinedVertices = "RefinedVertices";
 inline constexpr const char* RefineEdgeLength = "RefineEdgeLength";
+// orientation (topology.h, orient_faces): input faces reversed so that every edge of two
+// faces is traversed both ways (an orientable input assembled from parts oriented each its
+// own way), and the patches that needed it
+inline constexpr const char* ReorientedFaces = "ReorientedFaces";
+inline constexpr const char* ReorientedPatches = "ReorientedPatches";
 // repair (repair.h, RepairInput): what each step changed
 inline constexpr const char* RepairDegenerateFaces = "RepairDegenerateFaces";
 inline constexpr const char* RepairNonManifoldEdges = "RepairNonManifoldEdges";

@@ -1,7 +1,8 @@
 #ifndef KCVT_TOPOLOGY_H
 #define KCVT_TOPOLOGY_H
 //! \file topology.h
-//! \brief Validation and topological invariants of a triangle mesh (DESIGN §7, §9.1).
+//! \brief Validation and topological invariants of a triangle mesh (DESIGN §7, §9.1), and
+//! the consistent orientation of an orientable one (DESIGN §18.4).
 
 #include "kcvt/mesh.h"
 
@@ -55,6 +56,25 @@ TopologyReport analyse_topology(const TriangleMesh& mesh);
 std::vector<std::uint32_t> vertex_fans(const TriangleMesh& mesh,
   const VertexFaces& vf,
   std::size_t v);
+
+//! What orient_faces() did.
+struct OrientResult
+{
+  //! The input with the faces of its inconsistently oriented patches reversed as needed;
+  //! its points and face order are the input's.
+  TriangleMesh mesh;
+  std::size_t reversed_faces = 0; //!< faces whose corners 1 and 2 were swapped
+  std::size_t patches = 0;        //!< inconsistently oriented patches made consistent
+};
+
+//! Orients each patch of \p mesh (faces joined across edges of exactly two faces) whose
+//! faces disagree somewhere (an edge traversed the same way by both its faces) but can
+//! agree everywhere, as a mesh assembled from parts oriented each its own way: a closed
+//! patch outward (positive signed volume), an open one as the larger part of its area
+//! already is (ties: as its lowest face). Consistently oriented and non-orientable patches
+//! are left as they are, so a consistently oriented mesh comes back identical. Edges of
+//! three or more faces join nothing. Deterministic, O(F log F).
+OrientResult orient_faces(const TriangleMesh& mesh);
 
 //! The paper's "homeomorphic": W manifold and orientable, and its components, boundary
 //! loops and Euler characteristic equal to S's.

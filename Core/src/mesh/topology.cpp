@@ -325,6 +325,106 @@ TopologyReport analyse_topology(const TriangleMesh& mesh)
   return r;
 }
 
+OrientResult orient_faces(const TriangleMesh& mesh)
+{
+  const std::size_t nf = mesh.n_faces();
+  OrientResult o;
+  o.mesh = mesh;
+  TopologyReport r;
+  r.error_face.assign(nf, 0);
+  EdgeSets S(mesh.n_vertices(), nf);
+  const std::vector<HalfEdge> half = sorted_half_edges(mesh);
+  classify_edges(half, r, S);
+  if (r.consistently_oriented)
+  {
+    return o;
+  }
+  // A patch is the pair of classes {2f, 2f+1} of its faces (one class when it is not
+  // orientable), named by the lower root; flipped[f] says whether f disagrees with the
+  // patch's lowest face (2: the patch is not orientable).
+  std::vector<std::uint32_t> patch(nf);
+  std::vector<std::uint8_t> flipped(nf, 0);
+  std::vector<std::uint8_t> first_side(2 * nf, 2);
+  for (std::size_t f = 0; f < nf; ++f)
+  {
+    const std::uint32_t a = S.orient.find(static_cast<std::uint32_t>(2 * f));
+    const std::uint32_t b = S.orient.find(static_cast<std::uint32_t>(2 * f + 1));
+    patch[f] = std::min(a, b);
+    const std::uint8_t side = a != patch[f] ? 1 : 0;
+    if (first_side[patch[f]] == 2)
+    {
+      first_side[patch[f]] = side;
+    }
+    flipped[f] = a == b ? 2 : side ^ first_side[patch[f]];
+  }
+  // Per patch: faces disagreeing, edges of one face (or of three or more), the signed volume
+  // and the area of the faces as its lowest face (volume about the patch's first corner, so
+  // that it stays accurate far from the origin).
+  struct PatchSums
+  {
+    bool mixed = false, open = false, orientable = true;
+    bool has_origin = false;
+    Vec3 origin;
+    double volume = 0, area_as_named = 0, area_flipped = 0;
+  };
+  std::vector<PatchSums> sums(2 * nf);
+  for (std::size_t f = 0; f < nf; ++f)
+  {
+    PatchSums& p = sums[patch[f]];
+    if (flipped[f] == 2)
+    {
+      p.orientable = false;
+      continue;
+    }
+    if (!p.has_origin)
+    {
+      p.origin = mesh.corner(f, 0);
+      p.has_origin = true;
+    }
+    const double v = dot(mesh.corner(f, 0) - p.origin,
+                       cross(mesh.corner(f, 1) - p.origin, mesh.corner(f, 2) - p.origin)) /
+      6.0;
+    const double a = face_area(mesh, f);
+    p.mixed = p.mixed || flipped[f] == 1;
+    p.volume += flipped[f] ? -v : v;
+    (flipped[f] ? p.area_flipped : p.area_as_named) += a;
+  }
+  for (std::size_t i = 0; i < half.size();)
+  {
+    std::size_t j = i + 1;
+    while (j < half.size() && same_edge(half[j], half[i]))
+    {
+      ++j;
+    }
+    for (std::size_t h = i; h < j && j - i != 2; ++h)
+    {
+      sums[patch[half[h].face]].open = true;
+    }
+    i = j;
+  }
+  for (std::size_t f = 0; f < nf; ++f)
+  {
+    const PatchSums& p = sums[patch[f]];
+    if (!p.mixed || !p.orientable)
+    {
+      continue;
+    }
+    // Which side reverses: closed, the one that makes the volume positive; open, the one
+    // with less area (ties: the side of the patch's lowest face stays).
+    const bool reverse_named = p.open ? p.area_flipped > p.area_as_named : p.volume < 0;
+    if ((flipped[f] == 1) != reverse_named)
+    {
+      std::swap(o.mesh.triangles[f][1], o.mesh.triangles[f][2]);
+      ++o.reversed_faces;
+    }
+  }
+  for (std::size_t k = 0; k < sums.size(); ++k)
+  {
+    o.patches += sums[k].mixed && sums[k].orientable ? 1 : 0;
+  }
+  return o;
+}
+
 bool homeomorphic(const TopologyReport& w, const TopologyReport& s)
 {
   return w.is_manifold() && w.orientable && w.n_components == s.n_components &&

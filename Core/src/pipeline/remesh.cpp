@@ -188,6 +188,20 @@ void repair_phase(const TriangleMesh& input, const RemeshParams& params, Prepare
   p.surface = std::move(r.mesh);
 }
 
+//! Every stage reads S's orientation (normals, crease angles, the dual's triangles "oriented
+//! like S"): an orientable input whose faces disagree across some edges is oriented first
+//! (orient_faces, DESIGN §18.4). A repaired input is oriented already.
+void orient_phase(const TriangleMesh& input, PreparedSurface& p)
+{
+  OrientResult o = orient_faces(working_surface(input, p));
+  p.report.set(names::ReorientedFaces, static_cast<double>(o.reversed_faces));
+  p.report.set(names::ReorientedPatches, static_cast<double>(o.patches));
+  if (o.reversed_faces > 0)
+  {
+    p.surface = std::move(o.mesh);
+  }
+}
+
 //! The fields and the segmentation live on a linear subdivision of a coarse input
 //! (DESIGN §19); the baselines' uniform CVT needs no field and remeshes the input itself.
 void refine_phase(const TriangleMesh& input, const RemeshParams& params, PreparedSurface& p)
@@ -276,6 +290,7 @@ PreparedSurface prepare_remesh(const TriangleMesh& input,
   require_feature_angle(params.feature_angle_deg);
   PreparedSurface p;
   repair_phase(input, params, p);
+  orient_phase(input, p);
   refine_phase(input, params, p);
   const TriangleMesh& surface = working_surface(input, p);
   const bool refined = p.report.value(names::RefinedInput, 0.0) > 0;
