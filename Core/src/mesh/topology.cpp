@@ -340,54 +340,49 @@ OrientResult orient_faces(const TriangleMesh& mesh)
     return o;
   }
   // A patch is the pair of classes {2f, 2f+1} of its faces (one class when it is not
-  // orientable), named by the lower root; flipped[f] says whether f disagrees with the
-  // patch's lowest face (2: the patch is not orientable).
-  std::vector<std::uint32_t> patch(nf);
+  // orientable), numbered by first appearance; flipped[f] says whether f disagrees with the
+  // patch's lowest face (2: the patch is not orientable). Per patch: whether its faces
+  // disagree, whether it has edges of one face (or of three or more), the signed volume and
+  // the area of its faces as its lowest face (volume about the patch's first corner, so that
+  // it stays accurate far from the origin).
+  struct PatchSums
+  {
+    std::uint8_t first_side = 0;
+    bool mixed = false, open = false, orientable = true;
+    Vec3 origin;
+    double volume = 0, area_as_first = 0, area_flipped = 0;
+  };
+  std::vector<PatchSums> sums;
+  std::vector<std::uint32_t> patch(nf), patch_of_root(2 * nf, kNone);
   std::vector<std::uint8_t> flipped(nf, 0);
-  std::vector<std::uint8_t> first_side(2 * nf, 2);
   for (std::size_t f = 0; f < nf; ++f)
   {
     const std::uint32_t a = S.orient.find(static_cast<std::uint32_t>(2 * f));
     const std::uint32_t b = S.orient.find(static_cast<std::uint32_t>(2 * f + 1));
-    patch[f] = std::min(a, b);
-    const std::uint8_t side = a != patch[f] ? 1 : 0;
-    if (first_side[patch[f]] == 2)
+    const std::uint32_t root = std::min(a, b);
+    const std::uint8_t side = a != root ? 1 : 0;
+    if (patch_of_root[root] == kNone)
     {
-      first_side[patch[f]] = side;
+      patch_of_root[root] = static_cast<std::uint32_t>(sums.size());
+      sums.emplace_back();
+      sums.back().first_side = side;
+      sums.back().origin = mesh.corner(f, 0);
     }
-    flipped[f] = a == b ? 2 : side ^ first_side[patch[f]];
-  }
-  // Per patch: faces disagreeing, edges of one face (or of three or more), the signed volume
-  // and the area of the faces as its lowest face (volume about the patch's first corner, so
-  // that it stays accurate far from the origin).
-  struct PatchSums
-  {
-    bool mixed = false, open = false, orientable = true;
-    bool has_origin = false;
-    Vec3 origin;
-    double volume = 0, area_as_named = 0, area_flipped = 0;
-  };
-  std::vector<PatchSums> sums(2 * nf);
-  for (std::size_t f = 0; f < nf; ++f)
-  {
+    patch[f] = patch_of_root[root];
     PatchSums& p = sums[patch[f]];
-    if (flipped[f] == 2)
+    if (a == b)
     {
+      flipped[f] = 2;
       p.orientable = false;
       continue;
     }
-    if (!p.has_origin)
-    {
-      p.origin = mesh.corner(f, 0);
-      p.has_origin = true;
-    }
+    flipped[f] = side ^ p.first_side;
     const double v = dot(mesh.corner(f, 0) - p.origin,
                        cross(mesh.corner(f, 1) - p.origin, mesh.corner(f, 2) - p.origin)) /
       6.0;
-    const double a = face_area(mesh, f);
     p.mixed = p.mixed || flipped[f] == 1;
     p.volume += flipped[f] ? -v : v;
-    (flipped[f] ? p.area_flipped : p.area_as_named) += a;
+    (flipped[f] ? p.area_flipped : p.area_as_first) += face_area(mesh, f);
   }
   for (std::size_t i = 0; i < half.size();)
   {
@@ -411,16 +406,16 @@ OrientResult orient_faces(const TriangleMesh& mesh)
     }
     // Which side reverses: closed, the one that makes the volume positive; open, the one
     // with less area (ties: the side of the patch's lowest face stays).
-    const bool reverse_named = p.open ? p.area_flipped > p.area_as_named : p.volume < 0;
-    if ((flipped[f] == 1) != reverse_named)
+    const bool reverse_first = p.open ? p.area_flipped > p.area_as_first : p.volume < 0;
+    if ((flipped[f] == 1) != reverse_first)
     {
       std::swap(o.mesh.triangles[f][1], o.mesh.triangles[f][2]);
       ++o.reversed_faces;
     }
   }
-  for (std::size_t k = 0; k < sums.size(); ++k)
+  for (const PatchSums& p : sums)
   {
-    o.patches += sums[k].mixed && sums[k].orientable ? 1 : 0;
+    o.patches += p.mixed && p.orientable ? 1 : 0;
   }
   return o;
 }
