@@ -133,6 +133,18 @@ TEST(CoarseInput, ATetrahedronRemeshesInto100Vertices)
   expect_remeshed(tetrahedron(), 100, "tetrahedron");
 }
 
+TEST(CoarseInput, AShuffledTetrahedronIsOrientedThenRefined)
+{
+  // tet-shuffled.off: two faces reversed. CGAL's soup-to-mesh conversion refuses a soup whose
+  // faces disagree, so the refinement used to be skipped and the jet fit failed on 4
+  // vertices; oriented first (DESIGN §18.4), it is refined like the clean one.
+  TriangleMesh s = tetrahedron();
+  std::swap(s.triangles[1][1], s.triangles[1][2]);
+  std::swap(s.triangles[3][1], s.triangles[3][2]);
+  ASSERT_FALSE(analyse_topology(s).consistently_oriented);
+  expect_remeshed(s, 100, "shuffled tetrahedron");
+}
+
 TEST(CoarseInput, TheBaselinesAcceptAnyCountToo)
 {
   for (RemeshMethod method : { RemeshMethod::UniformCVT, RemeshMethod::LFSCVT })
