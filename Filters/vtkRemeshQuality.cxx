@@ -144,6 +144,9 @@ int vtkRemeshQuality::RequestData(vtkInformation*,
       SetFieldValue(fd, kappacvt::arrays::FeatureEdges, static_cast<double>(m.n_feature_edges));
       SetFieldValue(fd, kappacvt::arrays::FeatureDistance_mean, m.feature_distance.mean);
       SetFieldValue(fd, kappacvt::arrays::FeatureDistance_max, m.feature_distance.max);
+      SetFieldValue(fd, kappacvt::arrays::BorderDistance_max, m.border_distance_max);
+      SetFieldValue(
+        fd, kappacvt::arrays::BorderVerticesOff, static_cast<double>(m.n_border_vertices_off));
       SetFieldValue(fd, kappacvt::arrays::Q_min, m.q_min);
       SetFieldValue(fd, kappacvt::arrays::Q_ave, m.q_ave);
       SetFieldValue(fd, kappacvt::arrays::theta_min, m.theta_min_deg);

@@ -20,6 +20,9 @@
  *   `FeatureDistance_mean` (length-weighted) and `FeatureDistance_max`: distance from
  *   evenly spaced samples along those edges to W, over S's bounding-box diagonal (0 when
  *   S has none);
+ * - `BorderDistance_max`: the largest distance from a border vertex of W to S's border,
+ *   over the same diagonal, and `BorderVerticesOff`, how many are farther than 1e-6 of it
+ *   (every border vertex of W when S is closed);
  * - `Q_min`, `Q_ave`, `theta_min`, `theta_min_ave` (degrees); `Seconds`.
  *
  * Neither input is modified. Non-triangle polygons are an error (triangulate first).

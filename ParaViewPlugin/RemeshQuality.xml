@@ -10,7 +10,9 @@
         BoundaryLoops, EulerCharacteristic, ...), Homeomorphic, H_mean, H_RMS, H_max
         (distance S to W over the diagonal of S's bounding box; _WS for W to S),
         FeatureEdges, FeatureDistance_mean and FeatureDistance_max (distance from the
-        sharp edges of S to W over the same diagonal), Q_min, Q_ave, theta_min and
+        sharp edges of S to W over the same diagonal), BorderDistance_max and
+        BorderVerticesOff (the border vertices of W against the border of S: the largest
+        distance, and how many are off it), Q_min, Q_ave, theta_min and
         theta_min_ave. Open the Spreadsheet view on Field Data
         to read them.
       </Documentation>

@@ -32,6 +32,9 @@ paper's Table 1 does, and prints one metric per line (or one JSON object).
                        distance from REFERENCE's sharp edges (see --feature-angle),
                        sampled along them, to RESULT / the same diagonal (mean
                        length-weighted; 0 when there is none); FeatureEdges counts them
+  BorderDistance_max   largest distance from a border vertex of RESULT to REFERENCE's
+                       border / the same diagonal; BorderVerticesOff counts those farther
+                       than 1e-6 of it (all of RESULT's when REFERENCE is closed)
   Q_min Q_ave          triangle quality 6/sqrt(3) * inradius / longest edge
   theta_min(_ave)      smallest angle (degrees), overall and averaged over triangles
   Vertices Faces Components BoundaryEdges BoundaryLoops EulerCharacteristic ...

@@ -196,6 +196,39 @@ TEST(RemeshMetrics, TranslatedGridGivesOffsetOverDiagonal)
   EXPECT_TRUE(m.homeomorphic);
 }
 
+TEST(RemeshMetrics, BorderVerticesOffTheReferenceBorder)
+{
+  const TriangleMesh s = make_grid(8); // the unit square, (i / 8, j / 8, 0)
+  const double diagonal = std::sqrt(2.0);
+  const RemeshMetrics same = evaluate_remesh(s, s, {});
+  EXPECT_EQ(same.n_border_vertices_off, 0u);
+  EXPECT_EQ(same.border_distance_max, 0.0);
+
+  // The middle vertex of the bottom row moved inland by 0.03: one vertex off, by 0.03.
+  TriangleMesh w = s;
+  const std::size_t v = 4;
+  ASSERT_EQ(w.points[v][1], 0.0);
+  ASSERT_EQ(w.points[v][0], 0.5);
+  w.points[v][1] = 0.03;
+  const RemeshMetrics inland = evaluate_remesh(w, s, {});
+  EXPECT_EQ(inland.n_border_vertices_off, 1u);
+  EXPECT_NEAR(inland.border_distance_max, 0.03 / diagonal, 1e-14);
+
+  // Lifted by d: all 32 border vertices are d away.
+  const RemeshMetrics lifted = evaluate_remesh(translated(s, { 0, 0, 0.05 }), s, {});
+  EXPECT_EQ(lifted.n_border_vertices_off, 32u);
+  EXPECT_NEAR(lifted.border_distance_max, 0.05 / diagonal, 1e-14);
+
+  // A closed result has no border vertex; an open result of a closed reference has all of
+  // its border vertices off.
+  const TriangleMesh torus = make_torus(1, 0.3, 24, 12);
+  const RemeshMetrics closed = evaluate_remesh(torus, s, {});
+  EXPECT_EQ(closed.n_border_vertices_off, 0u);
+  EXPECT_EQ(closed.border_distance_max, 0.0);
+  const RemeshMetrics open = evaluate_remesh(s, torus, {});
+  EXPECT_EQ(open.n_border_vertices_off, 32u);
+}
+
 TEST(RemeshMetrics, SampleCountsFollowTheMetroScheme)
 {
   const TriangleMesh g = make_grid(5); // 50 equal faces, 36 vertices, 85 edges

@@ -83,6 +83,12 @@ struct RemeshMetrics
   //! sampled_area = their total length (absolute). All zero when S has no sharp edge.
   DistanceStats feature_distance;
   std::size_t n_feature_edges = 0; //!< sharp edges of S at feature_angle_deg
+  //! The largest distance from a border vertex of W (one on an edge with one face) to S's
+  //! border, same normalisation; 0 when W has no border or S has none.
+  double border_distance_max = 0;
+  //! Border vertices of W farther than 1e-6 diag(bbox(S)) from S's border (all of them
+  //! when S has no border): W's border should follow S's (DESIGN §21.2).
+  std::size_t n_border_vertices_off = 0;
   double q_min = 0, q_ave = 0, theta_min_deg = 0, theta_min_ave_deg = 0;
   std::vector<double> face_quality;       //!< per face of W
   std::vector<double> face_min_angle_deg; //!< per face of W

@@ -182,6 +182,10 @@ inline constexpr const char* ReferenceDiagonal = "ReferenceDiagonal";
 inline constexpr const char* FeatureEdges = "FeatureEdges";
 inline constexpr const char* FeatureDistance_mean = "FeatureDistance_mean";
 inline constexpr const char* FeatureDistance_max = "FeatureDistance_max";
+// border distance (metrics.h, DESIGN §21.2): the result's border vertices against the
+// reference's border
+inline constexpr const char* BorderDistance_max = "BorderDistance_max";
+inline constexpr const char* BorderVerticesOff = "BorderVerticesOff";
 
 // ---- Field data: wall times, `<Stage>Seconds`
 inline constexpr const char* RefineSeconds = "RefineSeconds";

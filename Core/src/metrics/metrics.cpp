@@ -2,11 +2,13 @@
 // and the sampled distances of surface_distance.cpp.
 #include "kcvt/metrics.h"
 
+#include "cvt/border_chains.h"
 #include "kcvt/errors.h"
 #include "kcvt/features.h"
 #include "kcvt/parallel.h"
 #include "metrics/surface_distance.h"
 #include "util/constants.h"
+#include "util/edge_key.h"
 #include "util/timing.h"
 
 #include <algorithm>
@@ -55,6 +57,50 @@ void measure_features(const TriangleMesh& result,
     kFeatureProgress,
     1.0,
     "feature distance");
+}
+// A vertex of W this close to S's border (times the diagonal) is on it.
+constexpr double kOnBorder = 1e-6;
+
+// The border vertices of W against S's border (metrics.h), in absolute units.
+void measure_border(const TriangleMesh& result, const TriangleMesh& reference, RemeshMetrics& m)
+{
+  std::vector<std::uint64_t> edges;
+  for (const Triangle& t : result.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.push_back(detail::edge_key(t[k], t[(k + 1) % 3]));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::uint8_t> on_border(result.n_vertices(), 0);
+  for (std::size_t i = 0; i < edges.size();)
+  {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i])
+    {
+      ++j;
+    }
+    if (j - i == 1)
+    {
+      on_border[detail::edge_key_first(edges[i])] = on_border[detail::edge_key_second(edges[i])] =
+        1;
+    }
+    i = j;
+  }
+  const detail::BorderChains border(reference, detail::ChainInput{});
+  const double tol = kOnBorder * m.reference_diagonal;
+  for (std::size_t v = 0; v < on_border.size(); ++v)
+  {
+    if (!on_border[v])
+    {
+      continue;
+    }
+    const detail::ChainPosition p = border.closest(result.points[v]);
+    const double d = p.valid() ? distance(result.points[v], border.point(p)) : 0.0;
+    m.border_distance_max = std::max(m.border_distance_max, d);
+    m.n_border_vertices_off += !p.valid() || d > tol ? 1 : 0;
+  }
 }
 } // namespace
 
@@ -179,8 +225,10 @@ RemeshMetrics evaluate_remesh(const TriangleMesh& result,
       &m.result_vertex_distance);
   }
   measure_features(result, reference, target, params, m);
+  measure_border(result, reference, m);
   if (m.reference_diagonal > 0)
   {
+    m.border_distance_max /= m.reference_diagonal;
     for (DistanceStats* s : { &m.reference_to_result, &m.result_to_reference, &m.feature_distance })
     {
       s->mean /= m.reference_diagonal;

@@ -392,6 +392,12 @@ void improve_triangles(stitch_detail::Assembly& A,
   const StitchParams sp;
   for (int round = 0; round < kRounds; ++round)
   {
+    // A border vertex that could not go onto S's border (a face would have turned) may now:
+    // the last round's moves changed its fan. Another round polishes where it went.
+    const std::size_t onto_border = slide && round > 0
+      ? stitch_detail::move_border_vertices_onto_border(*slide, A.points, A.triangles)
+      : 0;
+    r.n_border_vertices_moved += onto_border;
     // Every vertex may move (the stitcher's relaxation moves those of stitch faces only).
     const std::vector<StitchFaceKind> before = A.face_kind;
     std::fill(A.face_kind.begin(), A.face_kind.end(), StitchFaceKind::Strip);
@@ -413,7 +419,7 @@ void improve_triangles(stitch_detail::Assembly& A,
     r.n_collapses += collapses;
     r.n_splits += splits;
     r.n_flips += flips;
-    if (collapses + splits + flips == 0)
+    if (collapses + splits + flips + onto_border == 0)
     {
       break;
     }
