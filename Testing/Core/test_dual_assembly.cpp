@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace kcvt;
 
@@ -49,6 +50,26 @@ std::vector<std::vector<Vec3>> piece_seeds(const TriangleMesh& m,
     seeds[l] = s;
   }
   return seeds;
+}
+
+// Facet 0 of a sphere as piece 1, the rest as piece 0.
+std::vector<int> facet_piece_label(const TriangleMesh& sphere)
+{
+  std::vector<int> label(sphere.n_faces(), 0);
+  label[0] = 1;
+  return label;
+}
+
+// Six seeds on the unit sphere for piece 0 and one at the centroid of facet 0, piece 1.
+std::vector<std::vector<Vec3>> facet_piece_seeds(const TriangleMesh& sphere)
+{
+  return { { Vec3{ 0, 0, 1 },
+             Vec3{ 0, 0, -1 },
+             Vec3{ 1, 0, 0 },
+             Vec3{ -1, 0, 0 },
+             Vec3{ 0, 1, 0 },
+             Vec3{ 0, -1, 0 } },
+    { (sphere.corner(0, 0) + sphere.corner(0, 1) + sphere.corner(0, 2)) / 3.0 } };
 }
 
 void expect_homeomorphic(const DualAssemblyResult& r, const TriangleMesh& s)
@@ -94,6 +115,32 @@ TEST(DualAssembly, BoxOfSixPiecesIsASphere)
     junctions += k == DualFaceKind::Junction ? 1 : 0;
   }
   EXPECT_GE(junctions, 8u);
+}
+
+TEST(DualAssembly, NoTwoPiecesSeedTheSamePoint)
+{
+  // One facet of a sphere is a piece of its own with one seed, inside a cell of the other
+  // piece: the junctions at the facet's corners fail for both pieces. A piece's seed goes
+  // next to such a point inside the piece, not onto another piece's seed there: dual
+  // vertices at one point are edges of length 0 (at a crease corner, the corner twice in the
+  // output; DESIGN §20.3).
+  const TriangleMesh sphere = make_icosphere(2);
+  DualAssemblyParams p;
+  p.max_inserted_fraction = 20;
+  p.improve_triangles = false; // the dual as the refinement left it
+  p.lloyd_iterations = 0;      // and the inserted seeds where it put them
+  const DualAssemblyResult r =
+    assemble_dual(sphere, facet_piece_label(sphere), {}, facet_piece_seeds(sphere), p);
+  EXPECT_GT(r.n_inserted_seeds, 0u);
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t a = 0; a < r.mesh.points.size(); ++a)
+  {
+    for (std::size_t b = a + 1; b < r.mesh.points.size(); ++b)
+    {
+      closest = std::min(closest, distance(r.mesh.points[a], r.mesh.points[b]));
+    }
+  }
+  EXPECT_GT(closest, 1e-3);
 }
 
 TEST(DualAssembly, ThinSlabKeepsBothSheetsApart)
@@ -291,19 +338,10 @@ TEST(DualAssembly, PieceOfOneFacetAndOneSeedIsSplit)
   // farthest polygon's centroid is its own seed, where no seed can be inserted: the seed goes
   // half way to the cell's farthest corner instead, and the refinement goes on.
   const TriangleMesh sphere = make_icosphere(2);
-  std::vector<int> label(sphere.n_faces(), 0);
-  label[0] = 1;
-  std::vector<std::vector<Vec3>> seeds = piece_seeds(sphere, label, 2, 0);
-  seeds[0] = { Vec3{ 0, 0, 1 },
-    Vec3{ 0, 0, -1 },
-    Vec3{ 1, 0, 0 },
-    Vec3{ -1, 0, 0 },
-    Vec3{ 0, 1, 0 },
-    Vec3{ 0, -1, 0 } };
-  seeds[1] = { (sphere.corner(0, 0) + sphere.corner(0, 1) + sphere.corner(0, 2)) / 3.0 };
   DualAssemblyParams p;
   p.max_inserted_fraction = 20;
-  const DualAssemblyResult r = assemble_dual(sphere, label, {}, seeds, p);
+  const DualAssemblyResult r =
+    assemble_dual(sphere, facet_piece_label(sphere), {}, facet_piece_seeds(sphere), p);
   expect_homeomorphic(r, sphere);
   EXPECT_GT(r.n_inserted_seeds, 0u);
 }

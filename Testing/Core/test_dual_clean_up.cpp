@@ -105,6 +105,33 @@ TEST(DualCleanUp, SurfaceNormalIsTheNearestTrianglesNormal)
   EXPECT_NEAR(n.y, 0.0, 1e-12);
 }
 
+TEST(DualCleanUp, PseudoNormalOnACreaseIsTheMeanOfItsFaces)
+{
+  // A roof: two planes at 90 degrees meeting along the x axis, normals (0, -1, 1) / sqrt 2
+  // and (0, 1, 1) / sqrt 2. Above the ridge the nearest point of S is on the ridge (an
+  // edge), or at its end (a vertex): the nearest triangle is either side, the pseudo-normal
+  // is the mean of both, +z.
+  TriangleMesh roof;
+  roof.points = {
+    { 0, 0, 0 }, { 2, 0, 0 }, { 0, -1, -1 }, { 2, -1, -1 }, { 0, 1, -1 }, { 2, 1, -1 }
+  };
+  roof.triangles = { { 0, 2, 3 }, { 0, 3, 1 }, { 0, 1, 5 }, { 0, 5, 4 } };
+  const SurfaceNormals normals(roof);
+  const double side = normals.at({ 1, 0, 0.5 }).z;
+  EXPECT_NEAR(side, std::sqrt(0.5), 1e-12); // one of the two faces
+  for (const Vec3& p : { Vec3{ 1, 0, 0.5 }, Vec3{ 1.3, 0, 2 }, Vec3{ -0.5, 0, 0.5 } })
+  {
+    const Vec3 n = normals.pseudo_at(p);
+    EXPECT_NEAR(n.x, 0.0, 1e-12);
+    EXPECT_NEAR(n.y, 0.0, 1e-12);
+    EXPECT_NEAR(n.z, 1.0, 1e-12);
+  }
+  // Inside a face it is the face's normal.
+  const Vec3 a = normals.pseudo_at({ 1, -0.5, -0.4 });
+  EXPECT_NEAR(a.y, -std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(a.z, std::sqrt(0.5), 1e-12);
+}
+
 TEST(DualCleanUp, FoldedPairIsFlippedApartOnlyAgainstS)
 {
   const TriangleMesh s = flat_surface();
@@ -126,6 +153,21 @@ TEST(DualCleanUp, FoldedPairIsFlippedApartOnlyAgainstS)
   {
     EXPECT_TRUE((t[0] == 2 || t[1] == 2 || t[2] == 2) && (t[0] == 3 || t[1] == 3 || t[2] == 3));
   }
+}
+
+TEST(DualCleanUp, FlipThatLeavesFewerFacesAwayFromSIsTaken)
+{
+  // The folded pair with its fourth corner lifted 0.7 above S: (1, 0, 3) faces away from S.
+  // The flipped pair faces S but each of its triangles is 66 degrees off S's normal, more
+  // than the 60 a flip asks of a new pair; it still has one face fewer facing away, which
+  // is what the relaxation keeps whatever the angles (DESIGN §20.8).
+  const TriangleMesh s = flat_surface();
+  const SurfaceNormals normals(s);
+  Assembly a = folded_pair();
+  a.points[3].z = 0.7;
+  EXPECT_EQ(inverted_faces(a), 1);
+  EXPECT_EQ(flip_stitch_edges(a, StitchParams{}, &normals), 1u);
+  EXPECT_EQ(inverted_faces(a), 0);
 }
 
 TEST(DualCleanUp, VertexDraggedAcrossItsFanIsUntangled)

@@ -121,15 +121,16 @@ private:
     return triangle_quality(out_.points[t[0]], out_.points[t[1]], out_.points[t[2]]);
   }
   //! Whether the triangle (a, b, c) faces away from S (its normal against S's normal at the
-  //! point of S nearest its centroid); never without S.
+  //! point of S nearest its centroid, the pseudo-normal there when that point is on an edge
+  //! or a vertex of S); never without S.
   bool inverted(const Vec3& a, const Vec3& b, const Vec3& c) const
   {
-    return normals_ && dot(unit_normal(a, b, c), normals_->at((a + b + c) / 3.0)) < 0;
+    return normals_ && dot(unit_normal(a, b, c), normals_->pseudo_at((a + b + c) / 3.0)) < 0;
   }
   //! Whether the triangle (a, b, c) agrees with S: its normal within 60 degrees of S's.
   bool agrees(const Vec3& a, const Vec3& b, const Vec3& c) const
   {
-    return dot(unit_normal(a, b, c), normals_->at((a + b + c) / 3.0)) > kMinNormalCos;
+    return dot(unit_normal(a, b, c), normals_->pseudo_at((a + b + c) / 3.0)) > kMinNormalCos;
   }
   bool inverted(std::uint32_t f) const
   {
@@ -200,9 +201,17 @@ bool Flipper::try_flip(std::uint32_t a, std::uint32_t b)
   }
   if (normals_)
   {
-    // Against S: the new pair must agree with S; it must be better, or undo a triangle
-    // that faces away from S (a pair folded onto itself, whose quality may look fine).
-    const bool unfolds = inverted(pa, pb, pc) || inverted(pb, pa, pd);
+    // Against S: a flip that leaves fewer of the pair's triangles facing away from S is
+    // taken (the relaxation's rule, DESIGN §20.8); otherwise the new pair must agree with S
+    // and be better, or undo a triangle that faces away (a pair folded onto itself, whose
+    // quality may look fine).
+    const int old_away = int(inverted(pa, pb, pc)) + int(inverted(pb, pa, pd));
+    const int new_away = int(inverted(pa, pd, pc)) + int(inverted(pd, pb, pc));
+    if (new_away < old_away)
+    {
+      return flip(a, b, cv, dv, f0, f1);
+    }
+    const bool unfolds = old_away > 0;
     return (new_q > old_q + kMinQualityGain || unfolds) && agrees(pa, pd, pc) &&
       agrees(pd, pb, pc) && flip(a, b, cv, dv, f0, f1);
   }

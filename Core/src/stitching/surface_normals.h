@@ -41,13 +41,21 @@ public:
     const auto q = tree_.closest_point(detail::to_cgal(p));
     return { q.x(), q.y(), q.z() };
   }
-  //! The unit normal of S at the point of S nearest to p: the normal of that triangle when
-  //! the point is inside it, and when it is on an edge or a vertex of S (where the nearest
-  //! triangle is any of those around: behind a convex crease, a chord's centroid is as near
-  //! to both of its faces) the angle-weighted pseudo-normal there (Bærentzen and Aanæs):
-  //! the mean of the edge's two face normals, the angle-weighted mean around the vertex.
-  //! Zero for a degenerate triangle.
+  //! The unit normal of the triangle of S nearest to p (zero for a degenerate triangle).
   Vec3 at(const Vec3& p) const
+  {
+    const auto hit = tree_.closest_point_and_primitive(detail::to_cgal(p));
+    const detail::CgalTriangle& t = *hit.second;
+    const auto n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
+    return normalized(Vec3{ n.x(), n.y(), n.z() });
+  }
+  //! The unit normal of S at the point of S nearest to p: the normal of that triangle when
+  //! the point is inside it; when it is on an edge or a vertex of S, where the nearest
+  //! triangle is any of those around it (behind a convex crease a chord's centroid is as
+  //! near to both faces), the angle-weighted pseudo-normal there (Bærentzen and Aanæs): the
+  //! mean of the edge's face normals, the angle-weighted mean of the vertex's. Zero for a
+  //! degenerate triangle.
+  Vec3 pseudo_at(const Vec3& p) const
   {
     const auto hit = tree_.closest_point_and_primitive(detail::to_cgal(p));
     const auto f = static_cast<std::size_t>(hit.second - triangles_.cbegin());
