@@ -117,32 +117,6 @@ TEST(DualAssembly, BoxOfSixPiecesIsASphere)
   EXPECT_GE(junctions, 8u);
 }
 
-TEST(DualAssembly, NoTwoPiecesSeedTheSamePoint)
-{
-  // One facet of a sphere is a piece of its own with one seed, inside a cell of the other
-  // piece: the junctions at the facet's corners fail for both pieces. A piece's seed goes
-  // next to such a point inside the piece, not onto another piece's seed there: dual
-  // vertices at one point are edges of length 0 (at a crease corner, the corner twice in the
-  // output; DESIGN §20.3).
-  const TriangleMesh sphere = make_icosphere(2);
-  DualAssemblyParams p;
-  p.max_inserted_fraction = 20;
-  p.improve_triangles = false; // the dual as the refinement left it
-  p.lloyd_iterations = 0;      // and the inserted seeds where it put them
-  const DualAssemblyResult r =
-    assemble_dual(sphere, facet_piece_label(sphere), {}, facet_piece_seeds(sphere), p);
-  EXPECT_GT(r.n_inserted_seeds, 0u);
-  double closest = std::numeric_limits<double>::infinity();
-  for (std::size_t a = 0; a < r.mesh.points.size(); ++a)
-  {
-    for (std::size_t b = a + 1; b < r.mesh.points.size(); ++b)
-    {
-      closest = std::min(closest, distance(r.mesh.points[a], r.mesh.points[b]));
-    }
-  }
-  EXPECT_GT(closest, 1e-3);
-}
-
 TEST(DualAssembly, ThinSlabKeepsBothSheetsApart)
 {
   // Top and bottom 0.02 apart, seeds 0.1 apart: one CVT would merge the sheets; the

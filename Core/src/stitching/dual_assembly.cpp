@@ -14,12 +14,10 @@
 #include "stitching/stitch_detail.h"
 #include "stitching/surface_normals.h"
 #include "util/timing.h"
-#include "util/vec3_cloud.h"
 
 #include <algorithm>
 #include <cmath>
 #include <exception>
-#include <limits>
 #include <string>
 
 namespace kcvt
@@ -295,47 +293,13 @@ void partition_dirty_pieces(DualRun& run)
   }
 }
 
-// The point of piece l half way from \p at to the centroid of l's face whose centroid is
-// nearest to it: inside that face, so on S and on no edge of it (none of a feature line).
-Vec3 inside_piece(const SubMesh& piece, const Vec3& at)
-{
-  Vec3 best = at;
-  double best_d2 = std::numeric_limits<double>::infinity();
-  for (std::size_t f = 0; f < piece.mesh.n_faces(); ++f)
-  {
-    const Vec3 c =
-      (piece.mesh.corner(f, 0) + piece.mesh.corner(f, 1) + piece.mesh.corner(f, 2)) / 3.0;
-    const double d2 = squared_distance(c, at);
-    if (d2 < best_d2)
-    {
-      best_d2 = d2;
-      best = c;
-    }
-  }
-  return 0.5 * (at + best);
-}
-
 // Inserts a seed at every failure (one per piece within a twentieth of its spacing of another
 // new or old seed) and nothing else moves: the cells only get smaller, so the refinement
-// converges. A failure where a seed of another piece already is (a junction at a vertex of S
-// fails for every piece around it, and a crease corner has its holder's seed) puts the seed
-// inside the piece next to that point instead: seeds of two pieces at one point are dual
-// vertices at one point, an edge of length 0 that no collapse may take when both are corners
-// (DESIGN §20.3). Marks the pieces that got seeds in \p touched. Returns the seeds inserted.
+// converges. Marks the pieces that got seeds in \p touched. Returns the seeds inserted.
 std::size_t insert_seeds(DualRun& run,
   const std::vector<Failure>& failures,
   std::vector<std::uint8_t>& touched)
 {
-  std::vector<Vec3> all;
-  std::vector<std::uint32_t> piece_of;
-  for (std::size_t l = 0; l < run.seeds.size(); ++l)
-  {
-    all.insert(all.end(), run.seeds[l].begin(), run.seeds[l].end());
-    piece_of.insert(piece_of.end(), run.seeds[l].size(), static_cast<std::uint32_t>(l));
-  }
-  detail::Vec3Cloud cloud{ &all };
-  detail::Vec3Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  tree.buildIndex();
   std::vector<std::vector<Vec3>> added(run.pieces.size());
   for (const Failure& f : failures)
   {
@@ -347,38 +311,11 @@ std::size_t insert_seeds(DualRun& run,
       return std::none_of(added[l].begin(), added[l].end(), near) &&
         std::none_of(run.seeds[l].begin(), run.seeds[l].end(), near);
     };
-    // Whether a seed of another piece is at \p at (the exact failures' radius).
-    const double same2 = std::pow(1e-4 * run.spacing[l], 2);
-    const auto taken = [&](const Vec3& at)
+    if (free(f.at))
     {
-      const auto near = [&](const Vec3& p) { return squared_distance(p, at) <= same2; };
-      for (std::size_t o = 0; o < added.size(); ++o)
-      {
-        if (o != l && std::any_of(added[o].begin(), added[o].end(), near))
-        {
-          return true;
-        }
-      }
-      if (all.empty())
-      {
-        return false;
-      }
-      const double q[3] = { at.x, at.y, at.z };
-      std::uint32_t i = 0;
-      double d2 = 0;
-      tree.knnSearch(q, 1, &i, &d2);
-      return d2 <= same2 && piece_of[i] != l;
-    };
-    Vec3 at = f.at;
-    if (taken(at))
-    {
-      at = inside_piece(run.pieces[l], at);
+      added[l].push_back(f.at);
     }
-    if (free(at))
-    {
-      added[l].push_back(at);
-    }
-    else if (f.has_fallback && !taken(f.fallback) && free(f.fallback))
+    else if (f.has_fallback && free(f.fallback))
     {
       added[l].push_back(f.fallback);
     }
