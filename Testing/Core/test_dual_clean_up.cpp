@@ -381,6 +381,27 @@ TEST(DualCleanUp, BorderNeedlesCollapseOntoTheBorder)
   }
 }
 
+TEST(DualCleanUp, OneCornerTwiceIsMerged)
+{
+  // A hexagon fan whose centre is a corner, and a neighbour that is the same corner again
+  // (seeds of two pieces on one corner of S): an edge of length 0 between two corners, two
+  // faces of zero area. Two corners never merge, except at one point.
+  std::vector<Vec3> p(7);
+  for (int k = 0; k < 6; ++k)
+  {
+    p[1 + k] = { std::cos(k * M_PI / 3), std::sin(k * M_PI / 3), 0 };
+  }
+  p[1] = p[0];
+  Assembly a = hexagon_fan(p);
+  a.locked.assign(7, 0);
+  a.locked[0] = a.locked[1] = Assembly::kCorner;
+  ASSERT_EQ(worst(a, triangle_quality), 0.0);
+  EXPECT_EQ(collapse_needles(a, StitchParams{}, true, true), 1u);
+  EXPECT_EQ(a.points.size(), 6u);
+  EXPECT_EQ(a.triangles.size(), 4u);
+  EXPECT_GT(worst(a, triangle_quality), 0.5);
+}
+
 TEST(DualCleanUp, FlatTrianglesAlongALineCollapse)
 {
   // A straight line A B C D E (y = 0, locked line vertices), real triangles above it to T,
