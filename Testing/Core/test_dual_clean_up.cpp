@@ -155,21 +155,6 @@ TEST(DualCleanUp, FoldedPairIsFlippedApartOnlyAgainstS)
   }
 }
 
-TEST(DualCleanUp, FlipThatLeavesFewerFacesAwayFromSIsTaken)
-{
-  // The folded pair with its fourth corner lifted 0.7 above S: (1, 0, 3) faces away from S.
-  // The flipped pair faces S but each of its triangles is 66 degrees off S's normal, more
-  // than the 60 a flip asks of a new pair; it still has one face fewer facing away, which
-  // is what the relaxation keeps whatever the angles (DESIGN §20.8).
-  const TriangleMesh s = flat_surface();
-  const SurfaceNormals normals(s);
-  Assembly a = folded_pair();
-  a.points[3].z = 0.7;
-  EXPECT_EQ(inverted_faces(a), 1);
-  EXPECT_EQ(flip_stitch_edges(a, StitchParams{}, &normals), 1u);
-  EXPECT_EQ(inverted_faces(a), 0);
-}
-
 TEST(DualCleanUp, VertexDraggedAcrossItsFanIsUntangled)
 {
   const TriangleMesh s = flat_surface();

@@ -201,17 +201,9 @@ bool Flipper::try_flip(std::uint32_t a, std::uint32_t b)
   }
   if (normals_)
   {
-    // Against S: a flip that leaves fewer of the pair's triangles facing away from S is
-    // taken (the relaxation's rule, DESIGN §20.8); otherwise the new pair must agree with S
-    // and be better, or undo a triangle that faces away (a pair folded onto itself, whose
-    // quality may look fine).
-    const int old_away = int(inverted(pa, pb, pc)) + int(inverted(pb, pa, pd));
-    const int new_away = int(inverted(pa, pd, pc)) + int(inverted(pd, pb, pc));
-    if (new_away < old_away)
-    {
-      return flip(a, b, cv, dv, f0, f1);
-    }
-    const bool unfolds = old_away > 0;
+    // Against S: the new pair must agree with S; it must be better, or undo a triangle
+    // that faces away from S (a pair folded onto itself, whose quality may look fine).
+    const bool unfolds = inverted(pa, pb, pc) || inverted(pb, pa, pd);
     return (new_q > old_q + kMinQualityGain || unfolds) && agrees(pa, pd, pc) &&
       agrees(pd, pb, pc) && flip(a, b, cv, dv, f0, f1);
   }
