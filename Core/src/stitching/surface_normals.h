@@ -23,6 +23,7 @@ namespace kcvt::stitch_detail
 class SurfaceNormals
 {
 public:
+  //! \p surface must outlive the object (the pseudo-normals read its triangles).
   explicit SurfaceNormals(const TriangleMesh& surface)
     : surface_(surface)
     , triangles_(detail::cgal_triangles(surface))
