@@ -15,7 +15,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 
 using namespace kcvt;
 
@@ -50,26 +49,6 @@ std::vector<std::vector<Vec3>> piece_seeds(const TriangleMesh& m,
     seeds[l] = s;
   }
   return seeds;
-}
-
-// Facet 0 of a sphere as piece 1, the rest as piece 0.
-std::vector<int> facet_piece_label(const TriangleMesh& sphere)
-{
-  std::vector<int> label(sphere.n_faces(), 0);
-  label[0] = 1;
-  return label;
-}
-
-// Six seeds on the unit sphere for piece 0 and one at the centroid of facet 0, piece 1.
-std::vector<std::vector<Vec3>> facet_piece_seeds(const TriangleMesh& sphere)
-{
-  return { { Vec3{ 0, 0, 1 },
-             Vec3{ 0, 0, -1 },
-             Vec3{ 1, 0, 0 },
-             Vec3{ -1, 0, 0 },
-             Vec3{ 0, 1, 0 },
-             Vec3{ 0, -1, 0 } },
-    { (sphere.corner(0, 0) + sphere.corner(0, 1) + sphere.corner(0, 2)) / 3.0 } };
 }
 
 void expect_homeomorphic(const DualAssemblyResult& r, const TriangleMesh& s)
@@ -312,10 +291,19 @@ TEST(DualAssembly, PieceOfOneFacetAndOneSeedIsSplit)
   // farthest polygon's centroid is its own seed, where no seed can be inserted: the seed goes
   // half way to the cell's farthest corner instead, and the refinement goes on.
   const TriangleMesh sphere = make_icosphere(2);
+  std::vector<int> label(sphere.n_faces(), 0);
+  label[0] = 1;
+  std::vector<std::vector<Vec3>> seeds = piece_seeds(sphere, label, 2, 0);
+  seeds[0] = { Vec3{ 0, 0, 1 },
+    Vec3{ 0, 0, -1 },
+    Vec3{ 1, 0, 0 },
+    Vec3{ -1, 0, 0 },
+    Vec3{ 0, 1, 0 },
+    Vec3{ 0, -1, 0 } };
+  seeds[1] = { (sphere.corner(0, 0) + sphere.corner(0, 1) + sphere.corner(0, 2)) / 3.0 };
   DualAssemblyParams p;
   p.max_inserted_fraction = 20;
-  const DualAssemblyResult r =
-    assemble_dual(sphere, facet_piece_label(sphere), {}, facet_piece_seeds(sphere), p);
+  const DualAssemblyResult r = assemble_dual(sphere, label, {}, seeds, p);
   expect_homeomorphic(r, sphere);
   EXPECT_GT(r.n_inserted_seeds, 0u);
 }

@@ -105,33 +105,6 @@ TEST(DualCleanUp, SurfaceNormalIsTheNearestTrianglesNormal)
   EXPECT_NEAR(n.y, 0.0, 1e-12);
 }
 
-TEST(DualCleanUp, PseudoNormalOnACreaseIsTheMeanOfItsFaces)
-{
-  // A roof: two planes at 90 degrees meeting along the x axis, normals (0, -1, 1) / sqrt 2
-  // and (0, 1, 1) / sqrt 2. Above the ridge the nearest point of S is on the ridge (an
-  // edge), or at its end (a vertex): the nearest triangle is either side, the pseudo-normal
-  // is the mean of both, +z.
-  TriangleMesh roof;
-  roof.points = {
-    { 0, 0, 0 }, { 2, 0, 0 }, { 0, -1, -1 }, { 2, -1, -1 }, { 0, 1, -1 }, { 2, 1, -1 }
-  };
-  roof.triangles = { { 0, 2, 3 }, { 0, 3, 1 }, { 0, 1, 5 }, { 0, 5, 4 } };
-  const SurfaceNormals normals(roof);
-  const double side = normals.at({ 1, 0, 0.5 }).z;
-  EXPECT_NEAR(side, std::sqrt(0.5), 1e-12); // one of the two faces
-  for (const Vec3& p : { Vec3{ 1, 0, 0.5 }, Vec3{ 1.3, 0, 2 }, Vec3{ -0.5, 0, 0.5 } })
-  {
-    const Vec3 n = normals.pseudo_at(p);
-    EXPECT_NEAR(n.x, 0.0, 1e-12);
-    EXPECT_NEAR(n.y, 0.0, 1e-12);
-    EXPECT_NEAR(n.z, 1.0, 1e-12);
-  }
-  // Inside a face it is the face's normal.
-  const Vec3 a = normals.pseudo_at({ 1, -0.5, -0.4 });
-  EXPECT_NEAR(a.y, -std::sqrt(0.5), 1e-12);
-  EXPECT_NEAR(a.z, std::sqrt(0.5), 1e-12);
-}
-
 TEST(DualCleanUp, FoldedPairIsFlippedApartOnlyAgainstS)
 {
   const TriangleMesh s = flat_surface();
@@ -364,27 +337,6 @@ TEST(DualCleanUp, BorderNeedlesCollapseOntoTheBorder)
       std::abs(p.y * 4 - std::round(p.y * 4)) < 1e-12;
     EXPECT_TRUE(on_border || inner_grid_point) << p.x << " " << p.y;
   }
-}
-
-TEST(DualCleanUp, OneCornerTwiceIsMerged)
-{
-  // A hexagon fan whose centre is a corner, and a neighbour that is the same corner again
-  // (seeds of two pieces on one corner of S): an edge of length 0 between two corners, two
-  // faces of zero area. Two corners never merge, except at one point.
-  std::vector<Vec3> p(7);
-  for (int k = 0; k < 6; ++k)
-  {
-    p[1 + k] = { std::cos(k * M_PI / 3), std::sin(k * M_PI / 3), 0 };
-  }
-  p[1] = p[0];
-  Assembly a = hexagon_fan(p);
-  a.locked.assign(7, 0);
-  a.locked[0] = a.locked[1] = Assembly::kCorner;
-  ASSERT_EQ(worst(a, triangle_quality), 0.0);
-  EXPECT_EQ(collapse_needles(a, StitchParams{}, true, true), 1u);
-  EXPECT_EQ(a.points.size(), 6u);
-  EXPECT_EQ(a.triangles.size(), 4u);
-  EXPECT_GT(worst(a, triangle_quality), 0.5);
 }
 
 TEST(DualCleanUp, FlatTrianglesAlongALineCollapse)

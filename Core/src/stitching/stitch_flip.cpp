@@ -121,16 +121,15 @@ private:
     return triangle_quality(out_.points[t[0]], out_.points[t[1]], out_.points[t[2]]);
   }
   //! Whether the triangle (a, b, c) faces away from S (its normal against S's normal at the
-  //! point of S nearest its centroid, the pseudo-normal there when that point is on an edge
-  //! or a vertex of S); never without S.
+  //! point of S nearest its centroid); never without S.
   bool inverted(const Vec3& a, const Vec3& b, const Vec3& c) const
   {
-    return normals_ && dot(unit_normal(a, b, c), normals_->pseudo_at((a + b + c) / 3.0)) < 0;
+    return normals_ && dot(unit_normal(a, b, c), normals_->at((a + b + c) / 3.0)) < 0;
   }
   //! Whether the triangle (a, b, c) agrees with S: its normal within 60 degrees of S's.
   bool agrees(const Vec3& a, const Vec3& b, const Vec3& c) const
   {
-    return dot(unit_normal(a, b, c), normals_->pseudo_at((a + b + c) / 3.0)) > kMinNormalCos;
+    return dot(unit_normal(a, b, c), normals_->at((a + b + c) / 3.0)) > kMinNormalCos;
   }
   bool inverted(std::uint32_t f) const
   {
