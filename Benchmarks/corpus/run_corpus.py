@@ -279,6 +279,30 @@ def defect_tally(rows, n, methods):
     return lines
 
 
+def border_tally(rows, n, methods):
+    """Open meshes: results whose border vertices all lie on the input's border
+    (BorderVerticesOff of kcvt eval), and the κCVT ones that have some off it."""
+    lines = ["| N = %d, open meshes | results | all border vertices on the input's border |"
+             " largest BorderDistance_max ×1e3 |" % n, "|---|---|---|---|"]
+    for meth in methods:
+        rs = [r for r in rows if r["Method"] == meth and r["Metrics"]
+              and r["Metrics"].get("ReferenceBoundaryEdges")]
+        measured = [r for r in rs if "BorderVerticesOff" in r["Metrics"]]
+        if not measured:
+            lines.append("| %s | %d | – (measured by an older kcvt eval) | – |" % (LABEL[meth], len(rs)))
+            continue
+        on = sum(1 for r in measured if r["Metrics"]["BorderVerticesOff"] == 0)
+        worst = max(r["Metrics"].get("BorderDistance_max", 0) for r in measured)
+        lines.append("| %s | %d | %d | %s |" % (LABEL[meth], len(rs), on, fmt(worst * 1e3, 2)))
+    off = ["%s (%d, %s)" % (r["Mesh"], r["Metrics"]["BorderVerticesOff"],
+                            fmt(r["Metrics"].get("BorderDistance_max", 0) * 1e3, 2))
+           for r in rows if r["Method"] == "kcvt" and r["Metrics"]
+           and r["Metrics"].get("BorderVerticesOff")]
+    lines += ["", "κCVT results with border vertices off the input's border (count, largest "
+              "distance ×1e3): %s." % (", ".join(off) or "none")]
+    return lines
+
+
 def failure_list(rows, n, args):
     lines = []
     for r in rows:
@@ -457,6 +481,7 @@ def write_report(args, env, usable, skipped, rows, done_ns):
         lines, ratios = ratio_lines(by_key, n, args.methods, inputs)
         md += ["Median H_mean ratio on the meshes where both are homeomorphic:", ""] + lines + [""]
         md += defect_tally(rs, n, args.methods) + [""]
+        md += border_tally(rs, n, args.methods) + [""]
         everything["Summary"][str(n)] = {"Ratios": ratios, "Methods": {
             meth: {"Results": sum(1 for r in rs if r["Method"] == meth and r["Metrics"]),
                    "Homeomorphic": sum(homeo(r) for r in rs if r["Method"] == meth),
