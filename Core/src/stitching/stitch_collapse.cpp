@@ -371,9 +371,11 @@ bool CollapseSweep::try_collapse(std::uint32_t f)
   std::vector<Vec3> candidates;
   // On S's feature lines (DESIGN §23.4): a vertex on a line stays where it is, and a corner
   // stays; two vertices on lines merge into either (along a line: the one that is not a
-  // corner goes).
+  // corner goes). Two corners stay apart unless they are at one point: seeds of two pieces
+  // on one corner of S (DESIGN §20.3) are one corner twice, an edge of length 0.
   const bool la = out_.is_locked(a), lb = out_.is_locked(b);
-  if (out_.is_corner(a) && out_.is_corner(b))
+  if (out_.is_corner(a) && out_.is_corner(b) &&
+    squared_distance(out_.points[a], out_.points[b]) > 0)
   {
     return false;
   }
