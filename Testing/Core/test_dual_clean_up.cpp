@@ -412,3 +412,40 @@ TEST(DualCleanUp, VertexOnANeighbourIsRelaxedApart)
   EXPECT_GT(worst(a, triangle_quality), 0.99);
   EXPECT_EQ(inverted_faces(a), 0);
 }
+
+TEST(DualCleanUp, TwoCornersAtOnePointMerge)
+{
+  // A disk around two corners (locked as corners of the lines): vertices 0 and 1, whose fans
+  // are 2 3 4 and 4 5 2, and the two faces on edge (0, 1). At one point they are one corner
+  // of S twice (seeds of two pieces inserted onto it): the edge has length 0, its faces no
+  // area. Apart, they are two corners, which a collapse never merges.
+  for (const double gap : { 0.0, 0.01 })
+  {
+    Assembly a;
+    a.points = {
+      { 0, 0, 0 }, { gap, -gap, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { -1, 0, 0 }, { 0, -1, 0 }
+    };
+    for (const Triangle& t : std::vector<Triangle>{
+           { 0, 2, 3 }, { 0, 3, 4 }, { 0, 4, 1 }, { 1, 4, 5 }, { 1, 5, 2 }, { 1, 2, 0 } })
+    {
+      a.add_face(t, 0, StitchFaceKind::Strip);
+    }
+    a.vertex_piece.assign(a.points.size(), 0);
+    a.locked = { Assembly::kCorner, Assembly::kCorner, 0, 0, 0, 0 };
+    const TopologyReport before = analyse_topology(TriangleMesh{ a.points, a.triangles });
+    const std::size_t collapses = collapse_needles(a, StitchParams{}, true, true);
+    if (gap == 0.0)
+    {
+      EXPECT_EQ(collapses, 1u);
+      EXPECT_EQ(a.points.size(), 5u);
+      EXPECT_EQ(a.triangles.size(), 4u);
+      EXPECT_GT(worst(a, triangle_quality), 0.5); // no face of zero area is left
+      EXPECT_TRUE(homeomorphic(analyse_topology(TriangleMesh{ a.points, a.triangles }), before));
+    }
+    else
+    {
+      EXPECT_EQ(collapses, 0u);
+      EXPECT_EQ(a.points.size(), 6u);
+    }
+  }
+}
