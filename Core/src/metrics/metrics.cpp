@@ -64,30 +64,15 @@ constexpr double kOnBorder = 1e-6;
 // The border vertices of W against S's border (metrics.h), in absolute units.
 void measure_border(const TriangleMesh& result, const TriangleMesh& reference, RemeshMetrics& m)
 {
-  std::vector<std::uint64_t> edges;
-  for (const Triangle& t : result.triangles)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      edges.push_back(detail::edge_key(t[k], t[(k + 1) % 3]));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
   std::vector<std::uint8_t> on_border(result.n_vertices(), 0);
-  for (std::size_t i = 0; i < edges.size();)
-  {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i])
+  detail::for_each_edge_count(result.triangles,
+    [&](std::uint64_t e, std::size_t faces)
     {
-      ++j;
-    }
-    if (j - i == 1)
-    {
-      on_border[detail::edge_key_first(edges[i])] = on_border[detail::edge_key_second(edges[i])] =
-        1;
-    }
-    i = j;
-  }
+      if (faces == 1)
+      {
+        on_border[detail::edge_key_first(e)] = on_border[detail::edge_key_second(e)] = 1;
+      }
+    });
   const detail::BorderChains border(reference, detail::ChainInput{});
   const double tol = kOnBorder * m.reference_diagonal;
   for (std::size_t v = 0; v < on_border.size(); ++v)

@@ -155,26 +155,9 @@ std::vector<Triangle> used_faces(const TriangleMesh& w, std::vector<Vec3>& pts)
 //! Number of undirected edges with more than two faces.
 std::size_t count_nonmanifold_edges(const std::vector<Triangle>& tris)
 {
-  std::vector<std::uint64_t> edges;
-  for (const Triangle& t : tris)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      edges.push_back(detail::edge_key(t[k], t[(k + 1) % 3]));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
   std::size_t n = 0;
-  for (std::size_t i = 0; i < edges.size();)
-  {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i])
-    {
-      ++j;
-    }
-    n += (j - i > 2) ? 1 : 0;
-    i = j;
-  }
+  detail::for_each_edge_count(
+    tris, [&](std::uint64_t, std::size_t faces) { n += faces > 2 ? 1 : 0; });
   return n;
 }
 

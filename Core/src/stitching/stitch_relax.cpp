@@ -36,29 +36,15 @@ std::vector<std::uint8_t> movable_vertices(const TriangleMesh& m,
       }
     }
   }
-  std::vector<std::uint64_t> e;
-  for (const Triangle& t : m.triangles)
-  {
-    for (int k = 0; k < 3; ++k)
+  detail::for_each_edge_count(m.triangles,
+    [&](std::uint64_t e, std::size_t faces)
     {
-      e.push_back(detail::edge_key(t[k], t[(k + 1) % 3]));
-    }
-  }
-  std::sort(e.begin(), e.end());
-  for (std::size_t i = 0; i < e.size();)
-  {
-    std::size_t j = i;
-    while (j < e.size() && e[j] == e[i])
-    {
-      ++j;
-    }
-    if (j - i != 2)
-    {
-      movable[detail::edge_key_first(e[i])] = 0;
-      movable[detail::edge_key_second(e[i])] = 0;
-    }
-    i = j;
-  }
+      if (faces != 2)
+      {
+        movable[detail::edge_key_first(e)] = 0;
+        movable[detail::edge_key_second(e)] = 0;
+      }
+    });
   return movable;
 }
 

@@ -170,26 +170,10 @@ void validate_stitch(StitchResult& R, const TriangleMesh& surface, std::size_t n
   {
     // Valences 1, 2, 3 and "4 or more" (index 0 unused).
     constexpr std::size_t kMaxValence = 4;
-    std::vector<std::uint64_t> e;
-    for (const Triangle& t : R.mesh.triangles)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        e.push_back(detail::edge_key(t[k], t[(k + 1) % 3]));
-      }
-    }
-    std::sort(e.begin(), e.end());
     V.edge_valence.assign(kMaxValence + 1, 0);
-    for (std::size_t i = 0; i < e.size();)
-    {
-      std::size_t j = i;
-      while (j < e.size() && e[j] == e[i])
-      {
-        ++j;
-      }
-      ++V.edge_valence[std::min<std::size_t>(j - i, kMaxValence)];
-      i = j;
-    }
+    detail::for_each_edge_count(R.mesh.triangles,
+      [&](std::uint64_t, std::size_t faces)
+      { ++V.edge_valence[std::min<std::size_t>(faces, kMaxValence)]; });
   }
   if (V.topology.n_boundary_loops > V.surface_topology.n_boundary_loops)
   {
