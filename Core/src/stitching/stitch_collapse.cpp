@@ -314,17 +314,22 @@ int CollapseSweep::best_position(std::uint32_t a,
   const std::vector<Vec3>& candidates) const
 {
   FanMeasure best_measure;
+  std::vector<double> q_before; // per face of the fan, in its order
+  q_before.reserve(fan.size());
   for (std::uint32_t g : fan)
   {
-    best_measure.add(face_quality(out_, out_.triangles[g]));
+    q_before.push_back(face_quality(out_, out_.triangles[g]));
+    best_measure.add(q_before.back());
   }
   int best = -1;
   for (int c = 0; c < static_cast<int>(candidates.size()); ++c)
   {
     FanMeasure measure;
     bool ok = true;
+    std::size_t k = 0;
     for (std::uint32_t g : fan)
     {
+      const double q_old = q_before[k++];
       if (std::find(shared.begin(), shared.end(), g) != shared.end())
       {
         continue;
@@ -338,7 +343,7 @@ int CollapseSweep::best_position(std::uint32_t a,
       const Triangle& u = out_.triangles[g];
       const Vec3 before = unit_normal(out_.points[u[0]], out_.points[u[1]], out_.points[u[2]]);
       const Vec3 after = unit_normal(q[0], q[1], q[2]);
-      if (face_quality(out_, u) >= kDegenerateQ && !(dot(before, after) > kMinNormalCos))
+      if (q_old >= kDegenerateQ && !(dot(before, after) > kMinNormalCos))
       {
         ok = false;
         break;
