@@ -32,6 +32,41 @@ TriangleMesh flat_surface()
   return s;
 }
 
+// flat_surface()'s grid edges on y = 0 as a feature line (8 edges, -2 <= x <= 2).
+detail::BorderChains line_y0(const TriangleMesh& s)
+{
+  detail::ChainInput input;
+  input.border = false;
+  for (std::uint32_t v = 0; v < s.n_vertices(); ++v)
+  {
+    for (std::uint32_t w = v + 1; w < s.n_vertices(); ++w)
+    {
+      const Vec3 &p = s.points[v], &q = s.points[w];
+      if (p.y == 0 && q.y == 0 && std::fabs(q.x - p.x) < 0.51)
+      {
+        input.feature_edges.push_back({ v, w });
+      }
+    }
+  }
+  EXPECT_EQ(input.feature_edges.size(), 8u);
+  return detail::BorderChains(s, input);
+}
+
+// Faces of one kind and label 0 on these points, as an assembly.
+Assembly assembly_of(std::vector<Vec3> points,
+  const std::vector<Triangle>& faces,
+  StitchFaceKind kind)
+{
+  Assembly a;
+  a.points = std::move(points);
+  for (const Triangle& t : faces)
+  {
+    a.add_face(t, 0, kind);
+  }
+  a.vertex_piece.assign(a.points.size(), 0);
+  return a;
+}
+
 // A mesh as an assembly of piece faces of one label.
 Assembly as_assembly(const TriangleMesh& m)
 {
@@ -236,21 +271,7 @@ TEST(DualCleanUp, PoorFanOnALineSlidesAlongIt)
   // its line neighbours (-1, 0) and (1, 0) in a hexagon fan: worst Q 0.41. It slides along
   // the line to the fan's best worst Q, at x = 0 by symmetry (Q 0.99), and stays on it.
   const TriangleMesh s = flat_surface();
-  detail::ChainInput input;
-  input.border = false;
-  for (std::uint32_t v = 0; v < s.n_vertices(); ++v)
-  {
-    for (std::uint32_t w = v + 1; w < s.n_vertices(); ++w)
-    {
-      const Vec3 &p = s.points[v], &q = s.points[w];
-      if (p.y == 0 && q.y == 0 && std::fabs(q.x - p.x) < 0.51)
-      {
-        input.feature_edges.push_back({ v, w });
-      }
-    }
-  }
-  ASSERT_EQ(input.feature_edges.size(), 8u);
-  const detail::BorderChains lines(s, input);
+  const detail::BorderChains lines = line_y0(s);
   Assembly a = hexagon_fan({ { 0.7, 0, 0 },
     { 1, 0, 0 },
     { 0.5, 0.9, 0 },
@@ -346,22 +367,22 @@ TEST(DualCleanUp, FlatTrianglesAlongALineCollapse)
   // their corners in a row (Q 0, no normal), as a thin edge thinned to one line leaves
   // them: (A, C, B), (A, D, C), (A, E, D). Each has its obtuse corner on the line: a cap to
   // collapse, which a worst-Q rule never takes while another flat triangle stays around.
-  Assembly a;
-  a.points = {
-    { -1, 0, 0 }, { -0.5, 0, 0 }, { 0, 0, 0 }, { 0.5, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }
-  };
-  for (const Triangle& t : std::vector<Triangle>{ { 0, 1, 5 },
-         { 1, 2, 5 },
-         { 2, 3, 5 },
-         { 3, 4, 5 },
-         { 0, 2, 1 },
-         { 0, 3, 2 },
-         { 0, 4, 3 },
-         { 4, 0, 6 } })
-  {
-    a.add_face(t, 0, StitchFaceKind::Strip);
-  }
-  a.vertex_piece.assign(a.points.size(), 0);
+  Assembly a = assembly_of({ { -1, 0, 0 },
+                             { -0.5, 0, 0 },
+                             { 0, 0, 0 },
+                             { 0.5, 0, 0 },
+                             { 1, 0, 0 },
+                             { 0, 1, 0 },
+                             { 0, -1, 0 } },
+    { { 0, 1, 5 },
+      { 1, 2, 5 },
+      { 2, 3, 5 },
+      { 3, 4, 5 },
+      { 0, 2, 1 },
+      { 0, 3, 2 },
+      { 0, 4, 3 },
+      { 4, 0, 6 } },
+    StitchFaceKind::Strip);
   a.locked = { Assembly::kCorner,
     Assembly::kOnLine,
     Assembly::kOnLine,
@@ -446,6 +467,95 @@ TEST(DualCleanUp, TwoCornersAtOnePointMerge)
     {
       EXPECT_EQ(collapses, 0u);
       EXPECT_EQ(a.points.size(), 6u);
+    }
+  }
+}
+
+namespace
+{
+
+// A cap (a, b, x) = (0, 1, 2) on edge (-1, 0)-(1, 0), x 0.25 above its midpoint (Q 0.21),
+// across from a good triangle (1, 0, 3), inside a ring of 7 border vertices: a, b, x and y
+// are interior.
+Assembly cap_in_a_ring()
+{
+  return assembly_of({ { -1, 0, 0 },
+                       { 1, 0, 0 },
+                       { 0, 0.25, 0 },
+                       { 0, -1.2, 0 },
+                       { -1.9, 0, 0 },
+                       { 1.9, 0, 0 },
+                       { 0, 1.9, 0 },
+                       { -1.8, 1.5, 0 },
+                       { 1.8, 1.5, 0 },
+                       { -1.8, -1.8, 0 },
+                       { 1.8, -1.8, 0 } },
+    { { 0, 1, 2 },
+      { 1, 0, 3 },
+      { 2, 1, 8 },
+      { 2, 8, 6 },
+      { 2, 6, 7 },
+      { 2, 7, 0 },
+      { 0, 7, 4 },
+      { 0, 4, 9 },
+      { 0, 9, 3 },
+      { 3, 9, 10 },
+      { 1, 3, 10 },
+      { 1, 10, 5 },
+      { 1, 5, 8 } },
+    StitchFaceKind::Piece);
+}
+
+} // namespace
+
+TEST(DualCleanUp, PoorTrianglesSplitWhereTheHalvesAreBetter)
+{
+  // The cap's long edge, split at its midpoint (0, 0), leaves right triangles (Q 0.37) and
+  // the same smallest angle; with the edge on S's line y = 0 the new vertex is a line vertex
+  // and the line's edge is two. Without the lines a line edge stays whole (it cannot be
+  // split off its line).
+  const TriangleMesh s = flat_surface();
+  const detail::BorderChains lines = line_y0(s);
+  const SurfaceNormals normals(s);
+  const auto worst_q = [](const Assembly& m) { return worst(m, triangle_quality); };
+  for (const bool on_line : { false, true })
+  {
+    Assembly a = cap_in_a_ring();
+    if (on_line)
+    {
+      a.locked.assign(a.points.size(), 0);
+      a.locked[0] = a.locked[1] = Assembly::kOnLine;
+      a.line_edges = { detail::edge_key(0, 1) };
+      Assembly without = a;
+      EXPECT_EQ(split_poor_triangles(without, normals, detail::BorderChains(), 1), 0u);
+    }
+    const TopologyReport before = analyse_topology(TriangleMesh{ a.points, a.triangles });
+    const double q0 = worst_q(a);
+    const double angle0 = worst(a, triangle_min_angle_deg);
+    ASSERT_NEAR(q0, 0.213, 0.001);
+    EXPECT_EQ(split_poor_triangles(a, normals, lines, 1), 1u);
+    ASSERT_EQ(a.points.size(), 12u);
+    EXPECT_EQ(a.triangles.size(), 15u);
+    EXPECT_EQ(a.points[11], (Vec3{ 0, 0, 0 }));
+    EXPECT_GT(worst_q(a), q0);
+    EXPECT_GE(worst(a, triangle_min_angle_deg), angle0 - 1e-9);
+    int halves = 0;
+    for (const Triangle& t : a.triangles)
+    {
+      if (std::find(t.begin(), t.end(), 11u) != t.end())
+      {
+        ++halves;
+        EXPECT_GT(triangle_quality(a.points[t[0]], a.points[t[1]], a.points[t[2]]), 0.36);
+      }
+    }
+    EXPECT_EQ(halves, 4);
+    EXPECT_TRUE(homeomorphic(analyse_topology(TriangleMesh{ a.points, a.triangles }), before));
+    if (on_line)
+    {
+      EXPECT_EQ(a.locked[11], Assembly::kOnLine);
+      EXPECT_FALSE(a.is_line_edge(0, 1));
+      EXPECT_TRUE(a.is_line_edge(0, 11));
+      EXPECT_TRUE(a.is_line_edge(11, 1));
     }
   }
 }

@@ -135,6 +135,8 @@ inline constexpr const char* DualRounds = "DualRounds";
 inline constexpr const char* DualInsertedSeeds = "DualInsertedSeeds";
 inline constexpr const char* DualSplitPieces = "DualSplitPieces";
 inline constexpr const char* DualSplits = "DualSplits"; //!< edges split to reach N
+//! edges of poor triangles split at the end of the clean-up (DESIGN §20.8.3)
+inline constexpr const char* DualQualitySplits = "DualQualitySplits";
 inline constexpr const char* DualNonDiskCells = "DualNonDiskCells";
 inline constexpr const char* DualBorderArcs = "DualBorderArcs";
 inline constexpr const char* DualNonManifoldEdges = "DualNonManifoldEdges";

@@ -424,6 +424,26 @@ void improve_triangles(stitch_detail::Assembly& A,
       break;
     }
   }
+  // Last, the poor triangles left get their longest edge split where that makes them
+  // better, and the fans are optimised again: neither step lowers the worst Q. (No flips
+  // after them: a flip judged against S's normal near a crease may lower it, DESIGN §20.8.1.) They
+  // may spend 1 % of the count asked for, never beyond the 2 % the count promises.
+  if (target_vertices > 0)
+  {
+    const double n = static_cast<double>(target_vertices);
+    const auto limit = std::min(A.points.size() + static_cast<std::size_t>(std::ceil(0.01 * n)),
+      static_cast<std::size_t>(std::floor(1.02 * n)));
+    if (limit > A.points.size())
+    {
+      const std::size_t splits =
+        stitch_detail::split_poor_triangles(A, normals, lines, limit - A.points.size());
+      if (splits > 0)
+      {
+        stitch_detail::optimize_poor_fans(A, normals, &lines);
+      }
+      r.n_quality_splits = splits;
+    }
+  }
 }
 
 // The certified (or last) dual as the output: vertices projected to S, seeds without a

@@ -26,6 +26,9 @@ class SurfaceNormals; // surface_normals.h
 //! A move, flip or collapse is refused when it turns a face by 60 degrees or more: the
 //! cosine between its old and its new normal must stay above this.
 constexpr double kMinNormalCos = 0.5;
+//! A triangle with Q below this is poor: the poor-fan optimisation moves its vertices, the
+//! last clean-up step splits it (DESIGN §20.8.1, §20.8.3).
+constexpr double kPoorFanQuality = 0.5;
 //! A flip or collapse must raise the worst quality Q around by more than this.
 constexpr double kMinQualityGain = 1e-9;
 
@@ -389,6 +392,18 @@ std::size_t collapse_needles(Assembly& out,
 //! one per face, at their midpoints projected onto S (\p surface: its tree); returns the
 //! splits made. The topology does not change.
 std::size_t split_long_edges(Assembly& out, const SurfaceNormals& surface, std::size_t count);
+//! The dual's last clean-up step (DESIGN §20.8.3): the poor triangles (Q below
+//! kPoorFanQuality) that the relaxation, the collapses and the flips left, worst first, get
+//! their longest edge split where the four halves are better than the pair: their worst Q
+//! higher, their smallest angle lower by 1 degree at most, none turned. Five places along
+//! the edge are tried (its midpoint, and 0.1 and 0.2 of its length either side). The new vertex is
+//! the edge's midpoint projected onto S, or on a feature line the point of the line half way (it is
+//! a line vertex then). Edges with a border vertex stay. At most \p count splits; returns how many.
+//! The topology does not change, and no split lowers the mesh's worst Q.
+std::size_t split_poor_triangles(Assembly& out,
+  const SurfaceNormals& surface,
+  const detail::BorderChains& lines,
+  std::size_t count);
 
 // stitching.cpp (DESIGN §8.7).
 //! Fills result.validation from result.mesh (moved in) and the counters, with messages.

@@ -24,8 +24,6 @@ namespace kcvt::stitch_detail
 namespace
 {
 
-//! Fans whose worst triangle has Q at or above this are left alone (the search only costs).
-constexpr double kPoorQuality = 0.5;
 //! Directions of the pattern search, evenly spread in the tangent plane.
 constexpr int kDirections = 8;
 //! Step halvings once no direction raises the fan's worst Q.
@@ -90,7 +88,7 @@ struct Fan
 bool poor_fan(RelaxMesh& r, std::size_t v, Fan& fan)
 {
   std::tie(fan.angle, fan.q) = r.fan_quality(v);
-  if (fan.q >= kPoorQuality || r.fan_inverted(v) > 0)
+  if (fan.q >= kPoorFanQuality || r.fan_inverted(v) > 0)
   {
     return false;
   }
