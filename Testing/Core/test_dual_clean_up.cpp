@@ -559,3 +559,51 @@ TEST(DualCleanUp, PoorTrianglesSplitWhereTheHalvesAreBetter)
     }
   }
 }
+
+TEST(DualCleanUp, NotchOfTheBorderIsFilled)
+{
+  // S: the 4 x 4 square. W: a 4 x 4 grid of it whose bottom middle vertex (0, -2) is pulled
+  // 0.6 inland: W's border runs from (-1, -2) in to it and back out to (1, -2). The face
+  // of the three makes it an inner vertex, and W's border is S's again; the topology is
+  // the same. With (-1, -2) pulled inland too there is no notch (its border neighbours are
+  // not both on S's border).
+  const TriangleMesh s = flat_surface();
+  const detail::BorderChains border(s, std::vector<std::array<std::uint32_t, 2>>{});
+  const SurfaceNormals normals(s);
+  TriangleMesh grid = make_grid(4, 4.0);
+  for (Vec3& p : grid.points)
+  {
+    p = p - Vec3{ 2.0, 2.0, 0.0 };
+  }
+  const auto vertex_at = [&](double x, double y)
+  {
+    const auto it = std::find(grid.points.begin(), grid.points.end(), Vec3{ x, y, 0 });
+    return static_cast<std::uint32_t>(it - grid.points.begin());
+  };
+  const std::uint32_t m = vertex_at(0, -2), left = vertex_at(-1, -2);
+  ASSERT_LT(m, grid.points.size());
+  ASSERT_LT(left, grid.points.size());
+  grid.points[m].y = -1.4;
+  Assembly a = as_assembly(grid);
+  const TopologyReport before = analyse_topology(grid);
+  EXPECT_EQ(fill_border_notches(border, normals, a), 1u);
+  ASSERT_EQ(a.triangles.size(), grid.triangles.size() + 1);
+  const TriangleMesh after{ a.points, a.triangles };
+  EXPECT_TRUE(homeomorphic(analyse_topology(after), before));
+  EXPECT_TRUE(analyse_topology(after).is_manifold());
+  const MeshBorder mb = mesh_border(a.triangles, a.points.size());
+  EXPECT_FALSE(mb.on(m));
+  for (std::uint32_t v = 0; v < a.points.size(); ++v)
+  {
+    if (mb.on(v))
+    {
+      const Vec3& p = a.points[v];
+      EXPECT_EQ(std::max(std::fabs(p.x), std::fabs(p.y)), 2.0) << v;
+    }
+  }
+  EXPECT_EQ(fill_border_notches(border, normals, a), 0u); // filled once
+
+  Assembly two = as_assembly(grid);
+  two.points[left].y = -1.5;
+  EXPECT_EQ(fill_border_notches(border, normals, two), 0u);
+}

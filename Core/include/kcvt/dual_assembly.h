@@ -103,6 +103,7 @@ struct DualAssemblyResult
   std::size_t n_split_pieces = 0;      //!< pieces the refinement cut into clusters
   std::size_t n_splits = 0;            //!< edges split to reach target_vertices
   std::size_t n_quality_splits = 0;    //!< edges of poor triangles split (DESIGN §20.8.3)
+  std::size_t n_border_notches = 0;    //!< faces added in notches of the border (§22.5)
   //! Failures of the last round (all 0 when certified).
   std::size_t n_nondisk_cells = 0;     //!< cells that are not disks (in their piece)
   std::size_t n_border_arcs = 0;       //!< extra arcs of cells along the border of S

@@ -137,6 +137,8 @@ inline constexpr const char* DualSplitPieces = "DualSplitPieces";
 inline constexpr const char* DualSplits = "DualSplits"; //!< edges split to reach N
 //! edges of poor triangles split at the end of the clean-up (DESIGN §20.8.3)
 inline constexpr const char* DualQualitySplits = "DualQualitySplits";
+//! notches of the border filled: border vertices off S's border made inner (DESIGN §22.5)
+inline constexpr const char* DualBorderNotches = "DualBorderNotches";
 inline constexpr const char* DualNonDiskCells = "DualNonDiskCells";
 inline constexpr const char* DualBorderArcs = "DualBorderArcs";
 inline constexpr const char* DualNonManifoldEdges = "DualNonManifoldEdges";

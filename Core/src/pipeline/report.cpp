@@ -214,6 +214,7 @@ void add_to_report(Report& r, const DualAssemblyResult& a)
   r.set(names::DualSplitPieces, d(a.n_split_pieces));
   r.set(names::DualSplits, d(a.n_splits));
   r.set(names::DualQualitySplits, d(a.n_quality_splits));
+  r.set(names::DualBorderNotches, d(a.n_border_notches));
   r.set(names::DualNonDiskCells, d(a.n_nondisk_cells));
   r.set(names::DualBorderArcs, d(a.n_border_arcs));
   r.set(names::DualNonManifoldEdges, d(a.n_nonmanifold_edges));

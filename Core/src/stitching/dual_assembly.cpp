@@ -398,6 +398,10 @@ void improve_triangles(stitch_detail::Assembly& A,
       ? stitch_detail::move_border_vertices_onto_border(*slide, A.points, A.triangles)
       : 0;
     r.n_border_vertices_moved += onto_border;
+    // What stays off it between two vertices on it is a notch: fill it (a topological move:
+    // any move of the vertex onto S's border would fold a face).
+    const std::size_t notches = slide ? stitch_detail::fill_border_notches(*slide, normals, A) : 0;
+    r.n_border_notches += notches;
     // Every vertex may move (the stitcher's relaxation moves those of stitch faces only).
     const std::vector<StitchFaceKind> before = A.face_kind;
     std::fill(A.face_kind.begin(), A.face_kind.end(), StitchFaceKind::Strip);
@@ -419,7 +423,7 @@ void improve_triangles(stitch_detail::Assembly& A,
     r.n_collapses += collapses;
     r.n_splits += splits;
     r.n_flips += flips;
-    if (collapses + splits + flips + onto_border == 0)
+    if (collapses + splits + flips + onto_border + notches == 0)
     {
       break;
     }

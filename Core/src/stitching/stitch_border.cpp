@@ -4,9 +4,11 @@
 #include "stitching/stitch_detail.h"
 
 #include "cvt/border_cvt.h"
+#include "stitching/surface_normals.h"
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_set>
 
 namespace kcvt::stitch_detail
 {
@@ -161,6 +163,120 @@ std::size_t move_border_vertices_onto_border(const detail::BorderChains& border,
       on_s.push_back(v);
       ++n;
     }
+  }
+  return n;
+}
+
+namespace
+{
+
+//! How many points along a chord are measured against S's border (ends excluded).
+constexpr int kChordSamples = 8;
+
+//! The largest distance from S's border of the chord from a to b.
+double chord_distance(const detail::BorderChains& border, const Vec3& a, const Vec3& b)
+{
+  double d = 0;
+  for (int k = 1; k <= kChordSamples; ++k)
+  {
+    const Vec3 x = a + (static_cast<double>(k) / (kChordSamples + 1)) * (b - a);
+    d = std::max(d, distance(x, border.point(border.closest(x))));
+  }
+  return d;
+}
+
+//! The face of \p vf's vertex that runs the directed edge (from, to), kNone if none.
+std::uint32_t face_running(const std::vector<Triangle>& triangles,
+  const VertexFaces& vf,
+  std::uint32_t v,
+  std::uint32_t from,
+  std::uint32_t to)
+{
+  for (std::uint32_t i = vf.offsets[v]; i < vf.offsets[v + 1]; ++i)
+  {
+    const Triangle& t = triangles[vf.faces[i]];
+    for (int k = 0; k < 3; ++k)
+    {
+      if (t[k] == from && t[(k + 1) % 3] == to)
+      {
+        return vf.faces[i];
+      }
+    }
+  }
+  return kNone;
+}
+
+} // namespace
+
+std::size_t fill_border_notches(const detail::BorderChains& border,
+  const SurfaceNormals& normals,
+  Assembly& out)
+{
+  if (border.empty())
+  {
+    return 0;
+  }
+  const MeshBorder mb = mesh_border(out.triangles, out.points.size());
+  const VertexFaces vf = compute_vertex_faces(TriangleMesh{ out.points, out.triangles });
+  const std::vector<detail::ChainPosition> at = detail::locate_seeds(border, out.points);
+  std::unordered_set<std::uint64_t> edges;
+  for (const Triangle& t : out.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.insert(detail::edge_key(t[k], t[(k + 1) % 3]));
+    }
+  }
+  const auto normal = [&](const Triangle& t)
+  {
+    const std::vector<Vec3>& p = out.points;
+    return cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
+  };
+  std::vector<std::uint8_t> touched(out.points.size(), 0);
+  std::size_t n = 0;
+  for (std::uint32_t v = 0; v < out.points.size(); ++v)
+  {
+    if (!mb.on(v) || at[v].valid())
+    {
+      continue;
+    }
+    const std::uint32_t a = mb.prev[v], b = mb.next[v];
+    // Its border neighbours on S's border, not joined yet (a loop of three edges, a hole
+    // smaller than the spacing, stays), none of the three in a notch filled in this pass.
+    if (!at[a].valid() || !at[b].valid() || touched[v] || touched[a] || touched[b] ||
+      edges.count(detail::edge_key(a, b)) > 0)
+    {
+      continue;
+    }
+    const Vec3& pv = out.points[v];
+    if (!(chord_distance(border, out.points[a], out.points[b]) <
+          distance(pv, border.point(border.closest(pv)))))
+    {
+      continue;
+    }
+    // (v, a, b) runs (a, v) and (v, b) the other way than their faces: it faces as they do,
+    // and must not turn from either by kMinNormalCos or more.
+    const Triangle t{ v, a, b };
+    const Vec3 n_new = normal(t);
+    const std::uint32_t fa = face_running(out.triangles, vf, v, a, v);
+    const std::uint32_t fb = face_running(out.triangles, vf, v, v, b);
+    if (fa == kNone || fb == kNone || !(norm(n_new) > 0))
+    {
+      continue;
+    }
+    // It agrees with S where it is, and folds onto neither neighbour.
+    const Vec3 centre = (1.0 / 3.0) * (pv + out.points[a] + out.points[b]);
+    const Vec3 s_normal = normals.at(centre);
+    const auto folds_onto = [&](std::uint32_t f)
+    { return !(dot(normal(out.triangles[f]), n_new) > 0); };
+    if (!(dot(s_normal, n_new) > kMinNormalCos * norm(n_new)) || folds_onto(fa) || folds_onto(fb))
+    {
+      continue;
+    }
+    out.add_face(t, out.face_label[fa], StitchFaceKind::Strip);
+    edges.insert(detail::edge_key(a, b));
+    touched[v] = touched[a] = touched[b] = 1;
+    ++n;
   }
   return n;
 }

@@ -339,6 +339,17 @@ std::size_t move_border_vertices_onto_border(const detail::BorderChains& border,
   std::vector<Vec3>& points,
   const std::vector<Triangle>& triangles);
 
+//! A border vertex v of the mesh that is off S's border, between border neighbours a and b
+//! that are on it, is a notch: the mesh's border runs inland to v and back. Where the chord
+//! a-b is closer to S's border than v (at kChordSamples points), a and b are not joined
+//! yet, and face (v, a, b) agrees with S's normal at its centre (within 60 degrees) and
+//! folds onto neither face of v's border edges, the face is added: v is inside, the border runs a-b
+//! (DESIGN §22.5). The topology is kept (one edge and one face more; a border loop of three edges
+//! is never closed). Returns the faces added.
+std::size_t fill_border_notches(const detail::BorderChains& border,
+  const SurfaceNormals& normals,
+  Assembly& out);
+
 //! Per vertex, its two neighbours along the lines (Assembly::line_edges), kNone unless it
 //! has exactly two.
 struct LineNeighbours
