@@ -44,6 +44,7 @@ set(kcvt_core_sources
   # stitching/: boundaries, connectors, zippers, holes, relaxation and clean-up
   src/stitching/stitch_assembly.cpp
   src/stitching/stitch_border.cpp
+  src/stitching/stitch_line_edges.cpp
   src/stitching/stitch_boundary.cpp
   src/stitching/stitch_collapse.cpp
   src/stitching/stitch_connectors.cpp

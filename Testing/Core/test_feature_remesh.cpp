@@ -329,3 +329,75 @@ TEST(FeatureRemesh, BothCreasesOfAChamferNarrowerThanHalfASpacingAreKept)
   EXPECT_LT(one_way_distance(strip, r.mesh, 2000, 2).max, 1e-9);
   EXPECT_GE(measure(r.mesh, prism).q_min, 0.30);
 }
+
+namespace
+{
+
+// Along the straight crease from a to b: the output vertices on it (within 1e-9) in order,
+// and how many consecutive pairs of them no edge of \p w joins.
+std::size_t unjoined_pairs(const TriangleMesh& w, const Vec3& a, const Vec3& b, std::size_t& on)
+{
+  std::vector<std::pair<double, std::uint32_t>> along;
+  const Vec3 d = b - a;
+  for (std::uint32_t v = 0; v < w.n_vertices(); ++v)
+  {
+    const double t = dot(w.points[v] - a, d) / dot(d, d);
+    if (t >= -1e-12 && t <= 1 + 1e-12 && distance(w.points[v], a + t * d) < 1e-9)
+    {
+      along.push_back({ t, v });
+    }
+  }
+  std::sort(along.begin(), along.end());
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (const Triangle& t : w.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.push_back({ std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]) });
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::size_t unjoined = 0;
+  for (std::size_t i = 0; i + 1 < along.size(); ++i)
+  {
+    const std::pair<std::uint32_t, std::uint32_t> e = {
+      std::min(along[i].second, along[i + 1].second), std::max(along[i].second, along[i + 1].second)
+    };
+    unjoined += std::binary_search(edges.begin(), edges.end(), e) ? 0 : 1;
+  }
+  on = along.size();
+  return unjoined;
+}
+
+} // namespace
+
+TEST(FeatureRemesh, ConsecutiveVerticesOfACreaseAreJoinedAlongIt)
+{
+  // The chamfered prism of the test above: its five vertical creases (three square edges, the
+  // chamfer's two, 0.41 spacings apart at N = 700) are straight lines of output vertices, and
+  // the output's edges must run along them (DESIGN §23.9). Before the flips after the
+  // clean-up, at N = 600 one pair of consecutive vertices on a chamfer crease and at 900 five
+  // were left unjoined: the edge between the two vertices beside the line crossed it, and the
+  // remesh cut the crease off there (the clean-up flips only poor pairs, and that pair was not).
+  const double width = 0.05;
+  const double c = width / std::sqrt(2.0);
+  const TriangleMesh prism = capped_prism(chamfered_square(width, 0.05), 20, 10);
+  const std::vector<std::array<double, 2>> creases = {
+    { -1, -1 }, { 1, -1 }, { 1, 1 - c }, { 1 - c, 1 }, { -1, 1 }
+  };
+  std::size_t unjoined = 0, on_creases = 0;
+  for (std::size_t n : { 600, 900, 1200 })
+  {
+    const RemeshResult r = remesh_at(prism, n, 40);
+    ASSERT_TRUE(r.homeomorphic) << n;
+    for (const std::array<double, 2>& q : creases)
+    {
+      std::size_t on = 0;
+      unjoined += unjoined_pairs(r.mesh, { q[0], q[1], 0 }, { q[0], q[1], 1 }, on);
+      on_creases += on;
+    }
+    EXPECT_GE(measure(r.mesh, prism).q_min, 0.30) << n;
+  }
+  EXPECT_GT(on_creases, 60u);
+  EXPECT_EQ(unjoined, 0u) << on_creases;
+}

@@ -117,6 +117,9 @@ struct DualAssemblyResult
   std::size_t n_border_vertices_moved = 0;
   //! Vertices of the result on S's feature lines and corners (feature_edges, _corners).
   std::size_t n_feature_vertices = 0;
+  //! Flips after the clean-up that gave two consecutive vertices of a feature line their
+  //! edge along it (DESIGN §23.9).
+  std::size_t n_line_edge_flips = 0;
   //! Per vertex of mesh, when there are features: 1 on S's feature lines and corners.
   std::vector<std::uint8_t> feature_vertex;
   std::vector<std::string> messages; //!< what the last round found, one line each

@@ -145,6 +145,8 @@ inline constexpr const char* DualDegenerateJunctions = "DualDegenerateJunctions"
 inline constexpr const char* DualBorderVerticesMoved = "DualBorderVerticesMoved";
 //! vertices of the result on the input's feature lines and corners (feature_angle_deg)
 inline constexpr const char* DualFeatureVertices = "DualFeatureVertices";
+//! flips after the clean-up that put an edge along an input crease between two of its vertices
+inline constexpr const char* DualLineEdgeFlips = "DualLineEdgeFlips";
 //! 1 when the result with the creases kept was not homeomorphic and the one without was taken
 inline constexpr const char* FeaturesDropped = "FeaturesDropped";
 inline constexpr const char* DualFlips = "DualFlips";

@@ -221,6 +221,7 @@ void add_to_report(Report& r, const DualAssemblyResult& a)
   r.set(names::DualDegenerateJunctions, d(a.n_degenerate_polygons));
   r.set(names::DualBorderVerticesMoved, d(a.n_border_vertices_moved));
   r.set(names::DualFeatureVertices, d(a.n_feature_vertices));
+  r.set(names::DualLineEdgeFlips, d(a.n_line_edge_flips));
   r.set(names::DualFlips, d(a.n_flips));
   r.set(names::DualCollapses, d(a.n_collapses));
   r.set(names::DualSeconds, a.seconds);

@@ -477,6 +477,11 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
     improve_triangles(
       A, run.surface, slide, lines, r.topology_matches ? run.params.target_vertices : 0, r);
   }
+  if (!A.line_edges.empty())
+  { // the edges along the creases that the clean-up's flips left crossed (DESIGN §23.9)
+    r.n_line_edge_flips =
+      stitch_detail::restore_line_edges(A, stitch_detail::SurfaceNormals(run.surface));
+  }
   r.n_feature_vertices = static_cast<std::size_t>(
     std::count_if(A.locked.begin(), A.locked.end(), [](std::uint8_t k) { return k != 0; }));
   r.mesh.points = std::move(A.points);

@@ -357,6 +357,23 @@ detail::ChainPosition line_slide_target(const detail::BorderChains& lines,
 //! empty when \p lines is.
 std::size_t lock_feature_vertices(const detail::BorderChains& lines, Assembly& out);
 
+// stitch_line_edges.cpp (DESIGN §23.9).
+//! A triangle a flip of restore_line_edges() makes has at least this Q and this smallest
+//! angle: above the quality target (Q 0.30, 15 degrees) with room.
+constexpr double kLineEdgeMinQuality = 0.4;
+constexpr double kLineEdgeMinAngleDeg = 20;
+//! Passes of restore_line_edges() (a flip can make the quad of another one).
+constexpr int kLineEdgePasses = 4;
+//! Every line edge (Assembly::line_edges) that no triangle has, whose two vertices are the
+//! far corners of a pair of triangles (a, x, y), (b, y, x), gets its edge by the flip of
+//! (x, y) (not a line edge) when both new triangles have Q >= kLineEdgeMinQuality, a smallest
+//! angle >= kLineEdgeMinAngleDeg and face like S (normals within 60 degrees). Where no edge
+//! joins two consecutive vertices of a crease, the edge (x, y) crosses the crease and the
+//! remesh cuts it off; the flips the clean-up makes only raise a poor pair's worse Q.
+//! V, E, F and the topology do not change; face labels and kinds stay with their slots.
+//! Returns the number of flips. Deterministic (line edges in key order).
+std::size_t restore_line_edges(Assembly& out, const SurfaceNormals& normals);
+
 // stitch_flip.cpp (DESIGN §8.9).
 //! Flips interior edges of the triangles (piece or stitch) with Q < flip_candidate_quality
 //! where that raises the worse Q of the pair, in sweeps (at most flip_max_sweeps). A
