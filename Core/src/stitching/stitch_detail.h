@@ -358,20 +358,23 @@ detail::ChainPosition line_slide_target(const detail::BorderChains& lines,
 std::size_t lock_feature_vertices(const detail::BorderChains& lines, Assembly& out);
 
 // stitch_line_edges.cpp (DESIGN §23.9).
-//! A triangle a flip of restore_line_edges() makes has at least this Q and this smallest
-//! angle: above the quality target (Q 0.30, 15 degrees) with room.
-constexpr double kLineEdgeMinQuality = 0.4;
-constexpr double kLineEdgeMinAngleDeg = 20;
-//! Passes of restore_line_edges() (a flip can make the quad of another one).
-constexpr int kLineEdgePasses = 4;
-//! Every line edge (Assembly::line_edges) that no triangle has, whose two vertices are the
-//! far corners of a pair of triangles (a, x, y), (b, y, x), gets its edge by the flip of
-//! (x, y) (not a line edge) when both new triangles have Q >= kLineEdgeMinQuality, a smallest
-//! angle >= kLineEdgeMinAngleDeg and face like S (normals within 60 degrees). Where no edge
-//! joins two consecutive vertices of a crease, the edge (x, y) crosses the crease and the
-//! remesh cuts it off; the flips the clean-up makes only raise a poor pair's worse Q.
-//! V, E, F and the topology do not change; face labels and kinds stay with their slots.
-//! Returns the number of flips. Deterministic (line edges in key order).
+//! A triangle the flips of restore_line_edges() make has at least the Q and the smallest
+//! angle of the mesh's worst triangle before them, and at least these (the quality target).
+constexpr double kLineEdgeMinQuality = 0.30;
+constexpr double kLineEdgeMinAngleDeg = 15;
+//! Most flips restore_line_edges() makes for one line edge.
+constexpr int kLineEdgeMaxFlips = 4;
+//! Every line edge (a, b) (Assembly::line_edges) that no triangle has gets its edge by flips
+//! of the edges that cross the segment from a to b (an edge (x, y) of a triangle at a with x
+//! and y on either side of the plane through a and b along the fan's mean normal, crossed
+//! between a and b; never a line edge), each flip's two triangles facing like S: at most
+//! kLineEdgeMaxFlips, from a's side, else from b's. The flips are kept when they made the
+//! edge and every triangle they made has Q and smallest angle at least the worst of the mesh
+//! before (and kLineEdgeMinQuality, kLineEdgeMinAngleDeg) and faces like S (normals within 60
+//! degrees); else undone. Where no edge joins two consecutive vertices of a crease, the edges
+//! between them cross it and the remesh cuts the crease off; the clean-up's flips only raise a poor
+//! pair's worse Q. V, E, F and the topology do not change; face labels and kinds stay with their
+//! slots. Returns the number of flips kept. Deterministic (line edges in key order).
 std::size_t restore_line_edges(Assembly& out, const SurfaceNormals& normals);
 
 // stitch_flip.cpp (DESIGN §8.9).
