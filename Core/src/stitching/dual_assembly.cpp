@@ -428,6 +428,8 @@ void improve_triangles(stitch_detail::Assembly& A,
       break;
     }
   }
+  // The edges along the creases that the rounds' flips left crossed (DESIGN §23.9).
+  r.n_line_edge_flips = stitch_detail::restore_line_edges(A, normals);
   // Last, the poor triangles left get their longest edge split where that makes them
   // better, and the fans are optimised again: neither step lowers the worst Q. (No flips
   // after them: a flip judged against S's normal near a crease may lower it, DESIGN §20.8.1.) They
@@ -500,11 +502,6 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
     // Splits keep the topology: they need the dual to be homeomorphic to S, not certified.
     improve_triangles(
       A, run.surface, slide, lines, r.topology_matches ? run.params.target_vertices : 0, r);
-  }
-  if (!A.line_edges.empty())
-  { // the edges along the creases that the clean-up's flips left crossed (DESIGN §23.9)
-    r.n_line_edge_flips =
-      stitch_detail::restore_line_edges(A, stitch_detail::SurfaceNormals(run.surface));
   }
   r.n_feature_vertices = static_cast<std::size_t>(
     std::count_if(A.locked.begin(), A.locked.end(), [](std::uint8_t k) { return k != 0; }));
