@@ -21,6 +21,8 @@ kcvt_add_core_test(test_mesh_io)
 kcvt_add_core_test(test_weld)
 kcvt_add_core_test(test_attribute_transfer)
 kcvt_add_core_test(test_topology)
+# It also tests the edge sorts of Core/src/util/edge_key.h.
+target_include_directories(test_topology PRIVATE "${PROJECT_SOURCE_DIR}/Core/src")
 kcvt_add_core_test(test_features)
 kcvt_add_core_test(test_metrics)
 kcvt_add_core_test(test_curvature)

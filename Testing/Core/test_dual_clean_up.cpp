@@ -449,3 +449,41 @@ TEST(DualCleanUp, TwoCornersAtOnePointMerge)
     }
   }
 }
+
+// SurfaceNormals skips the projections that cannot win and computes the node test's radius
+// once (DESIGN §20.9): it must give CGAL's own answers bit for bit, ties included. A box
+// (axis-aligned faces: closest points on shared edges and corners, exact ties between the
+// triangles around them) and a torus, queried on a lattice that passes through S's
+// vertices, edges and faces and off it on both sides.
+TEST(DualCleanUp, SurfaceQueriesAreCgalsOwn)
+{
+  for (const TriangleMesh& s : { make_box(2.0, 1.0, 0.5, 0.25), make_torus(1.0, 0.3, 24, 12) })
+  {
+    const SurfaceNormals normals(s);
+    const SurfaceNormals::Tree& tree = normals.tree();
+    int n = 0;
+    for (int i = -12; i <= 12; ++i)
+    {
+      for (int j = -12; j <= 12; ++j)
+      {
+        for (int k = -6; k <= 6; ++k)
+        {
+          const Vec3 q{ 0.125 * i, 0.0625 * j, 0.0625 * k };
+          const auto hit = tree.closest_point_and_primitive(detail::to_cgal(q));
+          const detail::CgalTriangle& t = *hit.second;
+          const auto c = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
+          const Vec3 expected = normalized(Vec3{ c.x(), c.y(), c.z() });
+          const Vec3 got = normals.at(q);
+          const auto p = tree.closest_point(detail::to_cgal(q));
+          const Vec3 closest = normals.closest_point(q);
+          ASSERT_TRUE(got.x == expected.x && got.y == expected.y && got.z == expected.z)
+            << "at " << q.x << " " << q.y << " " << q.z;
+          ASSERT_TRUE(closest.x == p.x() && closest.y == p.y() && closest.z == p.z())
+            << "closest to " << q.x << " " << q.y << " " << q.z;
+          ++n;
+        }
+      }
+    }
+    EXPECT_EQ(n, 25 * 25 * 13);
+  }
+}

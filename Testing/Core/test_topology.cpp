@@ -3,6 +3,7 @@
 #include "kcvt/parallel.h"
 #include "kcvt/primitives.h"
 #include "kcvt/topology.h"
+#include "util/edge_key.h"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,9 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
+#include <utility>
+#include <vector>
 
 using namespace kcvt;
 
@@ -295,5 +299,31 @@ TEST(Topology, VertexFansSeparateABowtie)
   {
     const std::vector<std::uint32_t> f = vertex_fans(sphere, sf, v);
     EXPECT_EQ(*std::max_element(f.begin(), f.end()), 0u);
+  }
+}
+
+// The edge sorts' counting sort (DESIGN §7.4) gives std::sort's order: keys of few and of
+// many (> the insertion-sort bound) edges per vertex, with repeats, paired with an index.
+TEST(Topology, SortByLowVertexIsStdSortOrder)
+{
+  std::mt19937 rng(7);
+  for (const std::uint32_t n_vertices : { 1u, 5u, 300u })
+  {
+    std::uniform_int_distribution<std::uint32_t> vertex(0, n_vertices - 1);
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> items;
+    for (std::uint32_t i = 0; i < 2000; ++i)
+    {
+      items.push_back({ detail::edge_key(vertex(rng), vertex(rng)), i % 7 });
+    }
+    auto expected = items;
+    std::sort(expected.begin(), expected.end());
+    detail::sort_by_low_vertex(
+      items,
+      n_vertices,
+      [](const std::pair<std::uint64_t, std::uint32_t>& x)
+      { return detail::edge_key_first(x.first); },
+      [](const std::pair<std::uint64_t, std::uint32_t>& a,
+        const std::pair<std::uint64_t, std::uint32_t>& b) { return a < b; });
+    EXPECT_EQ(items, expected);
   }
 }

@@ -100,7 +100,13 @@ FaceAdjacency compute_face_adjacency(const TriangleMesh& mesh)
         static_cast<std::uint32_t>(3 * f + k) };
     }
   }
-  std::sort(half.begin(), half.end());
+  detail::sort_by_low_vertex(
+    half,
+    detail::corner_bound(mesh.triangles),
+    [](const std::pair<std::uint64_t, std::uint32_t>& h)
+    { return detail::edge_key_first(h.first); },
+    [](const std::pair<std::uint64_t, std::uint32_t>& a,
+      const std::pair<std::uint64_t, std::uint32_t>& b) { return a < b; });
   FaceAdjacency adj;
   adj.adjacent.assign(nh, kNone);
   for (std::size_t i = 0; i < nh;)

@@ -2,6 +2,7 @@
 
 #include "kcvt/errors.h"
 #include "mesh/half_edges.h"
+#include "util/edge_key.h"
 #include "util/union_find.h"
 
 #include <algorithm>
@@ -54,7 +55,11 @@ std::vector<HalfEdge> sorted_half_edges(const TriangleMesh& mesh)
       half.push_back({ std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(f), a < b });
     }
   }
-  std::sort(half.begin(), half.end());
+  sort_by_low_vertex(
+    half,
+    corner_bound(mesh.triangles),
+    [](const HalfEdge& h) { return h.lo; },
+    [](const HalfEdge& a, const HalfEdge& b) { return a < b; });
   return half;
 }
 
@@ -70,6 +75,7 @@ double TopologyReport::genus() const
 namespace
 {
 
+using detail::corner_bound;
 using detail::HalfEdge;
 using detail::same_edge;
 using detail::sorted_half_edges;
@@ -102,7 +108,12 @@ void count_degenerate_and_duplicate_faces(const TriangleMesh& mesh, TopologyRepo
     std::sort(s.begin(), s.end());
     sorted_faces[f] = { s[0], s[1], s[2], static_cast<std::uint32_t>(f) };
   }
-  std::sort(sorted_faces.begin(), sorted_faces.end());
+  detail::sort_by_low_vertex(
+    sorted_faces,
+    corner_bound(mesh.triangles),
+    [](const std::array<std::uint32_t, 4>& s) { return s[0]; },
+    [](const std::array<std::uint32_t, 4>& a, const std::array<std::uint32_t, 4>& b)
+    { return a < b; });
   for (std::size_t i = 1; i < nf; ++i)
   {
     const auto& a = sorted_faces[i - 1];
@@ -221,19 +232,66 @@ void count_components_and_loops(const TriangleMesh& mesh,
   }
 }
 
+// Whether the faces around v form one fan (vertex_fans() gives every face fan 0), without
+// vertex_fans()' allocations: \p spokes and \p parent are scratch reused from vertex to
+// vertex. The faces are joined through their spokes (other corner, face) with a
+// union-find of path halving over the few faces of a fan.
+bool single_fan(const TriangleMesh& mesh,
+  const VertexFaces& vf,
+  std::size_t v,
+  std::vector<std::pair<std::uint32_t, std::uint32_t>>& spokes,
+  std::vector<std::uint32_t>& parent)
+{
+  const std::uint32_t b = vf.offsets[v], e = vf.offsets[v + 1];
+  spokes.clear();
+  parent.resize(e - b);
+  for (std::uint32_t i = b; i < e; ++i)
+  {
+    parent[i - b] = i - b;
+    for (std::uint32_t w : mesh.triangles[vf.faces[i]])
+    {
+      if (w != v)
+      {
+        spokes.push_back({ w, i - b });
+      }
+    }
+  }
+  std::sort(spokes.begin(), spokes.end());
+  const auto root = [&](std::uint32_t x)
+  {
+    while (parent[x] != x)
+    {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
+  std::uint32_t n_sets = e - b;
+  for (std::size_t s = 1; s < spokes.size(); ++s)
+  {
+    if (spokes[s].first == spokes[s - 1].first)
+    {
+      const std::uint32_t x = root(spokes[s].second), y = root(spokes[s - 1].second);
+      if (x != y)
+      {
+        parent[std::max(x, y)] = std::min(x, y);
+        --n_sets;
+      }
+    }
+  }
+  return n_sets == 1;
+}
+
 // Vertices whose faces form more than one fan; their faces are error faces.
 void find_nonmanifold_vertices(const TriangleMesh& mesh, TopologyReport& r)
 {
   const VertexFaces vf = compute_vertex_faces(mesh);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> spokes;
+  std::vector<std::uint32_t> parent;
   for (std::size_t v = 0; v < mesh.n_vertices(); ++v)
   {
     const std::uint32_t b = vf.offsets[v], e = vf.offsets[v + 1];
-    if (e - b < 2)
-    {
-      continue;
-    }
-    const std::vector<std::uint32_t> fan = vertex_fans(mesh, vf, v);
-    if (*std::max_element(fan.begin(), fan.end()) == 0)
+    if (e - b < 2 || single_fan(mesh, vf, v, spokes, parent))
     {
       continue;
     }

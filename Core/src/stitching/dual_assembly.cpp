@@ -53,9 +53,9 @@ struct DualRun
   detail::SurfaceFeatures features;
   detail::SurfaceFeatures::Owners owners;
   // The dual of the last check when it had local failures: not certified whatever its
-  // topology, which is analysed only if that dual becomes the result (resolve_topology).
+  // topology, which is judged only if that dual becomes the result (resolve_topology).
   bool topology_pending = false;
-  TriangleMesh unanalysed;
+  TopologyReport unanalysed;
   std::size_t topology_message_at = 0; // where its message goes in the result's messages
 
   const detail::BorderChains* chains_of(std::size_t l) const
@@ -331,17 +331,6 @@ std::size_t insert_seeds(DualRun& run,
     }
   }
   return n;
-}
-
-TriangleMesh dual_mesh(const DualRun& run, const dual_detail::DualMesh& d)
-{
-  TriangleMesh m;
-  for (const std::vector<Vec3>& s : run.seeds)
-  {
-    m.points.insert(m.points.end(), s.begin(), s.end());
-  }
-  m.triangles = d.triangles;
-  return m;
 }
 
 constexpr const char* kTopologyDiffers = "the dual's topology differs from the surface's";
@@ -627,11 +616,11 @@ dual_detail::DualMesh check(DualRun& run, const TopologyReport& s_topology, Dual
   bool topology_ok = true;
   if (run.topology_pending)
   {
-    run.unanalysed = dual_mesh(run, d);
+    run.unanalysed = d.topology;
   }
   else
   {
-    topology_ok = homeomorphic(analyse_topology(dual_mesh(run, d)), s_topology);
+    topology_ok = homeomorphic(d.topology, s_topology);
   }
   record_failures(r, d, topology_ok);
   run.topology_message_at = r.messages.size();
@@ -652,13 +641,13 @@ void resolve_topology(DualRun& run, const TopologyReport& s_topology, DualAssemb
     return;
   }
   run.topology_pending = false;
-  r.topology_matches = homeomorphic(analyse_topology(run.unanalysed), s_topology);
+  r.topology_matches = homeomorphic(run.unanalysed, s_topology);
   if (!r.topology_matches)
   {
     r.messages.insert(
       r.messages.begin() + static_cast<std::ptrdiff_t>(run.topology_message_at), kTopologyDiffers);
   }
-  run.unanalysed = TriangleMesh();
+  run.unanalysed = TopologyReport();
 }
 
 // The certified state polish() goes back to when a relaxation breaks the property: the same

@@ -25,6 +25,42 @@ int corner_of(const Triangle& t, std::uint32_t v)
   return t[0] == v ? 0 : t[1] == v ? 1 : 2;
 }
 
+// The faces on each undirected edge of a triangle list, as a sorted vector (the checks of
+// the dual look edges up; a hash map cost more than the sort, DESIGN §20 costs).
+class EdgeCounts
+{
+public:
+  explicit EdgeCounts(const std::vector<Triangle>& triangles)
+  {
+    detail::for_each_edge_count(triangles,
+      [&](std::uint64_t key, std::size_t n)
+      {
+        keys_.push_back(key);
+        counts_.push_back(static_cast<int>(n));
+      });
+  }
+  //! The faces on edge \p key (0 when it is no edge).
+  int count(std::uint64_t key) const
+  {
+    const auto it = std::lower_bound(keys_.begin(), keys_.end(), key);
+    return it != keys_.end() && *it == key ? counts_[static_cast<std::size_t>(it - keys_.begin())]
+                                           : 0;
+  }
+  //! Calls f(key, count) for every edge, in increasing key order.
+  template <typename F>
+  void for_each(F&& f) const
+  {
+    for (std::size_t i = 0; i < keys_.size(); ++i)
+    {
+      f(keys_[i], counts_[i]);
+    }
+  }
+
+private:
+  std::vector<std::uint64_t> keys_;
+  std::vector<int> counts_;
+};
+
 // The faces around v in counter-clockwise order (face f = (v, a, b) is followed by the face
 // that starts at b); open when v is on the border (then the fan starts at a border edge).
 void order_fan(const TriangleMesh& s,
@@ -309,43 +345,47 @@ void zip_borders(Builder& B)
 // is triangulated by triangulate_junction() against S's normal at the vertex.
 void junction_polygons(Builder& B)
 {
-  std::unordered_set<std::uint64_t> edges;
-  const auto add_edges = [&edges](const Triangle& t)
+  // The edges of the triangles so far, and of the junction triangles added since.
+  const EdgeCounts edges(B.d.triangles);
+  std::unordered_set<std::uint64_t> added;
+  const auto add_edges = [&added](const Triangle& t)
   {
     for (int k = 0; k < 3; ++k)
     {
-      edges.insert(detail::edge_key(t[k], t[(k + 1) % 3]));
+      added.insert(detail::edge_key(t[k], t[(k + 1) % 3]));
     }
   };
-  for (const Triangle& t : B.d.triangles)
-  {
-    add_edges(t);
-  }
   std::vector<Vec3> corners;
   std::vector<std::uint32_t> cells;
   std::vector<int> labels;
   for (std::uint32_t v = 0; v < B.s.n_vertices(); ++v)
   {
     const std::uint32_t f0 = B.index.fan_offsets[v], f1 = B.index.fan_offsets[v + 1];
+    // Most vertices are inside a piece: their labels alone say so, before their cells are
+    // read.
+    bool several = false;
+    for (std::uint32_t i = f0 + 1; i < f1 && !several; ++i)
+    {
+      several = B.face_label[B.index.fan[i]] != B.face_label[B.index.fan[f0]];
+    }
+    if (!several)
+    {
+      continue;
+    }
     cells.clear();
     labels.clear();
-    bool several = false, missing = false;
+    bool missing = false;
     for (std::uint32_t i = f0; i < f1; ++i)
     {
       const std::uint32_t f = B.index.fan[i];
       const std::uint32_t c =
         B.corner_cell[3 * f + static_cast<std::uint32_t>(corner_of(B.s.triangles[f], v))];
-      several = several || B.face_label[f] != B.face_label[B.index.fan[f0]];
       missing = missing || c == kNone;
       if (cells.empty() || cells.back() != c)
       {
         cells.push_back(c);
         labels.push_back(B.face_label[f]);
       }
-    }
-    if (!several)
-    {
-      continue;
     }
     if (!B.index.fan_is_open[v] && cells.size() > 1 && cells.front() == cells.back())
     {
@@ -388,7 +428,10 @@ void junction_polygons(Builder& B)
       corners.push_back(B.points ? (*B.points)[c] : B.s.points[v]);
     }
     const auto exists = [&](std::size_t i, std::size_t j)
-    { return edges.count(detail::edge_key(cells[i], cells[j])) > 0; };
+    {
+      const std::uint64_t key = detail::edge_key(cells[i], cells[j]);
+      return edges.count(key) > 0 || added.count(key) > 0;
+    };
     for (const auto& [i, k, j] : triangulate_junction(corners, normal, exists))
     {
       const Triangle t{ cells[i], cells[k], cells[j] };
@@ -584,27 +627,27 @@ void cancel_folds(Builder& B)
 // a seed is there already (a cell of one polygon centred on its seed: a piece of one facet
 // and one seed), half way to its farthest corner.
 void isolated_and_open_vertices(Builder& B,
+  const EdgeCounts& edge_count,
   const std::vector<Vec3>& far_point,
   const std::vector<Vec3>& far_corner)
 {
   std::vector<std::uint32_t> n_tris(far_point.size(), 0);
-  std::unordered_map<std::uint64_t, int> edge_count;
   for (const Triangle& t : B.d.triangles)
   {
-    for (int k = 0; k < 3; ++k)
+    for (std::uint32_t c : t)
     {
-      ++n_tris[t[k]];
-      ++edge_count[detail::edge_key(t[k], t[(k + 1) % 3])];
+      ++n_tris[c];
     }
   }
   std::vector<std::uint8_t> open(far_point.size(), 0);
-  for (const auto& [key, n] : edge_count)
-  {
-    if (n == 1)
+  edge_count.for_each(
+    [&](std::uint64_t key, int n)
     {
-      open[detail::edge_key_first(key)] = open[detail::edge_key_second(key)] = 1;
-    }
-  }
+      if (n == 1)
+      {
+        open[detail::edge_key_first(key)] = open[detail::edge_key_second(key)] = 1;
+      }
+    });
   for (std::size_t c = 0; c < far_point.size(); ++c)
   {
     if (!B.empty[c] && (n_tris[c] == 0 || (open[c] && !B.on_border[c])))
@@ -625,7 +668,7 @@ void isolated_and_open_vertices(Builder& B,
 // or a Voronoi vertex joining cells across a hole narrower than they are) the dual closes
 // the hole although every cell is in one run (each such loop counts as a border arc).
 // Seeds at both runs, however close (a hole smaller than the spacing needs its own cells).
-void closed_border_loops(Builder& B, std::unordered_map<std::uint64_t, int>& edge_count)
+void closed_border_loops(Builder& B, const EdgeCounts& edge_count)
 {
   for (const auto& cells : B.loop_cells)
   {
@@ -634,7 +677,7 @@ void closed_border_loops(Builder& B, std::unordered_map<std::uint64_t, int>& edg
     {
       const auto& a = cells[k];
       const auto& b = cells[(k + 1) % cells.size()];
-      if (edge_count[detail::edge_key(a.first, b.first)] != 1)
+      if (edge_count.count(detail::edge_key(a.first, b.first)) != 1)
       {
         closed = true;
         for (const auto* c : { &a, &b })
@@ -660,18 +703,12 @@ void check_dual(Builder& B, const std::vector<Vec3>& far_point, const std::vecto
   TriangleMesh m;
   m.points.assign(n_seeds, Vec3{});
   m.triangles = B.d.triangles;
-  const TopologyReport t = analyse_topology(m);
+  B.d.topology = analyse_topology(m);
+  const TopologyReport& t = B.d.topology;
   B.d.n_nonmanifold_edges = t.n_nonmanifold_edges;
   B.d.n_nonmanifold_vertices = t.n_nonmanifold_vertices;
   B.d.n_duplicates = t.n_duplicate_faces;
-  std::unordered_map<std::uint64_t, int> edge_count;
-  for (const Triangle& f : m.triangles)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      ++edge_count[detail::edge_key(f[k], f[(k + 1) % 3])];
-    }
-  }
+  const EdgeCounts edge_count(m.triangles);
   closed_border_loops(B, edge_count);
   if (t.n_error_faces > 0)
   {
@@ -682,7 +719,7 @@ void check_dual(Builder& B, const std::vector<Vec3>& far_point, const std::vecto
       for (int k = 0; k < 3; ++k)
       {
         on_nonmanifold_edge =
-          on_nonmanifold_edge || edge_count[detail::edge_key(tri[k], tri[(k + 1) % 3])] > 2;
+          on_nonmanifold_edge || edge_count.count(detail::edge_key(tri[k], tri[(k + 1) % 3])) > 2;
       }
       if (on_nonmanifold_edge)
       {
@@ -722,7 +759,7 @@ void check_dual(Builder& B, const std::vector<Vec3>& far_point, const std::vecto
       }
     }
   }
-  isolated_and_open_vertices(B, far_point, far_corner);
+  isolated_and_open_vertices(B, edge_count, far_point, far_corner);
 }
 
 } // namespace

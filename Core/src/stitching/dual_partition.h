@@ -7,6 +7,7 @@
 #include "cvt/border_chains.h"
 #include "kcvt/dual_assembly.h"
 #include "kcvt/submesh.h"
+#include "kcvt/topology.h"
 
 #include <array>
 #include <cstdint>
@@ -131,6 +132,12 @@ struct DualMesh
   std::vector<Failure> fold_failures;
   std::size_t n_nondisk = 0, n_border_arcs = 0, n_nonmanifold_edges = 0, n_nonmanifold_vertices = 0,
               n_duplicates = 0, n_degenerate = 0, n_open_cells = 0, n_folds = 0;
+  //! analyse_topology() of the triangles over the seeds, as the check found it: its
+  //! combinatorial counts (components, loops, Euler characteristic, manifold, orientable)
+  //! are the dual's whatever the points; the counts that read points (degenerate faces) are
+  //! of all points at the origin. The assembly's homeomorphism test reads it instead of
+  //! analysing the same triangles again (DESIGN §20, costs).
+  TopologyReport topology;
 };
 
 //! Assembles the pieces' partitions (pieces[l] of label l, its seeds numbered from
