@@ -49,7 +49,8 @@ FanScore score_at(RelaxMesh& r, std::size_t v, const Vec3& p, const std::vector<
   const Vec3 saved = r.m.points[v];
   r.m.points[v] = p;
   FanScore s;
-  if (r.moved_fan_inverted(v, r.moved) == 0 && r.fan_keeps_orientation(v, old_normals))
+  // The turn test first: it is arithmetic, the facing-away test asks S's tree per face.
+  if (r.fan_keeps_orientation(v, old_normals) && r.moved_fan_inverted(v, r.moved) == 0)
   {
     const auto [angle, q] = r.fan_quality(v);
     s = FanScore{ true, angle, q };
