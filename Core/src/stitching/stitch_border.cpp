@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
 
 namespace kcvt::stitch_detail
 {
@@ -219,19 +218,8 @@ std::size_t fill_border_notches(const detail::BorderChains& border,
   const MeshBorder mb = mesh_border(out.triangles, out.points.size());
   const VertexFaces vf = compute_vertex_faces(TriangleMesh{ out.points, out.triangles });
   const std::vector<detail::ChainPosition> at = detail::locate_seeds(border, out.points);
-  std::unordered_set<std::uint64_t> edges;
-  for (const Triangle& t : out.triangles)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      edges.insert(detail::edge_key(t[k], t[(k + 1) % 3]));
-    }
-  }
-  const auto normal = [&](const Triangle& t)
-  {
-    const std::vector<Vec3>& p = out.points;
-    return cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
-  };
+  EdgeSet edges(out.triangles);
+  const auto normal = [&](const Triangle& t) { return area_vector(out.points, t); };
   std::vector<std::uint8_t> touched(out.points.size(), 0);
   std::size_t n = 0;
   for (std::uint32_t v = 0; v < out.points.size(); ++v)
@@ -244,7 +232,7 @@ std::size_t fill_border_notches(const detail::BorderChains& border,
     // Its border neighbours on S's border, not joined yet (a loop of three edges, a hole
     // smaller than the spacing, stays), none of the three in a notch filled in this pass.
     if (!at[a].valid() || !at[b].valid() || touched[v] || touched[a] || touched[b] ||
-      edges.count(detail::edge_key(a, b)) > 0)
+      edges.contains(a, b))
     {
       continue;
     }
@@ -274,7 +262,7 @@ std::size_t fill_border_notches(const detail::BorderChains& border,
       continue;
     }
     out.add_face(t, out.face_label[fa], StitchFaceKind::Strip);
-    edges.insert(detail::edge_key(a, b));
+    edges.insert(t);
     touched[v] = touched[a] = touched[b] = 1;
     ++n;
   }

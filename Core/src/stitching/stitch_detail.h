@@ -63,6 +63,12 @@ struct Assembly
   }
 };
 
+//! The area vector (twice the area, along the normal) of triangle t of points p.
+inline Vec3 area_vector(const std::vector<Vec3>& p, const Triangle& t)
+{
+  return cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
+}
+
 //! The undirected edges of a set of triangles, for triangulate_polygon()'s edge_exists.
 struct EdgeSet
 {

@@ -67,11 +67,6 @@ std::array<Triangle, 2> halves(const Triangle& t, std::uint32_t a, std::uint32_t
                  : std::array<Triangle, 2>{ Triangle{ m, a, x }, Triangle{ b, m, x } };
 }
 
-Vec3 area_vector(const std::vector<Vec3>& p, const Triangle& t)
-{
-  return cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
-}
-
 //! The point of the feature line through line vertices a and b nearest to a + t (b - a),
 //! when a and b both lie on its chain within the edge's length of it (else nullopt: the
 //! edge is not split there).
@@ -137,6 +132,35 @@ std::optional<SplitScore> score_split(const std::vector<Vec3>& points,
   return s;
 }
 
+//! Splits edge (a, b) of its two faces \p pair at point p: the new vertex (in a's piece,
+//! locked as \p lock when the assembly has locks) is returned; each face becomes its two
+//! halves in its own orientation, the second one added, both marked in \p used.
+std::uint32_t split_edge(Assembly& out,
+  const std::vector<std::uint32_t>& pair,
+  std::uint32_t a,
+  std::uint32_t b,
+  const Vec3& p,
+  std::uint8_t lock,
+  std::vector<std::uint8_t>& used)
+{
+  const auto m = static_cast<std::uint32_t>(out.points.size());
+  out.points.push_back(p);
+  out.vertex_piece.push_back(out.vertex_piece[a]);
+  if (!out.locked.empty())
+  {
+    out.locked.push_back(lock);
+  }
+  for (const std::uint32_t g : pair)
+  {
+    const std::array<Triangle, 2> h = halves(out.triangles[g], a, b, m);
+    used[g] = 1;
+    out.triangles[g] = h[0];
+    out.add_face(h[1], out.face_label[g], out.face_kind[g]);
+    used.push_back(1);
+  }
+  return m;
+}
+
 } // namespace
 
 std::size_t split_long_edges(Assembly& out, const SurfaceNormals& surface, std::size_t count)
@@ -183,24 +207,8 @@ std::size_t split_long_edges(Assembly& out, const SurfaceNormals& surface, std::
     {
       continue;
     }
-    used[f[0]] = used[f[1]] = 1;
     const std::uint32_t a = detail::edge_key_first(c.edge), b = detail::edge_key_second(c.edge);
-    const auto m = static_cast<std::uint32_t>(out.points.size());
-    out.points.push_back(surface.closest_point(0.5 * (out.points[a] + out.points[b])));
-    out.vertex_piece.push_back(out.vertex_piece[a]);
-    if (!out.locked.empty())
-    {
-      out.locked.push_back(0);
-    }
-    for (std::uint32_t g : f)
-    {
-      // g = (a, b, x) up to rotation and direction: replace it by (a, m, x) and (m, b, x)
-      // in its own orientation.
-      const std::array<Triangle, 2> h = halves(out.triangles[g], a, b, m);
-      out.triangles[g] = h[0];
-      out.add_face(h[1], out.face_label[g], out.face_kind[g]);
-      used.push_back(1);
-    }
+    split_edge(out, f, a, b, surface.closest_point(0.5 * (out.points[a] + out.points[b])), 0, used);
     ++n;
   }
   return n;
@@ -273,10 +281,9 @@ std::size_t split_poor_triangles(Assembly& out,
       }
       std::optional<Vec3> best;
       double best_q = old_q;
-      const auto m = static_cast<std::uint32_t>(out.points.size());
+      const Vec3 pa = out.points[a], pb = out.points[b];
       for (const double fraction : kSplitFractions)
       {
-        const Vec3 pa = out.points[a], pb = out.points[b];
         const std::optional<Vec3> at = line_edge
           ? line_point(lines, pa, pb, fraction)
           : std::optional<Vec3>(surface.closest_point(pa + fraction * (pb - pa)));
@@ -297,27 +304,13 @@ std::size_t split_poor_triangles(Assembly& out,
       {
         continue;
       }
-      out.points.push_back(*best);
-      const std::array<std::array<Triangle, 2>, 2> split{ halves(out.triangles[pair[0]], a, b, m),
-        halves(out.triangles[pair[1]], a, b, m) };
-      out.vertex_piece.push_back(out.vertex_piece[a]);
-      if (!out.locked.empty())
-      {
-        out.locked.push_back(line_edge ? Assembly::kOnLine : 0);
-      }
+      const std::uint32_t m =
+        split_edge(out, pair, a, b, *best, line_edge ? Assembly::kOnLine : 0, used);
       if (line_edge)
       {
         out.line_edges.erase(key);
         out.line_edges.insert(detail::edge_key(a, m));
         out.line_edges.insert(detail::edge_key(m, b));
-      }
-      for (int i = 0; i < 2; ++i)
-      {
-        const std::uint32_t g = pair[i];
-        used[g] = 1;
-        out.triangles[g] = split[i][0];
-        out.add_face(split[i][1], out.face_label[g], out.face_kind[g]);
-        used.push_back(1);
       }
       ++n;
     }
