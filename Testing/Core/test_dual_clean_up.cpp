@@ -360,13 +360,15 @@ TEST(DualCleanUp, BorderNeedlesCollapseOntoTheBorder)
   }
 }
 
-TEST(DualCleanUp, FlatTrianglesAlongALineCollapse)
+namespace
 {
-  // A straight line A B C D E (y = 0, locked line vertices), real triangles above it to T,
-  // one below the chord A E to U, and between the chord and the line three triangles with
-  // their corners in a row (Q 0, no normal), as a thin edge thinned to one line leaves
-  // them: (A, C, B), (A, D, C), (A, E, D). Each has its obtuse corner on the line: a cap to
-  // collapse, which a worst-Q rule never takes while another flat triangle stays around.
+
+// A straight line A B C D E (y = 0, A and E corners, B and D on the line, C of kind
+// \p middle), real triangles above it to T, one below the chord A E to U, and between the
+// chord and the line three triangles with their corners in a row (Q 0, no normal), as a
+// thin edge thinned to one line leaves them: (A, C, B), (A, D, C), (A, E, D).
+Assembly line_under_caps(std::uint8_t middle)
+{
   Assembly a = assembly_of({ { -1, 0, 0 },
                              { -0.5, 0, 0 },
                              { 0, 0, 0 },
@@ -383,16 +385,22 @@ TEST(DualCleanUp, FlatTrianglesAlongALineCollapse)
       { 0, 4, 3 },
       { 4, 0, 6 } },
     StitchFaceKind::Strip);
-  a.locked = { Assembly::kCorner,
-    Assembly::kOnLine,
-    Assembly::kOnLine,
-    Assembly::kOnLine,
-    Assembly::kCorner,
-    0,
-    0 };
+  a.locked = {
+    Assembly::kCorner, Assembly::kOnLine, middle, Assembly::kOnLine, Assembly::kCorner, 0, 0
+  };
   a.line_edges = {
     detail::edge_key(0, 1), detail::edge_key(1, 2), detail::edge_key(2, 3), detail::edge_key(3, 4)
   };
+  return a;
+}
+
+} // namespace
+
+TEST(DualCleanUp, FlatTrianglesAlongALineCollapse)
+{
+  // line_under_caps(): each flat triangle has its obtuse corner on the line, a cap to
+  // collapse, which a worst-Q rule never takes while another flat triangle stays around.
+  Assembly a = line_under_caps(Assembly::kOnLine);
   ASSERT_EQ(worst(a, triangle_quality), 0.0);
   const TopologyReport before = analyse_topology(TriangleMesh{ a.points, a.triangles });
   std::size_t collapses = 0;
@@ -408,6 +416,33 @@ TEST(DualCleanUp, FlatTrianglesAlongALineCollapse)
   for (const Vec3& p : a.points)
   {
     EXPECT_TRUE(p.y != 0 || std::abs(p.x) == 1.0); // only the corners are left on the line
+  }
+}
+
+TEST(DualCleanUp, KnotsMergeAsLineVerticesDoAndCornersStay)
+{
+  // line_under_caps() with its middle vertex C a knot (a bend of S's line, DESIGN §23.10) or
+  // a corner. A knot goes as a vertex on the line does (the caps collapse, only the corners A
+  // and E are left on the line); a corner stays.
+  for (const std::uint8_t middle : { Assembly::kKnot, Assembly::kCorner })
+  {
+    Assembly a = line_under_caps(middle);
+    EXPECT_TRUE(a.is_fixed(2));
+    EXPECT_EQ(a.is_corner(2), middle == Assembly::kCorner);
+    for (std::size_t n = 1; n > 0;)
+    {
+      n = collapse_needles(a, StitchParams{}, true, true);
+    }
+    const bool c_left = std::any_of(a.points.begin(),
+      a.points.end(),
+      [](const Vec3& p) {
+        return p == Vec3{ 0, 0, 0 };
+      });
+    EXPECT_EQ(c_left, middle == Assembly::kCorner);
+    if (middle == Assembly::kKnot)
+    {
+      EXPECT_EQ(a.triangles.size(), 2u);
+    }
   }
 }
 

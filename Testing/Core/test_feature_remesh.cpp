@@ -212,6 +212,36 @@ TEST(FeatureRemesh, ACappedCylinderKeepsItsRims)
   EXPECT_GE(m.q_min, 0.30);
 }
 
+TEST(FeatureRemesh, EveryBendOfACoarseCreaseIsAnOutputVertex)
+{
+  // A prism over a regular 12-gon: its rims turn by 30 degrees at each vertex (no corner at
+  // 40), with edges of 0.518, about 2.5 spacings at N = 300. Each bend is a knot (DESIGN
+  // §23.10), so an output vertex, and the output's edges run along the straight edges between:
+  // the creases are on the result up to rounding. (A 1D CVT of the rims alone put vertices
+  // between the bends, and the chords cut them off by up to 0.02.)
+  std::vector<std::array<double, 2>> polygon;
+  for (int i = 0; i < 12; ++i)
+  {
+    const double t = 2 * M_PI * i / 12;
+    polygon.push_back({ std::cos(t), std::sin(t) });
+  }
+  const TriangleMesh prism = capped_prism(polygon, 16, 12);
+  const RemeshResult r = remesh_at(prism, 300, 40);
+  ASSERT_TRUE(r.homeomorphic);
+  for (const std::array<double, 2>& q : polygon)
+  {
+    for (double z : { 0.0, 1.0 })
+    {
+      EXPECT_LT(nearest_vertex(r.mesh, { q[0], q[1], z }), 1e-12)
+        << q[0] << " " << q[1] << " " << z;
+    }
+  }
+  const RemeshMetrics m = measure(r.mesh, prism);
+  EXPECT_EQ(m.n_feature_edges, 24u);
+  EXPECT_LT(m.feature_distance.max, 1e-9);
+  EXPECT_GE(m.q_min, 0.30);
+}
+
 TEST(FeatureRemesh, ASphereHasNoCreaseAndGivesTheSameMesh)
 {
   const TriangleMesh sphere = make_icosphere(4);

@@ -476,3 +476,59 @@ TEST(FeatureThinning, ALineCutByTheThinningEndsHalfASpacingFromTheOther)
   }
   EXPECT_EQ(n_a, 14u);
 }
+
+TEST(FeatureThinning, KnotsAreTheBendsOfALineThinnedToTheSpacing)
+{
+  // A 12-sided prism: its rims are two closed lines turning by 30 degrees at each of their
+  // 12 vertices (edges 2 sin 15 = 0.518 long, the rims 1 apart), no corner (30 < 40).
+  const int nu = 12;
+  const TriangleMesh prism = capped_revolution({ { 1, 0 }, { 1, 0.5 }, { 1, 1 } }, nu);
+  const FeatureSet f = detect_features(prism);
+  ASSERT_TRUE(f.corners.empty());
+  ASSERT_EQ(f.polylines.size(), 2u);
+  const auto knots = [&](double h, double min_turn)
+  {
+    return add_line_knots(
+      prism, f, std::vector<double>(prism.n_vertices(), h), 2.0 / 3.0, min_turn);
+  };
+  // Spacing 0.3 (radius 0.2): every bend is a knot, the bottom ring 0..11, the top 24..35.
+  const std::vector<std::uint32_t> all = knots(0.3, 1.0);
+  ASSERT_EQ(all.size(), 2u * nu);
+  EXPECT_EQ(all.front(), 0u);
+  EXPECT_EQ(all.back(), 3u * nu - 1);
+  // A line that turns by less than the turn asked for has none.
+  EXPECT_TRUE(knots(0.3, 31.0).empty());
+  // Spacing 1 (radius 2/3): knots 0.518 apart exclude each other, the next but one (1.0)
+  // and the other rim (1 away) do not: a maximal set of 4 to 6 of the 12 per rim, the
+  // largest turn first (the turns differ by rounding, so not every other vertex).
+  const std::vector<std::uint32_t> half = knots(1.0, 1.0);
+  EXPECT_GE(half.size(), 2u * 4);
+  EXPECT_LE(half.size(), 2u * 6);
+  for (std::size_t i = 0; i < half.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < half.size(); ++j)
+    {
+      EXPECT_GE(distance(prism.points[half[i]], prism.points[half[j]]), 2.0 / 3.0);
+    }
+  }
+  for (std::uint32_t v : all)
+  {
+    double nearest = 1e9;
+    for (std::uint32_t k : half)
+    {
+      nearest = std::min(nearest, distance(prism.points[v], prism.points[k]));
+    }
+    EXPECT_LT(nearest, 2.0 / 3.0);
+  }
+}
+
+TEST(FeatureThinning, StraightLinesHaveNoKnotsAndCornersAreNotKnots)
+{
+  // A cube meshed at a quarter: its 12 lines run straight through 3 vertices each, and a
+  // knot near a corner is dropped for it (the cube's corners are not returned).
+  const TriangleMesh cube = make_box(1, 1, 1, 0.25);
+  const FeatureSet f = detect_features(cube);
+  ASSERT_EQ(f.corners.size(), 8u);
+  EXPECT_TRUE(
+    add_line_knots(cube, f, std::vector<double>(cube.n_vertices(), 0.1), 2.0 / 3.0, 0.0).empty());
+}

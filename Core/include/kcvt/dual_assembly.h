@@ -75,6 +75,10 @@ struct DualAssemblyParams
   //! them). Default none.
   std::vector<MeshEdge> feature_edges;
   std::vector<std::uint32_t> feature_corners;
+  //! The corners of feature_corners that are knots (FeatureSet::knots, bends of a line,
+  //! DESIGN §23.10): never moved, like a corner, but the clean-up may merge them away like
+  //! any vertex on a line. Default none.
+  std::vector<std::uint32_t> feature_knots;
   int threads = 0; //!< Worker threads (0 = all); the result does not depend on it.
   ProgressCallback progress;
 };

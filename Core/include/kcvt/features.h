@@ -69,6 +69,9 @@ struct FeatureSet
   //! closed loops, each starting at its lowest vertex towards its lower neighbour, in
   //! ascending order of that vertex.
   std::vector<FeaturePolyline> polylines;
+  //! The corners that are *knots* (add_line_knots(): bends of a line kept as output
+  //! vertices), ascending; empty from detect_features().
+  std::vector<std::uint32_t> knots;
 };
 
 //! Detects the sharp edges, corners and feature polylines of \p mesh, and its border edges
@@ -121,6 +124,19 @@ std::vector<std::uint32_t> thin_corners(const TriangleMesh& mesh,
   const FeatureSet& features,
   const std::vector<double>& spacing,
   double factor);
+
+//! The *knots* of the lines of \p features: the vertices inside a polyline where it turns by
+//! more than \p min_turn_deg (the crease bends there, and an output edge across the bend
+//! cuts it), in order of turn (largest first, then index), a knot dropped when a corner of
+//! \p features or a knot of the same polyline kept before it is closer than \p factor times
+//! the smaller spacing of the two, as thin_corners() does (knots of two lines close to each
+//! other do not thin each other: thin_feature_lines() kept both lines). DESIGN §23.10.
+//! Returns the kept knots, ascending.
+std::vector<std::uint32_t> add_line_knots(const TriangleMesh& mesh,
+  const FeatureSet& features,
+  const std::vector<double>& spacing,
+  double factor,
+  double min_turn_deg);
 
 //! The sharp edges a remesh of local spacing \p spacing keeps: the polylines in order of
 //! length (longest first, then index), an edge is dropped when its midpoint is closer than

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <string>
 
@@ -461,6 +462,68 @@ void add_corners(FeatureSet& f, const std::vector<std::uint32_t>& corners)
   f.corners.erase(std::unique(f.corners.begin(), f.corners.end()), f.corners.end());
 }
 
+namespace
+{
+
+// Greedy thinning: \p order is taken in turn, a vertex kept unless one kept before it (the
+// vertices of \p kept first) is closer than \p factor times the smaller spacing of the two
+// and conflicts with it: every pair conflicts when \p group is empty, else the vertex
+// order[i] of group[i] conflicts with the vertices of \p kept and those of its own group.
+// Returns kept plus the vertices of order kept, ascending.
+std::vector<std::uint32_t> thin_in_order(const TriangleMesh& mesh,
+  std::vector<std::uint32_t> kept,
+  const std::vector<std::uint32_t>& order,
+  const std::vector<int>& group,
+  const std::vector<double>& spacing,
+  double factor)
+{
+  double cell = 0;
+  for (std::uint32_t v : kept)
+  {
+    cell = std::max(cell, factor * spacing[v]);
+  }
+  for (std::uint32_t v : order)
+  {
+    cell = std::max(cell, factor * spacing[v]);
+  }
+  if (!(cell > 0))
+  {
+    kept.insert(kept.end(), order.begin(), order.end());
+    std::sort(kept.begin(), kept.end());
+    return kept;
+  }
+  // The kept vertices in a grid of cells of the largest radius, with their group (-1: the
+  // vertices of kept, which conflict with all).
+  constexpr int kAll = -1;
+  CellGrid<std::pair<std::uint32_t, int>> grid(cell);
+  for (std::uint32_t v : kept)
+  {
+    grid.insert(mesh.points[v], { v, kAll });
+  }
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    const std::uint32_t v = order[i];
+    const int g = group.empty() ? kAll : group[i];
+    const Vec3& p = mesh.points[v];
+    const bool close = grid.any_near(p,
+      [&](const std::pair<std::uint32_t, int>& w)
+      {
+        const double r = factor * std::min(spacing[v], spacing[w.first]);
+        return (g == kAll || w.second == kAll || w.second == g) &&
+          squared_distance(p, mesh.points[w.first]) < r * r;
+      });
+    if (!close)
+    {
+      kept.push_back(v);
+      grid.insert(p, { v, g });
+    }
+  }
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
+} // namespace
+
 std::vector<std::uint32_t> thin_corners(const TriangleMesh& mesh,
   const FeatureSet& features,
   const std::vector<double>& spacing,
@@ -470,34 +533,103 @@ std::vector<std::uint32_t> thin_corners(const TriangleMesh& mesh,
   std::stable_sort(order.begin(),
     order.end(),
     [&](std::uint32_t a, std::uint32_t b) { return features.valence[a] > features.valence[b]; });
-  double cell = 0;
-  for (std::uint32_t v : order)
+  return thin_in_order(mesh, {}, order, {}, spacing, factor);
+}
+
+std::vector<std::uint32_t> add_line_knots(const TriangleMesh& mesh,
+  const FeatureSet& features,
+  const std::vector<double>& spacing,
+  double factor,
+  double min_turn_deg)
+{
+  struct Knot
   {
-    cell = std::max(cell, factor * spacing[v]);
-  }
-  if (!(cell > 0))
+    double turn;
+    std::uint32_t vertex;
+    int line;
+  };
+  std::vector<Knot> knots;
+  for (std::size_t l = 0; l < features.polylines.size(); ++l)
   {
-    return features.corners;
-  }
-  // The kept corners in a grid of cells of the largest radius.
-  CellGrid<std::uint32_t> grid(cell);
-  std::vector<std::uint32_t> kept;
-  for (std::uint32_t v : order)
-  {
-    const Vec3& p = mesh.points[v];
-    const bool close = grid.any_near(p,
-      [&](std::uint32_t w)
-      {
-        const double r = factor * std::min(spacing[v], spacing[w]);
-        return squared_distance(p, mesh.points[w]) < r * r;
-      });
-    if (!close)
+    const FeaturePolyline& line = features.polylines[l];
+    const std::vector<std::uint32_t>& v = line.vertices;
+    const std::size_t n = v.size();
+    for (std::size_t i = 0; i + 1 < n; ++i)
     {
-      kept.push_back(v);
-      grid.insert(p, v);
+      if (i == 0 && !line.closed)
+      {
+        continue; // a corner
+      }
+      const std::uint32_t prev = i == 0 ? v[n - 2] : v[i - 1];
+      const double turn =
+        angle_deg(mesh.points[v[i]] - mesh.points[prev], mesh.points[v[i + 1]] - mesh.points[v[i]]);
+      if (turn > min_turn_deg)
+      {
+        knots.push_back({ turn, v[i], static_cast<int>(l) });
+      }
     }
   }
-  std::sort(kept.begin(), kept.end());
+  // A knot closer than the radius to another line is none: the seeds of two lines that close
+  // must be free to stagger along them (two fixed vertices facing each other across the strip
+  // make a needle, which the clean-up collapses, taking one line's vertex).
+  double cell = 0;
+  std::vector<std::pair<MeshEdge, int>> edges; // (edge, line)
+  for (std::size_t l = 0; l < features.polylines.size(); ++l)
+  {
+    const std::vector<std::uint32_t>& v = features.polylines[l].vertices;
+    for (std::size_t k = 0; k + 1 < v.size(); ++k)
+    {
+      edges.push_back({ { v[k], v[k + 1] }, static_cast<int>(l) });
+      cell = std::max(cell,
+        factor * std::max(spacing[v[k]], spacing[v[k + 1]]) +
+          distance(mesh.points[v[k]], mesh.points[v[k + 1]]));
+    }
+  }
+  if (cell > 0)
+  {
+    CellGrid<std::size_t> grid(cell); // edges by their midpoint
+    for (std::size_t e = 0; e < edges.size(); ++e)
+    {
+      const MeshEdge& ab = edges[e].first;
+      grid.insert(0.5 * (mesh.points[ab[0]] + mesh.points[ab[1]]), e);
+    }
+    knots.erase(std::remove_if(knots.begin(),
+                  knots.end(),
+                  [&](const Knot& k)
+                  {
+                    const Vec3& p = mesh.points[k.vertex];
+                    return grid.any_near(p,
+                      [&](std::size_t e)
+                      {
+                        const MeshEdge& ab = edges[e].first;
+                        return edges[e].second != k.line &&
+                          segment_distance(p, mesh.points[ab[0]], mesh.points[ab[1]]) <
+                          factor * spacing[k.vertex];
+                      });
+                  }),
+      knots.end());
+  }
+  std::sort(knots.begin(),
+    knots.end(),
+    [](const Knot& a, const Knot& b)
+    { return a.turn != b.turn ? a.turn > b.turn : a.vertex < b.vertex; });
+  std::vector<std::uint32_t> order;
+  std::vector<int> group;
+  for (const Knot& k : knots)
+  {
+    order.push_back(k.vertex);
+    group.push_back(k.line);
+  }
+  // A knot is thinned against the corners and the knots of its own line: the lines that
+  // thin_feature_lines() kept close to each other keep their vertices both.
+  const std::vector<std::uint32_t> all =
+    thin_in_order(mesh, features.corners, order, group, spacing, factor);
+  std::vector<std::uint32_t> kept;
+  std::set_difference(all.begin(),
+    all.end(),
+    features.corners.begin(),
+    features.corners.end(),
+    std::back_inserter(kept));
   return kept;
 }
 

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 #include <utility>
 
@@ -106,6 +107,15 @@ constexpr double kCornerSeparation = 0.5;
 //! keeps, above the target 0.30 with room for vertices off the ideal strip.
 constexpr double kLineSeparation = 0.3;
 
+//! A line's vertex where it turns by more than this is a knot (DESIGN §23.10): a chord that
+//! skips it, its ends h / 2 away, passes h / 4 sin(turn) from it, under 1 % of h here.
+constexpr double kKnotTurnDeg = 1.0;
+
+//! Knots closer than this many local spacings to kept corners or knots are dropped (DESIGN
+//! §23.10): greedy thinning at radius r leaves the knots of a line that bends everywhere r
+//! to 2 r apart, about 1.5 r on average, so 2/3 keeps its vertex count that of its spacing.
+constexpr double kKnotSeparation = 2.0 / 3.0;
+
 //! The sharp creases and corners kappa-CVT keeps (RemeshParams::feature_angle_deg, DESIGN
 //! §23): detected on the surface the phases work on (the same on every worker), the
 //! corners thinned to the spacing of N seeds with the density \p rho.
@@ -150,6 +160,15 @@ FeatureSet surface_features(const TriangleMesh& surface,
     surface, features_from_edges(surface, f.sharp_edges, turn), spacing, kMinLineSpacings, turn);
   add_corners(f, corners); // the detected corners still on a kept line
   f.corners = thin_corners(surface, f, spacing, kCornerSeparation);
+  // The bends of the lines, kept as vertices as the corners are (DESIGN §23.10).
+  f.knots = add_line_knots(surface, f, spacing, kKnotSeparation, kKnotTurnDeg);
+  std::vector<std::uint32_t> corners_and_knots;
+  std::set_union(f.corners.begin(),
+    f.corners.end(),
+    f.knots.begin(),
+    f.knots.end(),
+    std::back_inserter(corners_and_knots));
+  f.corners = std::move(corners_and_knots);
   return f;
 }
 
@@ -482,6 +501,7 @@ RemeshResult dual_phase(const TriangleMesh& surface,
   const FeatureSet features = surface_features(surface, prepared.density, params);
   dp.feature_edges = features.sharp_edges;
   dp.feature_corners = features.corners;
+  dp.feature_knots = features.knots;
   dp.threads = params.threads;
   if (dp.target_vertices == 0 && dp.max_rounds > 0)
   {

@@ -485,6 +485,8 @@ void finish(DualRun& run, const dual_detail::DualMesh& d, DualAssemblyResult& r)
     stitch_detail::move_border_vertices_onto_border(border, A.points, A.triangles);
   // The vertices on S's feature lines stay there (by position, lock_feature_vertices).
   const detail::BorderChains& lines = run.features.lines();
+  A.s_knots = run.params.feature_knots;
+  std::sort(A.s_knots.begin(), A.s_knots.end());
   stitch_detail::lock_feature_vertices(lines, A);
   if (run.params.improve_triangles)
   {

@@ -294,7 +294,10 @@ std::size_t lock_feature_vertices(const detail::BorderChains& lines, Assembly& o
       continue;
     }
     const bool corner = lines.kind(at[v].chain) == Kind::Corner;
-    out.locked[v] = corner ? Assembly::kCorner : Assembly::kOnLine;
+    const bool knot = corner &&
+      std::binary_search(
+        out.s_knots.begin(), out.s_knots.end(), lines.vertices(at[v].chain).front());
+    out.locked[v] = knot ? Assembly::kKnot : corner ? Assembly::kCorner : Assembly::kOnLine;
     ++n;
     along[at[v].chain].push_back({ at[v].s, v });
     if (corner)

@@ -47,10 +47,19 @@ struct Assembly
   //! at its end included): never flipped or split; collapsed only into one of their ends
   //! (not a corner).
   std::unordered_set<std::uint64_t> line_edges;
-  static constexpr std::uint8_t kOnLine = 1, kCorner = 2;
+  //! kKnot: on a knot of a line (DESIGN §23.10), a corner that the relaxation does not move
+  //! but that collapses treat as any vertex on a line.
+  static constexpr std::uint8_t kOnLine = 1, kCorner = 2, kKnot = 3;
+  //! S's vertices whose corners are knots (DualAssemblyParams::feature_knots), ascending.
+  std::vector<std::uint32_t> s_knots;
 
   bool is_locked(std::uint32_t v) const { return v < locked.size() && locked[v]; }
   bool is_corner(std::uint32_t v) const { return v < locked.size() && locked[v] == kCorner; }
+  //! A corner or a knot: the relaxation and the vertex search leave it where it is.
+  bool is_fixed(std::uint32_t v) const
+  {
+    return v < locked.size() && (locked[v] == kCorner || locked[v] == kKnot);
+  }
   bool is_line_edge(std::uint32_t a, std::uint32_t b) const
   {
     return !line_edges.empty() && line_edges.count(detail::edge_key(a, b)) > 0;

@@ -235,7 +235,7 @@ std::size_t optimize_poor_fans(Assembly& out,
     for (std::size_t v = 0; v < r.m.n_vertices(); ++v)
     {
       const auto u = static_cast<std::uint32_t>(v);
-      if (!movable[v] || r.vn.offsets[v] == r.vn.offsets[v + 1] || out.is_corner(u))
+      if (!movable[v] || r.vn.offsets[v] == r.vn.offsets[v + 1] || out.is_fixed(u))
       {
         continue;
       }

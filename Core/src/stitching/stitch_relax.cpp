@@ -168,7 +168,7 @@ void relax_stitch_vertices(Assembly& out,
       const auto u = static_cast<std::uint32_t>(v);
       if (out.is_locked(u))
       { // on a feature line of S (DESIGN §23.4): along it only, a corner not at all
-        const detail::ChainPosition p = on_line.empty() || out.is_corner(u)
+        const detail::ChainPosition p = on_line.empty() || out.is_fixed(u)
           ? detail::ChainPosition{}
           : line_slide_target(*lines, on_line.neighbours, on_line.at, r.m.points, u);
         if (p.valid() && relax_vertex(r, v, lines->point(p), old_normals))
