@@ -718,6 +718,10 @@ struct AttemptLog
   }
 };
 
+//! The budget loop aims the dual's count (before its splits up to N) at this fraction of N
+//! (DESIGN §20.5): the seeds the refinement inserts vary by a few percent between budgets.
+constexpr double kAimFraction = 0.95;
+
 //! kappa-CVT with the dual assembly: the seeds the closed-ball refinement inserted come out
 //! of the rest of the surface. While the result has more than N (1 + 2%) vertices, the
 //! pieces are remeshed again with the budget moved by the miss (the segmentation stays), up
@@ -736,36 +740,56 @@ RemeshResult aim_at_n(const TriangleMesh& surface,
     return r;
   }
   RemeshParams p = params;
-  const auto gap = [n](const RemeshResult& x)
-  { return std::fabs(static_cast<double>(x.mesh.n_vertices()) - static_cast<double>(n)); };
+  const double nd = static_cast<double>(n);
+  // The splits that topped a result up to N (DualAssemblyParams::target_vertices): the aim
+  // leaves (1 - kAimFraction) N for them; a result that took more than twice that came from
+  // a budget too low for the seeds the topology took, and its split edges are no CVT (man at
+  // N = 1000: a budget of 4 seeds, 220 inserted, 776 splits, H_mean twice the others').
+  const auto splits = [](const RemeshResult& x) { return x.report.value(names::DualSplits, 0.0); };
+  const double max_splits = 2 * (1 - kAimFraction) * nd;
+  // How far a result is from N seeds of a CVT: its count's miss, and the splits past the most.
+  const auto gap = [&](const RemeshResult& x)
+  {
+    return std::fabs(static_cast<double>(x.mesh.n_vertices()) - nd) +
+      std::max(0.0, splits(x) - max_splits);
+  };
+  const auto done = [&](const RemeshResult& x)
+  { return !off_target(x, n) && splits(x) <= max_splits; };
   std::size_t budget = n, best_budget = n;
   p.dual.target_vertices = n;
-  double v = static_cast<double>(r.mesh.n_vertices());
-  double previous_budget = 0, previous_v = 0;
-  for (int attempt = 0; attempt < 3 && off_target(r, n); ++attempt)
+  const double aim = kAimFraction * nd;
+  // The dual's own count (before the splits): what the budget moves. The budgets tried so
+  // far bracket the one that gives the aim: `high` gave more, `low` less (or no homeomorphic
+  // result: the refinement inserts at most as many seeds as it was given, so a budget too low
+  // for the topology fails), 0 while none did.
+  double v = static_cast<double>(r.mesh.n_vertices()) - splits(r);
+  double high = nd, low = 0;
+  double previous_budget = 0, previous_v = 0; // the try before, homeomorphic
+  for (int attempt = 0; attempt < 3 && !done(r); ++attempt)
   {
     // The seeds the topology takes barely depend on the budget: move it by the miss at
-    // first, then by the secant through the last two tries (its slope dV/dbudget kept
-    // within [1/4, 4]). The seeds the refinement inserts vary from one budget to the next
-    // by a few percent, so the aim is 5% under N: the dual assembly tops a certified
-    // result up to N (DualAssemblyParams::target_vertices).
+    // first, then by the secant through the last two homeomorphic tries (its slope
+    // dV/dbudget kept within [1/4, 4]), inside the bracket (else half way across it). The
+    // seeds the refinement inserts vary from one budget to the next by a few percent, so
+    // the aim is 5% under N: the dual assembly tops a certified result up to N
+    // (DualAssemblyParams::target_vertices).
     double slope = 1;
-    if (attempt > 0 && static_cast<double>(budget) != previous_budget)
+    if (previous_budget > 0 && static_cast<double>(budget) != previous_budget)
     {
       slope =
         std::clamp((v - previous_v) / (static_cast<double>(budget) - previous_budget), 0.25, 4.0);
     }
-    previous_budget = static_cast<double>(budget);
-    previous_v = v;
-    const double aim = 0.95 * static_cast<double>(n);
-    const double next = static_cast<double>(budget) + (aim - v) / slope;
+    double next = static_cast<double>(budget) + (aim - v) / slope;
+    if (!(next > low && next < high))
+    {
+      next = low > 0 ? 0.5 * (low + high) : std::max(next, 4.0);
+    }
     const std::size_t b = static_cast<std::size_t>(std::max(4.0, std::round(next)));
     if (b == budget)
     {
       break;
     }
-    budget = b;
-    p.n_samples = budget;
+    p.n_samples = b;
     RemeshResult again;
     try
     {
@@ -779,11 +803,26 @@ RemeshResult aim_at_n(const TriangleMesh& surface,
     { // a budget the pieces cannot take: keep what there is
       break;
     }
-    v = static_cast<double>(again.mesh.n_vertices());
+    const double count = static_cast<double>(again.mesh.n_vertices()) - splits(again);
+    if (!again.homeomorphic || count < aim)
+    {
+      low = std::max(low, static_cast<double>(b));
+    }
+    else
+    {
+      high = std::min(high, static_cast<double>(b));
+    }
+    if (again.homeomorphic)
+    { // the secant's points
+      previous_budget = static_cast<double>(budget);
+      previous_v = v;
+      budget = b;
+      v = count;
+    }
     if (again.homeomorphic && gap(again) < gap(r))
     {
       r = std::move(again);
-      best_budget = budget;
+      best_budget = b;
     }
   }
   p.n_samples = best_budget;

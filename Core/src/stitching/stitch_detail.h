@@ -387,10 +387,6 @@ detail::ChainPosition line_slide_target(const detail::BorderChains& lines,
 std::size_t lock_feature_vertices(const detail::BorderChains& lines, Assembly& out);
 
 // stitch_line_edges.cpp (DESIGN §23.9).
-//! A triangle the flips of restore_line_edges() make has at least the Q and the smallest
-//! angle of the mesh's worst triangle before them, and at least these (the quality target).
-constexpr double kLineEdgeMinQuality = 0.30;
-constexpr double kLineEdgeMinAngleDeg = 15;
 //! Most flips restore_line_edges() makes for one line edge.
 constexpr int kLineEdgeMaxFlips = 4;
 //! Every line edge (a, b) (Assembly::line_edges) that no triangle has gets its edge by flips
@@ -399,7 +395,7 @@ constexpr int kLineEdgeMaxFlips = 4;
 //! between a and b; never a line edge), each flip's two triangles facing like S: at most
 //! kLineEdgeMaxFlips, from a's side, else from b's. The flips are kept when they made the
 //! edge and every triangle they made has Q and smallest angle at least the worst of the mesh
-//! before (and kLineEdgeMinQuality, kLineEdgeMinAngleDeg) and faces like S (normals within 60
+//! before, is not poor (Q at least kPoorFanQuality) and faces like S (normals within 60
 //! degrees); else undone. Where no edge joins two consecutive vertices of a crease, the edges
 //! between them cross it and the remesh cuts the crease off; the clean-up's flips only raise a poor
 //! pair's worse Q. V, E, F and the topology do not change; face labels and kinds stay with their

@@ -44,9 +44,8 @@ public:
       min_quality_ = std::min(min_quality_, triangle_quality(p, q, r));
       min_angle_ = std::min(min_angle_, triangle_min_angle_deg(p, q, r));
     }
-    // A flip never lowers the worst triangle of the mesh, nor makes one below the target.
-    min_quality_ = std::max(min_quality_, kLineEdgeMinQuality);
-    min_angle_ = std::max(min_angle_, kLineEdgeMinAngleDeg);
+    // A flip never lowers the worst triangle of the mesh, nor makes a poor one.
+    min_quality_ = std::max(min_quality_, kPoorFanQuality);
   }
 
   //! Whether an edge joins u and w.
@@ -99,7 +98,7 @@ private:
     return f;
   }
 
-  // Q and smallest angle at least the mesh's worst before and the targets, facing like S at
+  // Q and smallest angle at least the mesh's worst before, not poor, facing like S at
   // the centroid (within 60 degrees).
   bool acceptable(const Vec3& p, const Vec3& q, const Vec3& r) const
   {
