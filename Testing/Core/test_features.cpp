@@ -477,10 +477,11 @@ TEST(FeatureThinning, ALineCutByTheThinningEndsHalfASpacingFromTheOther)
   EXPECT_EQ(n_a, 14u);
 }
 
-TEST(FeatureThinning, KnotsAreTheBendsOfALineThinnedToTheSpacing)
+TEST(FeatureThinning, KnotsAreTheBendsThatTheSpacingResolves)
 {
   // A 12-sided prism: its rims are two closed lines turning by 30 degrees at each of their
-  // 12 vertices (edges 2 sin 15 = 0.518 long, the rims 1 apart), no corner (30 < 40).
+  // 12 vertices (edges 2 sin 15 = 0.518 long, the rims 1 apart), no corner (30 < 40). A bend
+  // is a knot when the bends next to it are at least 2/3 of the spacing away.
   const int nu = 12;
   const TriangleMesh prism = capped_revolution({ { 1, 0 }, { 1, 0.5 }, { 1, 1 } }, nu);
   const FeatureSet f = detect_features(prism);
@@ -498,28 +499,10 @@ TEST(FeatureThinning, KnotsAreTheBendsOfALineThinnedToTheSpacing)
   EXPECT_EQ(all.back(), 3u * nu - 1);
   // A line that turns by less than the turn asked for has none.
   EXPECT_TRUE(knots(0.3, 31.0).empty());
-  // Spacing 1 (radius 2/3): knots 0.518 apart exclude each other, the next but one (1.0)
-  // and the other rim (1 away) do not: a maximal set of 4 to 6 of the 12 per rim, the
-  // largest turn first (the turns differ by rounding, so not every other vertex).
-  const std::vector<std::uint32_t> half = knots(1.0, 1.0);
-  EXPECT_GE(half.size(), 2u * 4);
-  EXPECT_LE(half.size(), 2u * 6);
-  for (std::size_t i = 0; i < half.size(); ++i)
-  {
-    for (std::size_t j = i + 1; j < half.size(); ++j)
-    {
-      EXPECT_GE(distance(prism.points[half[i]], prism.points[half[j]]), 2.0 / 3.0);
-    }
-  }
-  for (std::uint32_t v : all)
-  {
-    double nearest = 1e9;
-    for (std::uint32_t k : half)
-    {
-      nearest = std::min(nearest, distance(prism.points[v], prism.points[k]));
-    }
-    EXPECT_LT(nearest, 2.0 / 3.0);
-  }
+  // Spacing 1 (radius 2/3): the bends are 0.518 apart, finer than the radius: they are the
+  // arc's own sampling, and none is a knot. At 0.77 (radius 0.513) all are again.
+  EXPECT_TRUE(knots(1.0, 1.0).empty());
+  EXPECT_EQ(knots(0.77, 1.0).size(), 2u * nu);
 }
 
 TEST(FeatureThinning, StraightLinesHaveNoKnotsAndCornersAreNotKnots)

@@ -554,18 +554,53 @@ std::vector<std::uint32_t> add_line_knots(const TriangleMesh& mesh,
     const FeaturePolyline& line = features.polylines[l];
     const std::vector<std::uint32_t>& v = line.vertices;
     const std::size_t n = v.size();
-    for (std::size_t i = 0; i + 1 < n; ++i)
+    if (n < 3)
     {
-      if (i == 0 && !line.closed)
-      {
-        continue; // a corner
-      }
+      continue;
+    }
+    // Arc length along the line, and its bends: the vertices where it turns, other than the
+    // ends of an open line (corners, whose vertices the output has too).
+    std::vector<double> at(n, 0.0);
+    for (std::size_t i = 1; i < n; ++i)
+    {
+      at[i] = at[i - 1] + distance(mesh.points[v[i - 1]], mesh.points[v[i]]);
+    }
+    const double length = at[n - 1];
+    std::vector<std::pair<std::size_t, double>> bends; // (index, turn)
+    for (std::size_t i = line.closed ? 0 : 1; i + 1 < n; ++i)
+    {
       const std::uint32_t prev = i == 0 ? v[n - 2] : v[i - 1];
       const double turn =
         angle_deg(mesh.points[v[i]] - mesh.points[prev], mesh.points[v[i + 1]] - mesh.points[v[i]]);
       if (turn > min_turn_deg)
       {
-        knots.push_back({ turn, v[i], static_cast<int>(l) });
+        bends.push_back({ i, turn });
+      }
+    }
+    // A bend is a knot when the bends (or ends) next to it along the line are at least the
+    // radius away: the output's spacing resolves it. Where the line bends more often (a
+    // finely tessellated arc, a scan's noise), its bends are the arc's own sampling, which
+    // the 1D CVT of the line follows with the arc's own chord error.
+    for (std::size_t k = 0; k < bends.size(); ++k)
+    {
+      const std::size_t i = bends[k].first;
+      const double r = factor * spacing[v[i]];
+      double before = 0, after = 0;
+      if (line.closed)
+      {
+        const std::size_t m = bends.size();
+        const double a = at[bends[(k + m - 1) % m].first], b = at[bends[(k + 1) % m].first];
+        before = m == 1 ? length : std::fmod(at[i] - a + length, length);
+        after = m == 1 ? length : std::fmod(b - at[i] + length, length);
+      }
+      else
+      {
+        before = at[i] - (k > 0 ? at[bends[k - 1].first] : 0.0);
+        after = (k + 1 < bends.size() ? at[bends[k + 1].first] : length) - at[i];
+      }
+      if (before >= r && after >= r)
+      {
+        knots.push_back({ bends[k].second, v[i], static_cast<int>(l) });
       }
     }
   }
