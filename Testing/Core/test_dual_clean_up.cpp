@@ -620,28 +620,38 @@ TEST(DualCleanUp, SurfaceQueriesAreCgalsOwn)
     const SurfaceNormals normals(s);
     const SurfaceNormals::Tree& tree = normals.tree();
     int n = 0;
-    for (int i = -12; i <= 12; ++i)
+    // Twice: the second pass gets the answers SurfaceNormals keeps (its cache), closest
+    // points first, after normals asked first.
+    for (int pass = 0; pass < 2; ++pass)
     {
-      for (int j = -12; j <= 12; ++j)
+      for (int i = -12; i <= 12; ++i)
       {
-        for (int k = -6; k <= 6; ++k)
+        for (int j = -12; j <= 12; ++j)
         {
-          const Vec3 q{ 0.125 * i, 0.0625 * j, 0.0625 * k };
-          const auto hit = tree.closest_point_and_primitive(detail::to_cgal(q));
-          const detail::CgalTriangle& t = *hit.second;
-          const auto c = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
-          const Vec3 expected = normalized(Vec3{ c.x(), c.y(), c.z() });
-          const Vec3 got = normals.at(q);
-          const auto p = tree.closest_point(detail::to_cgal(q));
-          const Vec3 closest = normals.closest_point(q);
-          ASSERT_TRUE(got.x == expected.x && got.y == expected.y && got.z == expected.z)
-            << "at " << q.x << " " << q.y << " " << q.z;
-          ASSERT_TRUE(closest.x == p.x() && closest.y == p.y() && closest.z == p.z())
-            << "closest to " << q.x << " " << q.y << " " << q.z;
-          ++n;
+          for (int k = -6; k <= 6; ++k)
+          {
+            const Vec3 q{ 0.125 * i, 0.0625 * j, 0.0625 * k };
+            const auto hit = tree.closest_point_and_primitive(detail::to_cgal(q));
+            const detail::CgalTriangle& t = *hit.second;
+            const auto c = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
+            const Vec3 expected = normalized(Vec3{ c.x(), c.y(), c.z() });
+            const auto p = tree.closest_point(detail::to_cgal(q));
+            const Vec3 closest = pass == 0 ? Vec3{} : normals.closest_point(q);
+            const Vec3 got = normals.at(q);
+            const Vec3 closest_after = normals.closest_point(q);
+            ASSERT_TRUE(pass == 0 ||
+              (closest.x == closest_after.x && closest.y == closest_after.y &&
+                closest.z == closest_after.z));
+            ASSERT_TRUE(got.x == expected.x && got.y == expected.y && got.z == expected.z)
+              << "at " << q.x << " " << q.y << " " << q.z;
+            ASSERT_TRUE(
+              closest_after.x == p.x() && closest_after.y == p.y() && closest_after.z == p.z())
+              << "closest to " << q.x << " " << q.y << " " << q.z;
+            ++n;
+          }
         }
       }
     }
-    EXPECT_EQ(n, 25 * 25 * 13);
+    EXPECT_EQ(n, 2 * 25 * 25 * 13);
   }
 }

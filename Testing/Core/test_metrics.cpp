@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -124,6 +126,49 @@ TEST(TriangleQuality, MinAngle)
     triangle_min_angle_deg(o, { 1e3, 0, 0 }, { 0, 1, 0 }), std::atan(1e-3) * 180 / kPi, 1e-9);
   EXPECT_EQ(triangle_min_angle_deg(o, x, { 2, 0, 0 }), 0.0);
   EXPECT_EQ(triangle_min_angle_deg(o, x, x), 0.0);
+}
+
+// triangle_min_angle_deg() takes one atan2 where the smallest angle is certain: the same
+// bits as the smallest of the three atan2, on random, near-isosceles, near-equilateral,
+// needle, cap and collinear triangles.
+TEST(TriangleQuality, MinAngleIsTheSmallestOfTheThreeAtan2)
+{
+  const auto three = [](const Vec3& a, const Vec3& b, const Vec3& c)
+  {
+    const Vec3 ab = b - a, bc = c - b, ca = a - c;
+    const auto angle = [](const Vec3& u, const Vec3& v)
+    { return std::atan2(norm(cross(u, v)), dot(u, v)); };
+    const double m = std::min({ angle(ab, -ca), angle(bc, -ab), angle(ca, -bc) });
+    return std::isfinite(m) ? m * (180.0 / kPi) : 0.0; // as util/constants.h
+  };
+  std::uint64_t state = 12345;
+  const auto next = [&state]
+  {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
+  };
+  int n = 0;
+  for (int i = 0; i < 20000; ++i)
+  {
+    const Vec3 a{ next(), next(), next() }, b{ next(), next(), next() };
+    const double t = next(), e = std::pow(10.0, -15.0 * (next() + 0.5));
+    const Vec3 mid = 0.5 * (a + b), along = b - a, off{ next(), next(), next() };
+    const Vec3 cs[] = { Vec3{ next(), next(), next() },
+      mid + e * off,           // cap
+      a + t * along + e * off, // needle / cap
+      mid + 0.8660254037844386 * norm(along) * normalized(cross(along, off)) + e * off,
+      a + (0.5 + e) * along + 0.5 * norm(along) * normalized(cross(along, off)),
+      a + e * along,
+      a + t * along }; // collinear
+    for (const Vec3& c : cs)
+    {
+      const double got = triangle_min_angle_deg(a, b, c), expected = three(a, b, c);
+      ASSERT_TRUE(std::memcmp(&got, &expected, sizeof got) == 0)
+        << got << " " << expected << " at " << i;
+      ++n;
+    }
+  }
+  EXPECT_EQ(n, 7 * 20000);
 }
 
 TEST(RemeshMetrics, GridQualityAndDegenerateFacesCount)

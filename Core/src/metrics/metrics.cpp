@@ -31,11 +31,6 @@ constexpr double kFeatureProgress = 0.95;
 // Faces per parallel chunk of the quality pass.
 constexpr std::size_t kQualityGrain = 4096;
 
-// Angle between u and v in radians; atan2 stays accurate for angles near 0 and pi.
-double angle_between(const Vec3& u, const Vec3& v)
-{
-  return std::atan2(norm(cross(u, v)), dot(u, v));
-}
 // The distance from S's sharp edges to W (metrics.h), with the linear sample density of
 // the surface sampling: sqrt(T / A), A the area of S.
 void measure_features(const TriangleMesh& result,
@@ -87,6 +82,40 @@ void measure_border(const TriangleMesh& result, const TriangleMesh& reference, R
     m.n_border_vertices_off += !p.valid() || d > tol ? 1 : 0;
   }
 }
+// Which of the angles atan2(y[i], x[i]) (y[i] >= 0: in [0, pi]) is the smallest, where
+// that is certain, else -1. sin(t_j - t_i) = (x_i y_j - x_j y_i) / (r_i r_j) (r: the norm of
+// (x, y)), and t_j - t_i lies in (-pi, pi) unless the angles are 0 and pi: t_i < t_j when
+// the numerator is positive. Asked to be above 1e-9 r_i r_j (its rounding is below
+// 1e-15 r_i r_j), the gap t_j - t_i is above 1e-9, a million times atan2's error (an ulp
+// or two of pi): atan2(y[i], x[i]) is then below the others' atan2 as computed, and it is
+// the value std::min of the three returns. Non-finite, huge or tiny input: -1.
+int smallest_angle(const double y[3], const double x[3])
+{
+  constexpr double kGap2 = 1e-18, kTiny = 1e-100, kHuge = 1e100;
+  double r2[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    r2[i] = x[i] * x[i] + y[i] * y[i];
+    if (!(r2[i] >= kTiny && r2[i] <= kHuge))
+    {
+      return -1; // also NaN
+    }
+  }
+  const auto below = [&](int i, int j)
+  {
+    const double d = x[i] * y[j] - x[j] * y[i];
+    return d > 0 && d * d > kGap2 * r2[i] * r2[j];
+  };
+  for (int i = 0; i < 3; ++i)
+  {
+    if (below(i, (i + 1) % 3) && below(i, (i + 2) % 3))
+    {
+      return i;
+    }
+  }
+  return -1;
+}
+
 } // namespace
 
 double triangle_quality(const Vec3& a, const Vec3& b, const Vec3& c)
@@ -110,9 +139,19 @@ double triangle_min_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c)
   {
     return 0;
   }
-  const double alpha = angle_between(ab, -ca), beta = angle_between(bc, -ab),
-               gamma = angle_between(ca, -bc);
-  const double m = std::min({ alpha, beta, gamma });
+  // The three angles, atan2(y[i], x[i]) (atan2 stays accurate near 0 and pi).
+  const Vec3 u[3] = { ab, bc, ca }, v[3] = { -ca, -ab, -bc };
+  double y[3], x[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    y[i] = norm(cross(u[i], v[i]));
+    x[i] = dot(u[i], v[i]);
+  }
+  // The smallest one certain without its atan2: one atan2 instead of three (the same bits).
+  const int k = smallest_angle(y, x);
+  const double m = k >= 0
+    ? std::atan2(y[k], x[k])
+    : std::min({ std::atan2(y[0], x[0]), std::atan2(y[1], x[1]), std::atan2(y[2], x[2]) });
   return std::isfinite(m) ? m * detail::kDegreesPerRadian : 0.0;
 }
 

@@ -223,7 +223,7 @@ std::size_t optimize_poor_fans(Assembly& out,
   const SurfaceNormals& normals,
   const detail::BorderChains* lines)
 {
-  RelaxMesh r = RelaxMesh::of(out, normals.tree(), &normals);
+  RelaxMesh r = RelaxMesh::of(out, normals, &normals);
   const std::vector<std::uint8_t> movable =
     movable_vertices(r.m, std::vector<StitchFaceKind>(r.m.n_faces(), StitchFaceKind::Strip));
   LinePositions on_line(out, lines, r.m.points);

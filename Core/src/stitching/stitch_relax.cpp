@@ -65,8 +65,7 @@ Vec3 laplacian_target(const RelaxMesh& r, std::size_t v)
   const Vec3 n = r.fan_normal(v);
   Vec3 d = c - m.points[v];
   d = d - n * dot(d, n);
-  const auto q = r.tree.closest_point(detail::to_cgal(m.points[v] + d));
-  return { q.x(), q.y(), q.z() };
+  return r.surface.closest_point(m.points[v] + d);
 }
 
 //! Moves v to \p target, or leaves it where it is when the move does not pass the checks of
@@ -126,8 +125,7 @@ void relax_vertex_or_shorter(RelaxMesh& r,
   }
   for (double t : { 0.5, 0.25 })
   {
-    const auto q = r.tree.closest_point(detail::to_cgal(from + t * (target - from)));
-    if (relax_vertex(r, v, Vec3{ q.x(), q.y(), q.z() }, old_normals))
+    if (relax_vertex(r, v, r.surface.closest_point(from + t * (target - from)), old_normals))
     {
       return;
     }
@@ -149,8 +147,7 @@ void relax_stitch_vertices(Assembly& out,
   {
     own = std::make_unique<SurfaceNormals>(surface);
   }
-  const Tree& tree = normals ? normals->tree() : own->tree();
-  RelaxMesh r = RelaxMesh::of(out, tree, normals);
+  RelaxMesh r = RelaxMesh::of(out, normals ? *normals : *own, normals);
   const std::vector<std::uint8_t> movable = movable_vertices(r.m, out.face_kind);
   MeshBorder mb;
   std::vector<detail::ChainPosition> at;

@@ -18,10 +18,6 @@
 namespace kcvt::stitch_detail
 {
 
-// CGAL's own distance functors (not triangle_distance_tree.h's faster ones): the relaxed
-// positions depend on the exact closest points.
-using Tree = SurfaceNormals::Tree;
-
 //! Vertices of faces of another kind than StitchFaceKind::Piece that are on no border or
 //! non-manifold edge (every edge around them has two faces).
 std::vector<std::uint8_t> movable_vertices(const TriangleMesh& m,
@@ -37,13 +33,15 @@ inline bool keeps_orientation(const Vec3& before, const Vec3& after)
   return !(nb > 0) || dot(before, after) > kMinNormalCos * nb * norm(after);
 }
 
-//! The mesh being relaxed, with its incidences and the tree of S.
+//! The mesh being relaxed, with its incidences and S's closest points (SurfaceNormals: CGAL's
+//! own distance functors, not triangle_distance_tree.h's faster ones; the relaxed positions
+//! depend on the exact closest points).
 struct RelaxMesh
 {
   TriangleMesh m;
   VertexFaces vf;
   VertexNeighbors vn;
-  const Tree& tree;
+  const SurfaceNormals& surface; //!< S's closest points (CGAL's, DESIGN §20.9)
   const SurfaceNormals* normals;
   //! Per face: 1 when it faces away from S, 0 when not, -1 not known yet. Only a move of one
   //! of its vertices changes it, and relax_vertex() stores the moved fan's flags when it
@@ -94,10 +92,13 @@ struct RelaxMesh
   }
 
   //! The mesh of \p out's points and triangles, its incidences, no face's facing-away flag
-  //! known yet; \p tree is S's, \p normals S's normals (or none).
-  static RelaxMesh of(const Assembly& out, const Tree& tree, const SurfaceNormals* normals)
+  //! known yet; \p surface gives S's closest points, \p normals S's normals (or none: the
+  //! same object serves the closest points, its normals are not asked).
+  static RelaxMesh of(const Assembly& out,
+    const SurfaceNormals& surface,
+    const SurfaceNormals* normals)
   {
-    RelaxMesh r{ TriangleMesh{ out.points, out.triangles }, {}, {}, tree, normals, {}, {} };
+    RelaxMesh r{ TriangleMesh{ out.points, out.triangles }, {}, {}, surface, normals, {}, {} };
     r.facing_away.assign(r.m.n_faces(), -1);
     r.vf = compute_vertex_faces(r.m);
     r.vn = compute_vertex_neighbors(r.m);

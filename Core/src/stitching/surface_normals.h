@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace kcvt::stitch_detail
@@ -39,23 +41,14 @@ public:
   //! The point of S nearest to p: the same point as tree().closest_point(p).
   Vec3 closest_point(const Vec3& p) const
   {
-    const detail::CgalPoint q = detail::to_cgal(p);
-    const auto hint = tree_.best_hint(q);
-    FilteredProjection f(
-      hint.first, triangles_.cbegin(), tree_.traits(), boxes_, triangles_.cbegin());
-    tree_.traversal(q, f);
-    const detail::CgalPoint c = f.closest_point();
+    const detail::CgalPoint& c = lookup(p).point;
     return { c.x(), c.y(), c.z() };
   }
   //! The unit normal of the triangle of S nearest to p (zero for a degenerate triangle): the
   //! triangle of tree().closest_point_and_primitive(p).
   Vec3 at(const Vec3& p) const
   {
-    const detail::CgalPoint q = detail::to_cgal(p);
-    const auto hint = tree_.best_hint(q);
-    FilteredProjection f(hint.first, hint.second, tree_.traits(), boxes_, triangles_.cbegin());
-    tree_.traversal(q, f);
-    const detail::CgalTriangle& t = *f.closest_primitive();
+    const detail::CgalTriangle& t = triangles_[lookup(p).triangle];
     const auto n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
     return normalized(Vec3{ n.x(), n.y(), n.z() });
   }
@@ -182,9 +175,54 @@ private:
     double bound2_; //!< squared distance to closest_ (-1: not computed yet)
   };
 
+  //! One answer of the traversal: the closest point and its triangle (an index into
+  //! triangles_), for the query whose coordinates' bit patterns are key.
+  struct Answer
+  {
+    std::uint64_t key[3];
+    detail::CgalPoint point;
+    std::uint32_t triangle = kEmpty;
+  };
+  static constexpr std::uint32_t kEmpty = ~std::uint32_t{ 0 };
+  // Answers kept (a power of two): the clean-up asks again for a third to a half of its
+  // points (the centroid of a triangle no move changed, re-checked by the next round's
+  // flips; a relaxation target refused before), mostly soon after the first time.
+  static constexpr std::size_t kCacheSize = std::size_t{ 1 } << 16;
+
+  //! The answer of closest_point_and_primitive(p) (the point is closest_point(p)'s too: the
+  //! traversal's point does not depend on the primitive it starts with). A query asked
+  //! before (the same bits, not merely equal coordinates: -0.0 is not 0.0 here) gets the
+  //! stored answer, which is the answer of the same traversal: identical by construction.
+  //! A direct-mapped cache: a new query replaces the one in its slot (DESIGN §20.9).
+  const Answer& lookup(const Vec3& p) const
+  {
+    std::uint64_t key[3];
+    std::memcpy(&key[0], &p.x, sizeof(double));
+    std::memcpy(&key[1], &p.y, sizeof(double));
+    std::memcpy(&key[2], &p.z, sizeof(double));
+    std::uint64_t h = key[0] * 0x9E3779B97F4A7C15ull;
+    h = (h ^ (h >> 29) ^ key[1]) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 32) ^ key[2]) * 0x94D049BB133111EBull;
+    Answer& a = cache_[(h ^ (h >> 31)) & (kCacheSize - 1)];
+    if (a.triangle != kEmpty && a.key[0] == key[0] && a.key[1] == key[1] && a.key[2] == key[2])
+    {
+      return a;
+    }
+    const detail::CgalPoint q = detail::to_cgal(p);
+    const auto hint = tree_.best_hint(q);
+    FilteredProjection f(hint.first, hint.second, tree_.traits(), boxes_, triangles_.cbegin());
+    tree_.traversal(q, f);
+    std::copy(key, key + 3, a.key);
+    a.point = f.closest_point();
+    a.triangle = static_cast<std::uint32_t>(f.closest_primitive() - triangles_.cbegin());
+    return a;
+  }
+
   std::vector<detail::CgalTriangle> triangles_;
   Tree tree_;
   std::vector<Box> boxes_;
+  //! Not thread-safe: one SurfaceNormals per thread (the clean-up is serial).
+  mutable std::vector<Answer> cache_ = std::vector<Answer>(kCacheSize);
 };
 
 } // namespace kcvt::stitch_detail
