@@ -184,9 +184,10 @@ private:
     std::uint32_t triangle = kEmpty;
   };
   static constexpr std::uint32_t kEmpty = ~std::uint32_t{ 0 };
-  // Answers kept (a power of two): the clean-up asks again for a third to a half of its
-  // points (the centroid of a triangle no move changed, re-checked by the next round's
-  // flips; a relaxation target refused before), mostly soon after the first time.
+  // Answers kept (a power of two, 4 MB): the clean-up asks again for about one in five of
+  // its points (the centroid of a triangle no move changed, checked again by the next
+  // round's flips; a relaxation target refused before), mostly many queries later; 2^18
+  // slots hit little more and cost as much in cache misses (DESIGN §20.9).
   static constexpr std::size_t kCacheSize = std::size_t{ 1 } << 16;
 
   //! The answer of closest_point_and_primitive(p) (the point is closest_point(p)'s too: the
