@@ -153,6 +153,11 @@ inline constexpr const char* DualFeatureVertices = "DualFeatureVertices";
 inline constexpr const char* DualLineEdgeFlips = "DualLineEdgeFlips";
 //! 1 when the result with the creases kept was not homeomorphic and the one without was taken
 inline constexpr const char* FeaturesDropped = "FeaturesDropped";
+//! bends of the creases kept as fixed vertices (RemeshParams::feature_knots, DESIGN §23.10)
+inline constexpr const char* FeatureKnots = "FeatureKnots";
+//! 1 when the result with the knots was not homeomorphic and the one with the creases but
+//! without the knots was taken
+inline constexpr const char* KnotsDropped = "KnotsDropped";
 inline constexpr const char* DualFlips = "DualFlips";
 inline constexpr const char* DualCollapses = "DualCollapses";
 //! String array: what differs between the result's topology and the input's (remesh.h).

@@ -114,6 +114,12 @@ struct RemeshParams
   //! along the lines. 0 turns it off (the paper's behaviour; set_paper_mode() sets 0).
   //! Default 40. \pre 0 <= feature_angle_deg <= 180.
   double feature_angle_deg = 40;
+  //! With the creases kept: the bends of a line that the spacing resolves (the bends next to
+  //! them at least 2/3 of the spacing away, none near another line) are output vertices too,
+  //! fixed seeds like the corners (add_line_knots(), DESIGN §23.10), so the output's edges
+  //! follow a coarse crease polyline exactly. A result with them that is not homeomorphic is
+  //! remeshed without them first (KnotsDropped), then without the creases. Default true.
+  bool feature_knots = true;
   //! kappa-CVT with assembly == Dual: creases given by the caller (ParaView's Feature Edges
   //! on the second input of KappaCVT Remesh, kcvt remesh --features FILE): polylines of
   //! points of the input's vertices (each within 1e-6 of the diagonal of one), every segment

@@ -161,7 +161,10 @@ FeatureSet surface_features(const TriangleMesh& surface,
   add_corners(f, corners); // the detected corners still on a kept line
   f.corners = thin_corners(surface, f, spacing, kCornerSeparation);
   // The bends of the lines, kept as vertices as the corners are (DESIGN §23.10).
-  f.knots = add_line_knots(surface, f, spacing, kKnotSeparation, kKnotTurnDeg);
+  if (params.feature_knots)
+  {
+    f.knots = add_line_knots(surface, f, spacing, kKnotSeparation, kKnotTurnDeg);
+  }
   std::vector<std::uint32_t> corners_and_knots;
   std::set_union(f.corners.begin(),
     f.corners.end(),
@@ -513,6 +516,10 @@ RemeshResult dual_phase(const TriangleMesh& surface,
     { return assemble_dual(surface, prepared.segment, prepared.density, std::move(seeds), dp); });
   RemeshResult r;
   add_to_report(r.report, d);
+  if (!features.knots.empty())
+  {
+    r.report.set(names::FeatureKnots, static_cast<double>(features.knots.size()));
+  }
   r.mesh = std::move(d.mesh);
   r.segment = std::move(d.face_label);
   for (DualFaceKind k : d.face_kind)
@@ -852,6 +859,17 @@ RemeshResult remesh(const TriangleMesh& surface,
     log.run(
       surface, prepared, params, sub_progress(progress, b1, b2), sub_progress(progress, b2, 1.0)),
     log);
+  if (!r.homeomorphic && r.report.value(names::FeatureKnots, 0.0) > 0)
+  { // the knots cost the topology (DESIGN §23.10): the creases without them, if that is right
+    RemeshParams p = params;
+    p.feature_knots = false;
+    RemeshResult plain = aim_at_n(surface, prepared, p, log.run(surface, prepared, p), log);
+    if (plain.homeomorphic)
+    {
+      r = std::move(plain);
+      r.report.set(names::KnotsDropped, 1);
+    }
+  }
   if (!r.homeomorphic && r.report.value(names::DualFeatureVertices, 0.0) > 0)
   { // the creases cost the topology (DESIGN §23.5): without them, and keep that if it is right
     RemeshParams p = params;
