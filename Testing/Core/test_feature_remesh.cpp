@@ -240,6 +240,17 @@ TEST(FeatureRemesh, EveryBendOfACoarseCreaseIsAnOutputVertex)
   EXPECT_EQ(m.n_feature_edges, 24u);
   EXPECT_LT(m.feature_distance.max, 1e-9);
   EXPECT_GE(m.q_min, 0.30);
+  EXPECT_EQ(r.report.value(names::FeatureKnots, 0.0), 24.0);
+
+  // Without the knots the rims' seeds go anywhere along them and the chords cut the bends.
+  RemeshParams p;
+  p.n_samples = 300;
+  p.threads = 2;
+  p.feature_knots = false;
+  const RemeshResult plain = remesh(prism, p);
+  ASSERT_TRUE(plain.homeomorphic);
+  EXPECT_FALSE(plain.report.has(names::FeatureKnots));
+  EXPECT_GT(measure(plain.mesh, prism).feature_distance.max, 1e-3);
 }
 
 TEST(FeatureRemesh, ASphereHasNoCreaseAndGivesTheSameMesh)
