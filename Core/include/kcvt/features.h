@@ -130,13 +130,16 @@ std::vector<std::uint32_t> thin_corners(const TriangleMesh& mesh,
 //! cuts it), in order of turn (largest first, then index), a knot dropped when a corner of
 //! \p features or a knot of the same polyline kept before it is closer than \p factor times
 //! the smaller spacing of the two, as thin_corners() does (knots of two lines close to each
-//! other do not thin each other: thin_feature_lines() kept both lines). DESIGN §23.10.
+//! other do not thin each other: thin_feature_lines() kept both lines); a bend within
+//! \p factor spacings of another line, or of an edge of \p other_creases that is on no line
+//! of \p features (the creases the thinning dropped), is none. DESIGN §23.10.
 //! Returns the kept knots, ascending.
 std::vector<std::uint32_t> add_line_knots(const TriangleMesh& mesh,
   const FeatureSet& features,
   const std::vector<double>& spacing,
   double factor,
-  double min_turn_deg);
+  double min_turn_deg,
+  const std::vector<MeshEdge>& other_creases = {});
 
 //! The sharp edges a remesh of local spacing \p spacing keeps: the polylines in order of
 //! length (longest first, then index), an edge is dropped when its midpoint is closer than

@@ -5,6 +5,7 @@
 #include "kcvt/topology.h"
 #include "mesh/half_edges.h"
 #include "util/constants.h"
+#include "util/edge_key.h"
 
 #include <algorithm>
 #include <array>
@@ -540,7 +541,8 @@ std::vector<std::uint32_t> add_line_knots(const TriangleMesh& mesh,
   const FeatureSet& features,
   const std::vector<double>& spacing,
   double factor,
-  double min_turn_deg)
+  double min_turn_deg,
+  const std::vector<MeshEdge>& other_creases)
 {
   struct Knot
   {
@@ -604,20 +606,34 @@ std::vector<std::uint32_t> add_line_knots(const TriangleMesh& mesh,
       }
     }
   }
-  // A knot closer than the radius to another line is none: the seeds of two lines that close
-  // must be free to stagger along them (two fixed vertices facing each other across the strip
-  // make a needle, which the clean-up collapses, taking one line's vertex).
+  // A knot closer than the radius to another line, or to another of other_creases, is none:
+  // the seeds of two lines that close must be free to stagger along them (two fixed vertices
+  // facing each other across the strip make a needle, which the clean-up collapses, taking
+  // one line's vertex), and creases that close together are facets finer than the spacing.
   double cell = 0;
-  std::vector<std::pair<MeshEdge, int>> edges; // (edge, line)
+  std::vector<std::pair<MeshEdge, int>> edges; // (edge, line; -1: of no kept line)
+  const auto add_edge = [&](std::uint32_t a, std::uint32_t b, int line)
+  {
+    edges.push_back({ { a, b }, line });
+    cell = std::max(
+      cell, factor * std::max(spacing[a], spacing[b]) + distance(mesh.points[a], mesh.points[b]));
+  };
+  std::vector<std::uint64_t> kept_keys;
   for (std::size_t l = 0; l < features.polylines.size(); ++l)
   {
     const std::vector<std::uint32_t>& v = features.polylines[l].vertices;
     for (std::size_t k = 0; k + 1 < v.size(); ++k)
     {
-      edges.push_back({ { v[k], v[k + 1] }, static_cast<int>(l) });
-      cell = std::max(cell,
-        factor * std::max(spacing[v[k]], spacing[v[k + 1]]) +
-          distance(mesh.points[v[k]], mesh.points[v[k + 1]]));
+      add_edge(v[k], v[k + 1], static_cast<int>(l));
+      kept_keys.push_back(detail::edge_key(v[k], v[k + 1]));
+    }
+  }
+  std::sort(kept_keys.begin(), kept_keys.end());
+  for (const MeshEdge& e : other_creases)
+  {
+    if (!std::binary_search(kept_keys.begin(), kept_keys.end(), detail::edge_key(e[0], e[1])))
+    {
+      add_edge(e[0], e[1], -1);
     }
   }
   if (cell > 0)

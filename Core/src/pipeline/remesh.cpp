@@ -154,6 +154,7 @@ FeatureSet surface_features(const TriangleMesh& surface,
   {
     spacing[v] = h0 * std::pow(rho[v], -0.25);
   }
+  const std::vector<MeshEdge> detected = f.sharp_edges; // all, for the knots
   f.sharp_edges = thin_feature_lines(surface, f, spacing, kLineSeparation, kCornerSeparation);
   const std::vector<std::uint32_t> corners = f.corners;
   f = drop_short_lines(
@@ -163,7 +164,7 @@ FeatureSet surface_features(const TriangleMesh& surface,
   // The bends of the lines, kept as vertices as the corners are (DESIGN §23.10).
   if (params.feature_knots)
   {
-    f.knots = add_line_knots(surface, f, spacing, kKnotSeparation, kKnotTurnDeg);
+    f.knots = add_line_knots(surface, f, spacing, kKnotSeparation, kKnotTurnDeg, detected);
   }
   std::vector<std::uint32_t> corners_and_knots;
   std::set_union(f.corners.begin(),
