@@ -125,15 +125,15 @@ std::vector<std::uint32_t> thin_corners(const TriangleMesh& mesh,
   const std::vector<double>& spacing,
   double factor);
 
-//! The *knots* of the lines of \p features: the vertices inside a polyline where it turns by
-//! more than \p min_turn_deg (the crease bends there, and an output edge across the bend
-//! cuts it), in order of turn (largest first, then index), a knot dropped when a corner of
-//! \p features or a knot of the same polyline kept before it is closer than \p factor times
-//! the smaller spacing of the two, as thin_corners() does (knots of two lines close to each
-//! other do not thin each other: thin_feature_lines() kept both lines); a bend within
-//! \p factor spacings of another line, or of an edge of \p other_creases that is on no line
-//! of \p features (the creases the thinning dropped), is none. DESIGN §23.10.
-//! Returns the kept knots, ascending.
+//! The *knots* of the lines of \p features (DESIGN §23.10): the vertices inside a polyline
+//! where it turns by more than \p min_turn_deg (the crease bends there, and an output edge
+//! across the bend cuts it) whose neighbouring bends (or the line's ends) along it are at
+//! least \p factor times the local spacing away (the spacing resolves the bend), and that
+//! are not within that distance of an edge of another line or of an edge of
+//! \p other_creases that is on no line (a crease the thinning dropped). They are taken in
+//! order of turn (largest first, then index), one dropped when a corner of \p features or a
+//! knot kept before it is closer than \p factor times the smaller spacing of the two, as
+//! thin_corners() does. Returns the kept knots, ascending.
 std::vector<std::uint32_t> add_line_knots(const TriangleMesh& mesh,
   const FeatureSet& features,
   const std::vector<double>& spacing,

@@ -467,14 +467,11 @@ namespace
 {
 
 // Greedy thinning: \p order is taken in turn, a vertex kept unless one kept before it (the
-// vertices of \p kept first) is closer than \p factor times the smaller spacing of the two
-// and conflicts with it: every pair conflicts when \p group is empty, else the vertex
-// order[i] of group[i] conflicts with the vertices of \p kept and those of its own group.
+// vertices of \p kept first) is closer than \p factor times the smaller spacing of the two.
 // Returns kept plus the vertices of order kept, ascending.
 std::vector<std::uint32_t> thin_in_order(const TriangleMesh& mesh,
   std::vector<std::uint32_t> kept,
   const std::vector<std::uint32_t>& order,
-  const std::vector<int>& group,
   const std::vector<double>& spacing,
   double factor)
 {
@@ -493,30 +490,25 @@ std::vector<std::uint32_t> thin_in_order(const TriangleMesh& mesh,
     std::sort(kept.begin(), kept.end());
     return kept;
   }
-  // The kept vertices in a grid of cells of the largest radius, with their group (-1: the
-  // vertices of kept, which conflict with all).
-  constexpr int kAll = -1;
-  CellGrid<std::pair<std::uint32_t, int>> grid(cell);
+  // The kept vertices in a grid of cells of the largest radius.
+  CellGrid<std::uint32_t> grid(cell);
   for (std::uint32_t v : kept)
   {
-    grid.insert(mesh.points[v], { v, kAll });
+    grid.insert(mesh.points[v], v);
   }
-  for (std::size_t i = 0; i < order.size(); ++i)
+  for (std::uint32_t v : order)
   {
-    const std::uint32_t v = order[i];
-    const int g = group.empty() ? kAll : group[i];
     const Vec3& p = mesh.points[v];
     const bool close = grid.any_near(p,
-      [&](const std::pair<std::uint32_t, int>& w)
+      [&](std::uint32_t w)
       {
-        const double r = factor * std::min(spacing[v], spacing[w.first]);
-        return (g == kAll || w.second == kAll || w.second == g) &&
-          squared_distance(p, mesh.points[w.first]) < r * r;
+        const double r = factor * std::min(spacing[v], spacing[w]);
+        return squared_distance(p, mesh.points[w]) < r * r;
       });
     if (!close)
     {
       kept.push_back(v);
-      grid.insert(p, { v, g });
+      grid.insert(p, v);
     }
   }
   std::sort(kept.begin(), kept.end());
@@ -534,7 +526,7 @@ std::vector<std::uint32_t> thin_corners(const TriangleMesh& mesh,
   std::stable_sort(order.begin(),
     order.end(),
     [&](std::uint32_t a, std::uint32_t b) { return features.valence[a] > features.valence[b]; });
-  return thin_in_order(mesh, {}, order, {}, spacing, factor);
+  return thin_in_order(mesh, {}, order, spacing, factor);
 }
 
 std::vector<std::uint32_t> add_line_knots(const TriangleMesh& mesh,
@@ -665,16 +657,14 @@ std::vector<std::uint32_t> add_line_knots(const TriangleMesh& mesh,
     [](const Knot& a, const Knot& b)
     { return a.turn != b.turn ? a.turn > b.turn : a.vertex < b.vertex; });
   std::vector<std::uint32_t> order;
-  std::vector<int> group;
   for (const Knot& k : knots)
   {
     order.push_back(k.vertex);
-    group.push_back(k.line);
   }
-  // A knot is thinned against the corners and the knots of its own line: the lines that
-  // thin_feature_lines() kept close to each other keep their vertices both.
+  // Thinned against the corners and each other: only knots of one line (where it comes back
+  // near itself) can still be that close, a knot near another line being none already.
   const std::vector<std::uint32_t> all =
-    thin_in_order(mesh, features.corners, order, group, spacing, factor);
+    thin_in_order(mesh, features.corners, order, spacing, factor);
   std::vector<std::uint32_t> kept;
   std::set_difference(all.begin(),
     all.end(),

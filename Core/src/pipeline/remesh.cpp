@@ -111,9 +111,9 @@ constexpr double kLineSeparation = 0.3;
 //! skips it, its ends h / 2 away, passes h / 4 sin(turn) from it, under 1 % of h here.
 constexpr double kKnotTurnDeg = 1.0;
 
-//! Knots closer than this many local spacings to kept corners or knots are dropped (DESIGN
-//! §23.10): greedy thinning at radius r leaves the knots of a line that bends everywhere r
-//! to 2 r apart, about 1.5 r on average, so 2/3 keeps its vertex count that of its spacing.
+//! A bend is a knot when the bends or ends next to it along its line, the other creases and
+//! the corners are at least this many local spacings away (DESIGN §23.10): the corners' 1/2
+//! with room, so that a knot is one of the line's own vertices at about its spacing.
 constexpr double kKnotSeparation = 2.0 / 3.0;
 
 //! The sharp creases and corners kappa-CVT keeps (RemeshParams::feature_angle_deg, DESIGN
@@ -860,28 +860,29 @@ RemeshResult remesh(const TriangleMesh& surface,
     log.run(
       surface, prepared, params, sub_progress(progress, b1, b2), sub_progress(progress, b2, 1.0)),
     log);
-  if (!r.homeomorphic && r.report.value(names::FeatureKnots, 0.0) > 0)
-  { // the knots cost the topology (DESIGN §23.10): the creases without them, if that is right
+  // A result that is not homeomorphic and had what `less` takes away is remeshed with less,
+  // and that is kept if it is right (reported as `dropped`).
+  const auto retry = [&](const char* had, const char* dropped, auto&& less)
+  {
+    if (r.homeomorphic || !(r.report.value(had, 0.0) > 0))
+    {
+      return;
+    }
     RemeshParams p = params;
-    p.feature_knots = false;
+    less(p);
     RemeshResult plain = aim_at_n(surface, prepared, p, log.run(surface, prepared, p), log);
     if (plain.homeomorphic)
     {
       r = std::move(plain);
-      r.report.set(names::KnotsDropped, 1);
+      r.report.set(dropped, 1);
     }
-  }
-  if (!r.homeomorphic && r.report.value(names::DualFeatureVertices, 0.0) > 0)
-  { // the creases cost the topology (DESIGN §23.5): without them, and keep that if it is right
-    RemeshParams p = params;
-    p.feature_angle_deg = 0;
-    RemeshResult plain = aim_at_n(surface, prepared, p, log.run(surface, prepared, p), log);
-    if (plain.homeomorphic)
-    {
-      r = std::move(plain);
-      r.report.set(names::FeaturesDropped, 1);
-    }
-  }
+  };
+  // The knots cost the topology (DESIGN §23.10): the creases without them; then the creases
+  // (DESIGN §23.5): without them.
+  retry(names::FeatureKnots, names::KnotsDropped, [](RemeshParams& p) { p.feature_knots = false; });
+  retry(names::DualFeatureVertices,
+    names::FeaturesDropped,
+    [](RemeshParams& p) { p.feature_angle_deg = 0; });
   if (kcvt)
   {
     log.write(r.report);
